@@ -1,0 +1,1 @@
+"""Helicopter model: symbolic equations, inflow, trim, linearisation, Padfield comparison."""

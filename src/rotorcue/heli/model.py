@@ -1,0 +1,136 @@
+"""CasADi functions generated from the symbolic equations: inflow solve and dynamics.
+
+The inflow lambda_i is the root of C_T(blade element) - C_T(Glauert); CasADi's
+Newton rootfinder solves it, and differentiates through it by the implicit function
+theorem, so linearisation is exact (no finite perturbations).
+"""
+import math
+from dataclasses import dataclass
+from functools import cached_property
+
+import casadi as ca
+import numpy as np
+import sympy as sp
+
+from ..errors import RotorcueError
+from .equations import CONTROLS, OUTPUTS, PARAMETERS, STATES, longitudinal_equations
+
+_CASADI_MODULE = [{"sin": ca.sin, "cos": ca.cos, "sqrt": ca.sqrt, "pi": math.pi}, "math"]
+INFLOW_TOLERANCE = 1e-13  # on C_T residual; C_T is O(5e-3), so ~1e-10 relative
+
+
+def _parameter_values(params, hub_stiffness):
+    values = {
+        "mass": params.mass, "pitch_inertia": params.pitch_inertia,
+        "rotor_radius": params.rotor_radius, "rotor_speed": params.rotor_speed,
+        "solidity": params.solidity, "lift_curve_slope": params.lift_curve_slope,
+        "lock_number": params.lock_number, "hub_height": params.hub_height,
+        "hub_stiffness": params.hub_stiffness, "blade_count": params.blade_count,
+        "drag_coefficient": params.drag_coefficient, "drag_area": params.drag_area,
+        "air_density": params.air_density, "gravity": params.gravity,
+        "hub_stiffness_on": 1.0 if hub_stiffness else 0.0,
+    }
+    return [float(values[name]) for name in PARAMETERS]
+
+
+def _format_point(x, controls):
+    parts = [f"{n}={float(v):.6g}" for n, v in zip(STATES + CONTROLS, list(x) + list(controls))]
+    return ", ".join(parts)
+
+
+@dataclass(frozen=True)
+class HelicopterModel:
+    """The nonlinear 3-DOF model for one parameter set.
+
+    Parameters
+    ----------
+    params : HelicopterParameters
+    hub_stiffness : bool
+        Add the hingeless-hub moment -(N_b/2) K_beta (theta1c - a1) (off by default,
+        as the reference's spring-less hinge).
+    inflow_iterations : int
+        Newton iteration limit for the inflow; not converging within it is an error.
+    """
+
+    params: object
+    hub_stiffness: bool = False
+    inflow_iterations: int = 60
+
+    @cached_property
+    def _symbolic(self):
+        eqs = longitudinal_equations()
+        sym = eqs["symbols"]
+        args = list(sym["states"]) + list(sym["controls"]) + [sym["lambda_i"]] + list(sym["parameters"])
+        to_casadi = sp.lambdify(args, [eqs["inflow_residual"], *eqs["state_derivative"], *eqs["outputs"]],
+                                modules=_CASADI_MODULE)
+        x = ca.SX.sym("x", 4)
+        u = ca.SX.sym("u", 2)
+        lam = ca.SX.sym("lambda_i")
+        exprs = to_casadi(*[x[i] for i in range(4)], u[0], u[1], lam,
+                          *_parameter_values(self.params, self.hub_stiffness))
+        residual, derivative, outputs = exprs[0], ca.vertcat(*exprs[1:5]), ca.vertcat(*exprs[5:])
+        return x, u, lam, residual, derivative, outputs
+
+    @property
+    def hover_inflow_guess(self):
+        """Momentum-theory hover inflow sqrt(C_T/2) at weight = thrust (Newton's start)."""
+        p = self.params
+        ct = p.mass * p.gravity / (p.air_density * p.tip_speed**2 * p.disk_area)
+        return math.sqrt(ct / 2)
+
+    @cached_property
+    def inflow_solver(self):
+        """CasADi rootfinder: (lambda_i guess, [x; controls]) -> lambda_i."""
+        x, u, lam, residual, _, _ = self._symbolic
+        residual_fn = ca.Function("inflow_residual", [lam, ca.vertcat(x, u)], [residual])
+        return ca.rootfinder("inflow", "newton", residual_fn,
+                             {"abstol": INFLOW_TOLERANCE, "max_iter": self.inflow_iterations,
+                              "error_on_fail": True})
+
+    @cached_property
+    def dynamics(self):
+        """CasADi function (x, controls) -> (x_dot, outputs), inflow solved inside.
+
+        ``x = (u, w, theta, q)``, ``controls = (theta0, theta1c)``; outputs are
+        :data:`rotorcue.heli.equations.OUTPUTS` in order.
+        """
+        x, u, lam, _, derivative, outputs = self._symbolic
+        with_inflow = ca.Function("with_inflow", [x, u, lam], [derivative, outputs])
+        xm, um = ca.MX.sym("x", 4), ca.MX.sym("controls", 2)
+        lam_m = self.inflow_solver(self.hover_inflow_guess, ca.vertcat(xm, um))
+        der_m, out_m = with_inflow(xm, um, lam_m)
+        return ca.Function("longitudinal_dynamics", [xm, um], [der_m, out_m],
+                           ["x", "controls"], ["x_dot", "outputs"])
+
+    def evaluate(self, x, controls):
+        """Evaluate the model numerically.
+
+        Parameters
+        ----------
+        x : array_like, shape (4,)
+            State (u [m/s], w [m/s], theta [rad], q [rad/s]).
+        controls : array_like, shape (2,)
+            (theta0 [rad], theta1c [rad]).
+
+        Returns
+        -------
+        x_dot : ndarray, shape (4,)
+        outputs : dict
+            Named outputs (thrust [N], a1 [rad], lambda_i, mu, lambda_c, drag [N],
+            specific_force_x/z [m/s^2], pitch_acceleration [rad/s^2]).
+
+        Raises
+        ------
+        RotorcueError
+            If the inflow Newton iteration does not converge, naming the point.
+        """
+        x = np.asarray(x, dtype=float)
+        controls = np.asarray(controls, dtype=float)
+        if not (np.all(np.isfinite(x)) and np.all(np.isfinite(controls))):
+            raise RotorcueError(f"non-finite state or control: {_format_point(x, controls)}")
+        try:
+            x_dot, outputs = self.dynamics(x, controls)
+        except RuntimeError as exc:
+            raise RotorcueError(
+                f"inflow (blade element = Glauert) did not converge at {_format_point(x, controls)}") from exc
+        return np.asarray(x_dot).ravel(), dict(zip(OUTPUTS, np.asarray(outputs).ravel()))

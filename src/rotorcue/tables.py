@@ -1,0 +1,41 @@
+"""Plain-text tables for the command line (the JSON output carries the same numbers)."""
+
+
+def format_table(rows, columns, float_format="{:.4g}"):
+    """Render ``rows`` (list of dicts) as an aligned text table over ``columns``."""
+    cells = [[c for c in columns]]
+    for row in rows:
+        cells.append([float_format.format(row[c]) if isinstance(row[c], float) else str(row[c])
+                      for c in columns])
+    widths = [max(len(r[i]) for r in cells) for i in range(len(columns))]
+    lines = ["  ".join(cell.rjust(w) for cell, w in zip(r, widths)) for r in cells]
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    return "\n".join(lines)
+
+
+def format_derivative_report(report):
+    """Readable text for one :func:`rotorcue.heli.analysis.derivative_report` result."""
+    trim = report["trim"]
+    lines = [f"speed {report['speed_m_s']:g} m/s  (mu {trim['mu']:.3f}, {trim['method']} trim, "
+             f"hub stiffness {'on' if report['hub_stiffness'] else 'off'})",
+             f"  theta0 {trim['theta0_rad']:.5f} rad, theta1c {trim['theta1c_rad']:.5f} rad, "
+             f"pitch {trim['pitch_rad']:.5f} rad, residual {trim['residual']:.2g}"]
+    padfield = report.get("padfield")
+    variants = report.get("variants", {"rotorcue": report})
+    header = "  derivative    " + "".join(f"{name:>18}" for name in variants)
+    lines.append(header + (f"   Padfield {padfield['speed_kt']} kt" if padfield else ""))
+    for group in ("stability", "control"):
+        for name in report[group]:
+            ours = "".join(f"{v[group][name]:18.4g}" for v in variants.values())
+            other = f"   {padfield[group][name]:12.4g}" if padfield else ""
+            lines.append(f"  {name:<14}{ours}{other}")
+    for mode in report["modes"]:
+        re, im = mode["eigenvalue"]
+        extra = (f"period {mode['period_s']:.3g} s, " if "period_s" in mode else "")
+        timing = (f"t_half {mode['time_to_half_s']:.3g} s" if "time_to_half_s" in mode
+                  else f"t_double {mode.get('time_to_double_s', float('inf')):.3g} s")
+        lines.append(f"  {mode['mode']:<17} {re:+.4f} {'+/-' if im else '   '} {abs(im):.4f}j  "
+                     f"omega_n {mode['frequency_rad_s']:.3g} rad/s, zeta {mode['damping']:.3g}, {extra}{timing}")
+    for note in report.get("notes", []):
+        lines.append(f"  note: {note}")
+    return "\n".join(lines)

@@ -1,0 +1,1 @@
+"""Motion cueing: classical washout (python-control and fast engine), hexapod, vestibular models."""

@@ -1,0 +1,174 @@
+"""SIMONA hexapod: gimbal geometry, inverse and forward kinematics, stroke.
+
+Frames: base frame origin at the centre of the lower gimbal circle, x forward,
+y right, z down (so the upper frame sits at z = -neutral_height at neutral). A pose
+is (x, y, z, roll, pitch, yaw) of the upper-frame centroid relative to neutral,
+angles as in :mod:`.rotations`. Actuator i joins lower point b_i to upper point
+p + L_IS(beta) u_i, where u_i is fixed in the upper frame.
+"""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..config import default_path, load_toml, table_values
+from ..errors import RotorcueError, out_of_range
+from .rotations import to_inertial
+
+
+@dataclass(frozen=True)
+class HexapodGeometry:
+    """Gimbal points and actuator limits (m).
+
+    Attributes
+    ----------
+    upper_points : ndarray, shape (6, 3)
+        Upper gimbal points in the upper frame (z = 0 plane).
+    lower_points : ndarray, shape (6, 3)
+        Lower gimbal points in the base frame (z = 0 plane).
+    neutral_height : float
+    min_length, max_length, min_operational_length, max_operational_length : float
+    """
+
+    upper_points: np.ndarray
+    lower_points: np.ndarray
+    neutral_height: float
+    min_length: float
+    max_length: float
+    min_operational_length: float
+    max_operational_length: float
+
+
+def _pair_points(radius, spacing, centres_deg):
+    """Two points per pair, ``spacing`` apart (chord) on the circle, around each centre azimuth."""
+    half = math.asin(spacing / 2 / radius)
+    angles = []
+    for centre in np.radians(centres_deg):
+        angles += [centre - half, centre + half]
+    angles = np.array(angles)
+    return np.column_stack([radius * np.cos(angles), radius * np.sin(angles), np.zeros(6)]), angles
+
+
+def load_geometry(path=None):
+    """Hexapod geometry from ``models/srs_geometry.toml`` (or a user file).
+
+    Each upper point is joined to the nearest lower point of the neighbouring pair
+    (the classic 6-6 arrangement with crossing-free legs).
+    """
+    source = default_path("srs_geometry.toml") if path is None else path
+    v = table_values(load_toml(source), str(source))
+    for key in ("upper_radius", "lower_radius", "upper_pair_spacing", "lower_pair_spacing", "neutral_height"):
+        if not v[key] > 0:
+            raise out_of_range(key, v[key], "> 0")
+    if not 0 < v["min_length"] <= v["min_operational_length"] < v["max_operational_length"] <= v["max_length"]:
+        raise RotorcueError(f"{source}: need 0 < min_length <= min_operational_length < "
+                            "max_operational_length <= max_length")
+    upper, upper_angles = _pair_points(v["upper_radius"], v["upper_pair_spacing"], v["upper_pair_azimuth"])
+    lower, lower_angles = _pair_points(v["lower_radius"], v["lower_pair_spacing"], v["lower_pair_azimuth"])
+    # Pair each upper point with the angularly nearest lower point (one-to-one).
+    order = []
+    for angle in upper_angles:
+        gap = np.abs(np.angle(np.exp(1j * (lower_angles - angle))))
+        gap[order] = np.inf
+        order.append(int(np.argmin(gap)))
+    return HexapodGeometry(upper, lower[order], v["neutral_height"], v["min_length"], v["max_length"],
+                           v["min_operational_length"], v["max_operational_length"])
+
+
+def actuator_lengths(geometry, pose):
+    """Inverse kinematics: six actuator lengths for pose(s).
+
+    Parameters
+    ----------
+    geometry : HexapodGeometry
+    pose : array_like, shape (..., 6)
+        (x, y, z, roll, pitch, yaw) from neutral (m, rad).
+
+    Returns
+    -------
+    ndarray, shape (..., 6)
+    """
+    pose = np.asarray(pose, dtype=float)
+    centre = pose[..., :3] + np.array([0.0, 0.0, -geometry.neutral_height])
+    upper = to_inertial(np.broadcast_to(geometry.upper_points, pose.shape[:-1] + (6, 3)),
+                        pose[..., 3, None], pose[..., 4, None], pose[..., 5, None])
+    return np.linalg.norm(centre[..., None, :] + upper - geometry.lower_points, axis=-1)
+
+
+def pose_from_lengths(geometry, lengths, guess=None, tolerance=1e-12, max_iterations=30):
+    """Forward kinematics by Newton's method, vectorised over samples.
+
+    Parameters
+    ----------
+    lengths : array_like, shape (..., 6)
+    guess : array_like, shape (..., 6), optional
+        Starting pose (default: neutral).
+
+    Returns
+    -------
+    ndarray, shape (..., 6)
+
+    Raises
+    ------
+    RotorcueError
+        If the lengths admit no pose within ``max_iterations``.
+    """
+    lengths = np.asarray(lengths, dtype=float)
+    pose = np.zeros(lengths.shape) if guess is None else np.array(guess, dtype=float, copy=True)
+    step = 1e-7
+    for _ in range(max_iterations):
+        residual = actuator_lengths(geometry, pose) - lengths
+        if np.max(np.abs(residual)) < tolerance:
+            return pose
+        jacobian = np.empty(lengths.shape + (6,))
+        for k in range(6):
+            d = np.zeros(6)
+            d[k] = step
+            jacobian[..., k] = (actuator_lengths(geometry, pose + d) - actuator_lengths(geometry, pose - d)) / (2 * step)
+        pose = pose - np.linalg.solve(jacobian, residual[..., None])[..., 0]
+    raise RotorcueError(f"forward kinematics did not converge (largest length residual "
+                        f"{np.max(np.abs(residual)):.3g} m); the lengths may admit no pose")
+
+
+def stroke_report(geometry, lengths):
+    """Per-actuator extremes against the operational range.
+
+    Parameters
+    ----------
+    lengths : ndarray, shape (n, 6)
+
+    Returns
+    -------
+    dict
+        ``min_m``, ``max_m`` (lists of 6), ``actuator_min_m``, ``actuator_max_m`` (overall),
+        ``in_stroke`` (bool), ``operational_range_m``.
+    """
+    low, high = np.min(lengths, axis=0), np.max(lengths, axis=0)
+    return {"min_m": low.tolist(), "max_m": high.tolist(), "actuator_min_m": float(low.min()),
+            "actuator_max_m": float(high.max()),
+            "in_stroke": bool(low.min() >= geometry.min_operational_length
+                              and high.max() <= geometry.max_operational_length),
+            "operational_range_m": [geometry.min_operational_length, geometry.max_operational_length]}
+
+
+def stroke_limited_pose(geometry, pose):
+    """Clip actuator lengths to the operational range and return the pose they reach.
+
+    Parameters
+    ----------
+    pose : ndarray, shape (n, 6)
+        Commanded poses.
+
+    Returns
+    -------
+    reached : ndarray, shape (n, 6)
+        Equal to ``pose`` where no actuator left the range.
+    clipped : ndarray of bool, shape (n,)
+    """
+    lengths = actuator_lengths(geometry, pose)
+    limited = np.clip(lengths, geometry.min_operational_length, geometry.max_operational_length)
+    clipped = np.any(limited != lengths, axis=-1)
+    reached = np.array(pose, dtype=float, copy=True)
+    if np.any(clipped):
+        reached[clipped] = pose_from_lengths(geometry, limited[clipped], guess=pose[clipped])
+    return reached, clipped

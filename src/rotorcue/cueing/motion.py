@@ -1,0 +1,80 @@
+"""Recorded aircraft motion through the washout and the hexapod (one call)."""
+import numpy as np
+
+from ..errors import RotorcueError, out_of_range
+from .engine import MIN_SAMPLE_RATE, WashoutEngine
+from .hexapod import actuator_lengths, stroke_limited_pose, stroke_report
+from .rotations import to_body, to_inertial
+from .washout import ANGULAR_ACCELERATIONS, SPECIFIC_FORCES
+
+TRACE_INPUTS = SPECIFIC_FORCES + ANGULAR_ACCELERATIONS
+_POSE = ("simulator_x", "simulator_y", "simulator_z", "simulator_roll", "simulator_pitch", "simulator_yaw")
+
+
+def sample_interval(time):
+    """The constant sample interval of ``time``, or a clear error."""
+    time = np.asarray(time, dtype=float)
+    if time.ndim != 1 or len(time) < 3 or not np.all(np.isfinite(time)):
+        raise out_of_range("t", f"{len(time)} samples", "at least 3 finite, evenly spaced times")
+    steps = np.diff(time)
+    dt = steps.mean()
+    if not np.allclose(steps, dt, rtol=1e-6, atol=1e-9) or dt <= 0:
+        raise out_of_range("t", f"steps {steps.min():.4g}..{steps.max():.4g} s", "evenly spaced, increasing")
+    if dt > 1 / MIN_SAMPLE_RATE + 1e-12:
+        raise out_of_range("t", f"sample interval {dt:.4g} s", f"<= {1 / MIN_SAMPLE_RATE} s (>= 100 Hz)")
+    return float(dt)
+
+
+def simulate_motion(washout, geometry, time, inputs, stroke_limit=False, rate_limiter=True):
+    """Aircraft motion -> simulator motion and actuator lengths.
+
+    Parameters
+    ----------
+    washout : WashoutParameters
+    geometry : HexapodGeometry
+    time : ndarray, shape (n,)
+    inputs : dict of ndarray
+        Any of :data:`TRACE_INPUTS` (see :meth:`WashoutEngine.run`).
+    stroke_limit : bool
+        Clip actuator lengths to the operational range and report the motion of the
+        pose they reach (what the pilot would feel) instead of the commanded one.
+
+    Returns
+    -------
+    outputs : dict of ndarray
+        The engine's outputs, ``actuator_1..6`` (m) and ``stroke_clipped`` (per sample).
+    stroke : dict
+        :func:`rotorcue.cueing.hexapod.stroke_report` of the commanded lengths.
+    """
+    dt = sample_interval(time)
+    for name, values in inputs.items():
+        if np.shape(values) != np.shape(time):
+            raise RotorcueError(f"input {name} has {np.size(values)} samples, t has {len(time)}")
+    out = WashoutEngine(washout, dt, rate_limiter=rate_limiter).run(inputs)
+    pose = np.stack([out[k] for k in _POSE], axis=-1)
+    lengths = actuator_lengths(geometry, pose)
+    stroke = stroke_report(geometry, lengths)
+    clipped = np.zeros(len(time), dtype=bool)
+    if stroke_limit and not stroke["in_stroke"]:
+        reached, clipped = stroke_limited_pose(geometry, pose)
+        # Outputs follow the reached pose: the commanded inertial acceleration plus the second
+        # derivative of the position the clipping removed, seen in the reached attitude
+        # (identical to the commanded outputs wherever nothing was clipped).
+        change = reached - pose
+        d2 = np.gradient(np.gradient(change, dt, axis=0), dt, axis=0)
+        gravity = np.array([0.0, 0.0, washout.gravity])
+        force = np.stack([out[f"simulator_specific_force_{c}"] for c in "xyz"], axis=-1)
+        commanded_acceleration = to_inertial(force, pose[:, 3], pose[:, 4], pose[:, 5]) + gravity
+        reached_force = to_body(commanded_acceleration + d2[:, :3] - gravity, reached[:, 3], reached[:, 4],
+                                reached[:, 5])
+        for i, key in enumerate(_POSE):
+            out[key] = reached[:, i]
+        for i, c in enumerate("xyz"):
+            out[f"simulator_specific_force_{c}"] = reached_force[:, i]
+        for i, axis in enumerate(("roll", "pitch", "yaw")):
+            out[f"simulator_{axis}_acceleration"] = out[f"simulator_{axis}_acceleration"] + d2[:, 3 + i]
+        lengths = actuator_lengths(geometry, reached)
+    for i in range(6):
+        out[f"actuator_{i + 1}"] = lengths[:, i]
+    out["stroke_clipped"] = clipped
+    return out, stroke

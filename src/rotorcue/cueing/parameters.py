@@ -1,0 +1,138 @@
+"""Washout settings from ``models/washout/*.toml``, overridable by ``axis.key=value``.
+
+Angles inside are rad; the file gives the tilt rate limit in deg/s (as the field quotes it).
+"""
+import copy
+import math
+from dataclasses import dataclass
+
+from ..config import default_path, load_toml, table_values
+from ..errors import RotorcueError, out_of_range
+
+TRANSLATIONAL_AXES = ("surge", "sway", "heave")
+ROTATIONAL_AXES = ("roll", "pitch", "yaw")
+AXES = ROTATIONAL_AXES + TRANSLATIONAL_AXES
+TILT_AXES = ("surge", "sway")  # axes with a tilt-coordination low-pass
+_AXIS_KEYS = {"gain": ">= 0", "omega_n": "> 0", "zeta": "> 0", "omega_b": ">= 0 (0: no first-order term)"}
+_TILT_KEYS = {"omega_lp": "> 0", "zeta_lp": "> 0"}
+_GLOBAL_KEYS = {"rate_limit": "> 0 deg/s", "gravity": "> 0 m/s^2"}
+
+
+@dataclass(frozen=True)
+class WashoutParameters:
+    """Validated washout settings.
+
+    Attributes
+    ----------
+    axes : dict
+        ``{axis: {"gain", "omega_n", "zeta", "omega_b"[, "omega_lp", "zeta_lp"]}}`` for
+        roll, pitch, yaw, surge, sway, heave (rad/s, dimensionless).
+    rate_limit : float
+        Tilt-coordination rate limit (rad/s).
+    gravity : float
+        g (m/s^2).
+    """
+
+    axes: dict
+    rate_limit: float
+    gravity: float
+
+    def value(self, key):
+        """Look up ``"surge.omega_n"`` or ``"tilt.rate_limit"`` (rate limit in deg/s, as files)."""
+        axis, _, name = key.partition(".")
+        if axis == "tilt":
+            return math.degrees(self.rate_limit) if name == "rate_limit" else self.gravity
+        return self.axes[axis][name]
+
+    def with_overrides(self, overrides):
+        """Return a copy with ``{"surge.omega_n": 0.5, "tilt.rate_limit": 5}`` applied and validated."""
+        table = self.as_table()
+        for key, value in overrides.items():
+            axis, _, name = key.partition(".")
+            known = (axis in AXES and name in table[axis]) or (axis == "tilt" and name in _GLOBAL_KEYS)
+            if not known:
+                raise RotorcueError(f"unknown washout parameter {key!r}; valid: {sorted(valid_keys(self))}")
+            try:
+                table[axis][name] = float(value)
+            except (TypeError, ValueError):
+                raise out_of_range(key, value, "a number") from None
+        return from_table(table)
+
+    def as_table(self):
+        """Nested dict in file units (rate limit deg/s)."""
+        table = copy.deepcopy(self.axes)
+        table["tilt"] = {"rate_limit": math.degrees(self.rate_limit), "gravity": self.gravity}
+        return table
+
+
+def valid_keys(params):
+    """All ``axis.key`` names that may be overridden."""
+    keys = [f"{axis}.{name}" for axis, entries in params.axes.items() for name in entries]
+    return keys + [f"tilt.{name}" for name in _GLOBAL_KEYS]
+
+
+def _check(key, value, rule):
+    if not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise out_of_range(key, value, "a finite number")
+    if rule.startswith(">= 0") and value < 0 or rule.startswith("> 0") and value <= 0:
+        raise out_of_range(key, value, rule)
+
+
+def from_table(table):
+    """Validate a nested settings table (file units) into :class:`WashoutParameters`."""
+    unknown_sections = set(table) - set(AXES) - {"tilt"}
+    if unknown_sections:
+        raise RotorcueError(f"unknown washout section(s) {sorted(unknown_sections)}; valid: {list(AXES) + ['tilt']}")
+    axes = {}
+    for axis in AXES:
+        entries = dict(table.get(axis, {}))
+        allowed = dict(_AXIS_KEYS, **(_TILT_KEYS if axis in TILT_AXES else {}))
+        for key in entries:
+            if key not in allowed:
+                raise RotorcueError(f"unknown washout parameter '{axis}.{key}'; valid: {sorted(allowed)}")
+        for key, rule in allowed.items():
+            if key not in entries:
+                raise RotorcueError(f"washout parameter '{axis}.{key}' is missing")
+            _check(f"{axis}.{key}", entries[key], rule)
+        axes[axis] = {k: float(v) for k, v in entries.items()}
+    tilt = dict(table.get("tilt", {}))
+    for key in tilt:
+        if key not in _GLOBAL_KEYS:
+            raise RotorcueError(f"unknown washout parameter 'tilt.{key}'; valid: {sorted(_GLOBAL_KEYS)}")
+    for key, rule in _GLOBAL_KEYS.items():
+        if key not in tilt:
+            raise RotorcueError(f"washout parameter 'tilt.{key}' is missing")
+        _check(f"tilt.{key}", tilt[key], rule)
+    return WashoutParameters(axes=axes, rate_limit=math.radians(tilt["rate_limit"]), gravity=float(tilt["gravity"]))
+
+
+def load_washout(path=None, overrides=None):
+    """Load washout settings (default ``models/washout/paper.toml``) and apply overrides.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path, optional
+        A settings file, or the name of a packaged set (``"paper"``, ``"srs_reference"``).
+    overrides : dict, optional
+        ``{"surge.omega_n": 0.5}``; unknown keys and invalid values raise :class:`RotorcueError`.
+    """
+    if path is None or path in ("paper", "srs_reference"):
+        source = default_path(f"washout/{path or 'paper'}.toml")
+    else:
+        source = path
+    params = from_table(table_values(load_toml(source), str(source)))
+    return params.with_overrides(overrides) if overrides else params
+
+
+def parse_overrides(items):
+    """Parse CLI ``KEY=VALUE`` strings into a dict (values as floats)."""
+    overrides = {}
+    for item in items or []:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise RotorcueError(f"--set {item!r}: expected KEY=VALUE, e.g. surge.omega_n=0.5")
+        try:
+            overrides[key.strip()] = float(value)
+        except ValueError:
+            raise out_of_range(key.strip(), value, "a number") from None
+    return overrides

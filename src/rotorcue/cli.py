@@ -35,6 +35,8 @@ def _plot(args):
     from .heli.linearise import linearise
     from .heli.simulate import cyclic_block_response
     from .heli.trim import analytic_trim, numeric_trim
+    if args.figure == "motion-space":
+        return _plot_motion_space(args)
     model = build_model(args.model)
     if args.figure == "trim":
         speeds = np.linspace(0, 0.3 * model.params.tip_speed, 16)
@@ -45,6 +47,33 @@ def _plot(args):
     elif args.figure == "phugoid":
         point = numeric_trim(model, 0.0)
         plots.plot_cyclic_block(cyclic_block_response(model, point, linearise(model, point)), args.out)
+    return f"wrote {args.out}"
+
+
+def _mca_show(args):
+    from .cueing.parameters import load_washout, parse_overrides
+    from .cueing.washout import describe_washout
+    return describe_washout(load_washout(args.mca, parse_overrides(args.set)))
+
+
+def _mca_simulate(args):
+    from .cueing.hexapod import load_geometry
+    from .cueing.motion import TRACE_INPUTS, simulate_motion
+    from .cueing.parameters import load_washout, parse_overrides
+    from .traces import read_trace, write_trace
+    trace = read_trace(args.input, allowed=("t",) + TRACE_INPUTS)
+    time = trace.pop("t")
+    outputs, stroke = simulate_motion(load_washout(args.mca, parse_overrides(args.set)), load_geometry(),
+                                      time, trace, stroke_limit=args.stroke_limit)
+    columns = {"t": time, **{k: v for k, v in outputs.items() if np.shape(v) == np.shape(time)}}
+    write_trace(args.out, columns)
+    return json.dumps({"out": args.out, "rate_limited": bool(outputs["rate_limited"]), "stroke": stroke}, indent=1)
+
+
+def _plot_motion_space(args):
+    from .cueing.hexapod import load_geometry
+    from .plots import plot_motion_space
+    plot_motion_space(load_geometry(args.geometry), args.out)
     return f"wrote {args.out}"
 
 
@@ -72,9 +101,23 @@ def build_parser():
 
     p = sub.add_parser("plot", help="figures")
     common(p, speeds=False)
-    p.add_argument("figure", choices=("trim", "eigenvalues", "phugoid"))
+    p.add_argument("figure", choices=("trim", "eigenvalues", "phugoid", "motion-space"))
     p.add_argument("--out", required=True, help="PNG file to write")
+    p.add_argument("--geometry", help="hexapod geometry file (motion-space; default: SRS)")
     p.set_defaults(run=_plot)
+
+    mca = sub.add_parser("mca", help="the classical washout motion cueing algorithm").add_subparsers(
+        dest="mca_command", required=True)
+    for name, helptext, run in (("show", "print the interconnection", _mca_show),
+                                ("simulate", "run recorded aircraft motion", _mca_simulate)):
+        p = mca.add_parser(name, help=helptext)
+        p.add_argument("--mca", help="washout settings file, or 'paper' / 'srs_reference' (default: paper)")
+        p.add_argument("--set", nargs="*", metavar="KEY=VALUE", help="override settings, e.g. surge.omega_n=0.5")
+        p.set_defaults(run=run)
+        if name == "simulate":
+            p.add_argument("--input", required=True, help="CSV: t, specific_force_x/y/z, roll/pitch/yaw_acceleration")
+            p.add_argument("--out", required=True, help="CSV of simulator motion and actuator lengths")
+            p.add_argument("--stroke-limit", action="store_true", help="clip actuators to the operational stroke")
     return parser
 
 

@@ -72,3 +72,31 @@ def plot_cyclic_block(response, path):
         ax.grid(True)
     axes[1].legend()
     return _save(fig, path)
+
+
+def plot_motion_space(geometry, path, points=161):
+    """Operational motion space in the surge-heave and surge-pitch planes (reference Fig. 4-6)."""
+    from .cueing.hexapod import actuator_lengths
+
+    def feasible(poses):
+        lengths = actuator_lengths(geometry, poses)
+        return np.all((lengths >= geometry.min_operational_length)
+                      & (lengths <= geometry.max_operational_length), axis=-1)
+
+    surge = np.linspace(-1.5, 1.5, points)
+    heave = np.linspace(-1.0, 1.0, points)
+    pitch = np.radians(np.linspace(-40, 40, points))
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.5))
+    for ax, other, label, index, scale in ((axes[0], heave, "heave z [m] (down +)", 2, 1.0),
+                                           (axes[1], pitch, "pitch [deg]", 4, 180 / np.pi)):
+        xx, yy = np.meshgrid(surge, other)
+        poses = np.zeros(xx.shape + (6,))
+        poses[..., 0], poses[..., index] = xx, yy
+        ax.contourf(xx, yy * scale, feasible(poses).astype(float), levels=[0.5, 1.5], colors=["#8fd18f"])
+        ax.contour(xx, yy * scale, feasible(poses).astype(float), levels=[0.5], colors="g")
+        ax.set_xlabel("surge x [m]")
+        ax.set_ylabel(label)
+        ax.grid(True)
+    axes[0].set_title("Surge-heave, operational stroke")
+    axes[1].set_title("Surge-pitch, operational stroke")
+    return _save(fig, path)

@@ -174,3 +174,20 @@ def linear_frequency_response(params, output, input_, omega):
     i, j = system.output_labels.index(output), system.input_labels.index(input_)
     response = system.frequency_response(np.atleast_1d(np.asarray(omega, dtype=float)))
     return np.asarray(response.complex)[i, j]
+
+
+def describe_washout(params):
+    """Readable description of the interconnection: blocks, their signals, parameters."""
+    lines = ["classical washout (nonlinear interconnection)", "", "blocks:"]
+    for name, block in washout_blocks(params).items():
+        kind = "nonlinear" if not isinstance(block, ct.StateSpace) else f"linear, {block.nstates} states"
+        lines.append(f"  {name:<28} {', '.join(block.input_labels)} -> {', '.join(block.output_labels)}  ({kind})")
+    lines += ["", f"inputs:  {', '.join(INPUTS)}", f"outputs: {', '.join(OUTPUTS)}", "", "parameters:"]
+    for key, value in _flat_settings(params).items():
+        lines.append(f"  {key:<20} {value:g}")
+    return "\n".join(lines)
+
+
+def _flat_settings(params):
+    table = params.as_table()
+    return {f"{axis}.{key}": value for axis, entries in table.items() for key, value in entries.items()}

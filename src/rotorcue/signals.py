@@ -1,0 +1,51 @@
+"""Sinusoid records and single-bin Fourier analysis for frequency-response extraction."""
+import math
+
+import numpy as np
+
+from .errors import RotorcueError
+
+
+def record_length(omega, settle_time=10.0, periods=10):
+    """Reference eq. 4-1/4-2: discard n1 = ceil(t0 omega / 2 pi) periods, keep n2 = ``periods``.
+
+    Returns
+    -------
+    duration : float
+        (n1 + n2) 2 pi / omega (s).
+    discard : float
+        n1 2 pi / omega (s), the transient left out of the analysis.
+    """
+    period = 2 * math.pi / omega
+    n1 = math.ceil(settle_time * omega / (2 * math.pi))
+    return (n1 + periods) * period, n1 * period
+
+
+def single_bin_dft(time, signal, omega, start=0.0):
+    """Complex amplitude of ``signal`` at ``omega`` over the whole periods after ``start``.
+
+    For x(t) = A sin(omega t + phi) over an integer number of periods the result is
+    A exp(j (phi - pi/2)) exactly (a sine has phase -90 deg against the cosine
+    reference), so ratios of two such values are gain and phase. The window mean is
+    removed first: a constant (e.g. -g on a specific force) is orthogonal to the bin over
+    whole periods, but the sample grid rarely spans exactly whole periods, and its
+    leakage would swamp small gains.
+
+    Raises
+    ------
+    RotorcueError
+        If fewer than one full period lies after ``start``.
+    """
+    time = np.asarray(time, dtype=float)
+    period = 2 * math.pi / omega
+    dt = time[1] - time[0]
+    periods = math.floor((time[-1] - start + dt / 2) / period + 1e-9)
+    if periods < 1:
+        raise RotorcueError(f"record too short for omega = {omega:g} rad/s: needs one period of {period:.3g} s "
+                            f"after t = {start:g} s")
+    count = int(round(periods * period / dt))
+    first = int(round(start / dt))
+    t = time[first:first + count]
+    x = np.asarray(signal, dtype=float)[..., first:first + count]
+    x = x - x.mean(axis=-1, keepdims=True)
+    return 2.0 / count * np.sum(x * np.exp(-1j * omega * t), axis=-1)

@@ -1,0 +1,96 @@
+"""The fast engine against python-control's input_output_response and the analytic response."""
+import control as ct
+import numpy as np
+import pytest
+
+from rotorcue.cueing.engine import WashoutEngine
+from rotorcue.cueing.parameters import load_washout
+from rotorcue.cueing.rate_limiter import rate_limit
+from rotorcue.cueing.washout import INPUTS, OUTPUTS, build_washout, linear_frequency_response
+from rotorcue.errors import RotorcueError
+from rotorcue.signals import record_length, single_bin_dft
+
+OMEGA = [0.1, 0.158, 0.251, 0.398, 0.631, 1.0, 1.585, 2.512, 3.981, 6.31, 10.0, 15.849]
+
+
+@pytest.fixture(scope="module")
+def paper():
+    return load_washout()
+
+
+def test_engine_matches_input_output_response_with_rate_limiter_active(paper):
+    """20 s, all six inputs, tilt demand ~1.4x the rate limit: every output within 1e-3 of its amplitude.
+
+    Reference: the continuous interconnection integrated by solve_ivp (RK45, rtol 1e-7, atol 1e-9).
+    Its limiter tracks with tau = 1 ms, the engine's is per sample; the measured gap (7e-4 of the
+    amplitude at most, independent of dt) is that tau.
+    """
+    dt = 0.01
+    t = np.arange(0, 20 + dt / 2, dt)
+    ramp = np.minimum(t / 2, 1.0) ** 2  # start from rest, as both assume
+    inputs = {"specific_force_x": 2.0 * np.sin(0.5 * t) * ramp, "specific_force_y": 1.0 * np.sin(0.7 * t) * ramp,
+              "specific_force_z": -paper.gravity + np.sin(2 * t) * ramp,
+              "roll_acceleration": 0.1 * np.sin(1.3 * t) * ramp, "pitch_acceleration": 0.1 * np.sin(1.7 * t) * ramp,
+              "yaw_acceleration": 0.05 * np.sin(t) * ramp}
+    fast = WashoutEngine(paper, dt).run(inputs)
+    assert bool(fast["rate_limited"])
+    reference = ct.input_output_response(build_washout(paper), t, np.array([inputs[n] for n in INPUTS]),
+                                         solve_ivp_method="RK45", solve_ivp_kwargs={"rtol": 1e-7, "atol": 1e-9})
+    for i, name in enumerate(OUTPUTS):
+        ref = reference.outputs[i]
+        amplitude = np.max(np.abs(ref - ref[0]))
+        assert np.max(np.abs(fast[name] - ref)) < 1e-3 * amplitude, name
+
+
+@pytest.mark.parametrize("test, input_, output", [
+    ("surge", "specific_force_x", "simulator_specific_force_x"),
+    ("pitch", "pitch_acceleration", "simulator_pitch"),
+    ("heave", "specific_force_z", "simulator_specific_force_z"),
+])
+def test_engine_single_frequency_equals_analytic(paper, test, input_, output):
+    """Rate limiter bypassed: gain within 0.2 % and phase within 0.2 deg at all 12 OMCT frequencies
+    (200 Hz, single DFT bin of output over input).
+
+    Reference record lengths (eq. 4-1/4-2). The translational amplitude is 0.1 m/s^2: the
+    analytic model is small-angle on purpose, and at 1 m/s^2 the cubic terms of asin and
+    the frame rotations move test 6's dip by 0.3 % (the OMCT compares at full amplitude)."""
+    dt = 0.005
+    engine = WashoutEngine(paper, dt, rate_limiter=False)
+    analytic = linear_frequency_response(paper, output, input_, OMEGA)
+    for k, omega in enumerate(OMEGA):
+        duration, discard = record_length(omega)
+        t = np.arange(0, duration, dt)
+        amplitude = 0.1 if test != "pitch" else np.radians(min(omega, 10.0))
+        u = amplitude * np.sin(omega * t)
+        signal = {input_: u + (-paper.gravity if input_ == "specific_force_z" else 0.0)}
+        y = engine.run(signal)[output]
+        measured = single_bin_dft(t, y, omega, discard) / single_bin_dft(t, u, omega, discard)
+        assert abs(measured) == pytest.approx(abs(analytic[k]), rel=2e-3), omega
+        assert abs(np.degrees(np.angle(measured / analytic[k]))) < 0.2, omega
+
+
+def test_batch_equals_single_runs(paper):
+    dt = 0.01
+    t = np.arange(0, 30, dt)
+    batch = np.stack([3.0 * np.sin(0.4 * t), 0.5 * np.sin(2.0 * t)])
+    together = WashoutEngine(paper, dt).run({"specific_force_x": batch})
+    for row in range(2):
+        alone = WashoutEngine(paper, dt).run({"specific_force_x": batch[row]})
+        np.testing.assert_array_equal(together["simulator_specific_force_x"][row], alone["simulator_specific_force_x"])
+    assert together["rate_limited"].tolist() == [True, False]
+
+
+def test_rate_limiter_by_hand():
+    """Step of 1 with 0.25 per sample: 0.25, 0.5, 0.75, 1, then follows; a reversal ramps back."""
+    y, active = rate_limit(np.array([0, 1, 1, 1, 1, 1, 0.9, -1, -1]), 0.25, initial=0.0)
+    np.testing.assert_allclose(y, [0, 0.25, 0.5, 0.75, 1, 1, 0.9, 0.65, 0.4])
+    assert active
+    smooth = np.sin(np.linspace(0, 1, 50))
+    assert rate_limit(smooth, 1.0)[0].tolist() == smooth.tolist()
+
+
+def test_engine_rejects_slow_sampling_and_huge_tilt(paper):
+    with pytest.raises(RotorcueError, match="dt = 0.02"):
+        WashoutEngine(paper, 0.02)
+    with pytest.raises(RotorcueError, match="below 1 g"):
+        WashoutEngine(paper, 0.01).run({"specific_force_x": np.full(3000, 20.0)})

@@ -1,0 +1,81 @@
+"""Hexapod kinematics and stroke; vestibular models."""
+import math
+
+import numpy as np
+import pytest
+
+from rotorcue.cueing.hexapod import (actuator_lengths, load_geometry, pose_from_lengths, stroke_limited_pose,
+                                     stroke_report)
+from rotorcue.cueing.vestibular import exceeds_threshold, otolith, semicircular_canal
+
+
+@pytest.fixture(scope="module")
+def srs():
+    return load_geometry()
+
+
+def test_neutral_pose_lengths_by_hand(srs):
+    """Neutral: every leg spans the same horizontal chord and the 2.446 m height.
+
+    Upper point at azimuth 60 - asin(0.1/1.6) deg, radius 1.6; its lower partner at
+    azimuth 0 + asin(0.3/1.65) deg, radius 1.65: chord^2 = 1.6^2 + 1.65^2 - 2 1.6 1.65 cos(delta).
+    """
+    delta = math.radians(60) - math.asin(0.1 / 1.6) - math.asin(0.3 / 1.65)
+    chord2 = 1.6**2 + 1.65**2 - 2 * 1.6 * 1.65 * math.cos(delta)
+    expected = math.sqrt(chord2 + 2.446**2)
+    lengths = actuator_lengths(srs, np.zeros(6))
+    np.testing.assert_allclose(lengths, expected, rtol=1e-12)
+    assert srs.min_operational_length < expected < srs.max_operational_length
+
+
+def test_pure_heave_changes_all_lengths_equally(srs):
+    """+0.1 m heave (z down) lowers the platform: each leg shortens to sqrt(chord^2 + 2.346^2)."""
+    neutral = actuator_lengths(srs, np.zeros(6))
+    lowered = actuator_lengths(srs, [0, 0, 0.1, 0, 0, 0])
+    assert np.ptp(lowered - neutral) < 1e-12
+    chord2 = neutral[0] ** 2 - 2.446**2
+    assert lowered[0] == pytest.approx(math.sqrt(chord2 + 2.346**2), rel=1e-12)
+
+
+@pytest.mark.parametrize("pose", [[0.3, -0.2, 0.1, 0.05, -0.1, 0.2], [-0.5, 0.0, -0.3, 0.0, 0.15, 0.0],
+                                  [0, 0, 0, 0.2, 0.2, -0.3]])
+def test_forward_inverts_inverse_kinematics(srs, pose):
+    lengths = actuator_lengths(srs, pose)
+    recovered = pose_from_lengths(srs, lengths)
+    np.testing.assert_allclose(actuator_lengths(srs, recovered), lengths, atol=1e-9)
+    np.testing.assert_allclose(recovered, pose, atol=1e-9)
+
+
+def test_stroke_limit_clips_and_reaches_a_real_pose(srs):
+    surge = np.linspace(0, 2.0, 41)  # 2 m forward is beyond the operational stroke
+    poses = np.zeros((41, 6))
+    poses[:, 0] = surge
+    report = stroke_report(srs, actuator_lengths(srs, poses))
+    assert not report["in_stroke"] and report["actuator_max_m"] > srs.max_operational_length
+    reached, clipped = stroke_limited_pose(srs, poses)
+    lengths = actuator_lengths(srs, reached)
+    assert lengths.max() <= srs.max_operational_length + 1e-9 and lengths.min() >= srs.min_operational_length - 1e-9
+    np.testing.assert_array_equal(reached[~clipped], poses[~clipped])
+    assert clipped[-1] and reached[-1, 0] < 2.0
+
+
+def test_otolith_closed_form():
+    """|H_OTO(j)| = |1 + j| / (|1 + 0.5j| |1 + 0.016j|); unit DC gain."""
+    h = otolith()
+    assert abs(h(1j)) == pytest.approx(math.sqrt(2) / (math.hypot(1, 0.5) * math.hypot(1, 0.016)), rel=1e-12)
+    assert abs(h(0)) == pytest.approx(1.0)
+
+
+def test_canal_is_a_unit_rate_sensor_mid_band():
+    """5.9 H_SCC at 2 rad/s: 5.9 * 2j (1 + 0.22j) / ((1 + 11.8j)(1 + 0.01j))."""
+    expected = 5.9 * 2j * (1 + 0.22j) / ((1 + 11.8j) * (1 + 0.01j))
+    assert semicircular_canal()(2j) == pytest.approx(expected, rel=1e-12)
+    assert abs(expected) == pytest.approx(1.0, abs=0.03)
+
+
+def test_threshold_helper():
+    t = np.arange(0, 20, 0.01)
+    assert exceeds_threshold(t, np.where(t > 1, 0.1, 0.0), "otolith")[0]
+    assert not exceeds_threshold(t, np.where(t > 1, 0.01, 0.0), "otolith")[0]
+    fast_turn = np.radians(1.0) * np.sin(2 * t)
+    assert exceeds_threshold(t, fast_turn, "semicircular_canal")[0]

@@ -1,0 +1,161 @@
+"""Classical washout: filters against closed forms, test 6 by hand, steady tilt, settings errors."""
+import math
+
+import numpy as np
+import pytest
+
+from rotorcue.cueing.engine import WashoutEngine
+from rotorcue.cueing.parameters import load_washout
+from rotorcue.cueing.washout import build_washout, linear_frequency_response, washout_blocks
+from rotorcue.errors import RotorcueError
+
+OMEGA = np.array([0.1, 0.158, 0.251, 0.398, 0.631, 1.0, 1.585, 2.512, 3.981, 6.31, 10.0, 15.849])
+
+
+@pytest.fixture(scope="module")
+def paper():
+    return load_washout()
+
+
+def block_response(block, omega):
+    return np.asarray(block.frequency_response(omega).complex).ravel()
+
+
+def test_highpass_closed_form(paper):
+    """|HP| = w^2 / sqrt((wn^2 - w^2)^2 + (2 z wn w)^2), phase 180 deg - atan2(2 z wn w, wn^2 - w^2)."""
+    for axis in ("pitch", "surge"):
+        s = paper.axes[axis]
+        wn, z = s["omega_n"], s["zeta"]
+        h = block_response(washout_blocks(paper)[f"highpass_{axis}"], OMEGA)
+        gain = OMEGA**2 / np.sqrt((wn**2 - OMEGA**2) ** 2 + (2 * z * wn * OMEGA) ** 2)
+        phase = np.pi - np.arctan2(2 * z * wn * OMEGA, wn**2 - OMEGA**2)
+        np.testing.assert_allclose(np.abs(h), gain, rtol=1e-12)
+        np.testing.assert_allclose(np.unwrap(np.angle(h)), phase, atol=1e-12)
+
+
+def test_heave_third_order_highpass_closed_form(paper):
+    """Heave adds s/(s + wb): gain factor w / sqrt(w^2 + wb^2), phase + atan2(wb, w)."""
+    s = paper.axes["heave"]
+    wn, z, wb = s["omega_n"], s["zeta"], s["omega_b"]
+    h = block_response(washout_blocks(paper)["highpass_heave"], OMEGA)
+    gain = OMEGA**2 / np.sqrt((wn**2 - OMEGA**2) ** 2 + (2 * z * wn * OMEGA) ** 2) * OMEGA / np.hypot(OMEGA, wb)
+    np.testing.assert_allclose(np.abs(h), gain, rtol=1e-12)
+    phase = np.pi - np.arctan2(2 * z * wn * OMEGA, wn**2 - OMEGA**2) + np.arctan2(wb, OMEGA)
+    np.testing.assert_allclose(np.angle(h * np.exp(-1j * phase)), 0.0, atol=1e-12)
+
+
+def test_tilt_lowpass_closed_form(paper):
+    """|LP| = wlp^2 / sqrt((wlp^2 - w^2)^2 + (2 z wlp w)^2), phase -atan2(2 z wlp w, wlp^2 - w^2)."""
+    s = paper.axes["surge"]
+    w0, z = s["omega_lp"], s["zeta_lp"]
+    h = block_response(washout_blocks(paper)["tilt_lowpass_surge"], OMEGA)
+    np.testing.assert_allclose(np.abs(h), w0**2 / np.sqrt((w0**2 - OMEGA**2) ** 2 + (2 * z * w0 * OMEGA) ** 2),
+                               rtol=1e-12)
+    np.testing.assert_allclose(np.angle(h), -np.arctan2(2 * z * w0 * OMEGA, w0**2 - OMEGA**2), atol=1e-12)
+
+
+def test_surge_specific_force_by_hand_at_one_rad_s(paper):
+    """Test 6 at 1 rad/s, derived by hand.
+
+    Tilt theta = LP K f_x / g. The translational channel sees a_I,x = K f_x - g theta
+    (L_IS(theta) turns part of the -g into x), so a_sim = HP K f_x (1 - LP); the
+    simulator feels f_sim,x = a_sim + g theta. Hence H6 = K [HP (1 - LP) + LP].
+    With wn = 1, z = 1: HP(j) = -1 / (-1 + 2j + 1) = 0.5j. With wlp = 2, z = 1:
+    LP(j) = 4 / (3 + 4j) = 0.48 - 0.64j. H6 = 0.7 (0.5j (0.52 + 0.64j) + 0.48 - 0.64j)
+    = 0.7 (0.16 - 0.38j) = 0.112 - 0.266j, |H6| = 0.2886, phase -67.2 deg.
+    """
+    hp = 0.5j
+    lp = 0.48 - 0.64j
+    by_hand = 0.7 * (hp * (1 - lp) + lp)
+    h = linear_frequency_response(paper, "simulator_specific_force_x", "specific_force_x", [1.0])[0]
+    assert h == pytest.approx(by_hand, abs=1e-12)
+    assert abs(by_hand) == pytest.approx(0.2886, abs=1e-4)
+
+
+def test_pitch_to_pitch_is_scaled_highpass(paper):
+    """Pitch acceleration in, simulator pitch out: theta_sim / theta_ac = K HP (no surge input)."""
+    h = linear_frequency_response(paper, "simulator_pitch", "pitch_acceleration", OMEGA)
+    s = paper.axes["pitch"]
+    s_ = 1j * OMEGA
+    expected = s["gain"] * s_**2 / (s_**2 + 2 * s["zeta"] * s["omega_n"] * s_ + s["omega_n"] ** 2) / s_**2
+    np.testing.assert_allclose(h, expected, rtol=1e-10)
+
+
+def test_steady_surge_force_ends_in_tilt_without_drift(paper):
+    """A constant f_x = 0.5 m/s^2: tilt -> asin(K 0.5 / g), position settles, tilt rate <= limit.
+
+    The position settles at a small offset, not zero: with the tilt theta, the inertial
+    demand is a_I,x = f_s,x cos(theta) - g sin(theta) = K f (cos(theta) - 1) (sin(theta) = K f / g),
+    a constant that the high-pass turns into the static position a_I,x / omega_n^2.
+    """
+    dt = 0.01
+    t = np.arange(0, 80, dt)
+    f_x = np.where(t >= 1.0, 0.5, 0.0)
+    out = WashoutEngine(paper, dt).run({"specific_force_x": f_x})
+    k = paper.axes["surge"]["gain"]
+    assert out["simulator_pitch"][-1] == pytest.approx(math.asin(k * 0.5 / paper.gravity), rel=1e-6)
+    tail = t > 60
+    theta = math.asin(k * 0.5 / paper.gravity)
+    offset = k * 0.5 * (math.cos(theta) - 1) / paper.axes["surge"]["omega_n"] ** 2
+    assert np.ptp(out["simulator_x"][tail]) < 1e-6
+    assert out["simulator_x"][-1] == pytest.approx(offset, rel=1e-4)
+    assert out["simulator_specific_force_x"][-1] == pytest.approx(k * 0.5, rel=1e-5)
+    assert np.max(np.abs(np.diff(out["tilt_pitch"]))) / dt <= paper.rate_limit * (1 + 1e-12)
+
+
+def test_large_step_is_rate_limited_and_still_reaches_its_tilt(paper):
+    """2 m/s^2 through the 2 rad/s low-pass asks 0.74 * K * 2 / g = 0.105 rad/s peak tilt rate,
+    twice the 3 deg/s limit: the limiter acts, the rate stays at the limit, the end tilt is unchanged."""
+    dt = 0.01
+    t = np.arange(0, 80, dt)
+    out = WashoutEngine(paper, dt).run({"specific_force_x": np.where(t >= 1.0, 2.0, 0.0)})
+    assert bool(out["rate_limited"])
+    rate = np.diff(out["tilt_pitch"]) / dt
+    assert np.max(np.abs(rate)) == pytest.approx(paper.rate_limit, rel=1e-12)
+    k = paper.axes["surge"]["gain"]
+    assert out["simulator_pitch"][-1] == pytest.approx(math.asin(k * 2.0 / paper.gravity), rel=1e-6)
+
+
+def test_rate_limiter_sign_for_braking(paper):
+    """Deceleration (f_x < 0) tilts nose-down, and forward acceleration nose-up."""
+    dt = 0.01
+    t = np.arange(0, 30, dt)
+    up = WashoutEngine(paper, dt).run({"specific_force_x": np.full_like(t, 0.3)})
+    down = WashoutEngine(paper, dt).run({"specific_force_x": np.full_like(t, -0.3)})
+    assert up["simulator_pitch"][-1] > 0 > down["simulator_pitch"][-1]
+
+
+@pytest.mark.parametrize("key, value, match", [
+    ("surge.omega_n", 0.0, r"surge.omega_n = 0.0 .*> 0"),
+    ("pitch.zeta", -1.0, r"pitch.zeta = -1.0 .*> 0"),
+    ("heave.gain", -0.5, r"heave.gain = -0.5 .*>= 0"),
+    ("tilt.rate_limit", 0.0, r"tilt.rate_limit = 0.0 .*> 0"),
+    ("surge.omega_xx", 1.0, r"unknown washout parameter 'surge.omega_xx'"),
+])
+def test_invalid_settings_are_named(paper, key, value, match):
+    with pytest.raises(RotorcueError, match=match):
+        paper.with_overrides({key: value})
+
+
+def test_unknown_key_in_file(tmp_path):
+    path = tmp_path / "mca.toml"
+    path.write_text(open(load_washout.__globals__["default_path"]("washout/paper.toml")).read()
+                    + '\n[extra]\nfoo = { value = 1, unit = "-", source = "test" }\n')
+    with pytest.raises(RotorcueError, match="unknown washout section"):
+        load_washout(path)
+
+
+def test_swap_a_channel_for_a_user_system(paper):
+    """Replace the pitch high-pass by a pass-through: pitch-to-pitch then equals K / s^2."""
+    import control as ct
+    through = ct.ss([], [], [], [[1.0]], inputs=["scaled_pitch_acceleration"],
+                    outputs=["highpass_pitch_acceleration"], name="highpass_pitch")
+    system = build_washout(paper, linear=True, blocks={"highpass_pitch": through})
+    i, j = system.output_labels.index("simulator_pitch"), system.input_labels.index("pitch_acceleration")
+    h = np.asarray(system.frequency_response([2.0]).complex)[i, j][0]
+    assert h == pytest.approx(paper.axes["pitch"]["gain"] / (2j) ** 2, rel=1e-10)
+
+
+def test_both_packaged_sets_load():
+    assert load_washout("srs_reference").axes["roll"]["gain"] == 0.6
+    assert load_washout("paper").axes["pitch"]["omega_n"] == 0.8

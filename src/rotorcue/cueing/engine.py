@@ -10,7 +10,7 @@ inputs linear between samples, which is also how python-control's
 ``input_output_response`` interpolates sampled input; so the two agree up to
 the solver tolerance and the rate limiter's discretisation.
 """
-from functools import cached_property
+from functools import cached_property, lru_cache
 
 import numpy as np
 from scipy.signal import cont2discrete, lfilter
@@ -19,7 +19,7 @@ from ..errors import RotorcueError, out_of_range
 from .filters import double_integrated, highpass, lowpass
 from .parameters import ROTATIONAL_AXES, TRANSLATIONAL_AXES
 from .rate_limiter import rate_limit
-from .rotations import to_body, to_inertial
+from .rotations import body_from_inertial, to_body, to_inertial
 from .washout import ANGULAR_ACCELERATIONS, SPECIFIC_FORCES
 
 MIN_SAMPLE_RATE = 100.0  # Hz
@@ -28,7 +28,13 @@ _XYZ = ("x", "y", "z")
 
 def discretise(num, den, dt):
     """FOH discretisation of a continuous transfer function -> (b, a) for ``lfilter``."""
-    b, a, _ = cont2discrete((num, den), dt, method="foh")
+    return _discretise(tuple(np.asarray(num, float)), tuple(np.asarray(den, float)), float(dt))
+
+
+@lru_cache(maxsize=512)
+def _discretise(num, den, dt):
+    # Sweeps rebuild engines with the same filters many times; the discretisation is pure.
+    b, a, _ = cont2discrete((np.array(num), np.array(den)), dt, method="foh")
     return np.ravel(b), np.ravel(a)
 
 
@@ -45,7 +51,7 @@ class WashoutEngine:
     """
 
     def __init__(self, params, dt, rate_limiter=True):
-        if not (np.isfinite(dt) and 0 < dt <= 1 / MIN_SAMPLE_RATE):
+        if not (np.isfinite(dt) and 0 < dt <= (1 + 1e-9) / MIN_SAMPLE_RATE):
             raise out_of_range("dt", dt, f"0 < dt <= {1 / MIN_SAMPLE_RATE} s (>= {MIN_SAMPLE_RATE:g} Hz)")
         self.params, self.dt, self.rate_limiter = params, float(dt), rate_limiter
 
@@ -61,6 +67,8 @@ class WashoutEngine:
         return f
 
     def _filter(self, name, signal):
+        if not np.any(signal):
+            return np.zeros(np.shape(signal))  # a channel at rest stays at rest (zero initial state)
         b, a = self._filters[name]
         return lfilter(b, a, signal, axis=-1)
 
@@ -129,12 +137,13 @@ class WashoutEngine:
         out["simulator_roll_acceleration"] = out["simulator_roll_acceleration"] + _second_derivative(tilt_roll, self.dt)
         gravity = np.array([0.0, 0.0, g])
         scaled_force = scaled_dev + np.array([0.0, 0.0, -g])
-        inertial = to_inertial(scaled_force, roll, pitch, yaw) + gravity  # a_I = L_IS f_s + g
+        attitude = body_from_inertial(roll, pitch, yaw)
+        inertial = to_inertial(scaled_force, matrix=attitude) + gravity  # a_I = L_IS f_s + g
         acceleration = np.empty_like(inertial)
         for i, (axis, c) in enumerate(zip(TRANSLATIONAL_AXES, _XYZ)):
             acceleration[..., i] = self._filter(f"highpass_{axis}", inertial[..., i])
             out[f"simulator_{c}"] = self._filter(f"integrated_{axis}", inertial[..., i])
-        specific_force = to_body(acceleration - gravity, roll, pitch, yaw)  # f_sim = L_SI (a_sim - g)
+        specific_force = to_body(acceleration - gravity, matrix=attitude)  # f_sim = L_SI (a_sim - g)
         for i, c in enumerate(_XYZ):
             out[f"simulator_specific_force_{c}"] = specific_force[..., i]
         out.update(simulator_roll=roll, simulator_pitch=pitch, simulator_yaw=yaw, tilt_pitch=tilt_pitch,

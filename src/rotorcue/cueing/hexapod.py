@@ -13,7 +13,7 @@ import numpy as np
 
 from ..config import default_path, load_toml, table_values
 from ..errors import RotorcueError, out_of_range
-from .rotations import to_inertial
+from .rotations import body_from_inertial, to_inertial
 
 
 @dataclass(frozen=True)
@@ -90,9 +90,12 @@ def actuator_lengths(geometry, pose):
     """
     pose = np.asarray(pose, dtype=float)
     centre = pose[..., :3] + np.array([0.0, 0.0, -geometry.neutral_height])
-    upper = to_inertial(np.broadcast_to(geometry.upper_points, pose.shape[:-1] + (6, 3)),
-                        pose[..., 3, None], pose[..., 4, None], pose[..., 5, None])
-    return np.linalg.norm(centre[..., None, :] + upper - geometry.lower_points, axis=-1)
+    rotation = body_from_inertial(pose[..., 3], pose[..., 4], pose[..., 5])
+    lengths = []
+    for upper, lower in zip(geometry.upper_points, geometry.lower_points):
+        leg = centre + to_inertial(upper, matrix=rotation) - lower
+        lengths.append(np.sqrt(np.sum(leg**2, axis=-1)))
+    return np.stack(lengths, axis=-1)
 
 
 def pose_from_lengths(geometry, lengths, guess=None, tolerance=1e-12, max_iterations=30):

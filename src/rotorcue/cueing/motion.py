@@ -25,7 +25,8 @@ def sample_interval(time):
     return float(dt)
 
 
-def simulate_motion(washout, geometry, time, inputs, stroke_limit=False, rate_limiter=True):
+def simulate_motion(washout, geometry, time, inputs, stroke_limit=False, rate_limiter=True,
+                    stroke_check_interval=None):
     """Aircraft motion -> simulator motion and actuator lengths.
 
     Parameters
@@ -38,6 +39,10 @@ def simulate_motion(washout, geometry, time, inputs, stroke_limit=False, rate_li
     stroke_limit : bool
         Clip actuator lengths to the operational range and report the motion of the
         pose they reach (what the pilot would feel) instead of the commanded one.
+    stroke_check_interval : float, optional
+        Check the stroke on samples this far apart (s) instead of every sample, and
+        leave the actuator lengths out of the outputs; for callers that need only the
+        extremes of a smooth pose (the OMCT). Ignored with ``stroke_limit``.
 
     Returns
     -------
@@ -52,7 +57,8 @@ def simulate_motion(washout, geometry, time, inputs, stroke_limit=False, rate_li
             raise RotorcueError(f"input {name} has {np.size(values)} samples, t has {len(time)}")
     out = WashoutEngine(washout, dt, rate_limiter=rate_limiter).run(inputs)
     pose = np.stack([out[k] for k in _POSE], axis=-1)
-    lengths = actuator_lengths(geometry, pose)
+    stride = 1 if stroke_limit or not stroke_check_interval else max(1, int(stroke_check_interval / dt))
+    lengths = actuator_lengths(geometry, pose[::stride])
     stroke = stroke_report(geometry, lengths)
     clipped = np.zeros(len(time), dtype=bool)
     if stroke_limit and not stroke["in_stroke"]:
@@ -74,7 +80,8 @@ def simulate_motion(washout, geometry, time, inputs, stroke_limit=False, rate_li
         for i, axis in enumerate(("roll", "pitch", "yaw")):
             out[f"simulator_{axis}_acceleration"] = out[f"simulator_{axis}_acceleration"] + d2[:, 3 + i]
         lengths = actuator_lengths(geometry, reached)
-    for i in range(6):
-        out[f"actuator_{i + 1}"] = lengths[:, i]
+    if stride == 1:
+        for i in range(6):
+            out[f"actuator_{i + 1}"] = lengths[:, i]
     out["stroke_clipped"] = clipped
     return out, stroke

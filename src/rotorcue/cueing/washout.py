@@ -39,7 +39,8 @@ def _filter_block(num, den, inp, out, name):
     return ct.tf2ss(ct.tf(num, den), inputs=[inp], outputs=[out], name=name)
 
 
-def _static(matrix, inputs, outputs, name):
+def static_gain(matrix, inputs, outputs, name):
+    """A named memoryless linear block y = D u."""
     return ct.ss(np.zeros((0, 0)), np.zeros((0, len(inputs))), np.zeros((len(outputs), 0)),
                  np.atleast_2d(matrix), inputs=list(inputs), outputs=list(outputs), name=name)
 
@@ -64,7 +65,7 @@ def washout_blocks(params, linear=False):
     scaled_f = [f"scaled_{name}" for name in SPECIFIC_FORCES]
     gains = [params.axes[a]["gain"] for a in TRANSLATIONAL_AXES]
     if linear:
-        blocks["scale_specific_force"] = _static(np.diag(gains), SPECIFIC_FORCES, scaled_f, "scale_specific_force")
+        blocks["scale_specific_force"] = static_gain(np.diag(gains), SPECIFIC_FORCES, scaled_f, "scale_specific_force")
     else:
         # Scaling acts on the deviation from rest: f_s = f_rest + K (f - f_rest), f_rest = (0, 0, -g).
         rest = np.array([0.0, 0.0, -g])
@@ -72,7 +73,7 @@ def washout_blocks(params, linear=False):
             None, lambda t, x, u, p: rest + np.array(gains) * (u - rest),
             inputs=list(SPECIFIC_FORCES), outputs=scaled_f, name="scale_specific_force")
     scaled_alpha = [f"scaled_{name}" for name in ANGULAR_ACCELERATIONS]
-    blocks["scale_angular_acceleration"] = _static(
+    blocks["scale_angular_acceleration"] = static_gain(
         np.diag([params.axes[a]["gain"] for a in ROTATIONAL_AXES]), ANGULAR_ACCELERATIONS, scaled_alpha,
         "scale_angular_acceleration")
     for axis in ROTATIONAL_AXES:
@@ -89,7 +90,7 @@ def washout_blocks(params, linear=False):
     # Tilt: pitch nose-up for +f_x (theta = asin(f_x/g)); roll left-wing-down... i.e. phi = -asin(f_y/g)
     # because a right roll phi turns (0, 0, -g) into body f_y = -g sin(phi) (see rotations.py).
     if linear:
-        blocks["tilt_angle"] = _static([[1 / g, 0.0], [0.0, -1 / g]], lp, ["tilt_pitch", "tilt_roll"], "tilt_angle")
+        blocks["tilt_angle"] = static_gain([[1 / g, 0.0], [0.0, -1 / g]], lp, ["tilt_pitch", "tilt_roll"], "tilt_angle")
     else:
         blocks["tilt_angle"] = ct.nlsys(
             None, lambda t, x, u, p: np.array([math.asin(u[0] / g), -math.asin(u[1] / g)]),
@@ -101,7 +102,7 @@ def washout_blocks(params, linear=False):
             inputs=["tilt_pitch_command", "tilt_roll_command"], outputs=["tilt_pitch", "tilt_roll"],
             states=["tilt_pitch", "tilt_roll"], name="tilt_rate_limiter",
             params={"tilt_rate_limit": params.rate_limit, "tilt_tracking_time_constant": TRACKING_TIME_CONSTANT})
-    blocks["attitude"] = _static(
+    blocks["attitude"] = static_gain(
         [[1, 0, 0, 0, 1], [0, 1, 0, 1, 0], [0, 0, 1, 0, 0]],
         ["highpass_roll_angle", "highpass_pitch_angle", "highpass_yaw_angle", "tilt_pitch", "tilt_roll"],
         ["simulator_roll", "simulator_pitch", "simulator_yaw"], "attitude")
@@ -111,9 +112,9 @@ def washout_blocks(params, linear=False):
     sim_f = [f"simulator_specific_force_{c}" for c in _XYZ]
     if linear:
         # a_I = L_IS f_s + g ~ (df_x - g theta, df_y + g phi, df_z); f_sim ~ (a_x + g theta, a_y - g phi, a_z).
-        blocks["to_inertial"] = _static([[1, 0, 0, 0, -g, 0], [0, 1, 0, g, 0, 0], [0, 0, 1, 0, 0, 0]],
+        blocks["to_inertial"] = static_gain([[1, 0, 0, 0, -g, 0], [0, 1, 0, g, 0, 0], [0, 0, 1, 0, 0, 0]],
                                         scaled_f + attitude, inertial, "to_inertial")
-        blocks["to_simulator"] = _static([[1, 0, 0, 0, g, 0], [0, 1, 0, -g, 0, 0], [0, 0, 1, 0, 0, 0]],
+        blocks["to_simulator"] = static_gain([[1, 0, 0, 0, g, 0], [0, 1, 0, -g, 0, 0], [0, 0, 1, 0, 0, 0]],
                                          sim_acc + attitude, sim_f, "to_simulator")
     else:
         gravity = np.array([0.0, 0.0, g])

@@ -1,0 +1,1 @@
+"""Objective Motion Cueing Test: signals, analytic and time-domain runs, sweeps, criteria."""

@@ -1,0 +1,137 @@
+"""OMCT signal table and test definitions (``models/omct_icao.toml``) and the input signals.
+
+Input axes (base signal u = A sin(omega t), A from the signal table):
+
+* ``pitch``: pitch acceleration u; theta_ac = -(A / omega^2) sin(omega t) and, for the
+  uncoordinated fixed-wing assumption, f_x = v g sin(theta_ac), f_z = -g cos(theta_ac) with
+  v = +1 (``gravity``, default), 0 (``zero``) or -1 (``inverted``) (reference Fig. 5).
+* ``roll``: roll acceleration u only (coordinated roll: f_y = 0, as ICAO assumes).
+* ``yaw``: yaw acceleration u.  ``surge``/``sway``: f_x/f_y = u.  ``heave``: f_z = -g + u.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..config import default_path, load_toml, table_values
+from ..errors import RotorcueError, out_of_range
+from ..signals import record_length
+
+INPUT_AXES = ("pitch", "roll", "yaw", "surge", "sway", "heave")
+ROTATIONAL_INPUTS = ("pitch", "roll", "yaw")
+SURGE_VARIANTS = {"gravity": 1.0, "zero": 0.0, "inverted": -1.0}
+OUTPUT_SIGNALS = ("pitch_acceleration", "roll_acceleration", "yaw_acceleration", "pitch_angle", "roll_angle",
+                  "surge_acceleration", "sway_acceleration", "specific_force_x", "specific_force_y",
+                  "specific_force_z")
+_ANGULAR_INPUT = {"pitch": "pitch_acceleration", "roll": "roll_acceleration", "yaw": "yaw_acceleration"}
+_FORCE_INPUT = {"surge": "specific_force_x", "sway": "specific_force_y", "heave": "specific_force_z"}
+
+
+@dataclass(frozen=True)
+class OmctTest:
+    """One OMCT test: ``number``, driven ``input`` axis, measured ``output``, ``gain_unit``, ``name``."""
+
+    number: int
+    input: str
+    output: str
+    gain_unit: str
+    name: str
+
+
+@dataclass(frozen=True)
+class SignalTable:
+    """The 12 frequencies (rad/s) and per-frequency amplitudes (SI: m/s^2, rad/s^2)."""
+
+    frequencies: np.ndarray
+    translational_amplitude: np.ndarray
+    rotational_amplitude: np.ndarray
+    settle_time: float
+    analysed_periods: int
+    sample_rate: float
+    tests: dict
+
+    def amplitude(self, axis, index, scale=1.0):
+        """Base amplitude of ``axis`` at frequency ``index`` (SI), times ``scale``."""
+        table = self.rotational_amplitude if axis in ROTATIONAL_INPUTS else self.translational_amplitude
+        return scale * float(table[index])
+
+
+def load_signal_table(path=None):
+    """Load the OMCT signal table and tests (default ``models/omct_icao.toml``)."""
+    source = default_path("omct_icao.toml") if path is None else path
+    raw = load_toml(source)
+    values = table_values({k: v for k, v in raw.items() if k != "tests"}, str(source))
+    freqs = np.asarray(values["frequencies"], dtype=float)
+    rot = np.radians(np.asarray(values["rotational_amplitude"], dtype=float))
+    trans = np.broadcast_to(float(values["translational_amplitude"]), freqs.shape).copy()
+    if rot.shape != freqs.shape or np.any(freqs <= 0) or np.any(np.diff(freqs) <= 0):
+        raise RotorcueError(f"{source}: frequencies must be positive, increasing, one amplitude each")
+    tests = {}
+    for key, entry in raw.get("tests", {}).items():
+        test = OmctTest(int(key), entry["input"], entry["output"], entry["gain_unit"], entry["name"])
+        if test.input not in INPUT_AXES or test.output not in OUTPUT_SIGNALS:
+            raise RotorcueError(f"{source}: test {key} has input {test.input!r} / output {test.output!r}; "
+                                f"valid inputs {INPUT_AXES}, outputs {OUTPUT_SIGNALS}")
+        tests[test.number] = test
+    return SignalTable(freqs, trans, rot, float(values["settle_time"]), int(values["analysed_periods"]),
+                       float(values["sample_rate"]), tests)
+
+
+def output_signal(test, cross_output="angle"):
+    """The measured signal and gain unit of a test; tests 7/9 may measure angular acceleration."""
+    if cross_output not in ("angle", "acceleration"):
+        raise out_of_range("cross_output", cross_output, "angle | acceleration")
+    if cross_output == "acceleration" and test.output in ("pitch_angle", "roll_angle"):
+        return test.output.replace("angle", "acceleration"), "(rad/s^2)/(m/s^2)"
+    return test.output, test.gain_unit
+
+
+def surge_sign(variant):
+    """v for the test 1/2 surge input variant (gravity +1, zero 0, inverted -1)."""
+    if variant not in SURGE_VARIANTS:
+        raise out_of_range("test1_surge", variant, " | ".join(SURGE_VARIANTS))
+    return SURGE_VARIANTS[variant]
+
+
+def linear_input_coefficients(axis, omega, gravity, variant="gravity"):
+    """Aircraft inputs per unit base signal, small-angle (for the analytic method).
+
+    Returns
+    -------
+    dict
+        ``{washout input name: complex coefficient}``; for ``pitch`` f_x = v g theta_ac
+        with theta_ac = -u / omega^2 gives -v g / omega^2.
+    """
+    if axis in _ANGULAR_INPUT:
+        coefficients = {_ANGULAR_INPUT[axis]: 1.0}
+        if axis == "pitch":
+            coefficients["specific_force_x"] = -surge_sign(variant) * gravity / omega**2
+        return coefficients
+    return {_FORCE_INPUT[axis]: 1.0}
+
+
+def time_inputs(axis, amplitude, omega, time, gravity, variant="gravity"):
+    """Nonlinear aircraft input signals for one axis.
+
+    Returns
+    -------
+    inputs : dict of ndarray
+        Washout inputs (missing ones are at rest).
+    base : ndarray
+        The base signal A sin(omega t) the gain is referred to.
+    """
+    base = amplitude * np.sin(omega * time)
+    if axis in _ANGULAR_INPUT:
+        inputs = {_ANGULAR_INPUT[axis]: base}
+        if axis == "pitch":
+            theta = -amplitude / omega**2 * np.sin(omega * time)
+            inputs["specific_force_x"] = surge_sign(variant) * gravity * np.sin(theta)
+            inputs["specific_force_z"] = -gravity * np.cos(theta)
+        return inputs, base
+    offset = -gravity if axis == "heave" else 0.0
+    return {_FORCE_INPUT[axis]: base + offset}, base
+
+
+def record(omega, table):
+    """Sample times and the discarded transient for one frequency (reference eq. 4-1, 4-2)."""
+    duration, discard = record_length(omega, table.settle_time, table.analysed_periods)
+    return np.arange(0.0, duration, 1.0 / table.sample_rate), discard

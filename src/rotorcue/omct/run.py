@@ -1,0 +1,136 @@
+"""The OMCT, analytic and time-domain, in one result format.
+
+Each row: ``test, method, omega_rad_s, gain, phase_deg`` (output minus input, degrees),
+``gain_unit, rate_limited, actuator_min_m, actuator_max_m, in_stroke``; with both methods
+also ``methods_disagree`` (gain apart by more than 1 % or phase by more than 1 deg).
+"""
+import math
+
+import numpy as np
+
+from ..cueing.hexapod import load_geometry
+from ..cueing.motion import simulate_motion
+from ..errors import RotorcueError, out_of_range
+from ..signals import single_bin_dft
+from .analytic import analytic_point, predicted_lengths, responses_at
+from .definitions import load_signal_table, output_signal, record, surge_sign, time_inputs
+from .outputs import nonlinear_signal
+
+METHODS = ("analytic", "time", "both")
+GAIN_TOLERANCE, PHASE_TOLERANCE_DEG = 0.01, 1.0
+
+
+def _nearest_branch(phase_deg, reference_deg):
+    return phase_deg + 360.0 * round((reference_deg - phase_deg) / 360.0)
+
+
+def _unwrapped_phase(rows):
+    """Phase unwrapped over frequency, on the branch that puts the phase where the gain is
+    largest (where the response matters most) inside (-180, 180]."""
+    phases = np.degrees(np.unwrap(np.radians([r["phase_deg"] for r in rows])))
+    anchor = phases[int(np.argmax([r["gain"] for r in rows]))]
+    shift = 360.0 * np.ceil((anchor - 180.0) / 360.0)
+    return [float(p - shift) for p in phases]
+
+
+def _row(test, unit, method, omega, value, limited, lengths, geometry):
+    low, high = lengths
+    return {"test": test, "method": method, "omega_rad_s": float(omega), "gain": float(abs(value)),
+            "phase_deg": float(np.degrees(np.angle(value))), "gain_unit": unit, "rate_limited": bool(limited),
+            "actuator_min_m": low, "actuator_max_m": high,
+            "in_stroke": bool(geometry.min_operational_length <= low and high <= geometry.max_operational_length)}
+
+
+def _check_tests(table, tests):
+    tests = sorted(table.tests) if tests is None else list(tests)
+    for number in tests:
+        if number not in table.tests:
+            raise out_of_range("tests", number, f"OMCT test numbers {sorted(table.tests)}")
+    return tests
+
+
+def run_omct(washout, tests=None, method="both", amplitude_scale=1.0, test1_surge="gravity",
+             cross_output="angle", stroke_limit=False, table=None, geometry=None, progress=None):
+    """Run OMCT tests.
+
+    Parameters
+    ----------
+    washout : WashoutParameters
+    tests : list of int, optional
+        Test numbers (default all ten).
+    method : {"analytic", "time", "both"}
+    amplitude_scale : float
+        Multiplies every input amplitude (> 0).
+    test1_surge : {"gravity", "zero", "inverted"}
+        The surge input of tests 1/2: f_x = v g sin(theta_ac) with v = 1, 0, -1.
+    cross_output : {"angle", "acceleration"}
+        Output of tests 7/9.
+    stroke_limit : bool
+        Time domain through the stroke-limited hexapod.
+    table : SignalTable, optional
+    geometry : HexapodGeometry, optional
+    progress : callable, optional
+        Called with (done, total) after each frequency.
+
+    Returns
+    -------
+    list of dict
+        Rows as described in the module docstring, ordered by test, method, frequency.
+    """
+    if method not in METHODS:
+        raise out_of_range("method", method, " | ".join(METHODS))
+    if not (isinstance(amplitude_scale, (int, float)) and math.isfinite(amplitude_scale) and amplitude_scale > 0):
+        raise out_of_range("amplitude_scale", amplitude_scale, "> 0")
+    surge_sign(test1_surge)
+    table = table or load_signal_table()
+    geometry = geometry or load_geometry()
+    tests = _check_tests(table, tests)
+    g = washout.gravity
+    omegas = table.frequencies
+    responses = responses_at(washout, omegas)
+    by_axis = {}
+    for number in tests:
+        by_axis.setdefault(table.tests[number].input, []).append(number)
+    rows = {("analytic", n): [] for n in tests}
+    rows.update({("time", n): [] for n in tests})
+    for k, omega in enumerate(omegas):
+        for axis, numbers in by_axis.items():
+            amplitude = table.amplitude(axis, k, amplitude_scale)
+            signals = {n: output_signal(table.tests[n], cross_output) for n in numbers}
+            values, pose, limited = analytic_point(responses, washout, k, omega, axis, amplitude,
+                                                   [s for s, _ in signals.values()], test1_surge)
+            predicted = predicted_lengths(geometry, pose)
+            for n in numbers:
+                rows[("analytic", n)].append(_row(n, signals[n][1], "analytic", omega, values[signals[n][0]],
+                                                  limited, predicted, geometry))
+            if method == "analytic":
+                continue
+            time, discard = record(omega, table)
+            inputs, base = time_inputs(axis, amplitude, omega, time, g, test1_surge)
+            # Stroke extremes of a smooth pose: >= 64 samples per period and >= 20 Hz suffice.
+            outputs, stroke = simulate_motion(washout, geometry, time, inputs, stroke_limit=stroke_limit,
+                                              stroke_check_interval=min(2 * math.pi / omega / 64, 0.05))
+            reached = (stroke["actuator_min_m"], stroke["actuator_max_m"])
+            measured = [nonlinear_signal(signals[n][0], outputs, omega, g) for n in numbers]
+            bins = single_bin_dft(time, np.stack([base] + [signal for signal, _ in measured]), omega, discard)
+            for n, (_, factor), value in zip(numbers, measured, bins[1:]):
+                rows[("time", n)].append(_row(n, signals[n][1], "time", omega, factor * value / bins[0],
+                                              outputs["rate_limited"], reached, geometry))
+        if progress:
+            progress(k + 1, len(omegas))
+    result = []
+    for n in tests:
+        analytic = rows[("analytic", n)]
+        for r, p in zip(analytic, _unwrapped_phase(analytic)):
+            r["phase_deg"] = p
+        for a, t in zip(analytic, rows[("time", n)]):
+            t["phase_deg"] = float(_nearest_branch(t["phase_deg"], a["phase_deg"]))
+            if method == "both":
+                disagree = (abs(t["gain"] - a["gain"]) > GAIN_TOLERANCE * max(a["gain"], 1e-12)
+                            or abs(t["phase_deg"] - a["phase_deg"]) > PHASE_TOLERANCE_DEG)
+                a["methods_disagree"] = t["methods_disagree"] = bool(disagree)
+        if method in ("analytic", "both"):
+            result += analytic
+        if method in ("time", "both"):
+            result += rows[("time", n)]
+    return result

@@ -77,6 +77,89 @@ def _plot_motion_space(args):
     return f"wrote {args.out}"
 
 
+_OMCT_COLUMNS = ["test", "method", "omega_rad_s", "gain", "phase_deg", "gain_unit", "rate_limited",
+                 "actuator_min_m", "actuator_max_m", "in_stroke"]
+
+
+def _omct_options(args):
+    return {"tests": args.tests, "method": args.method, "amplitude_scale": args.amplitude_scale,
+            "test1_surge": args.test1_surge, "cross_output": args.cross_output, "stroke_limit": args.stroke_limit}
+
+
+def _omct_table(rows, extra=()):
+    from .tables import format_table
+    columns = list(extra) + _OMCT_COLUMNS + (["methods_disagree"] if rows and "methods_disagree" in rows[0] else [])
+    return format_table(rows, columns)
+
+
+def _omct(args):
+    from .cueing.parameters import load_washout, parse_overrides
+    from .omct.curves import omct_curves
+    from .omct.definitions import load_signal_table
+    from .omct.run import run_omct
+    from .plots import plot_omct
+    washout = load_washout(args.mca, parse_overrides(args.set))
+    table = load_signal_table()
+    rows = run_omct(washout, table=table, **_omct_options(args))
+    if args.plot:
+        tests = sorted({r["test"] for r in rows})
+        plot_omct(rows, omct_curves(washout, table, tests, args.amplitude_scale, args.test1_surge,
+                                    args.cross_output), args.plot, table.frequencies)
+    if args.json:
+        return json.dumps(rows, indent=1)
+    text = _omct_table(rows)
+    flagged = [r for r in rows if r.get("methods_disagree") and r["method"] == "time"]
+    if flagged:
+        text += "\n\nmethods disagree (> 1 % or > 1 deg) at: " + ", ".join(
+            f"test {r['test']} {r['omega_rad_s']:g} rad/s" for r in flagged)
+    return text
+
+
+def _sweep(args):
+    from .cueing.parameters import load_washout, parse_overrides
+    from .omct.sweep import run_sweep
+    from .plots import plot_sweep
+    washout = load_washout(args.mca, parse_overrides(args.set))
+    rows = run_sweep(washout, args.param, args.values, dask=args.dask, workers=args.workers,
+                     **_omct_options(args))
+    if args.plot:
+        plot_sweep(rows, args.param, args.plot)
+    return json.dumps(rows, indent=1) if args.json else _omct_table(rows, extra=["value"])
+
+
+def _criteria(args):
+    from .cueing.parameters import load_washout, parse_overrides
+    from .omct.criteria import criteria, load_regions
+    from .plots import plot_criteria
+    from .tables import format_table
+    regions = load_regions()
+    points = criteria(load_washout(args.mca, parse_overrides(args.set)), method=args.method, regions=regions)
+    if args.plot:
+        plot_criteria(points, regions, args.plot)
+    if args.json:
+        return json.dumps(points, indent=1)
+    note = "\n(region boundaries are approximate: see models/sinacori_schroeder.toml)" if regions.get("approximate") else ""
+    return format_table(points, ["test", "method", "axis_kind", "gain", "phase_deg", "fidelity"]) + note
+
+
+def _amplitude(args):
+    from .cueing.parameters import load_washout, parse_overrides
+    from .omct.amplitude import REFERENCE_READING, amplitude_dependence, matching_rate_limit
+    from .tables import format_table
+    washout = load_washout(args.mca, parse_overrides(args.set))
+    rows = amplitude_dependence(washout, args.amplitudes)
+    match = matching_rate_limit(washout)
+    if args.json:
+        return json.dumps({"test6_at_1_rad_s": rows, "reference_reading": REFERENCE_READING,
+                           "matching_rate_limit": match}, indent=1)
+    verdict = ("reproduces it" if match["reachable"] else
+               f"cannot reach it: the closest, {match['gain']:.3f}, needs {match['rate_limit_deg_s']:.2f} deg/s")
+    return (format_table(rows, ["amplitude_m_s2", "method", "gain", "phase_deg", "rate_limited"])
+            + f"\n\nreference reads test 6 at 1 rad/s from {REFERENCE_READING['gains'][0]} to "
+            f"{REFERENCE_READING['gains'][1]} over {REFERENCE_READING['amplitudes_m_s2'][0]}-"
+            f"{REFERENCE_READING['amplitudes_m_s2'][1]} m/s^2; with this washout a tilt-rate limit {verdict}.")
+
+
 def build_parser():
     """The ``rotorcue`` argument parser."""
     parser = argparse.ArgumentParser(prog="rotorcue", description=__doc__)
@@ -105,6 +188,48 @@ def build_parser():
     p.add_argument("--out", required=True, help="PNG file to write")
     p.add_argument("--geometry", help="hexapod geometry file (motion-space; default: SRS)")
     p.set_defaults(run=_plot)
+
+    def omct_options(p):
+        p.add_argument("--mca", help="washout settings file, or 'paper' / 'srs_reference' (default: paper)")
+        p.add_argument("--set", nargs="*", metavar="KEY=VALUE", help="override settings, e.g. surge.omega_n=0.5")
+        p.add_argument("--tests", type=int, nargs="+", help="OMCT test numbers (default: all ten)")
+        p.add_argument("--method", choices=("analytic", "time", "both"), default="both")
+        p.add_argument("--amplitude-scale", type=float, default=1.0, help="multiply every input amplitude")
+        p.add_argument("--test1-surge", choices=("gravity", "zero", "inverted"), default="gravity",
+                       help="surge input of tests 1/2: f_x = g sin(theta), 0, -g sin(theta)")
+        p.add_argument("--cross-output", choices=("angle", "acceleration"), default="angle",
+                       help="output of tests 7/9")
+        p.add_argument("--stroke-limit", action="store_true", help="time domain through the stroke-limited hexapod")
+        p.add_argument("--json", action="store_true")
+        p.add_argument("--plot", help="PNG Bode figure")
+
+    p = sub.add_parser("omct", help="Objective Motion Cueing Test, analytic and time-domain")
+    omct_options(p)
+    p.set_defaults(run=_omct)
+
+    p = sub.add_parser("sweep", help="OMCT sensitivity to one MCA setting or the input amplitude")
+    omct_options(p)
+    p.add_argument("--param", required=True, help="e.g. surge.omega_n, pitch.omega_n, tilt.rate_limit, amplitude")
+    p.add_argument("--values", type=float, nargs="+", required=True)
+    p.add_argument("--dask", metavar="ADDRESS", help="Dask scheduler address (default: local processes)")
+    p.add_argument("--workers", type=int, help="local worker processes (default: CPU count)")
+    p.set_defaults(run=_sweep)
+
+    p = sub.add_parser("criteria", help="Sinacori-Schroeder placement of the direct tests at 1 rad/s")
+    p.add_argument("--mca")
+    p.add_argument("--set", nargs="*", metavar="KEY=VALUE")
+    p.add_argument("--method", choices=("analytic", "time", "both"), default="analytic")
+    p.add_argument("--json", action="store_true")
+    p.add_argument("--plot", help="PNG figure")
+    p.set_defaults(run=_criteria)
+
+    p = sub.add_parser("amplitude", help="test 6 against input amplitude (tilt rate limiter), and the "
+                                         "rate limit matching the reference")
+    p.add_argument("--mca")
+    p.add_argument("--set", nargs="*", metavar="KEY=VALUE")
+    p.add_argument("--amplitudes", type=float, nargs="+", default=[0.1, 0.25, 0.5, 1.0, 1.5, 2.0])
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(run=_amplitude)
 
     mca = sub.add_parser("mca", help="the classical washout motion cueing algorithm").add_subparsers(
         dest="mca_command", required=True)

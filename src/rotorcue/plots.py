@@ -100,3 +100,120 @@ def plot_motion_space(geometry, path, points=161):
     axes[0].set_title("Surge-heave, operational stroke")
     axes[1].set_title("Surge-pitch, operational stroke")
     return _save(fig, path)
+
+
+OMCT_FREQUENCIES = (0.1, 0.158, 0.251, 0.398, 0.631, 1.0, 1.585, 2.512, 3.981, 6.31, 10.0, 15.849)
+
+
+def _mark_omct_frequencies(axes, frequencies):
+    for ax in axes:
+        for w in frequencies:
+            ax.axvline(w, color="0.85", lw=0.6, zorder=0)
+
+
+def _bode_axes(count, title_prefix=""):
+    fig, axes = plt.subplots(2, count, figsize=(4.2 * count, 6), sharex=True, squeeze=False)
+    for j in range(count):
+        axes[0, j].set_xscale("log")
+        axes[0, j].set_yscale("log")
+        axes[1, j].set_xlabel("frequency [rad/s]")
+        axes[0, j].grid(True, which="both", alpha=0.3)
+        axes[1, j].grid(True, which="both", alpha=0.3)
+    return fig, axes
+
+
+def plot_omct(rows, curves, path, frequencies=OMCT_FREQUENCIES):
+    """OMCT Bode figure: per test a gain (linear value, log axes) and phase (deg) panel pair.
+
+    Parameters
+    ----------
+    rows : list of dict
+        :func:`rotorcue.omct.run.run_omct` rows; time-domain rows are drawn as markers.
+    curves : dict
+        ``{test: (omega array, complex response array)}`` smooth analytic curves.
+    """
+    tests = sorted({r["test"] for r in rows})
+    fig, axes = _bode_axes(len(tests))
+    for j, test in enumerate(tests):
+        if test in curves:
+            omega, response = curves[test]
+            phase = np.degrees(np.unwrap(np.angle(response)))
+            tabulated = ([r for r in rows if r["test"] == test and r["method"] == "analytic"]
+                         or [r for r in rows if r["test"] == test])
+            if tabulated:  # each curve point on the branch of the tabulated phases near it
+                guide = np.interp(np.log(omega), np.log([r["omega_rad_s"] for r in tabulated]),
+                                  [r["phase_deg"] for r in tabulated])
+                phase += 360.0 * np.round((guide - phase) / 360.0)
+            axes[0, j].plot(omega, np.abs(response), "C0-", label="analytic")
+            axes[1, j].plot(omega, phase, "C0-")
+        for method, style in (("time", "C3o"), ("analytic", "C0.")):
+            points = [r for r in rows if r["test"] == test and r["method"] == method]
+            if points and (method == "time" or test not in curves):
+                w = [r["omega_rad_s"] for r in points]
+                axes[0, j].plot(w, [r["gain"] for r in points], style, mfc="none", label=method)
+                axes[1, j].plot(w, [r["phase_deg"] for r in points], style, mfc="none")
+        unit = next(r["gain_unit"] for r in rows if r["test"] == test)
+        axes[0, j].set_title(f"test {test}")
+        axes[0, j].set_ylabel(f"gain [{unit}]")
+        axes[1, j].set_ylabel("phase [deg]")
+        axes[0, j].legend(fontsize=8)
+    _mark_omct_frequencies(axes.ravel(), frequencies)
+    return _save(fig, path)
+
+
+def plot_sweep(rows, param, path, frequencies=OMCT_FREQUENCIES):
+    """One curve per swept value and test; segments touching a point out of stroke are dotted."""
+    tests = sorted({r["test"] for r in rows})
+    values = sorted({r["value"] for r in rows})
+    fig, axes = _bode_axes(len(tests))
+    cmap = plt.get_cmap("viridis")
+    for j, test in enumerate(tests):
+        for i, value in enumerate(values):
+            colour = cmap(i / max(len(values) - 1, 1))
+            for method, marker in (("analytic", None), ("time", "o")):
+                pts = [r for r in rows if r["test"] == test and r["value"] == value and r["method"] == method]
+                if not pts:
+                    continue
+                w = np.array([r["omega_rad_s"] for r in pts])
+                gain = np.array([r["gain"] for r in pts])
+                phase = np.array([r["phase_deg"] for r in pts])
+                ok = np.array([r["in_stroke"] for r in pts])
+                if marker:
+                    axes[0, j].plot(w, gain, marker, color=colour, mfc="none", ms=4)
+                    axes[1, j].plot(w, phase, marker, color=colour, mfc="none", ms=4)
+                    continue
+                for k in range(len(w) - 1):
+                    style = "-" if ok[k] and ok[k + 1] else ":"
+                    axes[0, j].plot(w[k:k + 2], gain[k:k + 2], style, color=colour,
+                                    label=f"{param} = {value:g}" if k == 0 else None)
+                    axes[1, j].plot(w[k:k + 2], phase[k:k + 2], style, color=colour)
+        axes[0, j].set_title(f"test {test} (dotted: out of stroke)")
+        axes[0, j].set_ylabel("gain")
+        axes[1, j].set_ylabel("phase [deg]")
+        axes[0, j].legend(fontsize=7)
+    _mark_omct_frequencies(axes.ravel(), frequencies)
+    return _save(fig, path)
+
+
+def plot_criteria(points, regions, path):
+    """Direct tests at 1 rad/s on the Sinacori-Schroeder gain / phase-distortion plane."""
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.5))
+    for ax, kind in zip(axes, ("rotational", "translational")):
+        for level, colour in (("medium", "#f3e3a0"), ("high", "#a8dba8")):
+            box = regions[kind][level]
+            ax.add_patch(plt.Rectangle((box["gain_min"], 0), box["gain_max"] - box["gain_min"],
+                                       box["phase_max_deg"], color=colour, label=f"{level} fidelity"))
+        for p in points:
+            if p["axis_kind"] == kind:
+                ax.plot(p["gain"], p["phase_distortion_deg"], "ko")
+                ax.annotate(f"test {p['test']}", (p["gain"], p["phase_distortion_deg"]), fontsize=8,
+                            xytext=(4, 4), textcoords="offset points")
+        ax.set_xlim(0, 1.2)
+        ax.set_ylim(0, 180)
+        ax.set_xlabel("gain at 1 rad/s [-]")
+        ax.set_ylabel("phase distortion at 1 rad/s [deg]")
+        title = f"{kind} (boundaries approximate)" if regions.get("approximate") else kind
+        ax.set_title(title)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    return _save(fig, path)

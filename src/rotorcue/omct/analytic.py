@@ -101,15 +101,22 @@ def predicted_lengths(geometry, pose_amplitude):
     return float(lengths.min()), float(lengths.max())
 
 
-def analytic_curve(params, test, omega, cross_output="angle", variant="gravity"):
-    """Linear frequency response of a test on any frequency grid (no describing function).
+def analytic_curve(params, test, omega, amplitude=None, cross_output="angle", variant="gravity"):
+    """Analytic frequency response of a test on any frequency grid (a smooth curve).
+
+    Parameters
+    ----------
+    amplitude : array_like, optional
+        Base input amplitude at each frequency (SI); with it the tilt rate limiter's
+        describing function is applied, without it the response is purely linear.
 
     Returns
     -------
     ndarray of complex
     """
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    amplitudes = [None] * len(omega) if amplitude is None else np.broadcast_to(amplitude, omega.shape)
     responses = responses_at(params, omega)
     output, _ = output_signal(test, cross_output)
-    return np.array([analytic_point(responses, params, k, w, test.input, None, [output], variant)[0][output]
-                     for k, w in enumerate(omega)])
+    return np.array([analytic_point(responses, params, k, w, test.input, a, [output], variant)[0][output]
+                     for k, (w, a) in enumerate(zip(omega, amplitudes))])

@@ -54,6 +54,11 @@ class SignalTable:
         table = self.rotational_amplitude if axis in ROTATIONAL_INPUTS else self.translational_amplitude
         return scale * float(table[index])
 
+    def amplitude_curve(self, axis, omega, scale=1.0):
+        """Amplitudes between the tabulated frequencies (log-log interpolation, held at the ends)."""
+        table = self.rotational_amplitude if axis in ROTATIONAL_INPUTS else self.translational_amplitude
+        return scale * np.exp(np.interp(np.log(omega), np.log(self.frequencies), np.log(table)))
+
 
 def load_signal_table(path=None):
     """Load the OMCT signal table and tests (default ``models/omct_icao.toml``)."""

@@ -24,13 +24,19 @@ def _nearest_branch(phase_deg, reference_deg):
     return phase_deg + 360.0 * round((reference_deg - phase_deg) / 360.0)
 
 
-def _unwrapped_phase(rows):
-    """Phase unwrapped over frequency, on the branch that puts the phase where the gain is
-    largest (where the response matters most) inside (-180, 180]."""
-    phases = np.degrees(np.unwrap(np.radians([r["phase_deg"] for r in rows])))
-    anchor = phases[int(np.argmax([r["gain"] for r in rows]))]
-    shift = 360.0 * np.ceil((anchor - 180.0) / 360.0)
-    return [float(p - shift) for p in phases]
+def _phase_guide(washout, test, grid, responses, test1_surge, cross_output):
+    """Continuous linear phase (deg) of a test on a dense grid, on the branch that puts the
+    phase where the gain is largest (where the response matters most) inside (-180, 180].
+
+    Twelve points alone cannot tell which way the phase turned through a deep dip (test 6
+    near 1.4 rad/s); the dense curve can.
+    """
+    output, _ = output_signal(test, cross_output)
+    response = np.array([analytic_point(responses, washout, k, w, test.input, None, [output], test1_surge)[0][output]
+                         for k, w in enumerate(grid)])
+    phase = np.degrees(np.unwrap(np.angle(response)))
+    anchor = phase[int(np.argmax(np.abs(response)))]
+    return phase - 360.0 * np.ceil((anchor - 180.0) / 360.0)
 
 
 def _row(test, unit, method, omega, value, limited, lengths, geometry):
@@ -119,10 +125,14 @@ def run_omct(washout, tests=None, method="both", amplitude_scale=1.0, test1_surg
         if progress:
             progress(k + 1, len(omegas))
     result = []
+    grid = np.logspace(np.log10(omegas[0]), np.log10(omegas[-1]), 241)
+    dense = responses_at(washout, grid)
     for n in tests:
+        guide = np.interp(np.log(omegas), np.log(grid),
+                          _phase_guide(washout, table.tests[n], grid, dense, test1_surge, cross_output))
         analytic = rows[("analytic", n)]
-        for r, p in zip(analytic, _unwrapped_phase(analytic)):
-            r["phase_deg"] = p
+        for a, reference in zip(analytic, guide):
+            a["phase_deg"] = float(_nearest_branch(a["phase_deg"], reference))
         for a, t in zip(analytic, rows[("time", n)]):
             t["phase_deg"] = float(_nearest_branch(t["phase_deg"], a["phase_deg"]))
             if method == "both":

@@ -1,0 +1,73 @@
+"""Input-amplitude dependence of the OMCT through the tilt rate limiter (reference §4-4,
+App. H, Fig. 7 / 4-8), and the tilt-rate limit that reproduces the reference's reading.
+
+The reference reads test 6's gain at 1 rad/s falling from about 0.3 to about 0.05 as the
+surge amplitude grows from 0.1 to 2 m/s^2, but never states its rate limit.
+"""
+import math
+from dataclasses import replace
+
+import numpy as np
+from scipy.optimize import minimize_scalar
+
+from .analytic import analytic_point, responses_at
+from .definitions import load_signal_table
+from .run import run_omct
+
+REFERENCE_READING = {"omega_rad_s": 1.0, "amplitudes_m_s2": (0.1, 2.0), "gains": (0.3, 0.05)}
+
+
+def amplitude_dependence(washout, amplitudes=(0.1, 0.25, 0.5, 1.0, 1.5, 2.0), omega_index=5, table=None):
+    """Test 6 gain and phase at one OMCT frequency against input amplitude, both methods.
+
+    Returns
+    -------
+    list of dict
+        ``amplitude_m_s2, method, gain, phase_deg, rate_limited``.
+    """
+    table = table or load_signal_table()
+    rows = []
+    for amplitude in amplitudes:
+        scale = amplitude / table.translational_amplitude[omega_index]
+        for row in run_omct(washout, tests=[6], method="both", amplitude_scale=scale, table=table):
+            if math.isclose(row["omega_rad_s"], table.frequencies[omega_index]):
+                rows.append({"amplitude_m_s2": float(amplitude), "method": row["method"], "gain": row["gain"],
+                             "phase_deg": row["phase_deg"], "rate_limited": row["rate_limited"]})
+    return rows
+
+
+def test6_gain(washout, amplitude, omega=1.0, responses=None):
+    """Analytic (describing-function) gain of test 6 at one frequency and amplitude."""
+    responses = responses if responses is not None else responses_at(washout, [omega])
+    values, _, _ = analytic_point(responses, washout, 0, omega, "surge", amplitude, ["specific_force_x"])
+    return abs(values["specific_force_x"])
+
+
+def matching_rate_limit(washout, target_gain=REFERENCE_READING["gains"][1],
+                        amplitude=REFERENCE_READING["amplitudes_m_s2"][1], omega=1.0):
+    """The tilt rate limit that brings test 6 closest to ``target_gain`` at ``amplitude``.
+
+    The limit only changes the describing function, a function of rho = R / (a omega)
+    alone, so the gain at one frequency has a floor over all limits; the search reports
+    whether the target is reachable at all.
+
+    Returns
+    -------
+    dict
+        ``rate_limit_deg_s`` (best), ``gain`` (reached there), ``target_gain``, ``reachable``.
+    """
+    responses = responses_at(washout, [omega])
+
+    def gain(log_limit):
+        limited = replace(washout, rate_limit=math.radians(10.0**log_limit))
+        return test6_gain(limited, amplitude, omega, responses)
+
+    # The gap is flat (no limiting) above ~a omega and oscillates below: grid, then refine.
+    grid = np.linspace(-1.0, 1.5, 251)
+    start = grid[int(np.argmin([abs(gain(x) - target_gain) for x in grid]))]
+    best = minimize_scalar(lambda x: abs(gain(x) - target_gain), bounds=(start - 0.01, start + 0.01),
+                           method="bounded", options={"xatol": 1e-7})
+    reached = gain(best.x)
+    return {"rate_limit_deg_s": float(10.0**best.x), "gain": float(reached), "target_gain": target_gain,
+            "amplitude_m_s2": amplitude, "omega_rad_s": omega,
+            "reachable": bool(abs(reached - target_gain) < 1e-3)}

@@ -1,0 +1,92 @@
+"""Sensitivity sweeps: one OMCT per parameter value, in parallel.
+
+Workers receive plain dicts (settings table, options) and rebuild the models
+themselves, so the same job runs in local processes or on a Dask cluster.
+"""
+import math
+import os
+from concurrent.futures import ProcessPoolExecutor, as_completed
+
+from ..cueing.parameters import from_table, valid_keys
+from ..errors import RotorcueError, out_of_range
+from ..progress import ProgressBar
+from .run import run_omct
+
+AMPLITUDE = "amplitude"  # sweeps the input amplitude scale instead of an MCA setting
+
+
+def _job(payload):
+    """Worker: one OMCT for one value (top-level so it pickles)."""
+    washout = from_table(payload["table"])
+    rows = run_omct(washout, **payload["options"])
+    for row in rows:
+        row["value"] = payload["value"]
+    return payload["index"], rows
+
+
+def sweep_payloads(washout, param, values, options):
+    """Job dicts for :func:`_job`; validates the parameter name and every value."""
+    if param != AMPLITUDE and param not in valid_keys(washout):
+        raise RotorcueError(f"unknown sweep parameter {param!r}; valid: {AMPLITUDE!r} or {sorted(valid_keys(washout))}")
+    payloads = []
+    for index, value in enumerate(values):
+        if not (isinstance(value, (int, float)) and math.isfinite(value)):
+            raise out_of_range(param, value, "a finite number")
+        opts = dict(options)
+        if param == AMPLITUDE:
+            opts["amplitude_scale"] = float(value) * opts.get("amplitude_scale", 1.0)
+            table = washout.as_table()
+        else:
+            table = washout.with_overrides({param: value}).as_table()  # validates the value
+        payloads.append({"index": index, "value": float(value), "table": table, "options": opts})
+    return payloads
+
+
+def run_sweep(washout, param, values, dask=None, workers=None, progress=None, **options):
+    """OMCT for each value of one parameter.
+
+    Parameters
+    ----------
+    washout : WashoutParameters
+    param : str
+        ``"surge.omega_n"``-style MCA setting, or ``"amplitude"`` (input amplitude scale).
+    values : sequence of float
+    dask : str or distributed.Client, optional
+        Scheduler address or client: run on that Dask cluster instead of local processes.
+    workers : int, optional
+        Local processes (default: CPU count; 1 runs in this process).
+    progress : bool or None
+        Progress bar on stderr (None: only on a terminal).
+    **options
+        Passed to :func:`rotorcue.omct.run.run_omct` (tests, method, ...).
+
+    Returns
+    -------
+    list of dict
+        The OMCT rows with a ``value`` key, in value order.
+    """
+    payloads = sweep_payloads(washout, param, values, options)
+    results = {}
+    with ProgressBar(len(payloads), f"sweep {param}", show=progress) as bar:
+        if dask is not None:
+            from dask.distributed import Client, as_completed as dask_completed
+            client = dask if hasattr(dask, "submit") else Client(dask)
+            futures = client.map(_job, payloads, pure=False)
+            for future in dask_completed(futures):
+                index, rows = future.result()
+                results[index] = rows
+                bar.update()
+            if client is not dask:
+                client.close()
+        elif (workers or os.cpu_count() or 1) <= 1 or len(payloads) == 1:
+            for payload in payloads:
+                index, rows = _job(payload)
+                results[index] = rows
+                bar.update()
+        else:
+            with ProcessPoolExecutor(max_workers=min(workers or os.cpu_count(), len(payloads))) as pool:
+                for future in as_completed([pool.submit(_job, p) for p in payloads]):
+                    index, rows = future.result()
+                    results[index] = rows
+                    bar.update()
+    return [row for index in sorted(results) for row in results[index]]

@@ -93,7 +93,11 @@ def run_omct(washout, tests=None, method="both", amplitude_scale=1.0, test1_surg
     tests = _check_tests(table, tests)
     g = washout.gravity
     omegas = table.frequencies
-    responses = responses_at(washout, omegas)
+    # One linear evaluation serves the 12 points and the dense phase guide.
+    grid = np.union1d(np.logspace(np.log10(omegas[0]), np.log10(omegas[-1]), 241), omegas)
+    dense = responses_at(washout, grid)
+    at_table = np.searchsorted(grid, omegas)
+    responses = {name: value[..., at_table] for name, value in dense.items()}
     by_axis = {}
     for number in tests:
         by_axis.setdefault(table.tests[number].input, []).append(number)
@@ -125,8 +129,6 @@ def run_omct(washout, tests=None, method="both", amplitude_scale=1.0, test1_surg
         if progress:
             progress(k + 1, len(omegas))
     result = []
-    grid = np.logspace(np.log10(omegas[0]), np.log10(omegas[-1]), 241)
-    dense = responses_at(washout, grid)
     for n in tests:
         guide = np.interp(np.log(omegas), np.log(grid),
                           _phase_guide(washout, table.tests[n], grid, dense, test1_surge, cross_output))

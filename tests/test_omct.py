@@ -1,0 +1,227 @@
+"""OMCT against closed forms, variants, describing function vs time domain, sweeps, criteria."""
+import json
+import math
+
+import numpy as np
+import pytest
+
+from rotorcue.cli import main
+from rotorcue.cueing.hexapod import actuator_lengths, load_geometry
+from rotorcue.cueing.motion import simulate_motion
+from rotorcue.cueing.parameters import load_washout
+from rotorcue.cueing.rate_limiter import rate_limit
+from rotorcue.errors import RotorcueError
+from rotorcue.omct.analytic import analytic_curve, analytic_point, predicted_lengths, responses_at
+from rotorcue.omct.definitions import load_signal_table, record, time_inputs
+from rotorcue.omct.describing import FULLY_LIMITED_RHO, rate_limiter_df
+from rotorcue.omct.run import run_omct
+from rotorcue.omct.sweep import run_sweep
+
+G = 9.81
+
+
+@pytest.fixture(scope="module")
+def paper():
+    return load_washout()
+
+
+@pytest.fixture(scope="module")
+def table():
+    return load_signal_table()
+
+
+def hp2(s, wn, z):
+    return s**2 / (s**2 + 2 * z * wn * s + wn**2)
+
+
+def lp2(s, w, z):
+    return w**2 / (s**2 + 2 * z * w * s + w**2)
+
+
+def closed_form(test, omega):
+    """The paper washout (Table 2: pitch K 0.7, wn 0.8; surge K 0.7, wn 1, wLP 2; heave K 0.5,
+    wn 2.5, wb 0.2; all zeta 1), small angles, rate limiter inactive.
+
+    Test 1, f_x = g sin(theta_ac) ~ g theta_ac: the pitch channel gives K_q HP_q theta_ac, the
+      tilt gives asin(LP K_x g theta_ac / g) ~ K_x LP theta_ac, so theta_sim / theta_ac =
+      K_q HP_q + K_x LP (and the acceleration ratio equals the angle ratio).
+    Test 6: tilt theta = K_x LP f / g; the translational channel sees K_x f - g theta =
+      K_x f (1 - LP) and high-passes it; the pilot feels a_sim + g theta:
+      K_x [HP_x (1 - LP) + LP].
+    Test 7: simulator pitch angle per unit f_x: K_x LP / g.
+    Test 10: K_z HP_z s / (s + w_b).
+    """
+    s = 1j * np.asarray(omega)
+    if test == 1:
+        return 0.7 * hp2(s, 0.8, 1.0) + 0.7 * lp2(s, 2.0, 1.0)
+    if test == 6:
+        return 0.7 * (hp2(s, 1.0, 1.0) * (1 - lp2(s, 2.0, 1.0)) + lp2(s, 2.0, 1.0))
+    if test == 7:
+        return 0.7 * lp2(s, 2.0, 1.0) / G
+    return 0.5 * hp2(s, 2.5, 1.0) * s / (s + 0.2)
+
+
+def _rows(rows, test, method):
+    return [r for r in rows if r["test"] == test and r["method"] == method]
+
+
+@pytest.mark.parametrize("test", [1, 6, 7, 10])
+def test_closed_forms_analytic_and_time(paper, table, test):
+    unlimited = paper.with_overrides({"tilt.rate_limit": 1e4})
+    rows = run_omct(unlimited, tests=[test], method="both", table=table)
+    expected = closed_form(test, table.frequencies)
+    analytic, time = _rows(rows, test, "analytic"), _rows(rows, test, "time")
+    for r, h in zip(analytic, expected):
+        assert r["gain"] == pytest.approx(abs(h), rel=1e-9)
+        assert math.cos(math.radians(r["phase_deg"]) - np.angle(h)) == pytest.approx(1.0, abs=1e-12)
+        assert not r["rate_limited"]
+    for r, h in zip(time, expected):
+        assert r["gain"] == pytest.approx(abs(h), rel=5e-3), r["omega_rad_s"]
+        error = (r["phase_deg"] - np.degrees(np.angle(h)) + 180) % 360 - 180
+        assert abs(error) < 0.5, r["omega_rad_s"]
+
+
+def test_test1_surge_variants(paper, table):
+    test1 = table.tests[1]
+    gravity = analytic_curve(paper, test1, [1e-3, 0.1])
+    zero = analytic_curve(paper, test1, table.frequencies, variant="zero")
+    inverted = analytic_curve(paper, test1, [0.1], variant="inverted")
+    assert abs(gravity[0]) == pytest.approx(paper.axes["surge"]["gain"], rel=1e-3)  # tends to K_x
+    np.testing.assert_allclose(zero, 0.7 * hp2(1j * table.frequencies, 0.8, 1.0), rtol=1e-9)
+    turn = np.degrees(np.angle(inverted[0] / gravity[1]))
+    assert abs(abs(turn) - 180) < 15
+
+
+def test_describing_function_regimes_against_sampled_limiter():
+    """N from the exact piecewise waveform vs the fundamental of a finely sampled limiter,
+    both regimes; and the fully limited closed form |N| = 4 rho / pi."""
+    dt = 1e-4
+    t = np.arange(0, 40 * np.pi, dt)
+    settled = t > 20 * np.pi
+    for rho in (0.95, 0.7, FULLY_LIMITED_RHO + 1e-3, 0.3):
+        y, _ = rate_limit(np.sin(t), rho * dt)
+        fundamental = 2 * np.mean(y[settled] * np.exp(-1j * t[settled])) * 1j
+        assert rate_limiter_df(1.0, 1.0, rho) == pytest.approx(fundamental, abs=2e-5)
+    assert abs(rate_limiter_df(2.0, 1.5, 0.3 * 3.0)) == pytest.approx(4 * 0.3 / math.pi, rel=1e-12)
+    assert rate_limiter_df(1.0, 1.0, 1.0) == 1.0
+
+
+@pytest.mark.parametrize("amplitude", [0.5, 1.0, 1.5, 2.0])
+def test_describing_function_predicts_test6_with_limiter(paper, table, amplitude):
+    rows = run_omct(paper, tests=[6], method="both", amplitude_scale=amplitude, table=table)
+    a = [r for r in _rows(rows, 6, "analytic") if r["omega_rad_s"] == 1.0][0]
+    t = [r for r in _rows(rows, 6, "time") if r["omega_rad_s"] == 1.0][0]
+    assert t["gain"] == pytest.approx(a["gain"], rel=0.02)
+    assert abs(t["phase_deg"] - a["phase_deg"]) < 2.0
+    assert a["rate_limited"] == t["rate_limited"] == (amplitude >= 1.0)
+
+
+def test_limiter_moves_test6_dip_left(paper, table):
+    """Reference Fig. 7: with more amplitude the dip moves to lower frequency."""
+    omega = np.logspace(-0.3, 0.5, 161)
+    test6 = table.tests[6]
+    dips = [omega[np.argmin(np.abs(analytic_curve(paper, test6, omega, amplitude=a)))] for a in (0.5, 1.5, 3.0)]
+    assert dips[0] > dips[1] > dips[2]
+
+
+def test_predicted_stroke_matches_time_domain_steady_state(paper, table):
+    """Linear pose amplitudes through the inverse kinematics vs the steady-state actuator range:
+    the excursions from neutral agree within 2 % (the nonlinear run adds second-order terms,
+    e.g. the g (1 - cos theta) heave of the tilt)."""
+    geometry = load_geometry()
+    k = 3  # 0.398 rad/s, where surge asks most stroke
+    omega = table.frequencies[k]
+    responses = responses_at(paper, table.frequencies)
+    unlimited = paper.with_overrides({"tilt.rate_limit": 1e4})
+    _, pose, _ = analytic_point(responses, unlimited, k, omega, "surge", 1.0, ["specific_force_x"])
+    low, high = predicted_lengths(geometry, pose)
+    time, discard = record(omega, table)
+    inputs, _ = time_inputs("surge", 1.0, omega, time, G)
+    out, _ = simulate_motion(unlimited, geometry, time, inputs)
+    legs = np.column_stack([out[f"actuator_{i}"] for i in range(1, 7)])[time >= discard]
+    neutral = actuator_lengths(geometry, np.zeros(6))[0]
+    assert legs.min() - neutral == pytest.approx(low - neutral, rel=0.02)
+    assert legs.max() - neutral == pytest.approx(high - neutral, rel=0.02)
+
+
+def test_result_format_and_disagreement_flag(paper, table):
+    rows = run_omct(paper, tests=[2, 7], method="both", table=table)
+    keys = {"test", "method", "omega_rad_s", "gain", "phase_deg", "gain_unit", "rate_limited",
+            "actuator_min_m", "actuator_max_m", "in_stroke", "methods_disagree"}
+    assert all(keys <= set(r) for r in rows)
+    assert {r["gain_unit"] for r in rows if r["test"] == 7} == {"rad/(m/s^2)"}
+    # Test 2 at 15.8 rad/s is a 0.003 gain where the g sin(theta) terms matter: flagged, both rows.
+    flagged = [r for r in rows if r["methods_disagree"]]
+    assert {(r["test"], r["omega_rad_s"]) for r in flagged} >= {(2, 15.849)}
+    assert {r["method"] for r in flagged} == {"analytic", "time"}
+
+
+def test_bad_arguments(paper):
+    with pytest.raises(RotorcueError, match="tests = 11"):
+        run_omct(paper, tests=[11])
+    with pytest.raises(RotorcueError, match="amplitude_scale = -1"):
+        run_omct(paper, amplitude_scale=-1)
+    with pytest.raises(RotorcueError, match="test1_surge = 'sideways'"):
+        run_omct(paper, test1_surge="sideways")
+    with pytest.raises(RotorcueError, match="unknown sweep parameter 'surge.nope'"):
+        run_sweep(paper, "surge.nope", [1.0])
+    with pytest.raises(RotorcueError, match="surge.omega_n = -1.0"):
+        run_sweep(paper, "surge.omega_n", [1.0, -1.0])
+
+
+def test_lower_surge_break_frequency_moves_and_fills_the_dip(paper, table):
+    """Reference Fig. 4-5: decreasing omega_nx moves test 6's dip left and smooths it out."""
+    omega = np.logspace(-1, 1.2, 400)
+    dips = []
+    for wn in (1.0, 0.5, 0.1):
+        gain = np.abs(analytic_curve(paper.with_overrides({"surge.omega_n": wn}), table.tests[6], omega))
+        dips.append((omega[np.argmin(gain)], gain.min()))
+    assert dips[0][0] > dips[1][0] > dips[2][0]
+    assert dips[0][1] < dips[1][1] < dips[2][1]
+
+
+def test_sweep_rows_carry_each_value(paper, table):
+    rows = run_sweep(paper, "surge.omega_n", [0.5, 2.0], tests=[6], method="analytic", workers=1)
+    for value in (0.5, 2.0):
+        direct = run_omct(paper.with_overrides({"surge.omega_n": value}), tests=[6], method="analytic", table=table)
+        swept = [{k: v for k, v in r.items() if k != "value"} for r in rows if r["value"] == value]
+        assert swept == direct
+
+
+def test_dask_local_cluster_sweep_equals_local(paper):
+    distributed = pytest.importorskip("dask.distributed")
+    local = run_sweep(paper, "amplitude", [0.5, 2.0], tests=[6, 7], method="both", workers=2)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False) as cluster, \
+            distributed.Client(cluster) as client:
+        remote = run_sweep(paper, "amplitude", [0.5, 2.0], tests=[6, 7], method="both", dask=client)
+    assert remote == local
+
+
+def test_cli_omct_json_and_plot(tmp_path, capsys):
+    plot = tmp_path / "omct.png"
+    assert main(["omct", "--tests", "1", "6", "--method", "analytic", "--json", "--plot", str(plot)]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert len(rows) == 24 and plot.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_cli_sweep_json_has_value(capsys):
+    assert main(["sweep", "--param", "pitch.omega_n", "--values", "0.5", "1.5", "--tests", "1",
+                 "--method", "analytic", "--workers", "1", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert sorted({r["value"] for r in rows}) == [0.5, 1.5]
+
+
+def test_cli_bad_test_exits_2(capsys):
+    assert main(["omct", "--tests", "12"]) == 2
+    assert "tests = 12" in capsys.readouterr().err
+
+
+def test_criteria_by_hand(paper, capsys):
+    """Test 5 (yaw, K 0.6, wn 1, zeta 1) at 1 rad/s: HP = -1 / (2j) -> gain 0.3, phase +90 deg: low."""
+    from rotorcue.omct.criteria import criteria
+    points = {p["test"]: p for p in criteria(paper)}
+    assert points[5]["gain"] == pytest.approx(0.3, rel=1e-9)
+    assert points[5]["phase_deg"] == pytest.approx(90.0, abs=1e-9)
+    assert points[5]["fidelity"] == "low"
+    assert main(["criteria", "--json"]) == 0
+    assert all(p["approximate"] for p in json.loads(capsys.readouterr().out))

@@ -160,6 +160,54 @@ def _amplitude(args):
             f"{REFERENCE_READING['amplitudes_m_s2'][1]} m/s^2; with this washout a tilt-rate limit {verdict}.")
 
 
+def _mte(args):
+    from .cueing.parameters import load_washout, parse_overrides
+    from .heli.analysis import build_model
+    from .mte.analysis import DEFAULT_MCA, run_mte
+    from .plots import plot_mte
+    from .traces import write_trace
+    turbulence = None if args.turbulence is None else args.turbulence == "on"
+    washout = load_washout(args.mca or DEFAULT_MCA, parse_overrides(args.set))
+    summary, trace = run_mte(build_model(args.model), args.task, seed=args.seed, turbulence=turbulence,
+                             washout=washout)
+    summary["trace"] = args.out
+    if args.out:
+        write_trace(args.out, trace)
+    if args.plot:
+        plot_mte(trace, summary, args.plot)
+    if args.json:
+        return json.dumps(summary, indent=1)
+    lines = [f"{summary['task']}: {summary['duration_s']:.1f} s, max ground speed {summary['max_speed_m_s']:.2f} m/s, "
+             f"turbulence {'on (seed %s)' % summary['seed'] if summary['turbulence'] else 'off'}",
+             f"ADS-33 ({summary['ads33']['column']}): {summary['ads33']['level']}"]
+    for name, c in summary["ads33"].items():
+        if isinstance(c, dict):
+            lines.append(f"  {name:<22} {c['value']:8.2f} {c['unit']:<3} (desired {c['desired']:g}, "
+                         f"adequate {c['adequate']:g}): {c['level']}")
+    sim = summary["simulator"]
+    lines.append(f"simulator: actuators {sim['actuator_min_m']:.3f}-{sim['actuator_max_m']:.3f} m, "
+                 f"{'in' if sim['in_stroke'] else 'OUT OF'} stroke {sim['operational_range_m']}")
+    return "\n".join(lines)
+
+
+def _spectrum(args):
+    from .mte.spectra import trace_spectra
+    from .plots import plot_spectra
+    from .traces import read_trace
+    spectra = trace_spectra(read_trace(args.trace), window=args.window)
+    if args.plot:
+        plot_spectra(spectra, args.plot)
+    if args.json:
+        return json.dumps({name: {"omega_rad_s": o.tolist(), "amplitude": a.tolist(), "phase_deg": p.tolist()}
+                           for name, (o, a, p) in spectra.items()})
+    lines = []
+    for name, (omega, amplitude, _) in spectra.items():
+        k = 1 + int(np.argmax(amplitude[1:]))
+        lines.append(f"{name}: {len(omega)} bins to {omega[-1]:.1f} rad/s, resolution {omega[1]:.4f} rad/s, "
+                     f"mean {amplitude[0]:.4g}, largest {amplitude[k]:.4g} at {omega[k]:.3f} rad/s")
+    return "\n".join(lines)
+
+
 def build_parser():
     """The ``rotorcue`` argument parser."""
     parser = argparse.ArgumentParser(prog="rotorcue", description=__doc__)
@@ -230,6 +278,28 @@ def build_parser():
     p.add_argument("--amplitudes", type=float, nargs="+", default=[0.1, 0.25, 0.5, 1.0, 1.5, 2.0])
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=_amplitude)
+
+    p = sub.add_parser("mte", help="fly a mission task element, score it (ADS-33), cue it")
+    p.add_argument("task", choices=("takeoff-abort", "hover"))
+    p.add_argument("--model", help="helicopter parameter file (default: packaged Lynx)")
+    p.add_argument("--seed", type=int, default=0, help="turbulence seed")
+    p.add_argument("--no-turbulence", dest="turbulence", action="store_const", const="off",
+                   help="still air (default for take-off & abort)")
+    p.add_argument("--turbulence", dest="turbulence", action="store_const", const="on",
+                   help="Dryden gusts (default for hover)")
+    p.add_argument("--mca", help="washout settings (default: srs_reference, as the reference)")
+    p.add_argument("--set", nargs="*", metavar="KEY=VALUE")
+    p.add_argument("--out", help="write the trace CSV")
+    p.add_argument("--json", action="store_true")
+    p.add_argument("--plot", help="PNG figure")
+    p.set_defaults(run=_mte, turbulence=None)
+
+    p = sub.add_parser("spectrum", help="amplitude and phase spectra of a trace CSV")
+    p.add_argument("trace")
+    p.add_argument("--window", help="window name (default none, as the reference), e.g. hann")
+    p.add_argument("--json", action="store_true")
+    p.add_argument("--plot", help="PNG figure")
+    p.set_defaults(run=_spectrum)
 
     mca = sub.add_parser("mca", help="the classical washout motion cueing algorithm").add_subparsers(
         dest="mca_command", required=True)

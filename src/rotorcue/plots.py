@@ -217,3 +217,59 @@ def plot_criteria(points, regions, path):
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
     return _save(fig, path)
+
+
+def plot_mte(trace, summary, path):
+    """Task trace: speed and distance vs reference, altitude, controls, aircraft vs simulator
+    specific forces and pitch acceleration, actuator lengths (reference Fig. 3-14 ... 3-21)."""
+    t = trace["t"]
+    fig, axes = plt.subplots(4, 2, figsize=(12, 11), sharex=True)
+    axes[0, 0].plot(t, trace["ground_speed"], label="ground speed")
+    axes[0, 0].plot(t, trace["u_ref"], "--", label="reference")
+    axes[0, 0].set_ylabel("speed [m/s]")
+    axes[0, 1].plot(t, trace["x"], label="x")
+    axes[0, 1].plot(t, trace["x_ref"], "--", label="reference")
+    axes[0, 1].set_ylabel("distance [m]")
+    axes[1, 0].plot(t, trace["altitude"] - trace["altitude_ref"])
+    axes[1, 0].set_ylabel("altitude error [m]")
+    axes[1, 1].plot(t, np.degrees(trace["theta0"]), label="theta0")
+    axes[1, 1].plot(t, np.degrees(trace["theta1c"]), label="theta1c")
+    axes[1, 1].plot(t, np.degrees(trace["theta"]), label="pitch")
+    axes[1, 1].set_ylabel("angle [deg]")
+    for ax, name, label in ((axes[2, 0], "specific_force_x", "f_x [m/s^2]"),
+                            (axes[2, 1], "specific_force_z", "f_z [m/s^2]"),
+                            (axes[3, 0], "pitch_acceleration", "q_dot [rad/s^2]")):
+        ax.plot(t, trace[name], label="aircraft")
+        ax.plot(t, trace[f"simulator_{name}"], label="simulator")
+        ax.set_ylabel(label)
+    for i in range(1, 7):
+        axes[3, 1].plot(t, trace[f"actuator_{i}"], lw=0.8)
+    low, high = summary["simulator"]["operational_range_m"]
+    for limit in (low, high):
+        axes[3, 1].axhline(limit, color="r", ls=":")
+    axes[3, 1].set_ylabel("actuator length [m]")
+    for ax in axes.ravel():
+        ax.grid(True, alpha=0.3)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
+    for ax in axes[-1]:
+        ax.set_xlabel("time [s]")
+    fig.suptitle(f"{summary['task']}: ADS-33 level {summary['ads33']['level']}")
+    return _save(fig, path)
+
+
+def plot_spectra(spectra, path, frequencies=OMCT_FREQUENCIES):
+    """Amplitude (log axes) and phase (deg) spectra per signal against rad/s, OMCT frequencies marked."""
+    fig, axes = plt.subplots(2, len(spectra), figsize=(4.5 * len(spectra), 6), sharex=True, squeeze=False)
+    for j, (name, (omega, amplitude, phase)) in enumerate(spectra.items()):
+        keep = omega > 0
+        axes[0, j].loglog(omega[keep], amplitude[keep], lw=0.8)
+        axes[1, j].semilogx(omega[keep], phase[keep], ".", ms=2)
+        axes[0, j].set_title(name)
+        axes[0, j].set_ylabel("amplitude")
+        axes[1, j].set_ylabel("phase [deg]")
+        axes[1, j].set_xlabel("frequency [rad/s]")
+        for ax in axes[:, j]:
+            ax.grid(True, which="both", alpha=0.3)
+    _mark_omct_frequencies(axes.ravel(), frequencies)
+    return _save(fig, path)

@@ -14,6 +14,9 @@ Conventions (DESIGN section 3):
 * ``lambda_i`` induced inflow, positive down through the disc; ``lambda_c`` the
   inflow due to flight, positive down (climb gives lambda_c > 0).
 * Specific force f = a - g_vec in body axes: at rest f = (0, -g).
+* Gusts ``gust_u``, ``gust_w``: wind velocity components along body x and z (m/s). The
+  rotor and drag see the air-relative velocity (u - gust_u, w - gust_w); the kinematic
+  terms (-qw, +qu, gravity) use the inertial u, w. Zero in trim and linearisation.
 """
 from functools import lru_cache
 
@@ -21,6 +24,7 @@ import sympy as sp
 
 STATES = ("u", "w", "theta", "q")
 CONTROLS = ("theta0", "theta1c")
+GUSTS = ("gust_u", "gust_w")
 PARAMETERS = ("mass", "pitch_inertia", "rotor_radius", "rotor_speed", "solidity",
               "lift_curve_slope", "lock_number", "hub_height", "hub_stiffness",
               "blade_count", "drag_coefficient", "drag_area", "air_density", "gravity",
@@ -45,13 +49,15 @@ def longitudinal_equations():
     u, w, theta, q = sp.symbols(STATES, real=True)
     theta0, theta1c = sp.symbols(CONTROLS, real=True)
     lambda_i = sp.Symbol("lambda_i", real=True)
+    gust_u, gust_w = sp.symbols(GUSTS, real=True)
+    u_air, w_air = u - gust_u, w - gust_w
     p = dict(zip(PARAMETERS, sp.symbols(PARAMETERS, positive=True)))
 
     tip_speed = p["rotor_speed"] * p["rotor_radius"]
     # Smooth form of eq. 8c/8d: mu*Omega*R = V cos(alpha_c), lambda_c*Omega*R = V sin(alpha_c)
     # with alpha_c = theta1c - atan(w/u), expanded so hover (u = w = 0) is regular.
-    mu = (u * sp.cos(theta1c) + w * sp.sin(theta1c)) / tip_speed
-    lambda_c = (u * sp.sin(theta1c) - w * sp.cos(theta1c)) / tip_speed
+    mu = (u_air * sp.cos(theta1c) + w_air * sp.sin(theta1c)) / tip_speed
+    lambda_c = (u_air * sp.sin(theta1c) - w_air * sp.cos(theta1c)) / tip_speed
     inflow = lambda_c + lambda_i
 
     # eq. 7 / 3-4: quasi-steady longitudinal flapping (positive back), with pitch-rate lag.
@@ -69,7 +75,7 @@ def longitudinal_equations():
     # eq. 3-12a (DESIGN section 11: not C_T 1/2 rho V^2 S).
     thrust = ct_blade * p["air_density"] * tip_speed**2 * sp.pi * p["rotor_radius"]**2
     # eq. 3-2b; as eq. 5a/5b the drag acts along the earth horizontal, backwards.
-    drag = p["drag_coefficient"] * p["air_density"] * (u**2 + w**2) * p["drag_area"] / 2
+    drag = p["drag_coefficient"] * p["air_density"] * (u_air**2 + w_air**2) * p["drag_area"] / 2
     disc_tilt = theta1c - a1  # forward tilt of thrust from the shaft (= body z axis)
 
     specific_force_x = (thrust * sp.sin(disc_tilt) - drag * sp.cos(theta)) / p["mass"]
@@ -90,7 +96,8 @@ def longitudinal_equations():
                specific_force_x, specific_force_z, pitch_acceleration)
     return {
         "symbols": {"states": (u, w, theta, q), "controls": (theta0, theta1c),
-                    "lambda_i": lambda_i, "parameters": tuple(p.values())},
+                    "lambda_i": lambda_i, "parameters": tuple(p.values()),
+                    "gusts": (gust_u, gust_w)},
         "inflow_residual": ct_blade - ct_glauert,
         "state_derivative": state_derivative,
         "outputs": outputs,

@@ -60,16 +60,18 @@ class HelicopterModel:
     def _symbolic(self):
         eqs = longitudinal_equations()
         sym = eqs["symbols"]
-        args = list(sym["states"]) + list(sym["controls"]) + [sym["lambda_i"]] + list(sym["parameters"])
+        args = (list(sym["states"]) + list(sym["controls"]) + [sym["lambda_i"]] + list(sym["gusts"])
+                + list(sym["parameters"]))
         to_casadi = sp.lambdify(args, [eqs["inflow_residual"], *eqs["state_derivative"], *eqs["outputs"]],
                                 modules=_CASADI_MODULE)
         x = ca.SX.sym("x", 4)
         u = ca.SX.sym("u", 2)
         lam = ca.SX.sym("lambda_i")
-        exprs = to_casadi(*[x[i] for i in range(4)], u[0], u[1], lam,
+        gust = ca.SX.sym("gust", 2)
+        exprs = to_casadi(*[x[i] for i in range(4)], u[0], u[1], lam, gust[0], gust[1],
                           *_parameter_values(self.params, self.hub_stiffness))
         residual, derivative, outputs = exprs[0], ca.vertcat(*exprs[1:5]), ca.vertcat(*exprs[5:])
-        return x, u, lam, residual, derivative, outputs
+        return x, u, lam, gust, residual, derivative, outputs
 
     @property
     def hover_inflow_guess(self):
@@ -80,25 +82,37 @@ class HelicopterModel:
 
     @cached_property
     def inflow_solver(self):
-        """CasADi rootfinder: (lambda_i guess, [x; controls]) -> lambda_i."""
-        x, u, lam, residual, _, _ = self._symbolic
-        residual_fn = ca.Function("inflow_residual", [lam, ca.vertcat(x, u)], [residual])
+        """CasADi rootfinder: (lambda_i guess, [x; controls; gust]) -> lambda_i."""
+        x, u, lam, gust, residual, _, _ = self._symbolic
+        residual_fn = ca.Function("inflow_residual", [lam, ca.vertcat(x, u, gust)], [residual])
         return ca.rootfinder("inflow", "newton", residual_fn,
                              {"abstol": INFLOW_TOLERANCE, "max_iter": self.inflow_iterations,
                               "error_on_fail": True})
 
     @cached_property
+    def gusty_dynamics(self):
+        """CasADi function (x, controls, gust) -> (x_dot, outputs), inflow solved inside.
+
+        ``gust = (gust_u, gust_w)``: wind along body x and z (m/s), see
+        :mod:`rotorcue.heli.equations`.
+        """
+        x, u, lam, gust, _, derivative, outputs = self._symbolic
+        with_inflow = ca.Function("with_inflow", [x, u, lam, gust], [derivative, outputs])
+        xm, um, gm = ca.MX.sym("x", 4), ca.MX.sym("controls", 2), ca.MX.sym("gust", 2)
+        lam_m = self.inflow_solver(self.hover_inflow_guess, ca.vertcat(xm, um, gm))
+        der_m, out_m = with_inflow(xm, um, lam_m, gm)
+        return ca.Function("longitudinal_dynamics_gust", [xm, um, gm], [der_m, out_m],
+                           ["x", "controls", "gust"], ["x_dot", "outputs"])
+
+    @cached_property
     def dynamics(self):
-        """CasADi function (x, controls) -> (x_dot, outputs), inflow solved inside.
+        """CasADi function (x, controls) -> (x_dot, outputs) in still air.
 
         ``x = (u, w, theta, q)``, ``controls = (theta0, theta1c)``; outputs are
         :data:`rotorcue.heli.equations.OUTPUTS` in order.
         """
-        x, u, lam, _, derivative, outputs = self._symbolic
-        with_inflow = ca.Function("with_inflow", [x, u, lam], [derivative, outputs])
         xm, um = ca.MX.sym("x", 4), ca.MX.sym("controls", 2)
-        lam_m = self.inflow_solver(self.hover_inflow_guess, ca.vertcat(xm, um))
-        der_m, out_m = with_inflow(xm, um, lam_m)
+        der_m, out_m = self.gusty_dynamics(xm, um, ca.DM.zeros(2))
         return ca.Function("longitudinal_dynamics", [xm, um], [der_m, out_m],
                            ["x", "controls"], ["x_dot", "outputs"])
 

@@ -1,0 +1,1 @@
+"""Mission task elements: turbulence, controller, tasks, ADS-33 scoring, spectra."""

@@ -1,0 +1,57 @@
+"""Amplitude and phase spectra of trace signals (reference section 3-7).
+
+One-sided FFT, no window by default (as the reference), optional window. Amplitude is
+scaled so a sinusoid A cos(omega t + phi) on a bin reads A (and the mean reads as itself
+at 0 rad/s); phase is phi in degrees (cosine reference).
+"""
+import numpy as np
+from scipy.signal import get_window
+
+from ..errors import RotorcueError, out_of_range
+
+SPECTRUM_SIGNALS = ("specific_force_x", "specific_force_z", "pitch_acceleration")
+
+
+def amplitude_phase(time, signal, window=None):
+    """One-sided amplitude and phase spectrum.
+
+    Parameters
+    ----------
+    time : ndarray
+        Evenly spaced sample times (s).
+    signal : ndarray
+    window : str, optional
+        Any ``scipy.signal.get_window`` name (e.g. ``"hann"``); None for none.
+
+    Returns
+    -------
+    omega : ndarray
+        Bin frequencies (rad/s), 0 to Nyquist.
+    amplitude : ndarray
+    phase_deg : ndarray
+    """
+    time, signal = np.asarray(time, float), np.asarray(signal, float)
+    if len(time) < 4 or len(signal) != len(time):
+        raise RotorcueError(f"spectrum needs at least 4 samples of equal length (got {len(time)}, {len(signal)})")
+    dt = time[1] - time[0]
+    if not np.allclose(np.diff(time), dt, rtol=1e-6, atol=1e-12):
+        raise out_of_range("t", "uneven spacing", "evenly spaced samples")
+    try:
+        taper = np.ones(len(signal)) if window is None else get_window(window, len(signal), fftbins=True)
+    except ValueError:
+        raise out_of_range("window", window, "a scipy.signal.get_window name, e.g. hann") from None
+    spectrum = np.fft.rfft(signal * taper)
+    scale = np.full(spectrum.shape, 2.0 / taper.sum())
+    scale[0] = 1.0 / taper.sum()
+    if len(signal) % 2 == 0:
+        scale[-1] = 1.0 / taper.sum()  # the Nyquist bin is not doubled either
+    omega = 2 * np.pi * np.fft.rfftfreq(len(signal), dt)
+    return omega, np.abs(spectrum) * scale, np.degrees(np.angle(spectrum))
+
+
+def trace_spectra(trace, window=None, signals=SPECTRUM_SIGNALS):
+    """Spectra of the standard signals of a trace dict: ``{signal: (omega, amplitude, phase)}``."""
+    missing = [name for name in signals if name not in trace]
+    if missing:
+        raise RotorcueError(f"trace has no column(s) {missing}; needed for the spectrum")
+    return {name: amplitude_phase(trace["t"], trace[name], window) for name in signals}

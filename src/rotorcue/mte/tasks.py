@@ -1,17 +1,16 @@
 """The two mission task elements flown by the cascaded controller.
 
-Integration: fixed-step RK4 at the model file's dt (100 Hz) with the controller
-sampled every step and held over it (a discrete controller, as a simulator runs), and
-gusts held likewise. Fixed steps give evenly sampled traces for the motion system and
-the FFT; the model is smooth and its fastest closed-loop mode (~5 rad/s) is far inside
-RK4's stability range at this step.
+Integration: fixed-step RK4 at the model file's dt (100 Hz) of the closed loop, the
+controller evaluated at every RK4 stage (a continuous controller, so the closed loop is
+one smooth ODE and derivatives of the trace are consistent with its specific forces);
+gusts are held over each step. Fixed steps give evenly sampled traces for the motion
+system and the FFT; the fastest closed-loop mode (~5 rad/s) is far inside RK4's range.
 
 State (u, w, theta, q, x, h): body velocities (m/s), pitch (rad), pitch rate (rad/s),
 ground distance x (m, forward) and height h (m, up):
 x_dot = u cos(theta) + w sin(theta), h_dot = u sin(theta) - w cos(theta).
 """
 import math
-from functools import lru_cache
 
 import casadi as ca
 import numpy as np
@@ -56,23 +55,51 @@ def reference_trajectory(task, settings, time):
     return u_ref, x_ref, h_ref
 
 
-@lru_cache(maxsize=8)
-def _step_function(model, dt):
-    """RK4 step of the 6-state system (controls and gust held), one CasADi call per step."""
-    s, u, gust = ca.MX.sym("s", 6), ca.MX.sym("controls", 2), ca.MX.sym("gust", 2)
+def _controller(state, reference, trim, gains, limits):
+    """Cascaded controller (sign convention in ``models/mte.toml``), CasADi or numeric.
 
-    def f(state):
-        x_dot, _ = model.gusty_dynamics(state[:4], u, gust)
+    Returns
+    -------
+    controls : (theta0, theta1c) after the control limits
+    demanded : (theta0, theta1c) before them
+    """
+    u, w, theta, q, x, h = (state[i] for i in range(6))
+    u_ref, x_ref, h_ref = (reference[i] for i in range(3))
+    ground = u * ca.cos(theta) + w * ca.sin(theta)
+    climb = u * ca.sin(theta) - w * ca.cos(theta)
+    theta0 = trim[0] + gains["altitude_gain"] * (h_ref - h) + gains["climb_rate_gain"] * (0.0 - climb)
+    command = gains["speed_gain"] * (u_ref - ground) + gains["position_gain"] * (x_ref - x)
+    command = ca.fmin(ca.fmax(command, -limits["pitch"]), limits["pitch"])
+    theta1c = trim[1] + gains["pitch_gain"] * (command - theta) + gains["pitch_rate_gain"] * (0.0 - q)
+    limited = ca.vertcat(ca.fmin(ca.fmax(theta0, limits["theta0"][0]), limits["theta0"][1]),
+                         ca.fmin(ca.fmax(theta1c, -limits["theta1c"]), limits["theta1c"]))
+    return limited, ca.vertcat(theta0, theta1c)
+
+
+def _closed_loop(model, dt, gains, limits):
+    """CasADi RK4 step of the closed loop and the controller, for one gain set.
+
+    step(state, references at t, t + dt/2, t + dt (3 x 3), gust, trim) -> next state
+    control(state, reference, trim) -> (controls, demanded controls)
+    """
+    s, refs, gust, trim = ca.MX.sym("s", 6), ca.MX.sym("refs", 3, 3), ca.MX.sym("gust", 2), ca.MX.sym("trim", 2)
+
+    def f(state, reference):
+        controls, _ = _controller(state, reference, trim, gains, limits)
+        x_dot, _ = model.gusty_dynamics(state[:4], controls, gust)
         theta = state[2]
         ground = state[0] * ca.cos(theta) + state[1] * ca.sin(theta)
         climb = state[0] * ca.sin(theta) - state[1] * ca.cos(theta)
         return ca.vertcat(x_dot, ground, climb)
 
-    k1 = f(s)
-    k2 = f(s + dt / 2 * k1)
-    k3 = f(s + dt / 2 * k2)
-    k4 = f(s + dt * k3)
-    return ca.Function("mte_step", [s, u, gust], [s + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)])
+    k1 = f(s, refs[:, 0])
+    k2 = f(s + dt / 2 * k1, refs[:, 1])
+    k3 = f(s + dt / 2 * k2, refs[:, 1])
+    k4 = f(s + dt * k3, refs[:, 2])
+    step = ca.Function("mte_step", [s, refs, gust, trim], [s + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)])
+    ref = ca.MX.sym("ref", 3)
+    control = ca.Function("mte_controller", [s, ref, trim], list(_controller(s, ref, trim, gains, limits)))
+    return step, control
 
 
 def fly_task(model, task, seed=0, turbulence=None, settings=None):
@@ -110,32 +137,29 @@ def fly_task(model, task, seed=0, turbulence=None, settings=None):
     gusts = dryden_gusts(time, DrydenSettings(**settings["turbulence"]), seed) if turbulence else np.zeros((len(time), 2))
     trim = numeric_trim(model, float(u_ref[0]))
     state = np.concatenate([trim.state, [0.0, h_ref[0]]])
-    step = _step_function(model, dt)
-    pitch_limit = math.radians(limits["pitch_command_deg"])
-    theta0_range = (math.radians(limits["theta0_min_deg"]), math.radians(limits["theta0_max_deg"]))
-    theta1c_limit = math.radians(limits["theta1c_max_deg"])
+    bounds = {"pitch": math.radians(limits["pitch_command_deg"]),
+              "theta0": (math.radians(limits["theta0_min_deg"]), math.radians(limits["theta0_max_deg"])),
+              "theta1c": math.radians(limits["theta1c_max_deg"])}
+    step, control = _closed_loop(model, dt, gains, bounds)
+    trim_controls = trim.controls
+    half = reference_trajectory(task, trajectory, time + dt / 2)
+    references = np.stack([u_ref, x_ref, h_ref])
+    halfway = np.stack(half)
     states = np.empty((len(time), 6))
-    controls = np.empty((len(time), 2))
-    saturated = np.zeros(len(time), dtype=bool)
     for k in range(len(time)):
         states[k] = state
-        u, w, theta, q, x, h = state
-        ground = u * math.cos(theta) + w * math.sin(theta)
-        climb = u * math.sin(theta) - w * math.cos(theta)
-        theta0 = trim.theta0_rad + gains["altitude_gain"] * (h_ref[k] - h) + gains["climb_rate_gain"] * (0.0 - climb)
-        command = gains["speed_gain"] * (u_ref[k] - ground) + gains["position_gain"] * (x_ref[k] - x)
-        command = min(max(command, -pitch_limit), pitch_limit)
-        theta1c = trim.theta1c_rad + gains["pitch_gain"] * (command - theta) + gains["pitch_rate_gain"] * (0.0 - q)
-        limited = (min(max(theta0, theta0_range[0]), theta0_range[1]), min(max(theta1c, -theta1c_limit), theta1c_limit))
-        saturated[k] = limited != (theta0, theta1c)
-        controls[k] = limited
-        if k + 1 < len(time):
-            try:
-                state = np.asarray(step(state, controls[k], gusts[k])).ravel()
-            except RuntimeError:
-                raise RotorcueError(f"{task}: inflow did not converge at t = {time[k]:.2f} s") from None
-            if not np.all(np.isfinite(state)):
-                raise RotorcueError(f"{task}: the simulation diverged at t = {time[k]:.2f} s")
+        if k + 1 == len(time):
+            break
+        stages = np.column_stack([references[:, k], halfway[:, k], references[:, k + 1]])
+        try:
+            state = np.asarray(step(state, stages, gusts[k], trim_controls)).ravel()
+        except RuntimeError:
+            raise RotorcueError(f"{task}: inflow did not converge at t = {time[k]:.2f} s") from None
+        if not np.all(np.isfinite(state)):
+            raise RotorcueError(f"{task}: the simulation diverged at t = {time[k]:.2f} s")
+    limited, demanded = control.map(len(time))(states.T, references, trim_controls)
+    controls, demanded = np.asarray(limited).T, np.asarray(demanded).T
+    saturated = np.any(np.abs(controls - demanded) > 0, axis=1)
     _, outputs = model.gusty_dynamics.map(len(time))(states[:, :4].T, controls.T, gusts.T)
     out = dict(zip(OUTPUTS, np.asarray(outputs)))
     theta = states[:, 2]

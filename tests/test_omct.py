@@ -133,7 +133,7 @@ def test_predicted_stroke_matches_time_domain_steady_state(paper, table):
     omega = table.frequencies[k]
     responses = responses_at(paper, table.frequencies)
     unlimited = paper.with_overrides({"tilt.rate_limit": 1e4})
-    _, pose, _ = analytic_point(responses, unlimited, k, omega, "surge", 1.0, ["specific_force_x"])
+    _, pose, _ = analytic_point(responses, unlimited, k, omega, {"specific_force_x": 1.0}, ["specific_force_x"])
     low, high = predicted_lengths(geometry, pose)
     time, discard = record(omega, table)
     inputs, _ = time_inputs("surge", 1.0, omega, time, G)

@@ -208,6 +208,37 @@ def _spectrum(args):
     return "\n".join(lines)
 
 
+def _tailored_traces(args):
+    from .heli.analysis import build_model
+    from .mte.tasks import fly_task
+    from .traces import read_trace
+    if args.trace:
+        return [read_trace(path) for path in args.trace]
+    model = build_model(args.model)
+    return [fly_task(model, args.mte, seed=seed) for seed in args.seed]
+
+
+def _tailored(args):
+    from .cueing.parameters import load_washout, parse_overrides
+    from .omct.tailored_analysis import tailored_omct
+    from .plots import plot_tailored
+    from .tables import format_table
+    washout = load_washout(args.mca, parse_overrides(args.set))
+    result = tailored_omct(washout, _tailored_traces(args), fit=args.fit, method=args.method,
+                           sections=args.sections, window=args.window)
+    if args.plot:
+        plot_tailored(result, args.plot)
+    result.pop("direct_curves", None)
+    if args.json:
+        return json.dumps(result, indent=1)
+    parts = [format_table(result["inputs"], ["omega_rad_s", "pitch_acceleration_amp", "surge_amp", "surge_phase_deg",
+                                             "heave_amp", "heave_phase_deg", "missing_reason"]),
+             format_table(result["frf"], ["axis", "method", "omega_rad_s", "gain", "phase_deg", "in_stroke"])]
+    parts += [f"note: {n}" for n in result["notes"]]
+    parts.append(f"{len(result['imu'])} input point(s) below twice the reference IMU noise")
+    return "\n\n".join(parts)
+
+
 def build_parser():
     """The ``rotorcue`` argument parser."""
     parser = argparse.ArgumentParser(prog="rotorcue", description=__doc__)
@@ -300,6 +331,22 @@ def build_parser():
     p.add_argument("--json", action="store_true")
     p.add_argument("--plot", help="PNG figure")
     p.set_defaults(run=_spectrum)
+
+    p = sub.add_parser("tailored", help="tailored OMCT from helicopter spectra (MTE runs or recorded traces)")
+    source = p.add_mutually_exclusive_group(required=True)
+    source.add_argument("--mte", choices=("hover", "takeoff-abort"), help="fly this task (one run per --seed)")
+    source.add_argument("--trace", nargs="+", help="trace CSV file(s)")
+    p.add_argument("--seed", type=int, nargs="+", default=[0], help="turbulence seed(s) for --mte")
+    p.add_argument("--model", help="helicopter parameter file (default: packaged Lynx)")
+    p.add_argument("--fit", choices=("spline", "nearest", "direct"), default="spline")
+    p.add_argument("--sections", type=int, default=100, help="spline sections on 0.1-15.8 rad/s")
+    p.add_argument("--window", help="FFT window (default none, as the reference)")
+    p.add_argument("--mca", help="washout settings (default: paper, Table 2, as the reference)")
+    p.add_argument("--set", nargs="*", metavar="KEY=VALUE")
+    p.add_argument("--method", choices=("analytic", "time", "both"), default="both")
+    p.add_argument("--json", action="store_true")
+    p.add_argument("--plot", help="PNG: tailored vs original OMCT per axis")
+    p.set_defaults(run=_tailored)
 
     mca = sub.add_parser("mca", help="the classical washout motion cueing algorithm").add_subparsers(
         dest="mca_command", required=True)

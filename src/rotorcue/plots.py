@@ -273,3 +273,64 @@ def plot_spectra(spectra, path, frequencies=OMCT_FREQUENCIES):
             ax.grid(True, which="both", alpha=0.3)
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return _save(fig, path)
+
+
+def plot_tailored(result, path, frequencies=OMCT_FREQUENCIES):
+    """Tailored vs original OMCT per axis (reference Fig. 12): pitch vs test 1, surge vs test 6,
+    heave vs test 10; direct FRF as a thin line when present."""
+    axes_order = (("pitch", 1), ("surge", 6), ("heave", 10))
+    fig, axes = _bode_axes(3)
+    for j, (axis, test) in enumerate(axes_order):
+        original = [r for r in result["original"] if r["test"] == test]
+        axes[0, j].plot([r["omega_rad_s"] for r in original], [r["gain"] for r in original], "k--",
+                        label=f"original test {test}")
+        axes[1, j].plot([r["omega_rad_s"] for r in original], [r["phase_deg"] for r in original], "k--")
+        for curve in result.get("direct_curves", []):
+            omega, frf = curve[axis]
+            keep = (omega >= frequencies[0]) & (omega <= frequencies[-1])
+            axes[0, j].plot(omega[keep], np.abs(frf[keep]), color="0.6", lw=0.6)
+        runs = sorted({r.get("run", 0) for r in result["frf"]}) or [0]
+        for method, style in (("analytic", "-"), ("time", "o"), ("direct", "s")):
+            for run in runs:
+                pts = [r for r in result["frf"] if r["axis"] == axis and r["method"] == method
+                       and r.get("run", 0) == run]
+                if not pts:
+                    continue
+                w = [r["omega_rad_s"] for r in pts]
+                label = f"tailored, {method}" if run == runs[0] else None
+                colour = {"analytic": "C0", "time": "C3", "direct": "C2"}[method]
+                axes[0, j].plot(w, [r["gain"] for r in pts], style, color=colour, mfc="none", label=label)
+                axes[1, j].plot(w, [r["phase_deg"] for r in pts], style, color=colour, mfc="none")
+        axes[0, j].set_title(f"{axis} (tailored) vs test {test}")
+        axes[0, j].set_ylabel("gain [-]")
+        axes[1, j].set_ylabel("phase [deg]")
+        axes[0, j].legend(fontsize=7)
+    _mark_omct_frequencies(axes.ravel(), frequencies)
+    return _save(fig, path)
+
+
+def plot_tailored_inputs(result, imu_limits, path, frequencies=OMCT_FREQUENCIES):
+    """Tailored amplitudes and relative phases (reference Fig. 11) with twice the IMU noise (Fig. 5-8)."""
+    fig, axes = plt.subplots(2, 3, figsize=(13, 6), sharex=True)
+    keys = (("pitch", "pitch_acceleration_amp", None), ("surge", "surge_amp", "surge_phase_deg"),
+            ("heave", "heave_amp", "heave_phase_deg"))
+    rows = [r for r in result["inputs"] if r["missing_reason"] is None]
+    w = np.array([r["omega_rad_s"] for r in rows])
+    for j, (axis, amp, phase) in enumerate(keys):
+        axes[0, j].loglog(w, [r[amp] for r in rows], "o", mfc="none", label="tailored")
+        limit = imu_limits[axis](w)
+        axes[0, j].loglog(w, limit, "r:", label="2 x IMU noise")
+        axes[0, j].set_title(axis)
+        axes[0, j].set_ylabel("amplitude [rad/s^2]" if axis == "pitch" else "amplitude [m/s^2]")
+        if phase:
+            axes[1, j].semilogx(w, [r[phase] for r in rows], "o", mfc="none")
+            axes[1, j].set_ylabel("phase relative to pitch [deg]")
+        else:
+            axes[1, j].set_ylabel("phase (reference, 0) [deg]")
+            axes[1, j].semilogx(w, np.zeros_like(w), "o", mfc="none")
+        axes[1, j].set_xlabel("frequency [rad/s]")
+        axes[0, j].legend(fontsize=7)
+        for ax in axes[:, j]:
+            ax.grid(True, which="both", alpha=0.3)
+    _mark_omct_frequencies(axes.ravel(), frequencies)
+    return _save(fig, path)

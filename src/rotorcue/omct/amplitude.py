@@ -39,8 +39,9 @@ def amplitude_dependence(washout, amplitudes=(0.1, 0.25, 0.5, 1.0, 1.5, 2.0), om
 def test6_gain(washout, amplitude, omega=1.0, responses=None):
     """Analytic (describing-function) gain of test 6 at one frequency and amplitude."""
     responses = responses if responses is not None else responses_at(washout, [omega])
-    values, _, _ = analytic_point(responses, washout, 0, omega, "surge", amplitude, ["specific_force_x"])
-    return abs(values["specific_force_x"])
+    drive = {"specific_force_x": amplitude}
+    values, _, _ = analytic_point(responses, washout, 0, omega, drive, ["specific_force_x"])
+    return abs(values["specific_force_x"]) / amplitude
 
 
 def matching_rate_limit(washout, target_gain=REFERENCE_READING["gains"][1],

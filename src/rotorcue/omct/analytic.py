@@ -39,35 +39,44 @@ def responses_at(params, omega):
     return result
 
 
-def tilt_amplitudes(params, axis, omega, amplitude, variant="gravity"):
-    """Amplitude (rad) of the pitch and roll tilt commands for a test input (small angles)."""
-    coefficients = linear_input_coefficients(axis, omega, params.gravity, variant)
-    pitch = roll = 0.0
-    for name, c in coefficients.items():
-        if name == "specific_force_x":
-            lp = frequency_response(*lowpass(params.axes["surge"]), omega)
-            pitch = abs(lp * params.axes["surge"]["gain"] * c * amplitude / params.gravity)
-        if name == "specific_force_y":
-            lp = frequency_response(*lowpass(params.axes["sway"]), omega)
-            roll = abs(lp * params.axes["sway"]["gain"] * c * amplitude / params.gravity)
-    return float(pitch), float(roll)
+def tilt_amplitudes(params, drive, omega):
+    """Amplitude (rad) of the pitch and roll tilt commands for a drive (small angles).
+
+    Parameters
+    ----------
+    drive : dict
+        ``{washout input: complex amplitude (SI)}``.
+    """
+    amplitudes = []
+    for axis, name in (("surge", "specific_force_x"), ("sway", "specific_force_y")):
+        lp = frequency_response(*lowpass(params.axes[axis]), omega)
+        amplitudes.append(float(abs(lp * params.axes[axis]["gain"] * drive.get(name, 0.0) / params.gravity)))
+    return tuple(amplitudes)
 
 
-def analytic_point(responses, params, k, omega, axis, amplitude, outputs, variant="gravity"):
-    """Complex responses of several output signals to one test input at frequency index k.
+def drive_for(axis, omega, amplitude, gravity, variant="gravity"):
+    """OMCT drive ``{washout input: complex amplitude}`` of one input axis (small angles)."""
+    return {name: c * amplitude for name, c in linear_input_coefficients(axis, omega, gravity, variant).items()}
+
+
+def analytic_point(responses, params, k, omega, drive, outputs, describing_function=True):
+    """Complex output amplitudes for a (multi-input) sinusoidal drive at frequency index k.
 
     Parameters
     ----------
     responses : dict
         From :func:`responses_at`.
-    amplitude : float or None
-        Base input amplitude (SI); ``None`` gives the purely linear response (no
-        describing function, no pose).
+    drive : dict
+        ``{washout input: complex amplitude (SI)}``, all inputs at ``omega`` (superposed).
+    outputs : list of str
+        OMCT output signals (:mod:`.outputs`).
+    describing_function : bool
+        Apply the tilt rate limiter's describing function at the drive's tilt amplitude.
 
     Returns
     -------
     values : dict
-        ``{output signal: complex gain}`` per unit base input, describing function applied.
+        ``{output signal: complex amplitude}``.
     pose : ndarray of complex, shape (6,)
         Pose amplitudes (m, rad) for the stroke prediction.
     rate_limited : bool
@@ -75,22 +84,22 @@ def analytic_point(responses, params, k, omega, axis, amplitude, outputs, varian
     full = responses["full"][..., k]
     h = full
     limited = False
-    if amplitude is not None:
-        pitch_amp, roll_amp = tilt_amplitudes(params, axis, omega, amplitude, variant)
+    if describing_function:
+        pitch_amp, roll_amp = tilt_amplitudes(params, drive, omega)
         n_pitch = rate_limiter_df(pitch_amp, omega, params.rate_limit)
         n_roll = rate_limiter_df(roll_amp, omega, params.rate_limit)
         h = (full + (n_pitch - 1) * (full - responses["no_pitch_tilt"][..., k])
              + (n_roll - 1) * (full - responses["no_roll_tilt"][..., k]))
         limited = max(pitch_amp, roll_amp) * omega > params.rate_limit
-    drive = np.zeros(len(INPUTS), dtype=complex)
-    for name, c in linear_input_coefficients(axis, omega, params.gravity, variant).items():
-        drive[INPUTS.index(name)] = c
-    per_output = h @ drive
+    vector = np.zeros(len(INPUTS), dtype=complex)
+    for name, value in drive.items():
+        vector[INPUTS.index(name)] = value
+    per_output = h @ vector
     values = {}
     for output in outputs:
         combo = linear_combination(output, omega, params.gravity)
         values[output] = sum(coef * per_output[OUTPUTS.index(name)] for name, coef in combo.items())
-    pose = np.array([per_output[OUTPUTS.index(name)] for name in POSE]) * (amplitude or 0.0)
+    pose = np.array([per_output[OUTPUTS.index(name)] for name in POSE])
     return values, pose, bool(limited)
 
 
@@ -115,8 +124,12 @@ def analytic_curve(params, test, omega, amplitude=None, cross_output="angle", va
     ndarray of complex
     """
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
-    amplitudes = [None] * len(omega) if amplitude is None else np.broadcast_to(amplitude, omega.shape)
+    amplitudes = np.ones_like(omega) if amplitude is None else np.broadcast_to(amplitude, omega.shape)
     responses = responses_at(params, omega)
     output, _ = output_signal(test, cross_output)
-    return np.array([analytic_point(responses, params, k, w, test.input, a, [output], variant)[0][output]
-                     for k, (w, a) in enumerate(zip(omega, amplitudes))])
+    result = []
+    for k, (w, a) in enumerate(zip(omega, amplitudes)):
+        drive = drive_for(test.input, w, a, params.gravity, variant)
+        values, _, _ = analytic_point(responses, params, k, w, drive, [output], amplitude is not None)
+        result.append(values[output] / a)
+    return np.array(result)

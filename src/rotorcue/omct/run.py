@@ -12,7 +12,7 @@ from ..cueing.hexapod import load_geometry
 from ..cueing.motion import simulate_motion
 from ..errors import RotorcueError, out_of_range
 from ..signals import single_bin_dft
-from .analytic import analytic_point, predicted_lengths, responses_at
+from .analytic import analytic_point, drive_for, predicted_lengths, responses_at
 from .definitions import load_signal_table, output_signal, record, surge_sign, time_inputs
 from .outputs import nonlinear_signal
 
@@ -32,7 +32,8 @@ def _phase_guide(washout, test, grid, responses, test1_surge, cross_output):
     near 1.4 rad/s); the dense curve can.
     """
     output, _ = output_signal(test, cross_output)
-    response = np.array([analytic_point(responses, washout, k, w, test.input, None, [output], test1_surge)[0][output]
+    response = np.array([analytic_point(responses, washout, k, w, drive_for(test.input, w, 1.0, washout.gravity,
+                                                                            test1_surge), [output], False)[0][output]
                          for k, w in enumerate(grid)])
     phase = np.degrees(np.unwrap(np.angle(response)))
     anchor = phase[int(np.argmax(np.abs(response)))]
@@ -107,12 +108,13 @@ def run_omct(washout, tests=None, method="both", amplitude_scale=1.0, test1_surg
         for axis, numbers in by_axis.items():
             amplitude = table.amplitude(axis, k, amplitude_scale)
             signals = {n: output_signal(table.tests[n], cross_output) for n in numbers}
-            values, pose, limited = analytic_point(responses, washout, k, omega, axis, amplitude,
-                                                   [s for s, _ in signals.values()], test1_surge)
+            values, pose, limited = analytic_point(responses, washout, k, omega,
+                                                   drive_for(axis, omega, amplitude, g, test1_surge),
+                                                   [s for s, _ in signals.values()])
             predicted = predicted_lengths(geometry, pose)
             for n in numbers:
-                rows[("analytic", n)].append(_row(n, signals[n][1], "analytic", omega, values[signals[n][0]],
-                                                  limited, predicted, geometry))
+                rows[("analytic", n)].append(_row(n, signals[n][1], "analytic", omega,
+                                                  values[signals[n][0]] / amplitude, limited, predicted, geometry))
             if method == "analytic":
                 continue
             time, discard = record(omega, table)

@@ -1,0 +1,222 @@
+"""The tailored OMCT: pitch, surge and heave driven together with the tailored amplitudes and
+relative phases, one run per frequency; each axis' FRF is simulator output over aircraft input
+on that axis (reference ch. 5, Part I Fig. 12).
+
+Drive at frequency omega: q_dot = A_q sin(omega t), f_x = A_x sin(omega t + phi_x),
+f_z = -g + A_z sin(omega t + phi_z). Analytic: the linear washout's MIMO response to the
+superposed inputs (tilt describing function at the drive's tilt amplitude). Direct: the
+trace's own simulator FFT over its aircraft FFT at the nearest bins (reference §5-1).
+"""
+import math
+
+import numpy as np
+
+from ..config import default_path, load_toml, table_values
+from ..cueing.hexapod import load_geometry
+from ..cueing.motion import simulate_motion
+from ..signals import single_bin_dft
+from .analytic import analytic_point, predicted_lengths, responses_at
+from .definitions import load_signal_table, record
+from .outputs import nonlinear_signal
+from .run import GAIN_TOLERANCE, PHASE_TOLERANCE_DEG, _nearest_branch
+from .tailored_inputs import trace_fft
+
+AXES = {"pitch": ("pitch_acceleration", "pitch_acceleration"),
+        "surge": ("specific_force_x", "specific_force_x"),
+        "heave": ("specific_force_z", "specific_force_z")}
+ORIGINAL_TEST = {"pitch": 1, "surge": 6, "heave": 10}
+
+
+def drive_of(row):
+    """Complex input amplitudes ``{washout input: A e^{j phi}}`` of one tailored input row."""
+    return {"pitch_acceleration": row["pitch_acceleration_amp"],
+            "specific_force_x": row["surge_amp"] * np.exp(1j * math.radians(row["surge_phase_deg"])),
+            "specific_force_z": row["heave_amp"] * np.exp(1j * math.radians(row["heave_phase_deg"]))}
+
+
+def _frf_row(axis, method, omega, value, limited, lengths, geometry):
+    low, high = lengths
+    return {"axis": axis, "method": method, "omega_rad_s": float(omega), "gain": float(abs(value)),
+            "phase_deg": float(np.degrees(np.angle(value))), "rate_limited": bool(limited),
+            "actuator_min_m": low, "actuator_max_m": high,
+            "in_stroke": bool(geometry.min_operational_length <= low and high <= geometry.max_operational_length)}
+
+
+def run_tailored(washout, inputs, method="both", table=None, geometry=None):
+    """Tailored OMCT at the frequencies the inputs resolve.
+
+    Parameters
+    ----------
+    washout : WashoutParameters
+    inputs : list of dict
+        From :func:`rotorcue.omct.tailored_inputs.estimate_inputs`; missing rows are skipped.
+    method : {"analytic", "time", "both"}
+
+    Returns
+    -------
+    list of dict
+        ``axis, method, omega_rad_s, gain, phase_deg, rate_limited, actuator_min_m,
+        actuator_max_m, in_stroke`` (and ``methods_disagree`` with both methods).
+    """
+    table = table or load_signal_table()
+    geometry = geometry or load_geometry()
+    rows = [r for r in inputs if r["missing_reason"] is None]
+    if not rows:
+        return []
+    omegas = np.array([r["omega_rad_s"] for r in rows])
+    responses = responses_at(washout, omegas)
+    g = washout.gravity
+    result = []
+    for k, (row, omega) in enumerate(zip(rows, omegas)):
+        drive = drive_of(row)
+        values, pose, limited = analytic_point(responses, washout, k, omega, drive,
+                                               [out for _, out in AXES.values()])
+        analytic = {axis: _frf_row(axis, "analytic", omega, values[out] / drive[inp], limited,
+                                   predicted_lengths(geometry, pose), geometry)
+                    for axis, (inp, out) in AXES.items()}
+        if method in ("analytic", "both"):
+            result += analytic.values()
+        if method == "analytic":
+            continue
+        time, discard = record(omega, table)
+        signals = {name: np.imag(value * np.exp(1j * omega * time)) for name, value in drive.items()}
+        signals["specific_force_z"] = signals["specific_force_z"] - g
+        outputs, stroke = simulate_motion(washout, geometry, time, signals,
+                                          stroke_check_interval=min(2 * math.pi / omega / 64, 0.05))
+        for axis, (inp, out) in AXES.items():
+            signal, factor = nonlinear_signal(out, outputs, omega, g)
+            bins = single_bin_dft(time, np.stack([signals[inp], signal]), omega, discard)
+            t_row = _frf_row(axis, "time", omega, factor * bins[1] / bins[0], outputs["rate_limited"],
+                             (stroke["actuator_min_m"], stroke["actuator_max_m"]), geometry)
+            t_row["phase_deg"] = float(_nearest_branch(t_row["phase_deg"], analytic[axis]["phase_deg"]))
+            if method == "both":
+                a_row = analytic[axis]
+                disagree = (abs(t_row["gain"] - a_row["gain"]) > GAIN_TOLERANCE * a_row["gain"]
+                            or abs(t_row["phase_deg"] - a_row["phase_deg"]) > PHASE_TOLERANCE_DEG)
+                a_row["methods_disagree"] = t_row["methods_disagree"] = bool(disagree)
+            result.append(t_row)
+    order = {"analytic": 0, "time": 1}
+    result.sort(key=lambda r: (list(AXES).index(r["axis"]), order[r["method"]], r["omega_rad_s"]))
+    _unwrap_per_axis(result)
+    return result
+
+
+def _unwrap_per_axis(rows):
+    """Analytic phases unwrapped over frequency per axis (the phase at the largest gain in
+    (-180, 180]); time-domain phases on the branch of their analytic partner."""
+    for axis in AXES:
+        analytic = [r for r in rows if r["axis"] == axis and r["method"] == "analytic"]
+        if analytic:
+            phases = np.degrees(np.unwrap(np.radians([r["phase_deg"] for r in analytic])))
+            anchor = phases[int(np.argmax([r["gain"] for r in analytic]))]
+            phases -= 360.0 * np.ceil((anchor - 180.0) / 360.0)
+            for r, p in zip(analytic, phases):
+                r["phase_deg"] = float(p)
+        partner = {r["omega_rad_s"]: r["phase_deg"] for r in analytic}
+        for r in rows:
+            if r["axis"] == axis and r["method"] == "time" and r["omega_rad_s"] in partner:
+                r["phase_deg"] = float(_nearest_branch(r["phase_deg"], partner[r["omega_rad_s"]]))
+
+
+def direct_frf(trace, simulator, table=None, window=None):
+    """Direct FRF (reference §5-1): simulator FFT over aircraft FFT per axis, at the bins
+    nearest the OMCT frequencies the record resolves; and the full-resolution curves.
+
+    Parameters
+    ----------
+    trace : dict
+        Aircraft signals (``t``, ``specific_force_x/z``, ``pitch_acceleration``).
+    simulator : dict
+        The same names for the simulator's response.
+
+    Returns
+    -------
+    rows : list of dict
+        ``axis, method ("direct"), omega_rad_s, gain, phase_deg``.
+    curves : dict
+        ``{axis: (omega, complex FRF)}``.
+    """
+    table = table or load_signal_table()
+    omega, aircraft = trace_fft(trace, window)
+    _, cued = trace_fft({"t": trace["t"], **simulator}, window)
+    duration = trace["t"][-1] - trace["t"][0] + (trace["t"][1] - trace["t"][0])
+    rows, curves = [], {}
+    for axis, (name, _) in AXES.items():
+        with np.errstate(divide="ignore", invalid="ignore"):
+            frf = cued[name] / aircraft[name]
+        curves[axis] = (omega[1:], frf[1:])
+        for w in table.frequencies:
+            if w * duration < 2 * 2 * math.pi:
+                continue
+            k = int(np.argmin(np.abs(omega - w)))
+            rows.append({"axis": axis, "method": "direct", "omega_rad_s": float(w), "gain": float(abs(frf[k])),
+                         "phase_deg": float(np.degrees(np.angle(frf[k])))})
+    return rows, curves
+
+
+def load_imu(path=None):
+    """Reference IMU noise figures (``models/imu_xsens_mti10.toml``)."""
+    source = default_path("imu_xsens_mti10.toml") if path is None else path
+    return table_values(load_toml(source), str(source))
+
+
+def imu_check(inputs, imu=None):
+    """Input amplitudes below ``noise_multiple`` times the IMU noise (reference eq. 5-2, Fig. 5-8).
+
+    sigma = N0 / sqrt(dt). The gyro measures rate, so a pitch acceleration A reads as a rate
+    A / omega: its limit is noise_multiple * sigma_q * omega.
+
+    Returns
+    -------
+    list of dict
+        ``omega_rad_s, axis, amplitude, limit, unit`` for each point below its limit.
+    """
+    imu = imu or load_imu()
+    dt, multiple = imu["output_interval"], imu["noise_multiple"]
+    sigma_rate = math.radians(imu["gyro_noise_density"]) / math.sqrt(dt)
+    sigma_acc = imu["accelerometer_noise_density"] * 1e-6 * imu["standard_gravity"] / math.sqrt(dt)
+    flagged = []
+    for row in inputs:
+        if row["missing_reason"] is not None:
+            continue
+        w = row["omega_rad_s"]
+        for axis, key, limit, unit in (("pitch", "pitch_acceleration_amp", multiple * sigma_rate * w, "rad/s^2"),
+                                       ("surge", "surge_amp", multiple * sigma_acc, "m/s^2"),
+                                       ("heave", "heave_amp", multiple * sigma_acc, "m/s^2")):
+            if row[key] < limit:
+                flagged.append({"omega_rad_s": w, "axis": axis, "amplitude": row[key], "limit": limit, "unit": unit})
+    return flagged
+
+
+def statistics(tables, keys, group):
+    """Mean and standard deviation over runs of numeric ``keys``, grouped by ``group`` fields.
+
+    Parameters
+    ----------
+    tables : list of list of dict
+        One list of rows per run (missing values are None and are left out).
+    keys : list of str
+    group : tuple of str
+        Fields identifying a row across runs (e.g. ``("omega_rad_s",)``).
+
+    Returns
+    -------
+    mean, std : list of dict
+        With ``count``, the number of runs contributing.
+    """
+    buckets = {}
+    for rows in tables:
+        for row in rows:
+            buckets.setdefault(tuple(row[g] for g in group), []).append(row)
+    mean, std = [], []
+    for ident, rows in buckets.items():
+        base = dict(zip(group, ident))
+        m, s = dict(base), dict(base)
+        for key in keys:
+            values = np.array([r[key] for r in rows if r.get(key) is not None], dtype=float)
+            m[key] = float(values.mean()) if values.size else None
+            s[key] = float(values.std(ddof=1)) if values.size > 1 else None
+        m["count"] = s["count"] = len(rows)
+        mean.append(m)
+        std.append(s)
+    return mean, std

@@ -120,11 +120,41 @@ def _sweep(args):
     from .omct.sweep import run_sweep
     from .plots import plot_sweep
     washout = load_washout(args.mca, parse_overrides(args.set))
-    rows = run_sweep(washout, args.param, args.values, dask=args.dask, workers=args.workers,
-                     **_omct_options(args))
+    options = _omct_options(args)
+    if args.tailored:
+        from .heli.analysis import build_model
+        from .mte.tasks import fly_task
+        from .omct.tailored_inputs import estimate_inputs
+        inputs, _ = estimate_inputs(fly_task(build_model(args.model), args.tailored, seed=args.seed), args.fit)
+        options = {"kind": "tailored", "inputs": inputs, "method": args.method}
+    rows = run_sweep(washout, args.param, args.values, dask=args.dask, workers=args.workers, **options)
     if args.plot:
         plot_sweep(rows, args.param, args.plot)
-    return json.dumps(rows, indent=1) if args.json else _omct_table(rows, extra=["value"])
+    if args.json:
+        return json.dumps(rows, indent=1)
+    if args.tailored:
+        from .tables import format_table
+        return format_table(rows, ["value", "axis", "method", "omega_rad_s", "gain", "phase_deg", "in_stroke"])
+    return _omct_table(rows, extra=["value"])
+
+
+def _tune(args):
+    from .cueing.parameters import load_washout, parse_overrides
+    from .heli.analysis import build_model
+    from .mte.tasks import fly_task
+    from .omct.tuning import tuning_view
+    from .plots import plot_tuning
+    from .traces import read_trace
+    trace = read_trace(args.trace) if args.trace else fly_task(build_model(args.model), args.mte, seed=args.seed)
+    view = tuning_view(load_washout(args.mca, parse_overrides(args.set)), args.param, args.values, args.test, trace)
+    if args.plot:
+        plot_tuning(view, args.plot)
+    summary = [{"value": v, "in_stroke": view["in_stroke"][v], "actuator_min_m": view["actuator_range"][v][0],
+                "actuator_max_m": view["actuator_range"][v][1]} for v in view["values"]]
+    if args.json:
+        return json.dumps({"test": view["test"], "param": view["param"], "settings": summary}, indent=1)
+    from .tables import format_table
+    return format_table(summary, ["value", "in_stroke", "actuator_min_m", "actuator_max_m"])
 
 
 def _criteria(args):
@@ -292,7 +322,28 @@ def build_parser():
     p.add_argument("--values", type=float, nargs="+", required=True)
     p.add_argument("--dask", metavar="ADDRESS", help="Dask scheduler address (default: local processes)")
     p.add_argument("--workers", type=int, help="local worker processes (default: CPU count)")
+    p.add_argument("--tailored", choices=("hover", "takeoff-abort"),
+                   help="sweep the tailored OMCT of this task instead (inputs from its spectra)")
+    p.add_argument("--seed", type=int, default=0, help="turbulence seed for --tailored")
+    p.add_argument("--fit", choices=("spline", "nearest"), default="spline", help="input fit for --tailored")
+    p.add_argument("--model", help="helicopter parameter file for --tailored")
     p.set_defaults(run=_sweep)
+
+    p = sub.add_parser("tune", help="tuning view: a test per setting, the task's dominant frequencies, "
+                                    "settings that leave the stroke dotted")
+    source = p.add_mutually_exclusive_group(required=True)
+    source.add_argument("--mte", choices=("hover", "takeoff-abort"))
+    source.add_argument("--trace", help="trace CSV")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--model")
+    p.add_argument("--param", required=True)
+    p.add_argument("--values", type=float, nargs="+", required=True)
+    p.add_argument("--test", type=int, default=6)
+    p.add_argument("--mca")
+    p.add_argument("--set", nargs="*", metavar="KEY=VALUE")
+    p.add_argument("--json", action="store_true")
+    p.add_argument("--plot", help="PNG figure")
+    p.set_defaults(run=_tune)
 
     p = sub.add_parser("criteria", help="Sinacori-Schroeder placement of the direct tests at 1 rad/s")
     p.add_argument("--mca")

@@ -112,7 +112,7 @@ def _mark_omct_frequencies(axes, frequencies):
 
 
 def _bode_axes(count, title_prefix=""):
-    fig, axes = plt.subplots(2, count, figsize=(4.2 * count, 6), sharex=True, squeeze=False)
+    fig, axes = plt.subplots(2, count, figsize=(max(6.0, 4.2 * count), 6), sharex=True, squeeze=False)
     for j in range(count):
         axes[0, j].set_xscale("log")
         axes[0, j].set_yscale("log")
@@ -162,8 +162,10 @@ def plot_omct(rows, curves, path, frequencies=OMCT_FREQUENCIES):
 
 
 def plot_sweep(rows, param, path, frequencies=OMCT_FREQUENCIES):
-    """One curve per swept value and test; segments touching a point out of stroke are dotted."""
-    tests = sorted({r["test"] for r in rows})
+    """One curve per swept value and test (or tailored axis); segments touching a point out of
+    stroke are dotted."""
+    key = "test" if "test" in rows[0] else "axis"
+    tests = sorted({r[key] for r in rows}, key=str)
     values = sorted({r["value"] for r in rows})
     fig, axes = _bode_axes(len(tests))
     cmap = plt.get_cmap("viridis")
@@ -171,7 +173,7 @@ def plot_sweep(rows, param, path, frequencies=OMCT_FREQUENCIES):
         for i, value in enumerate(values):
             colour = cmap(i / max(len(values) - 1, 1))
             for method, marker in (("analytic", None), ("time", "o")):
-                pts = [r for r in rows if r["test"] == test and r["value"] == value and r["method"] == method]
+                pts = [r for r in rows if r[key] == test and r["value"] == value and r["method"] == method]
                 if not pts:
                     continue
                 w = np.array([r["omega_rad_s"] for r in pts])
@@ -187,7 +189,7 @@ def plot_sweep(rows, param, path, frequencies=OMCT_FREQUENCIES):
                     axes[0, j].plot(w[k:k + 2], gain[k:k + 2], style, color=colour,
                                     label=f"{param} = {value:g}" if k == 0 else None)
                     axes[1, j].plot(w[k:k + 2], phase[k:k + 2], style, color=colour)
-        axes[0, j].set_title(f"test {test} (dotted: out of stroke)")
+        axes[0, j].set_title(f"{key} {test} (dotted: out of stroke)")
         axes[0, j].set_ylabel("gain")
         axes[1, j].set_ylabel("phase [deg]")
         axes[0, j].legend(fontsize=7)
@@ -332,5 +334,30 @@ def plot_tailored_inputs(result, imu_limits, path, frequencies=OMCT_FREQUENCIES)
         axes[0, j].legend(fontsize=7)
         for ax in axes[:, j]:
             ax.grid(True, which="both", alpha=0.3)
+    _mark_omct_frequencies(axes.ravel(), frequencies)
+    return _save(fig, path)
+
+
+def plot_tuning(view, path, frequencies=OMCT_FREQUENCIES):
+    """Tuning view (reference Fig. 4-7, App. G): gain and phase per setting, dotted where the
+    task leaves the stroke, the task's normalised spectrum (eq. 4-10) on a second axis."""
+    fig, axes = _bode_axes(1)
+    gain_ax, phase_ax = axes[0, 0], axes[1, 0]
+    cmap = plt.get_cmap("viridis")
+    for i, value in enumerate(view["values"]):
+        omega, response = view["curves"][value]
+        style = "-" if view["in_stroke"][value] else ":"
+        colour = cmap(i / max(len(view["values"]) - 1, 1))
+        suffix = "" if view["in_stroke"][value] else " (out of stroke)"
+        gain_ax.plot(omega, np.abs(response), style, color=colour, label=f"{view['param']} = {value:g}{suffix}")
+        phase_ax.plot(omega, np.degrees(np.unwrap(np.angle(response))), style, color=colour)
+    twin = gain_ax.twinx()
+    spec_omega, spec = view["spectrum"]
+    twin.plot(spec_omega, spec, color="0.5", lw=0.7)
+    twin.set_ylabel("task amplitude, normalised x K (eq. 4-10)")
+    gain_ax.set_title(f"test {view['test']}: tuning {view['param']}")
+    gain_ax.set_ylabel("gain")
+    phase_ax.set_ylabel("phase [deg]")
+    gain_ax.legend(fontsize=7)
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return _save(fig, path)

@@ -11,14 +11,20 @@ from ..cueing.parameters import from_table, valid_keys
 from ..errors import RotorcueError, out_of_range
 from ..progress import ProgressBar
 from .run import run_omct
+from .tailored import run_tailored
 
 AMPLITUDE = "amplitude"  # sweeps the input amplitude scale instead of an MCA setting
 
 
 def _job(payload):
-    """Worker: one OMCT for one value (top-level so it pickles)."""
+    """Worker: one OMCT (or tailored OMCT) for one value (top-level so it pickles)."""
     washout = from_table(payload["table"])
-    rows = run_omct(washout, **payload["options"])
+    options = dict(payload["options"])
+    if options.pop("kind", "omct") == "tailored":
+        options.pop("amplitude_scale", None)
+        rows = run_tailored(washout, **options)
+    else:
+        rows = run_omct(washout, **options)
     for row in rows:
         row["value"] = payload["value"]
     return payload["index"], rows
@@ -33,6 +39,8 @@ def sweep_payloads(washout, param, values, options):
         if not (isinstance(value, (int, float)) and math.isfinite(value)):
             raise out_of_range(param, value, "a finite number")
         opts = dict(options)
+        if param == AMPLITUDE and opts.get("kind") == "tailored":
+            raise RotorcueError("a tailored OMCT takes its amplitudes from the trace; sweep an MCA setting")
         if param == AMPLITUDE:
             opts["amplitude_scale"] = float(value) * opts.get("amplitude_scale", 1.0)
             table = washout.as_table()
@@ -58,7 +66,8 @@ def run_sweep(washout, param, values, dask=None, workers=None, progress=None, **
     progress : bool or None
         Progress bar on stderr (None: only on a terminal).
     **options
-        Passed to :func:`rotorcue.omct.run.run_omct` (tests, method, ...).
+        Passed to :func:`rotorcue.omct.run.run_omct` (tests, method, ...), or with
+        ``kind="tailored"`` and ``inputs=...`` to :func:`rotorcue.omct.tailored.run_tailored`.
 
     Returns
     -------

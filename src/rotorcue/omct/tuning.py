@@ -1,0 +1,57 @@
+"""Tuning view (reference §4-3-1, App. G): a test's frequency response for several settings,
+the task's dominant frequencies over it, and which settings keep the task inside the stroke.
+
+Dominant frequencies: the trace's amplitude spectrum of the test's input signal, normalised
+and scaled by the channel gain (reference eq. 4-10): |X|_adj = K (|X| - min) / (max - min),
+over the OMCT band. A setting is drawn dotted when the *task's* trace through the MCA with
+that setting leaves the operational stroke.
+"""
+import numpy as np
+
+from ..cueing.hexapod import load_geometry
+from ..cueing.motion import simulate_motion
+from ..mte.spectra import amplitude_phase
+from .curves import omct_curves
+from .definitions import load_signal_table
+from .sweep import sweep_payloads
+
+_SPECTRUM_SIGNAL = {"pitch": ("pitch_acceleration", "pitch"), "surge": ("specific_force_x", "surge"),
+                    "heave": ("specific_force_z", "heave")}
+
+
+def dominant_frequencies(trace, axis, gain, low, high):
+    """Eq. 4-10 normalised amplitude spectrum of the axis' input signal on [low, high] rad/s."""
+    signal, _ = _SPECTRUM_SIGNAL[axis]
+    omega, amplitude, _ = amplitude_phase(trace["t"], trace[signal])
+    band = (omega >= low) & (omega <= high)
+    values = amplitude[band]
+    span = values.max() - values.min()
+    return omega[band], gain * (values - values.min()) / (span if span > 0 else 1.0)
+
+
+def tuning_view(washout, param, values, test_number, trace, table=None):
+    """Curves, stroke verdicts and dominant frequencies for one test and one setting sweep.
+
+    Returns
+    -------
+    dict
+        ``test, param, values, curves ({value: (omega, complex)}), in_stroke ({value: bool}),
+        actuator_range ({value: (min, max)}), spectrum ((omega, adjusted amplitude))``.
+    """
+    from .sweep import from_table
+    table = table or load_signal_table()
+    test = table.tests[test_number]
+    inputs = {name: trace[name] for name in ("specific_force_x", "specific_force_z", "pitch_acceleration")}
+    geometry = load_geometry()
+    curves, in_stroke, ranges = {}, {}, {}
+    for payload in sweep_payloads(washout, param, values, {}):
+        setting = from_table(payload["table"])
+        curves[payload["value"]] = omct_curves(setting, table, [test_number])[test_number]
+        _, stroke = simulate_motion(setting, geometry, trace["t"], inputs, stroke_check_interval=0.05)
+        in_stroke[payload["value"]] = stroke["in_stroke"]
+        ranges[payload["value"]] = (stroke["actuator_min_m"], stroke["actuator_max_m"])
+    axis = {"pitch": "pitch", "surge": "surge", "heave": "heave"}.get(test.input, "surge")
+    spectrum = dominant_frequencies(trace, axis, washout.axes[axis]["gain"], table.frequencies[0],
+                                    table.frequencies[-1])
+    return {"test": test_number, "param": param, "values": list(curves), "curves": curves,
+            "in_stroke": in_stroke, "actuator_range": ranges, "spectrum": spectrum}

@@ -269,6 +269,12 @@ def _tailored(args):
     return "\n\n".join(parts)
 
 
+def _report(args):
+    from .reports import build_reports
+    written = build_reports(args.names, args.out, quick=args.quick)
+    return "\n".join(f"wrote {path}" for path in written)
+
+
 def build_parser():
     """The ``rotorcue`` argument parser."""
     parser = argparse.ArgumentParser(prog="rotorcue", description=__doc__)
@@ -398,6 +404,12 @@ def build_parser():
     p.add_argument("--json", action="store_true")
     p.add_argument("--plot", help="PNG: tailored vs original OMCT per axis")
     p.set_defaults(run=_tailored)
+
+    p = sub.add_parser("report", help="regenerate the analyses of the reference as markdown/HTML reports")
+    p.add_argument("names", nargs="*", default=["all"], help="report names or 'all'")
+    p.add_argument("--out", default="reports", help="output folder (default: reports/)")
+    p.add_argument("--quick", action="store_true", help="fewer points: a smoke run")
+    p.set_defaults(run=_report)
 
     mca = sub.add_parser("mca", help="the classical washout motion cueing algorithm").add_subparsers(
         dest="mca_command", required=True)

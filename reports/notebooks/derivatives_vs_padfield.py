@@ -1,0 +1,36 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+# ---
+
+# %% [markdown]
+# # Where do our derivatives and Padfield's part, and why?
+#
+# rotorcue's Lynx is a 3-DOF model: quasi-steady flapping, a spring-less hinge, the hub right
+# above the c.g., no H-force, no tail plane. Padfield's Helisim has all of those. The heave
+# derivatives come from the inflow and should agree; the pitch damping and cyclic power come
+# mostly from the hub moment and should not - until the hub stiffness is switched on.
+
+# %%
+from rotorcue.heli.analysis import build_model, derivative_report
+
+for hub in (False, True):
+    report = derivative_report(build_model(hub_stiffness=hub), 0.0, compare_padfield=True)
+    ours, theirs = {**report["stability"], **report["control"]}, {**report["padfield"]["stability"],
+                                                                   **report["padfield"]["control"]}
+    print(f"hub stiffness {'on ' if hub else 'off'}:",
+          ", ".join(f"{k} {ours[k]:.3g} (Padfield {theirs[k]:.3g})" for k in ("Zw", "Z_theta0", "Mq", "M_theta1c")))
+
+# %% [markdown]
+# The cyclic sign matters: Padfield's theta1s is aft-positive, ours forward-positive, and
+# Padfield's theta1c is *lateral*. The reference's Table 3-3 compared X_theta1c with the lateral
+# derivative (2) and found a large gap; against -X_theta1s the two agree within 6 %:
+
+# %%
+report = derivative_report(build_model(), 0.0, compare_padfield=True)
+print(report["control"]["X_theta1c"], report["padfield"]["control"]["X_theta1c"])
+for note in report["notes"]:
+    print("-", note)

@@ -1,0 +1,102 @@
+"""Report building: markdown with figures, the tables behind them, and an HTML rendering.
+
+Every number a caption quotes goes through :meth:`ReportBuilder.fact`, which records it in
+``facts.json`` beside the report, so captions can be checked against the library.
+"""
+import csv
+import html
+import json
+import re
+from pathlib import Path
+
+
+class ReportBuilder:
+    """Collects one report's text, figures, tables and facts, then writes them.
+
+    Parameters
+    ----------
+    name : str
+        Folder name under the output directory.
+    title : str
+    out_dir : pathlib.Path
+    """
+
+    def __init__(self, name, title, out_dir):
+        self.name, self.title = name, title
+        self.folder = Path(out_dir) / name
+        self.folder.mkdir(parents=True, exist_ok=True)
+        self.blocks, self.facts, self.figures = [f"# {title}\n"], {}, []
+
+    def fact(self, key, value, fmt="{:.4g}"):
+        """Record a number quoted in the text and return it formatted."""
+        self.facts[key] = {"value": value if isinstance(value, (str, bool)) or value is None else float(value),
+                           "text": fmt.format(value)}
+        return self.facts[key]["text"]
+
+    def text(self, markdown):
+        """Append a markdown paragraph or heading."""
+        self.blocks.append(markdown.strip() + "\n")
+
+    def figure(self, filename, draw, caption):
+        """Draw a PNG with ``draw(path)`` and append it with its caption."""
+        draw(self.folder / filename)
+        self.figures.append(filename)
+        self.blocks.append(f"![{filename}]({filename})\n\n*{caption.strip()}*\n")
+
+    def table(self, filename, rows, columns, caption=None, fmt="{:.4g}"):
+        """Write ``rows`` as CSV and append them as a markdown table."""
+        with open(self.folder / filename, "w", newline="") as handle:
+            writer = csv.DictWriter(handle, fieldnames=columns, extrasaction="ignore")
+            writer.writeheader()
+            writer.writerows(rows)
+        cell = lambda v: fmt.format(v) if isinstance(v, float) else ("" if v is None else str(v))  # noqa: E731
+        lines = ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
+        lines += ["| " + " | ".join(cell(r.get(c)) for c in columns) + " |" for r in rows]
+        if caption:
+            self.blocks.append(f"*{caption.strip()}* (data: [{filename}]({filename}))\n")
+        self.blocks.append("\n".join(lines) + "\n")
+
+    def write(self):
+        """Write ``index.md``, ``index.html`` and ``facts.json``; return the markdown path."""
+        markdown = "\n".join(self.blocks)
+        (self.folder / "index.md").write_text(markdown)
+        (self.folder / "index.html").write_text(markdown_to_html(markdown, self.title))
+        (self.folder / "facts.json").write_text(json.dumps(self.facts, indent=1))
+        return self.folder / "index.md"
+
+
+def _inline(text):
+    text = html.escape(text)
+    text = re.sub(r"!\[([^\]]*)\]\(([^)]+)\)", r'<img alt="\1" src="\2">', text)
+    text = re.sub(r"\[([^\]]+)\]\(([^)]+)\)", r'<a href="\2">\1</a>', text)
+    text = re.sub(r"\*\*([^*]+)\*\*", r"<b>\1</b>", text)
+    text = re.sub(r"\*([^*]+)\*", r"<i>\1</i>", text)
+    return re.sub(r"`([^`]+)`", r"<code>\1</code>", text)
+
+
+def markdown_to_html(markdown, title):
+    """Render the small markdown subset the reports use (headings, paragraphs, lists, tables, images)."""
+    out = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>",
+           "<style>body{font-family:sans-serif;max-width:70em;margin:auto}img{max-width:100%}"
+           "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px}</style></head><body>"]
+    for block in markdown.split("\n\n"):
+        lines = [line for line in block.strip().splitlines() if line.strip()]
+        if not lines:
+            continue
+        if lines[0].startswith("#"):
+            level = len(lines[0]) - len(lines[0].lstrip("#"))
+            out.append(f"<h{level}>{_inline(lines[0][level:].strip())}</h{level}>")
+            lines = lines[1:]
+            if not lines:
+                continue
+        if lines[0].startswith("|"):
+            rows = [[c.strip() for c in line.strip("|").split("|")] for line in lines if not line.startswith("|---")]
+            out.append("<table>" + "".join("<tr>" + "".join(f"<{'th' if i == 0 else 'td'}>{_inline(c)}"
+                                                              f"</{'th' if i == 0 else 'td'}>" for c in row) + "</tr>"
+                                           for i, row in enumerate(rows)) + "</table>")
+        elif lines[0].startswith("- "):
+            out.append("<ul>" + "".join(f"<li>{_inline(line[2:])}</li>" for line in lines) + "</ul>")
+        else:
+            out.append(f"<p>{_inline(' '.join(lines))}</p>")
+    out.append("</body></html>")
+    return "\n".join(out)

@@ -1,0 +1,76 @@
+"""Report ``tailored-omct``: inputs, tailored vs original, sensitivity, IMU check, many runs (reference ch. 5)."""
+import math
+
+import numpy as np
+
+from .. import plots
+from ..cueing.parameters import load_washout
+from ..heli.analysis import build_model
+from ..mte.tasks import fly_task
+from ..omct.sweep import run_sweep
+from ..omct.tailored import load_imu
+from ..omct.tailored_analysis import tailored_omct
+from ..omct.tailored_inputs import estimate_inputs
+
+
+def _imu_limits():
+    imu = load_imu()
+    dt, k = imu["output_interval"], imu["noise_multiple"]
+    rate = math.radians(imu["gyro_noise_density"]) / math.sqrt(dt)
+    acc = imu["accelerometer_noise_density"] * 1e-6 * imu["standard_gravity"] / math.sqrt(dt)
+    return {"pitch": lambda w: k * rate * w, "surge": lambda w: np.full_like(w, k * acc),
+            "heave": lambda w: np.full_like(w, k * acc)}
+
+
+def build(report, quick=False, progress=None):
+    """Tailored OMCT for both tasks, the hover over several seeds."""
+    model, washout = build_model(), load_washout("paper")
+    seeds = (1, 2) if quick else tuple(range(1, 11))
+    report.text("The tailored OMCT drives pitch, surge and heave together with the amplitudes and relative "
+                "phases of the helicopter's own spectra (least-squares quadratic spline, reference §5-2), "
+                "with the paper's washout (Table 2).")
+    traces = {"takeoff-abort": [fly_task(model, "takeoff-abort")],
+              "hover": [fly_task(model, "hover", seed=s) for s in seeds]}
+    results = {task: tailored_omct(washout, tr, method="analytic" if quick else "both") for task, tr in traces.items()}
+    if progress:
+        progress()
+    hover = results["hover"]
+    first = [r for r in hover["inputs"] if r.get("run", 0) == 0 and r["missing_reason"] is None]
+    peak = max(r["surge_amp"] for r in first)
+    high = [r for r in first if r["omega_rad_s"] >= 1.0]
+    phase_gap = float(np.mean([abs((r["surge_phase_deg"] - 180 + 180) % 360 - 180) for r in high]))
+    for task, result in results.items():
+        report.figure(f"inputs_{task}.png", lambda p, r=result: plots.plot_tailored_inputs(r, _imu_limits(), p),
+                      f"Reference Fig. 11, 5-4, 5-5, 5-8: tailored inputs from the {task} with twice the Xsens "
+                      f"MTi-10 noise; {len([f for f in result['imu'] if f.get('run', 0) == 0])} point(s) of the "
+                      "first run fall below it.")
+        report.figure(f"tailored_{task}.png", lambda p, r=result: plots.plot_tailored(r, p),
+                      f"Reference Fig. 12: tailored ({task}) against the original tests 1, 6 and 10.")
+        report.table(f"inputs_{task}.csv", result["inputs"],
+                     ["omega_rad_s", "pitch_acceleration_amp", "surge_amp", "surge_phase_deg", "heave_amp",
+                      "heave_phase_deg", "missing_reason"] + (["run"] if len(traces[task]) > 1 else []))
+        for note in result["notes"][:3]:
+            report.text(f"- {note}")
+    report.text(f"The hover's largest tailored surge amplitude is {report.fact('hover_peak_surge_amp', peak, '{:.3f}')} "
+                "m/s^2, far below the OMCT's 1 m/s^2 (the reference: about 50 times smaller); above 1 rad/s "
+                f"surge sits on average {report.fact('hover_surge_phase_gap_deg', phase_gap, '{:.1f}')} deg from "
+                "anti-phase with pitch, the reference's 180 deg finding (a nose-up pitch acceleration comes with "
+                "a backward thrust tilt).")
+    if "mean" in hover:
+        mean = [r for r in hover["mean"]["frf"] if r["method"] == "analytic"]
+        std = {(r["axis"], r["omega_rad_s"]): r for r in hover["std"]["frf"] if r["method"] == "analytic"}
+        rows = [{**m, "gain_std": std[(m["axis"], m["omega_rad_s"])]["gain"],
+                 "phase_std": std[(m["axis"], m["omega_rad_s"])]["phase_deg"]} for m in mean]
+        report.table("hover_statistics.csv", rows, ["axis", "omega_rad_s", "count", "gain", "gain_std",
+                                                    "phase_deg", "phase_std"],
+                     f"Reference App. L, M: mean and standard deviation over {len(seeds)} turbulence seeds.")
+    inputs, _ = estimate_inputs(traces["hover"][0], "spline")
+    for param, values, figure in (("surge.omega_lp", (0.5, 1.0, 2.0, 3.0), "Fig. 13 / 5-10b"),
+                                  ("pitch.omega_n", (0.5, 0.8, 1.2, 1.5), "Fig. 14 / App. I")):
+        values = values[::2] if quick else values
+        rows = run_sweep(washout, param, values, kind="tailored", inputs=inputs, method="analytic",
+                         progress=False, workers=1)
+        report.figure(f"sensitivity_{param.replace('.', '_')}.png", lambda p, r=rows, q=param: plots.plot_sweep(r, q, p),
+                      f"Reference {figure}: tailored (hover) OMCT for {param} = {', '.join(f'{v:g}' for v in values)}.")
+        if progress:
+            progress()

@@ -1,0 +1,76 @@
+"""Every report builds under --quick, its figures exist, its quoted numbers are the library's."""
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from rotorcue.cli import main
+from rotorcue.cueing.parameters import load_washout
+from rotorcue.heli.linearise import derivative_table
+from rotorcue.heli.trim import numeric_trim
+from rotorcue.mte.tasks import fly_task
+from rotorcue.omct.run import run_omct
+from rotorcue.reports import REPORTS
+
+NOTEBOOKS = sorted((Path(__file__).parents[1] / "reports" / "notebooks").glob("*.py"))
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    out = tmp_path_factory.mktemp("reports")
+    assert main(["report", "all", "--quick", "--out", str(out)]) == 0
+    return out
+
+
+def test_every_report_and_figure_exists(built):
+    index = (built / "index.md").read_text()
+    for name in REPORTS:
+        assert f"({name}/index.md)" in index
+        page = (built / name / "index.md").read_text()
+        assert (built / name / "index.html").read_text().startswith("<!DOCTYPE html>")
+        figures = re.findall(r"!\[[^\]]*\]\(([^)]+\.png)\)", page)
+        assert figures, name
+        for figure in figures:
+            data = (built / name / figure).read_bytes()
+            assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 1000, (name, figure)
+
+
+def test_every_fact_is_quoted_in_its_page(built):
+    for name in REPORTS:
+        page = (built / name / "index.md").read_text()
+        for key, fact in json.loads((built / name / "facts.json").read_text()).items():
+            assert fact["text"] in page, (name, key)
+
+
+def _fact(built, report, key):
+    return json.loads((built / report / "facts.json").read_text())[key]["value"]
+
+
+def test_quoted_numbers_are_the_library_results(built, lynx, lynx_hub):
+    """Recompute a fact from each numeric report directly with the library."""
+    stability, control = derivative_table(lynx, numeric_trim(lynx, 0.0))
+    assert _fact(built, "heli-trim-derivatives", "Zw_hover") == pytest.approx(stability["Zw"], rel=1e-12)
+    assert _fact(built, "heli-trim-derivatives", "Mtheta1c_hover") == pytest.approx(control["M_theta1c"], rel=1e-12)
+    hub_stability, _ = derivative_table(lynx_hub, numeric_trim(lynx_hub, 0.0))
+    assert _fact(built, "heli-trim-derivatives", "Mq_hub") == pytest.approx(hub_stability["Mq"], rel=1e-12)
+    rows = run_omct(load_washout("paper"), tests=[6], method="analytic", amplitude_scale=2.0)
+    at_one = next(r for r in rows if r["omega_rad_s"] == 1.0)
+    assert _fact(built, "omct-sensitivity", "test6_2ms2") == pytest.approx(at_one["gain"], rel=1e-12)
+    trace = fly_task(lynx, "takeoff-abort")
+    assert _fact(built, "mte", "takeoff_peak_speed_m_s") == pytest.approx(np.max(trace["ground_speed"]), rel=1e-12)
+
+
+def test_unknown_report_exits_2(tmp_path, capsys):
+    assert main(["report", "nonsense", "--out", str(tmp_path)]) == 2
+    assert "report = 'nonsense'" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.stem)
+def test_notebooks_run_as_scripts(notebook):
+    proc = subprocess.run([sys.executable, str(notebook)], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip()

@@ -16,6 +16,9 @@ def build(report, quick=False, progress=None):
     for task, seed in (("takeoff-abort", 0), ("hover", 1)):
         summary, trace = run_mte(model, task, seed=seed)
         write_trace(report.folder / f"{task}.csv", trace)
+        # The aircraft-side columns alone: the input format of `rotorcue mca simulate`.
+        write_trace(report.folder / f"{task}_aircraft.csv",
+                    {k: trace[k] for k in ("t", "specific_force_x", "specific_force_z", "pitch_acceleration")})
         score = summary["ads33"]
         key = task.replace("-", "_")
         figure = "Fig. 3-14 ... 3-16" if task == "takeoff-abort" else "Fig. 3-19 ... 3-21"

@@ -80,6 +80,16 @@ def test_batch_equals_single_runs(paper):
     assert together["rate_limited"].tolist() == [True, False]
 
 
+def test_parameter_sets_change_only_their_channel(paper):
+    """Two surge break frequencies: surge output differs, the pitch-only response does not."""
+    from rotorcue.cueing.engine import run_parameter_sets
+    t = np.arange(0, 20, 0.01)
+    inputs = {"specific_force_x": 0.5 * np.sin(0.7 * t), "pitch_acceleration": 0.05 * np.sin(2 * t)}
+    low, high = run_parameter_sets([paper.with_overrides({"surge.omega_n": w}) for w in (0.5, 2.0)], 0.01, inputs)
+    assert np.max(np.abs(low["simulator_x"] - high["simulator_x"])) > 0.05
+    np.testing.assert_array_equal(low["tilt_pitch"], high["tilt_pitch"])
+
+
 def test_rate_limiter_by_hand():
     """Step of 1 with 0.25 per sample: 0.25, 0.5, 0.75, 1, then follows; a reversal ramps back."""
     y, active = rate_limit(np.array([0, 1, 1, 1, 1, 1, 0.9, -1, -1]), 0.25, initial=0.0)

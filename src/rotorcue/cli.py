@@ -243,7 +243,11 @@ def _tailored_traces(args):
     from .mte.tasks import fly_task
     from .traces import read_trace
     if args.trace:
-        return [read_trace(path) for path in args.trace]
+        from pathlib import Path
+        paths = []
+        for path in map(Path, args.trace):  # a folder stands for its CSV files, in name order
+            paths += sorted(path.glob("*.csv")) if path.is_dir() else [path]
+        return [read_trace(path) for path in paths]
     model = build_model(args.model)
     return [fly_task(model, args.mte, seed=seed) for seed in args.seed]
 
@@ -392,7 +396,7 @@ def build_parser():
     p = sub.add_parser("tailored", help="tailored OMCT from helicopter spectra (MTE runs or recorded traces)")
     source = p.add_mutually_exclusive_group(required=True)
     source.add_argument("--mte", choices=("hover", "takeoff-abort"), help="fly this task (one run per --seed)")
-    source.add_argument("--trace", nargs="+", help="trace CSV file(s)")
+    source.add_argument("--trace", nargs="+", help="trace CSV file(s) or folder(s) of them")
     p.add_argument("--seed", type=int, nargs="+", default=[0], help="turbulence seed(s) for --mte")
     p.add_argument("--model", help="helicopter parameter file (default: packaged Lynx)")
     p.add_argument("--fit", choices=("spline", "nearest", "direct"), default="spline")

@@ -111,7 +111,14 @@ def _mark_omct_frequencies(axes, frequencies):
             ax.axvline(w, color="0.85", lw=0.6, zorder=0)
 
 
-def _bode_axes(count, title_prefix=""):
+def _label_bode(axes, j, title, gain_unit="-"):
+    axes[0, j].set_title(title)
+    axes[0, j].set_ylabel(f"gain [{gain_unit}]")
+    axes[1, j].set_ylabel("phase [deg]")
+    axes[0, j].legend(fontsize=7)
+
+
+def _bode_axes(count):
     fig, axes = plt.subplots(2, count, figsize=(max(6.0, 4.2 * count), 6), sharex=True, squeeze=False)
     for j in range(count):
         axes[0, j].set_xscale("log")
@@ -152,11 +159,7 @@ def plot_omct(rows, curves, path, frequencies=OMCT_FREQUENCIES):
                 w = [r["omega_rad_s"] for r in points]
                 axes[0, j].plot(w, [r["gain"] for r in points], style, mfc="none", label=method)
                 axes[1, j].plot(w, [r["phase_deg"] for r in points], style, mfc="none")
-        unit = next(r["gain_unit"] for r in rows if r["test"] == test)
-        axes[0, j].set_title(f"test {test}")
-        axes[0, j].set_ylabel(f"gain [{unit}]")
-        axes[1, j].set_ylabel("phase [deg]")
-        axes[0, j].legend(fontsize=8)
+        _label_bode(axes, j, f"test {test}", next(r["gain_unit"] for r in rows if r["test"] == test))
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return _save(fig, path)
 
@@ -189,10 +192,7 @@ def plot_sweep(rows, param, path, frequencies=OMCT_FREQUENCIES):
                     axes[0, j].plot(w[k:k + 2], gain[k:k + 2], style, color=colour,
                                     label=f"{param} = {value:g}" if k == 0 else None)
                     axes[1, j].plot(w[k:k + 2], phase[k:k + 2], style, color=colour)
-        axes[0, j].set_title(f"{key} {test} (dotted: out of stroke)")
-        axes[0, j].set_ylabel("gain")
-        axes[1, j].set_ylabel("phase [deg]")
-        axes[0, j].legend(fontsize=7)
+        _label_bode(axes, j, f"{key} {test} (dotted: out of stroke)")
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return _save(fig, path)
 
@@ -303,10 +303,7 @@ def plot_tailored(result, path, frequencies=OMCT_FREQUENCIES):
                 colour = {"analytic": "C0", "time": "C3", "direct": "C2"}[method]
                 axes[0, j].plot(w, [r["gain"] for r in pts], style, color=colour, mfc="none", label=label)
                 axes[1, j].plot(w, [r["phase_deg"] for r in pts], style, color=colour, mfc="none")
-        axes[0, j].set_title(f"{axis} (tailored) vs test {test}")
-        axes[0, j].set_ylabel("gain [-]")
-        axes[1, j].set_ylabel("phase [deg]")
-        axes[0, j].legend(fontsize=7)
+        _label_bode(axes, j, f"{axis} (tailored) vs test {test}")
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return _save(fig, path)
 

@@ -151,6 +151,11 @@ class WashoutEngine:
         return out
 
 
+def run_parameter_sets(parameter_sets, dt, inputs, rate_limiter=True):
+    """The same (batch of) inputs through several washout settings: one output dict per set."""
+    return [WashoutEngine(params, dt, rate_limiter).run(inputs) for params in parameter_sets]
+
+
 def _second_derivative(signal, dt):
     """Central second difference along the last axis (one-sided at the ends)."""
     if signal.shape[-1] < 3:

@@ -78,32 +78,28 @@ def _check(key, value, rule):
         raise out_of_range(key, value, rule)
 
 
+def _section(name, entries, allowed):
+    """Validate one section: no unknown keys, none missing, each value in range."""
+    entries = dict(entries)
+    for key in entries:
+        if key not in allowed:
+            raise RotorcueError(f"unknown washout parameter '{name}.{key}'; valid: {sorted(allowed)}")
+    for key, rule in allowed.items():
+        if key not in entries:
+            raise RotorcueError(f"washout parameter '{name}.{key}' is missing")
+        _check(f"{name}.{key}", entries[key], rule)
+    return {k: float(v) for k, v in entries.items()}
+
+
 def from_table(table):
     """Validate a nested settings table (file units) into :class:`WashoutParameters`."""
     unknown_sections = set(table) - set(AXES) - {"tilt"}
     if unknown_sections:
         raise RotorcueError(f"unknown washout section(s) {sorted(unknown_sections)}; valid: {list(AXES) + ['tilt']}")
-    axes = {}
-    for axis in AXES:
-        entries = dict(table.get(axis, {}))
-        allowed = dict(_AXIS_KEYS, **(_TILT_KEYS if axis in TILT_AXES else {}))
-        for key in entries:
-            if key not in allowed:
-                raise RotorcueError(f"unknown washout parameter '{axis}.{key}'; valid: {sorted(allowed)}")
-        for key, rule in allowed.items():
-            if key not in entries:
-                raise RotorcueError(f"washout parameter '{axis}.{key}' is missing")
-            _check(f"{axis}.{key}", entries[key], rule)
-        axes[axis] = {k: float(v) for k, v in entries.items()}
-    tilt = dict(table.get("tilt", {}))
-    for key in tilt:
-        if key not in _GLOBAL_KEYS:
-            raise RotorcueError(f"unknown washout parameter 'tilt.{key}'; valid: {sorted(_GLOBAL_KEYS)}")
-    for key, rule in _GLOBAL_KEYS.items():
-        if key not in tilt:
-            raise RotorcueError(f"washout parameter 'tilt.{key}' is missing")
-        _check(f"tilt.{key}", tilt[key], rule)
-    return WashoutParameters(axes=axes, rate_limit=math.radians(tilt["rate_limit"]), gravity=float(tilt["gravity"]))
+    axes = {axis: _section(axis, table.get(axis, {}), dict(_AXIS_KEYS, **(_TILT_KEYS if axis in TILT_AXES else {})))
+            for axis in AXES}
+    tilt = _section("tilt", table.get("tilt", {}), _GLOBAL_KEYS)
+    return WashoutParameters(axes=axes, rate_limit=math.radians(tilt["rate_limit"]), gravity=tilt["gravity"])
 
 
 def load_washout(path=None, overrides=None):

@@ -90,6 +90,28 @@ def test_parameter_sets_change_only_their_channel(paper):
     np.testing.assert_array_equal(low["tilt_pitch"], high["tilt_pitch"])
 
 
+def test_pilot_offset_by_hand(paper):
+    """Pilot 1 m above the centroid, r = (0, 0, -1): a nose-up pitch acceleration alpha moves the
+    head aft, alpha x r = (-alpha, 0, 0); the pitch rate adds the centripetal
+    omega x (omega x r) = (0, 0, q^2), towards the axis (down)."""
+    dt = 0.005
+    t = np.arange(0, 30, dt)
+    omega, amplitude = 1.5, np.radians(5.0)
+    inputs = {"pitch_acceleration": amplitude * np.sin(omega * t)}
+    centre = WashoutEngine(paper, dt).run(inputs)
+    eye = WashoutEngine(paper, dt, pilot_offset=(0.0, 0.0, -1.0)).run(inputs)
+    # Steady state from the analytic pitch response: theta = Im(H A e^{jwt}), q = theta', alpha = -w^2 theta.
+    h = linear_frequency_response(paper, "simulator_pitch", "pitch_acceleration", [omega])[0]
+    phasor = h * amplitude * np.exp(1j * omega * t)
+    q, alpha = np.imag(1j * omega * phasor), np.imag(-(omega**2) * phasor)
+    steady = (t > 15) & (t < 29.9)
+    scale = np.max(np.abs(alpha))
+    np.testing.assert_allclose((eye["simulator_specific_force_x"] - centre["simulator_specific_force_x"])[steady],
+                               -alpha[steady], atol=1e-3 * scale)
+    np.testing.assert_allclose((eye["simulator_specific_force_z"] - centre["simulator_specific_force_z"])[steady],
+                               q[steady] ** 2, atol=1e-3 * np.max(q**2))
+
+
 def test_rate_limiter_by_hand():
     """Step of 1 with 0.25 per sample: 0.25, 0.5, 0.75, 1, then follows; a reversal ramps back."""
     y, active = rate_limit(np.array([0, 1, 1, 1, 1, 1, 0.9, -1, -1]), 0.25, initial=0.0)

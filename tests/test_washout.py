@@ -4,6 +4,7 @@ import math
 import numpy as np
 import pytest
 
+from rotorcue.config import default_path
 from rotorcue.cueing.engine import WashoutEngine
 from rotorcue.cueing.parameters import load_washout
 from rotorcue.cueing.washout import build_washout, linear_frequency_response, washout_blocks
@@ -139,7 +140,7 @@ def test_invalid_settings_are_named(paper, key, value, match):
 
 def test_unknown_key_in_file(tmp_path):
     path = tmp_path / "mca.toml"
-    path.write_text(open(load_washout.__globals__["default_path"]("washout/paper.toml")).read()
+    path.write_text(default_path("washout/paper.toml").read_text()
                     + '\n[extra]\nfoo = { value = 1, unit = "-", source = "test" }\n')
     with pytest.raises(RotorcueError, match="unknown washout section"):
         load_washout(path)

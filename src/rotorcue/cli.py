@@ -64,7 +64,7 @@ def _mca_simulate(args):
     trace = read_trace(args.input, allowed=("t",) + TRACE_INPUTS)
     time = trace.pop("t")
     outputs, stroke = simulate_motion(load_washout(args.mca, parse_overrides(args.set)), load_geometry(),
-                                      time, trace, stroke_limit=args.stroke_limit)
+                                      time, trace, stroke_limit=args.stroke_limit, pilot_offset=args.pilot_offset)
     columns = {"t": time, **{k: v for k, v in outputs.items() if np.shape(v) == np.shape(time)}}
     write_trace(args.out, columns)
     return json.dumps({"out": args.out, "rate_limited": bool(outputs["rate_limited"]), "stroke": stroke}, indent=1)
@@ -427,6 +427,8 @@ def build_parser():
             p.add_argument("--input", required=True, help="CSV: t, specific_force_x/y/z, roll/pitch/yaw_acceleration")
             p.add_argument("--out", required=True, help="CSV of simulator motion and actuator lengths")
             p.add_argument("--stroke-limit", action="store_true", help="clip actuators to the operational stroke")
+            p.add_argument("--pilot-offset", type=float, nargs=3, default=(0.0, 0.0, 0.0), metavar=("X", "Y", "Z"),
+                           help="pilot eye from the upper-gimbal centroid, body axes, m (z down)")
     return parser
 
 

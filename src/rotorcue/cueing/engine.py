@@ -48,12 +48,19 @@ class WashoutEngine:
         Sample interval (s); at most 1/100 s.
     rate_limiter : bool
         Apply the tilt rate limiter (``False`` bypasses it).
+    pilot_offset : array_like, shape (3,)
+        Pilot eye from the upper-gimbal centroid, simulator body axes (m, z down). The
+        specific force there adds alpha x r + omega x (omega x r), with the body rates of
+        the simulator attitude (time domain only; the analytic model is at the centroid).
     """
 
-    def __init__(self, params, dt, rate_limiter=True):
+    def __init__(self, params, dt, rate_limiter=True, pilot_offset=(0.0, 0.0, 0.0)):
         if not (np.isfinite(dt) and 0 < dt <= (1 + 1e-9) / MIN_SAMPLE_RATE):
             raise out_of_range("dt", dt, f"0 < dt <= {1 / MIN_SAMPLE_RATE} s (>= {MIN_SAMPLE_RATE:g} Hz)")
-        self.params, self.dt, self.rate_limiter = params, float(dt), rate_limiter
+        offset = np.asarray(pilot_offset, dtype=float)
+        if offset.shape != (3,) or not np.all(np.isfinite(offset)):
+            raise out_of_range("pilot_offset", pilot_offset, "three finite numbers (m)")
+        self.params, self.dt, self.rate_limiter, self.pilot_offset = params, float(dt), rate_limiter, offset
 
     @cached_property
     def _filters(self):
@@ -144,11 +151,27 @@ class WashoutEngine:
             acceleration[..., i] = self._filter(f"highpass_{axis}", inertial[..., i])
             out[f"simulator_{c}"] = self._filter(f"integrated_{axis}", inertial[..., i])
         specific_force = to_body(acceleration - gravity, matrix=attitude)  # f_sim = L_SI (a_sim - g)
+        if np.any(self.pilot_offset):
+            specific_force = specific_force + self._offset_terms(roll, pitch, yaw)
         for i, c in enumerate(_XYZ):
             out[f"simulator_specific_force_{c}"] = specific_force[..., i]
         out.update(simulator_roll=roll, simulator_pitch=pitch, simulator_yaw=yaw, tilt_pitch=tilt_pitch,
                    tilt_roll=tilt_roll, rate_limited=pitch_limited | roll_limited)
         return out
+
+
+    def _offset_terms(self, roll, pitch, yaw):
+        """alpha x r + omega x (omega x r) at the pilot eye, body rates from the Euler angles:
+        p = phi' - psi' sin(theta), q = theta' cos(phi) + psi' sin(phi) cos(theta),
+        r = -theta' sin(phi) + psi' cos(phi) cos(theta)."""
+        d = lambda x: np.gradient(x, self.dt, axis=-1)  # noqa: E731
+        droll, dpitch, dyaw = d(roll), d(pitch), d(yaw)
+        rates = np.stack([droll - dyaw * np.sin(pitch),
+                          dpitch * np.cos(roll) + dyaw * np.sin(roll) * np.cos(pitch),
+                          -dpitch * np.sin(roll) + dyaw * np.cos(roll) * np.cos(pitch)], axis=-1)
+        accelerations = np.gradient(rates, self.dt, axis=-2)
+        r = np.broadcast_to(self.pilot_offset, rates.shape)
+        return np.cross(accelerations, r) + np.cross(rates, np.cross(rates, r))
 
 
 def run_parameter_sets(parameter_sets, dt, inputs, rate_limiter=True):

@@ -26,7 +26,7 @@ def sample_interval(time):
 
 
 def simulate_motion(washout, geometry, time, inputs, stroke_limit=False, rate_limiter=True,
-                    stroke_check_interval=None):
+                    stroke_check_interval=None, pilot_offset=(0.0, 0.0, 0.0)):
     """Aircraft motion -> simulator motion and actuator lengths.
 
     Parameters
@@ -43,6 +43,8 @@ def simulate_motion(washout, geometry, time, inputs, stroke_limit=False, rate_li
         Check the stroke on samples this far apart (s) instead of every sample, and
         leave the actuator lengths out of the outputs; for callers that need only the
         extremes of a smooth pose (the OMCT). Ignored with ``stroke_limit``.
+    pilot_offset : array_like, shape (3,)
+        Pilot eye from the upper-gimbal centroid (m, body axes); see :class:`WashoutEngine`.
 
     Returns
     -------
@@ -55,7 +57,7 @@ def simulate_motion(washout, geometry, time, inputs, stroke_limit=False, rate_li
     for name, values in inputs.items():
         if np.shape(values) != np.shape(time):
             raise RotorcueError(f"input {name} has {np.size(values)} samples, t has {len(time)}")
-    out = WashoutEngine(washout, dt, rate_limiter=rate_limiter).run(inputs)
+    out = WashoutEngine(washout, dt, rate_limiter=rate_limiter, pilot_offset=pilot_offset).run(inputs)
     pose = np.stack([out[k] for k in _POSE], axis=-1)
     stride = 1 if stroke_limit or not stroke_check_interval else max(1, int(stroke_check_interval / dt))
     lengths = actuator_lengths(geometry, pose[::stride])

@@ -45,9 +45,9 @@ def main(full=False):
     params = load_washout()
     engine = WashoutEngine(params, DT)
     records = [surge_input(w) for w in OMEGA]
-    simulated = sum(t[-1] for t, _ in records)
+    simulated = sum(t[-1] for t, _f in records)
     start = time.perf_counter()
-    for t, f_x in records:
+    for _t, f_x in records:
         engine.run({"specific_force_x": f_x})
     fast = time.perf_counter() - start
 

@@ -1,7 +1,6 @@
 """Bad input gets a clear error; the CLI contract (exit 2, JSON keys)."""
 import json
 import math
-import os
 import subprocess
 import sys
 from pathlib import Path

@@ -12,7 +12,6 @@ from rotorcue.mte.scoring import score_hover, score_takeoff_abort
 from rotorcue.mte.spectra import amplitude_phase
 from rotorcue.mte.tasks import fly_task, load_mte_settings
 from rotorcue.mte.turbulence import DrydenSettings, dryden_gusts, dryden_spectrum
-from rotorcue.traces import read_trace
 
 KNOT, FOOT = 0.514444, 0.3048
 

@@ -9,7 +9,6 @@ from rotorcue.cli import main
 from rotorcue.cueing.parameters import load_washout
 from rotorcue.mte.tasks import fly_task
 from rotorcue.omct.definitions import load_signal_table
-from rotorcue.omct.run import run_omct
 from rotorcue.omct.tailored import imu_check, load_imu, run_tailored, statistics
 from rotorcue.omct.tailored_analysis import tailored_omct
 from rotorcue.omct.tailored_inputs import estimate_inputs

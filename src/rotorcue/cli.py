@@ -193,7 +193,7 @@ def _amplitude(args):
 def _mte(args):
     from .cueing.parameters import load_washout, parse_overrides
     from .heli.analysis import build_model
-    from .mte.analysis import DEFAULT_MCA, run_mte
+    from .pipeline import DEFAULT_MCA, run_mte
     from .plots import plot_mte
     from .traces import write_trace
     turbulence = None if args.turbulence is None else args.turbulence == "on"

@@ -9,12 +9,15 @@ input one sample late at most and rejoins it exactly on a sample.
 import numpy as np
 
 
-def _first_index(condition, start, n, chunk=256):
-    """First j >= start with condition(j_slice) true, scanning in growing chunks; n if none."""
+def _ramp_end(u, start, origin, direction, max_step, chunk=256):
+    """First j >= start where a ramp from ``origin`` (one ``max_step`` per sample from
+    ``start``) is within one step of u, i.e. stops limiting; len(u) if never. Scans in
+    growing chunks so a long ramp costs O(length), not O(n)."""
+    n = len(u)
     j = start
     while j < n:
         stop = min(n, j + chunk)
-        hits = np.flatnonzero(condition(j, stop))
+        hits = np.flatnonzero(direction * (u[j:stop] - origin) <= max_step * (np.arange(j, stop) - start + 1))
         if hits.size:
             return j + int(hits[0])
         j, chunk = stop, chunk * 2
@@ -57,8 +60,7 @@ def rate_limit(command, max_step, initial=None):
         direction = np.sign(u[k] - prev)
         start, origin = k, prev
         # Ramp at the limit while u stays more than one step beyond it.
-        end = _first_index(
-            lambda a, b: direction * (u[a:b] - origin) <= max_step * (np.arange(a, b) - start + 1), start, n)
+        end = _ramp_end(u, start, origin, direction, max_step)
         y[start:end] = origin + direction * max_step * (np.arange(start, end) - start + 1)
         prev, k = y[end - 1], end
     return y, active

@@ -18,7 +18,7 @@ import math
 import control as ct
 import numpy as np
 
-from .filters import double_integrated, highpass, lowpass
+from .filters import highpass, lowpass
 from .parameters import ROTATIONAL_AXES, TRANSLATIONAL_AXES
 from .rotations import to_body, to_inertial
 

@@ -62,7 +62,10 @@ def simulate(model, x0, time, controls):
     return states, dict(zip(OUTPUTS, np.asarray(all_outputs)))
 
 
-def cyclic_block_response(model, trim_point, linear_system, amplitude_rad=np.radians(0.5),
+BLOCK_AMPLITUDE = np.radians(0.5)  # rad: small enough to stay linear for ~15 s from hover
+
+
+def cyclic_block_response(model, trim_point, linear_system, amplitude_rad=BLOCK_AMPLITUDE,
                           start_s=1.0, width_s=1.0, duration_s=30.0, dt=0.01):
     """Linear and nonlinear response to a block input on theta1c (reference Fig. 3-11).
 

@@ -5,7 +5,6 @@ The tilt paths enter the outputs linearly, so with the tilt's describing functio
 H = H_full + (N_pitch - 1) (H_full - H_no_pitch_tilt) + (N_roll - 1) (H_full - H_no_roll_tilt),
 where H_no_*_tilt is the same interconnection with that tilt angle set to zero.
 """
-from functools import lru_cache
 
 import numpy as np
 

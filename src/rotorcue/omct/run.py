@@ -10,7 +10,7 @@ import numpy as np
 
 from ..cueing.hexapod import load_geometry
 from ..cueing.motion import simulate_motion
-from ..errors import RotorcueError, out_of_range
+from ..errors import out_of_range
 from ..signals import single_bin_dft
 from .analytic import analytic_point, drive_for, predicted_lengths, responses_at
 from .definitions import load_signal_table, output_signal, record, surge_sign, time_inputs

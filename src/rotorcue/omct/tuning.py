@@ -6,9 +6,10 @@ and scaled by the channel gain (reference eq. 4-10): |X|_adj = K (|X| - min) / (
 over the OMCT band. A setting is drawn dotted when the *task's* trace through the MCA with
 that setting leaves the operational stroke.
 """
-import numpy as np
 
 from ..cueing.hexapod import load_geometry
+from ..cueing.parameters import from_table
+from ..errors import out_of_range
 from ..cueing.motion import simulate_motion
 from ..mte.spectra import amplitude_phase
 from .curves import omct_curves
@@ -38,8 +39,10 @@ def tuning_view(washout, param, values, test_number, trace, table=None):
         ``test, param, values, curves ({value: (omega, complex)}), in_stroke ({value: bool}),
         actuator_range ({value: (min, max)}), spectrum ((omega, adjusted amplitude))``.
     """
-    from .sweep import from_table
     table = table or load_signal_table()
+    if test_number not in table.tests or table.tests[test_number].input not in _SPECTRUM_SIGNAL:
+        valid = sorted(n for n, t in table.tests.items() if t.input in _SPECTRUM_SIGNAL)
+        raise out_of_range("test", test_number, f"a test driven by pitch, surge or heave (the 3-DOF task's axes): {valid}")
     test = table.tests[test_number]
     inputs = {name: trace[name] for name in ("specific_force_x", "specific_force_z", "pitch_acceleration")}
     geometry = load_geometry()
@@ -50,8 +53,7 @@ def tuning_view(washout, param, values, test_number, trace, table=None):
         _, stroke = simulate_motion(setting, geometry, trace["t"], inputs, stroke_check_interval=0.05)
         in_stroke[payload["value"]] = stroke["in_stroke"]
         ranges[payload["value"]] = (stroke["actuator_min_m"], stroke["actuator_max_m"])
-    axis = {"pitch": "pitch", "surge": "surge", "heave": "heave"}.get(test.input, "surge")
-    spectrum = dominant_frequencies(trace, axis, washout.axes[axis]["gain"], table.frequencies[0],
+    spectrum = dominant_frequencies(trace, test.input, washout.axes[test.input]["gain"], table.frequencies[0],
                                     table.frequencies[-1])
     return {"test": test_number, "param": param, "values": list(curves), "curves": curves,
             "in_stroke": in_stroke, "actuator_range": ranges, "spectrum": spectrum}

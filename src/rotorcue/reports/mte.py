@@ -3,7 +3,7 @@ import numpy as np
 
 from .. import plots
 from ..heli.analysis import build_model
-from ..mte.analysis import run_mte
+from ..pipeline import run_mte
 from ..mte.spectra import trace_spectra
 from ..traces import write_trace
 

@@ -1,11 +1,14 @@
-"""One call per task: fly it, score it, put it through the simulator."""
+"""One call per task: fly it, score it, put it through the simulator.
+
+Sits above ``mte`` and ``cueing`` (data flows heli -> mte -> cueing -> omct), which it joins.
+"""
 import numpy as np
 
-from ..cueing.hexapod import load_geometry
-from ..cueing.motion import simulate_motion
-from ..cueing.parameters import load_washout
-from .scoring import score_hover, score_takeoff_abort
-from .tasks import fly_task, load_mte_settings
+from .cueing.hexapod import load_geometry
+from .cueing.motion import simulate_motion
+from .cueing.parameters import load_washout
+from .mte.scoring import score_hover, score_takeoff_abort
+from .mte.tasks import fly_task, load_mte_settings
 
 DEFAULT_MCA = "srs_reference"  # the reference fed both tasks through its Table 4-2 settings (section 3-5-3)
 

@@ -78,8 +78,18 @@ def build(report, quick=False, progress=None):
                  ["speed_m_s", "mode", "eigenvalue", "frequency_rad_s", "damping"], "Named modes.")
     point = numeric_trim(model, 0.0)
     response = cyclic_block_response(model, point, linearise(model, point))
-    k20 = int(np.argmin(np.abs(response["time"] - 20.0)))
+    every = 100  # samples: one row per second
+    report.table("phugoid.csv", [{"time_s": float(response["time"][k]), "theta1c_rad": float(response["theta1c"][k]),
+                                  "u_nonlinear": float(response["nonlinear"]["u"][k]),
+                                  "u_linear": float(response["linear"]["u"][k]),
+                                  "theta_nonlinear": float(response["nonlinear"]["theta"][k]),
+                                  "theta_linear": float(response["linear"]["theta"][k])}
+                                 for k in range(0, len(response["time"]), every)],
+                 ["time_s", "theta1c_rad", "u_nonlinear", "u_linear", "theta_nonlinear", "theta_linear"],
+                 "The block response, one row per second.")
     report.figure("phugoid.png", lambda p: plots.plot_cyclic_block(response, p),
                   "Reference Fig. 3-11: a 0.5 deg, 1 s forward-cyclic block from hover, linear (dashed) and "
                   "nonlinear (solid). They agree while the motion is small and part as the pitch grows past "
-                  f"20 deg; at 20 s the nonlinear pitch is {report.fact('pitch_20s_nonlinear', np.degrees(response['nonlinear']['theta'][k20]), '{:.1f}')} deg.")
+                  "20 deg, as the reference found: the largest nonlinear pitch in 30 s is "
+                  f"{report.fact('pitch_peak_nonlinear', np.degrees(np.max(np.abs(response['nonlinear']['theta']))), '{:.1f}')} deg, "
+                  f"the linear model's {report.fact('pitch_peak_linear', np.degrees(np.max(np.abs(response['linear']['theta']))), '{:.1f}')} deg.")

@@ -175,19 +175,14 @@ def _criteria(args):
 def _amplitude(args):
     from .cueing.parameters import load_washout, parse_overrides
     from .omct.amplitude import REFERENCE_READING, amplitude_dependence, matching_rate_limit
-    from .tables import format_table
+    from .tables import format_amplitude_report
     washout = load_washout(args.mca, parse_overrides(args.set))
     rows = amplitude_dependence(washout, args.amplitudes)
     match = matching_rate_limit(washout)
     if args.json:
         return json.dumps({"test6_at_1_rad_s": rows, "reference_reading": REFERENCE_READING,
                            "matching_rate_limit": match}, indent=1)
-    verdict = ("reproduces it" if match["reachable"] else
-               f"cannot reach it: the closest, {match['gain']:.3f}, needs {match['rate_limit_deg_s']:.2f} deg/s")
-    return (format_table(rows, ["amplitude_m_s2", "method", "gain", "phase_deg", "rate_limited"])
-            + f"\n\nreference reads test 6 at 1 rad/s from {REFERENCE_READING['gains'][0]} to "
-            f"{REFERENCE_READING['gains'][1]} over {REFERENCE_READING['amplitudes_m_s2'][0]}-"
-            f"{REFERENCE_READING['amplitudes_m_s2'][1]} m/s^2; with this washout a tilt-rate limit {verdict}.")
+    return format_amplitude_report(rows, match, REFERENCE_READING)
 
 
 def _mte(args):
@@ -207,17 +202,8 @@ def _mte(args):
         plot_mte(trace, summary, args.plot)
     if args.json:
         return json.dumps(summary, indent=1)
-    lines = [f"{summary['task']}: {summary['duration_s']:.1f} s, max ground speed {summary['max_speed_m_s']:.2f} m/s, "
-             f"turbulence {'on (seed %s)' % summary['seed'] if summary['turbulence'] else 'off'}",
-             f"ADS-33 ({summary['ads33']['column']}): {summary['ads33']['level']}"]
-    for name, c in summary["ads33"].items():
-        if isinstance(c, dict):
-            lines.append(f"  {name:<22} {c['value']:8.2f} {c['unit']:<3} (desired {c['desired']:g}, "
-                         f"adequate {c['adequate']:g}): {c['level']}")
-    sim = summary["simulator"]
-    lines.append(f"simulator: actuators {sim['actuator_min_m']:.3f}-{sim['actuator_max_m']:.3f} m, "
-                 f"{'in' if sim['in_stroke'] else 'OUT OF'} stroke {sim['operational_range_m']}")
-    return "\n".join(lines)
+    from .tables import format_mte_summary
+    return format_mte_summary(summary)
 
 
 def _spectrum(args):
@@ -441,6 +427,9 @@ def main(argv=None):
     except RotorcueError as exc:
         print(f"rotorcue {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # output piped into e.g. `head`: stop quietly
+        sys.stderr.close()
+        return 0
     return 0
 
 

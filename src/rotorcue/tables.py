@@ -39,3 +39,28 @@ def format_derivative_report(report):
     for note in report.get("notes", []):
         lines.append(f"  note: {note}")
     return "\n".join(lines)
+
+
+def format_mte_summary(summary):
+    """Readable text for a :func:`rotorcue.pipeline.run_mte` summary."""
+    lines = [f"{summary['task']}: {summary['duration_s']:.1f} s, max ground speed {summary['max_speed_m_s']:.2f} m/s, "
+             f"turbulence {'on (seed %s)' % summary['seed'] if summary['turbulence'] else 'off'}",
+             f"ADS-33 ({summary['ads33']['column']}): {summary['ads33']['level']}"]
+    for name, c in summary["ads33"].items():
+        if isinstance(c, dict):
+            lines.append(f"  {name:<22} {c['value']:8.2f} {c['unit']:<3} (desired {c['desired']:g}, "
+                         f"adequate {c['adequate']:g}): {c['level']}")
+    sim = summary["simulator"]
+    lines.append(f"simulator: actuators {sim['actuator_min_m']:.3f}-{sim['actuator_max_m']:.3f} m, "
+                 f"{'in' if sim['in_stroke'] else 'OUT OF'} stroke {sim['operational_range_m']}")
+    return "\n".join(lines)
+
+
+def format_amplitude_report(rows, match, reference):
+    """Readable text for the test-6 amplitude dependence and the matching rate limit."""
+    verdict = ("reproduces it" if match["reachable"] else
+               f"cannot reach it: the closest, {match['gain']:.3f}, needs {match['rate_limit_deg_s']:.2f} deg/s")
+    return (format_table(rows, ["amplitude_m_s2", "method", "gain", "phase_deg", "rate_limited"])
+            + f"\n\nreference reads test 6 at 1 rad/s from {reference['gains'][0]} to "
+            f"{reference['gains'][1]} over {reference['amplitudes_m_s2'][0]}-"
+            f"{reference['amplitudes_m_s2'][1]} m/s^2; with this washout a tilt-rate limit {verdict}.")

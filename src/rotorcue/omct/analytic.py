@@ -26,11 +26,18 @@ def _tilt_block(params, pitch=True, roll=True):
                    "tilt_angle")
 
 
-def responses_at(params, omega):
+def responses_at(params, omega, describing_function=True):
     """Linear responses ``{variant: array[output, input, frequency]}`` for the full interconnection
-    and the two with one tilt angle removed (for the describing-function split)."""
-    variants = {"full": None, "no_pitch_tilt": _tilt_block(params, pitch=False),
-                "no_roll_tilt": _tilt_block(params, roll=False)}
+    and, for the describing-function split, the two with one tilt angle removed.
+
+    Parameters
+    ----------
+    describing_function : bool
+        False builds the full interconnection only (enough for the purely linear response).
+    """
+    variants = {"full": None}
+    if describing_function:
+        variants.update(no_pitch_tilt=_tilt_block(params, pitch=False), no_roll_tilt=_tilt_block(params, roll=False))
     result = {}
     for name, block in variants.items():
         system = build_washout(params, linear=True, blocks={"tilt_angle": block} if block else None)
@@ -124,7 +131,7 @@ def analytic_curve(params, test, omega, amplitude=None, cross_output="angle", va
     """
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
     amplitudes = np.ones_like(omega) if amplitude is None else np.broadcast_to(amplitude, omega.shape)
-    responses = responses_at(params, omega)
+    responses = responses_at(params, omega, describing_function=amplitude is not None)
     output, _ = output_signal(test, cross_output)
     result = []
     for k, (w, a) in enumerate(zip(omega, amplitudes)):

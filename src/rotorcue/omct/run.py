@@ -94,9 +94,11 @@ def run_omct(washout, tests=None, method="both", amplitude_scale=1.0, test1_surg
     tests = _check_tests(table, tests)
     g = washout.gravity
     omegas = table.frequencies
-    # One linear evaluation serves the 12 points and the dense phase guide.
+    # One linear evaluation serves the 12 points and the dense phase guide; the time method
+    # alone needs only the linear response (for phase branches), not the describing function.
+    analytic_rows = method != "time"
     grid = np.union1d(np.logspace(np.log10(omegas[0]), np.log10(omegas[-1]), 241), omegas)
-    dense = responses_at(washout, grid)
+    dense = responses_at(washout, grid, describing_function=analytic_rows)
     at_table = np.searchsorted(grid, omegas)
     responses = {name: value[..., at_table] for name, value in dense.items()}
     by_axis = {}
@@ -110,8 +112,8 @@ def run_omct(washout, tests=None, method="both", amplitude_scale=1.0, test1_surg
             signals = {n: output_signal(table.tests[n], cross_output) for n in numbers}
             values, pose, limited = analytic_point(responses, washout, k, omega,
                                                    drive_for(axis, omega, amplitude, g, test1_surge),
-                                                   [s for s, _ in signals.values()])
-            predicted = predicted_lengths(geometry, pose)
+                                                   [s for s, _ in signals.values()], analytic_rows)
+            predicted = predicted_lengths(geometry, pose) if analytic_rows else (math.nan, math.nan)
             for n in numbers:
                 rows[("analytic", n)].append(_row(n, signals[n][1], "analytic", omega,
                                                   values[signals[n][0]] / amplitude, limited, predicted, geometry))

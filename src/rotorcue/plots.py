@@ -33,6 +33,21 @@ def plot_trim(analytic, numeric, path):
     return _save(fig, path)
 
 
+def plot_trim_residual(rows, path, threshold=0.05):
+    """Accelerations the analytic trim leaves in the nonlinear model against mu (reference Fig. 3-8)."""
+    fig, ax = plt.subplots(figsize=(6, 4))
+    mu = [r["mu"] for r in rows]
+    for key, label in (("u_dot", "du/dt [m/s^2]"), ("w_dot", "dw/dt [m/s^2]"), ("q_dot", "dq/dt [rad/s^2]")):
+        ax.plot(mu, np.abs([r[key] for r in rows]), "o-", label=label)
+    ax.axhline(threshold, color="r", ls=":", label=f"otolith threshold {threshold} m/s^2")
+    ax.set_yscale("log")
+    ax.set_xlabel("advance ratio mu [-]")
+    ax.set_ylabel("|residual|")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    return _save(fig, path)
+
+
 def plot_eigenvalues(results, path):
     """Eigenvalues against speed in the complex plane (reference Fig. 3-10)."""
     fig, ax = plt.subplots(figsize=(6, 5))

@@ -71,3 +71,12 @@ def padfield_derivatives(speed_m_s, data=None):
         control[f"{axis}_theta1c"] = float(-b[row[axis], i_theta1s])
     return {"speed_kt": speed_kt, "speed_m_s": v, "pitch_rad": pitch,
             "stability": stability, "control": control}
+
+
+def padfield_longitudinal_eigenvalues(speed_kt, data=None):
+    """Eigenvalues of Padfield's longitudinal subset (u, w, q, theta rows and columns of A),
+    the lateral coupling cut, for comparison with the 3-DOF model's modes."""
+    data = data or load_padfield()
+    a = np.array(data["A"][str(int(speed_kt))])
+    index = [data["state_order"].index(name) for name in ("u", "w", "q", "theta")]
+    return np.linalg.eigvals(a[np.ix_(index, index)])

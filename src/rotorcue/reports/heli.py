@@ -4,7 +4,7 @@ import numpy as np
 from .. import plots
 from ..heli.analysis import build_model, derivative_report
 from ..heli.linearise import linearise
-from ..heli.padfield import KNOT
+from ..heli.padfield import KNOT, padfield_longitudinal_eigenvalues
 from ..heli.simulate import cyclic_block_response
 from ..heli.trim import MAX_ADVANCE_RATIO, analytic_trim, numeric_trim
 
@@ -31,6 +31,13 @@ def build(report, quick=False, progress=None):
     report.table("trim.csv", [p.as_dict() for p in analytic + numeric],
                  ["method", "speed_m_s", "mu", "theta0_rad", "theta1c_rad", "pitch_rad", "a1_rad", "residual"],
                  "Trim points behind the figure; residual is max |du, dw, dq| of the nonlinear model.")
+    residual = [{"mu": a.mu, **dict(zip(("u_dot", "w_dot", "q_dot"),
+                                         model.evaluate(a.state, a.controls)[0][[0, 1, 3]]))} for a in analytic]
+    report.figure("trim_residual.png", lambda p: plots.plot_trim_residual(residual, p),
+                  "Reference Fig. 3-8: what the analytic trim leaves unbalanced in the nonlinear model, against "
+                  "the 0.05 m/s^2 otolith threshold. It stays below it up to mu = "
+                  f"{report.fact('analytic_trim_valid_mu', max(r['mu'] for r in residual if abs(r['u_dot']) < 0.05 and abs(r['w_dot']) < 0.05), '{:.2f}')} "
+                  "on this grid (the reference: 0.2); the exact trim's residual is below 1e-9 everywhere.")
     rows = []
     for kt in PADFIELD_SPEEDS_KT:
         for variant, m in (("reference", model), ("hub stiffness", hub)):
@@ -73,6 +80,14 @@ def build(report, quick=False, progress=None):
                   f"+/- {report.fact('phugoid_imag_hover', phugoid0['eigenvalue'][1])}j 1/s, period "
                   f"{report.fact('phugoid_period_hover', phugoid0['period_s'], '{:.1f}')} s); pitch and heave "
                   "subsidences are stable, as the reference found.")
+    padfield_eig = [{"speed_kt": kt, "source": source, "eigenvalues": ", ".join(
+        f"{z.real:.3f}{z.imag:+.3f}j" for z in sorted(values, key=lambda z: (z.real, z.imag)))}
+        for kt in PADFIELD_SPEEDS_KT
+        for source, values in (("rotorcue", np.array([complex(*e) for e in derivative_report(model, kt * KNOT)["eigenvalues"]])),
+                               ("Padfield (longitudinal subset)", padfield_longitudinal_eigenvalues(kt)))]
+    report.table("eigenvalues_vs_padfield.csv", padfield_eig, ["speed_kt", "source", "eigenvalues"],
+                 "Eigenvalues against Padfield's longitudinal subset (lateral coupling cut). Padfield's pitch "
+                 "damping (Mq about -2 against -0.25) makes his short-period roots much faster.")
     report.table("modes.csv", [{"speed_m_s": r["speed_m_s"], **m, "eigenvalue": f"{m['eigenvalue'][0]:.4f} "
                                 f"+/- {m['eigenvalue'][1]:.4f}j"} for r in eig for m in r["modes"]],
                  ["speed_m_s", "mode", "eigenvalue", "frequency_rad_s", "damping"], "Named modes.")

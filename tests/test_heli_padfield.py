@@ -40,3 +40,12 @@ def test_kinematic_terms_removed_from_q_column():
     ref = padfield_derivatives(80 * KNOT)
     assert raw[1][2] > 35
     assert abs(ref["stability"]["Zq"]) < 1.0
+
+
+def test_padfield_hover_heave_root_is_its_zw():
+    """Padfield's hover heave nearly decouples too: its longitudinal heave root is close to its Zw."""
+    from rotorcue.heli.padfield import padfield_longitudinal_eigenvalues
+    roots = padfield_longitudinal_eigenvalues(0)
+    zw = padfield_derivatives(0.0)["stability"]["Zw"]
+    heave = min(roots, key=lambda z: abs(z - zw))
+    assert abs(heave.imag) < 1e-9 and heave.real == pytest.approx(zw, rel=0.02)

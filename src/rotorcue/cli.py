@@ -245,7 +245,7 @@ def _tailored(args):
     from .tables import format_table
     washout = load_washout(args.mca, parse_overrides(args.set))
     result = tailored_omct(washout, _tailored_traces(args), fit=args.fit, method=args.method,
-                           sections=args.sections, window=args.window)
+                           sections=args.sections, window=args.window, stroke_limit=args.stroke_limit)
     if args.plot:
         plot_tailored(result, args.plot)
     result.pop("direct_curves", None)
@@ -392,6 +392,7 @@ def build_parser():
     p.add_argument("--set", nargs="*", metavar="KEY=VALUE")
     p.add_argument("--method", choices=("analytic", "time", "both"), default="both")
     p.add_argument("--json", action="store_true")
+    p.add_argument("--stroke-limit", action="store_true", help="time domain through the stroke-limited hexapod")
     p.add_argument("--plot", help="PNG: tailored vs original OMCT per axis")
     p.set_defaults(run=_tailored)
 

@@ -42,7 +42,7 @@ def _frf_row(axis, method, omega, value, limited, lengths, geometry):
             "in_stroke": bool(geometry.min_operational_length <= low and high <= geometry.max_operational_length)}
 
 
-def run_tailored(washout, inputs, method="both", table=None, geometry=None):
+def run_tailored(washout, inputs, method="both", table=None, geometry=None, stroke_limit=False):
     """Tailored OMCT at the frequencies the inputs resolve.
 
     Parameters
@@ -51,6 +51,8 @@ def run_tailored(washout, inputs, method="both", table=None, geometry=None):
     inputs : list of dict
         From :func:`rotorcue.omct.tailored_inputs.estimate_inputs`; missing rows are skipped.
     method : {"analytic", "time", "both"}
+    stroke_limit : bool
+        Time domain through the stroke-limited hexapod (the "cliff" of reference Fig. 5-11a).
 
     Returns
     -------
@@ -81,7 +83,7 @@ def run_tailored(washout, inputs, method="both", table=None, geometry=None):
         time, discard = record(omega, table)
         signals = {name: np.imag(value * np.exp(1j * omega * time)) for name, value in drive.items()}
         signals["specific_force_z"] = signals["specific_force_z"] - g
-        outputs, stroke = simulate_motion(washout, geometry, time, signals,
+        outputs, stroke = simulate_motion(washout, geometry, time, signals, stroke_limit=stroke_limit,
                                           stroke_check_interval=min(2 * math.pi / omega / 64, 0.05))
         for axis, (inp, out) in AXES.items():
             signal, factor = nonlinear_signal(out, outputs, omega, g)

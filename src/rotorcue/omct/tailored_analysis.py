@@ -15,7 +15,8 @@ def _simulator_response(washout, trace):
     return {name: outputs[f"simulator_{name}"] for name, _ in AXES.values()}
 
 
-def tailored_omct(washout, traces, fit="spline", method="both", sections=100, window=None, table=None):
+def tailored_omct(washout, traces, fit="spline", method="both", sections=100, window=None, table=None,
+                  stroke_limit=False):
     """Tailored inputs, FRFs and IMU check for each trace, with statistics over several.
 
     Parameters
@@ -25,6 +26,8 @@ def tailored_omct(washout, traces, fit="spline", method="both", sections=100, wi
         Each with ``t, specific_force_x, specific_force_z, pitch_acceleration``.
     fit : {"spline", "nearest", "direct"}
         ``direct`` adds the direct FRF (the trace through the MCA, FFT over FFT).
+    stroke_limit : bool
+        Time domain through the stroke-limited hexapod.
 
     Returns
     -------
@@ -37,7 +40,7 @@ def tailored_omct(washout, traces, fit="spline", method="both", sections=100, wi
     all_inputs, all_frf, imu, notes, curves = [], [], [], [], []
     for run, trace in enumerate(traces):
         inputs, run_notes = estimate_inputs(trace, fit, sections, window, table)
-        frf = run_tailored(washout, inputs, method, table)
+        frf = run_tailored(washout, inputs, method, table, stroke_limit=stroke_limit)
         if fit == "direct":
             rows, curve = direct_frf(trace, _simulator_response(washout, trace), table, window)
             frf += rows

@@ -54,6 +54,13 @@ def test_same_seed_same_gusts_different_seed_different():
     assert np.max(np.abs(a - c)) > 0.5
 
 
+def test_cli_bad_seed_and_unwritable_output_exit_2(tmp_path, capsys):
+    assert main(["mte", "hover", "--seed", "-1"]) == 2
+    assert "seed = -1" in capsys.readouterr().err
+    assert main(["mte", "takeoff-abort", "--out", str(tmp_path / "missing" / "trace.csv")]) == 2
+    assert "No such file or directory" in capsys.readouterr().err
+
+
 def test_dryden_rejects_bad_altitude():
     with pytest.raises(RotorcueError, match="altitude_ft = 5000"):
         dryden_gusts(np.arange(0, 1, 0.01), DrydenSettings(altitude_ft=5000))

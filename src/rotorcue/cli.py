@@ -431,6 +431,9 @@ def main(argv=None):
     except BrokenPipeError:  # output piped into e.g. `head`: stop quietly
         sys.stderr.close()
         return 0
+    except OSError as exc:  # an output file or folder that cannot be written
+        print(f"rotorcue {args.command}: error: {exc.strerror or exc}: {exc.filename!r}", file=sys.stderr)
+        return 2
     return 0
 
 

@@ -103,6 +103,8 @@ def dryden_gusts(time, settings=DrydenSettings(), seed=0):
     ndarray, shape (len(time), 2)
     """
     _check(settings)
+    if not (isinstance(seed, (int, np.integer)) and seed >= 0):
+        raise out_of_range("seed", seed, "an integer >= 0")
     dt = float(time[1] - time[0])
     a, b, c = _state_space(settings)
     n = a.shape[0]

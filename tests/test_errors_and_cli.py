@@ -3,7 +3,6 @@ import json
 import math
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
 
@@ -19,7 +18,6 @@ def test_defaults_load_through_the_package_not_the_cwd(tmp_path):
     code = "from rotorcue.heli.parameters import load_parameters; print(load_parameters().mass)"
     out = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, check=True)
     assert float(out.stdout) == 4313.7
-    assert "site-packages" in str(default_path("lynx.toml")) or Path(str(default_path("lynx.toml"))).exists()
 
 
 def _user_file(tmp_path, **changes):

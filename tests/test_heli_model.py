@@ -53,7 +53,7 @@ def test_ad_equals_central_differences(lynx, lynx_hub, speed, hub):
     point = numeric_trim(model, speed)
     a, b, dy_dx, dy_du = jacobians(model, point.state, point.controls)
     step = 1e-6
-    def fd(index, of_controls):
+    def fd(of_controls):
         cols_xdot, cols_y = [], []
         for k in range(2 if of_controls else 4):
             dx = np.zeros(2 if of_controls else 4)
@@ -64,7 +64,7 @@ def test_ad_equals_central_differences(lynx, lynx_hub, speed, hub):
             cols_y.append((np.array(list(plus[1].values())) - np.array(list(minus[1].values()))) / (2 * step))
         return np.array(cols_xdot).T, np.array(cols_y).T
     for exact_xdot, exact_y, of_controls in ((a, dy_dx, False), (b, dy_du, True)):
-        fd_xdot, fd_y = fd(0, of_controls)
+        fd_xdot, fd_y = fd(of_controls)
         for exact, approx in ((exact_xdot, fd_xdot), (exact_y, fd_y)):
             scale = np.maximum(np.abs(exact), 1e-3 * np.abs(exact).max())
             assert np.max(np.abs(exact - approx) / scale) < 1e-6

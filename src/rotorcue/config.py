@@ -23,7 +23,7 @@ def default_path(name):
 
 def _read_text(path):
     try:
-        return Path(path).read_text() if not hasattr(path, "read_text") else path.read_text()
+        return (path if hasattr(path, "read_text") else Path(path)).read_text()
     except (FileNotFoundError, IsADirectoryError) as exc:
         raise RotorcueError(f"model file {str(path)!r} not found") from exc
 

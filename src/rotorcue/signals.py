@@ -3,7 +3,7 @@ import math
 
 import numpy as np
 
-from .errors import RotorcueError
+from .errors import RotorcueError, out_of_range
 
 
 def record_length(omega, settle_time=10.0, periods=10):
@@ -49,3 +49,25 @@ def single_bin_dft(time, signal, omega, start=0.0):
     x = np.asarray(signal, dtype=float)[..., first:first + count]
     x = x - x.mean(axis=-1, keepdims=True)
     return 2.0 / count * np.sum(x * np.exp(-1j * omega * t), axis=-1)
+
+
+def sample_interval(time, name="t", min_samples=3, max_interval=None):
+    """The constant sample interval of ``time`` (s), or an error naming ``name``.
+
+    Parameters
+    ----------
+    min_samples : int
+        Fewest samples accepted.
+    max_interval : float, optional
+        Largest interval accepted (e.g. 0.01 s for the 100 Hz motion system).
+    """
+    time = np.asarray(time, dtype=float)
+    if time.ndim != 1 or len(time) < min_samples or not np.all(np.isfinite(time)):
+        raise out_of_range(name, f"{time.size} samples", f"at least {min_samples} finite, evenly spaced times")
+    steps = np.diff(time)
+    dt = steps.mean()
+    if dt <= 0 or not np.allclose(steps, dt, rtol=1e-6, atol=1e-9):
+        raise out_of_range(name, f"steps {steps.min():.4g}..{steps.max():.4g} s", "evenly spaced, increasing")
+    if max_interval is not None and dt > max_interval * (1 + 1e-9):
+        raise out_of_range(name, f"sample interval {dt:.4g} s", f"<= {max_interval:g} s (>= {1 / max_interval:g} Hz)")
+    return float(dt)

@@ -1,7 +1,8 @@
 """Recorded aircraft motion through the washout and the hexapod (one call)."""
 import numpy as np
 
-from ..errors import RotorcueError, out_of_range
+from ..errors import RotorcueError
+from ..signals import sample_interval
 from .engine import MIN_SAMPLE_RATE, WashoutEngine
 from .hexapod import actuator_lengths, stroke_limited_pose, stroke_report
 from .rotations import to_body, to_inertial
@@ -9,20 +10,6 @@ from .washout import ANGULAR_ACCELERATIONS, SPECIFIC_FORCES
 
 TRACE_INPUTS = SPECIFIC_FORCES + ANGULAR_ACCELERATIONS
 _POSE = ("simulator_x", "simulator_y", "simulator_z", "simulator_roll", "simulator_pitch", "simulator_yaw")
-
-
-def sample_interval(time):
-    """The constant sample interval of ``time``, or a clear error."""
-    time = np.asarray(time, dtype=float)
-    if time.ndim != 1 or len(time) < 3 or not np.all(np.isfinite(time)):
-        raise out_of_range("t", f"{len(time)} samples", "at least 3 finite, evenly spaced times")
-    steps = np.diff(time)
-    dt = steps.mean()
-    if not np.allclose(steps, dt, rtol=1e-6, atol=1e-9) or dt <= 0:
-        raise out_of_range("t", f"steps {steps.min():.4g}..{steps.max():.4g} s", "evenly spaced, increasing")
-    if dt > 1 / MIN_SAMPLE_RATE + 1e-12:
-        raise out_of_range("t", f"sample interval {dt:.4g} s", f"<= {1 / MIN_SAMPLE_RATE} s (>= 100 Hz)")
-    return float(dt)
 
 
 def simulate_motion(washout, geometry, time, inputs, stroke_limit=False, rate_limiter=True,
@@ -53,7 +40,7 @@ def simulate_motion(washout, geometry, time, inputs, stroke_limit=False, rate_li
     stroke : dict
         :func:`rotorcue.cueing.hexapod.stroke_report` of the commanded lengths.
     """
-    dt = sample_interval(time)
+    dt = sample_interval(time, max_interval=1 / MIN_SAMPLE_RATE)
     for name, values in inputs.items():
         if np.shape(values) != np.shape(time):
             raise RotorcueError(f"input {name} has {np.size(values)} samples, t has {len(time)}")

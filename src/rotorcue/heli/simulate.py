@@ -11,7 +11,8 @@ import casadi as ca
 import control as ct
 import numpy as np
 
-from ..errors import RotorcueError, out_of_range
+from ..errors import RotorcueError
+from ..signals import sample_interval
 from .equations import OUTPUTS
 
 
@@ -47,10 +48,7 @@ def simulate(model, x0, time, controls):
     """
     time = np.asarray(time, dtype=float)
     controls = np.asarray(controls, dtype=float)
-    steps = np.diff(time)
-    if time.ndim != 1 or len(time) < 2 or not np.allclose(steps, steps[0]) or steps[0] <= 0:
-        raise out_of_range("time", f"{len(time)} samples", "evenly spaced, increasing, at least 2")
-    step = _rk4_step(model, float(steps[0]))
+    step = _rk4_step(model, sample_interval(time, name="time", min_samples=2))
     states = np.empty((len(time), 4))
     states[0] = x0
     try:

@@ -8,6 +8,7 @@ import numpy as np
 from scipy.signal import get_window
 
 from ..errors import RotorcueError, out_of_range
+from ..signals import sample_interval
 
 SPECTRUM_SIGNALS = ("specific_force_x", "specific_force_z", "pitch_acceleration")
 
@@ -33,9 +34,7 @@ def amplitude_phase(time, signal, window=None):
     time, signal = np.asarray(time, float), np.asarray(signal, float)
     if len(time) < 4 or len(signal) != len(time):
         raise RotorcueError(f"spectrum needs at least 4 samples of equal length (got {len(time)}, {len(signal)})")
-    dt = time[1] - time[0]
-    if not np.allclose(np.diff(time), dt, rtol=1e-6, atol=1e-12):
-        raise out_of_range("t", "uneven spacing", "evenly spaced samples")
+    dt = sample_interval(time, min_samples=4)
     try:
         taper = np.ones(len(signal)) if window is None else get_window(window, len(signal), fftbins=True)
     except ValueError:

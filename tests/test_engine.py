@@ -18,13 +18,16 @@ def paper():
     return load_washout()
 
 
-def test_engine_matches_input_output_response_with_rate_limiter_active(paper):
-    """20 s, all six inputs, tilt demand ~1.4x the rate limit: every output within 1e-3 of its amplitude.
+@pytest.mark.parametrize("structure", ["reid-nahon", "uncompensated"])
+def test_engine_matches_input_output_response_with_rate_limiter_active(paper, structure):
+    """20 s, all six inputs, tilt demand ~1.4x the rate limit: every output within 1e-3 of its amplitude,
+    for both washout structures (each implementation's one switch held together).
 
     Reference: the continuous interconnection integrated by solve_ivp (RK45, rtol 1e-7, atol 1e-9).
     Its limiter tracks with tau = 1 ms, the engine's is per sample; the measured gap (7e-4 of the
     amplitude at most, independent of dt) is that tau.
     """
+    paper = paper.with_overrides({"structure": structure})
     dt = 0.01
     t = np.arange(0, 20 + dt / 2, dt)
     ramp = np.minimum(t / 2, 1.0) ** 2  # start from rest, as both assume

@@ -122,3 +122,45 @@ def test_hover_heave_subsidence_is_zw(lynx):
     stability, _ = derivative_table(lynx, point)
     heave = [m for m in name_modes(linearise(lynx, point).A) if m["mode"] == "heave subsidence"]
     assert heave[0]["eigenvalue"][0] == pytest.approx(stability["Zw"], rel=1e-9)
+
+
+@pytest.fixture(scope="module")
+def lynx_no_drag(lynx):
+    from rotorcue.heli.model import HelicopterModel
+    return HelicopterModel(lynx.params.with_values(drag_coefficient=0.0))
+
+
+@pytest.mark.parametrize("u, w", [(10.0, 0.0), (-10.0, 0.0), (0.0, 5.0), (0.0, -5.0), (-8.0, 6.0)])
+def test_drag_opposes_the_airflow(lynx, lynx_no_drag, u, w):
+    """At one state and control the rotor is the same with and without drag, so the difference of
+    the specific forces is the drag alone: -(1/2) C_D rho S V (u, w) / m, by hand. It reverses with
+    the airflow (backward flight), which the reference's -D (cos theta, sin theta) does not."""
+    p = lynx.params
+    state, controls = np.array([u, w, math.radians(5.0), 0.0]), np.array([0.14, 0.0])
+    with_drag, without = lynx.evaluate(state, controls)[1], lynx_no_drag.evaluate(state, controls)[1]
+    k = 0.5 * p.drag_coefficient * p.air_density * p.drag_area / p.mass
+    speed = math.hypot(u, w)
+    for axis, component in (("x", u), ("z", w)):
+        drag = with_drag[f"specific_force_{axis}"] - without[f"specific_force_{axis}"]
+        assert drag == pytest.approx(-k * speed * component, rel=1e-9, abs=1e-12), axis
+
+
+@pytest.mark.parametrize("speed", [20.0, 40.0, 60.0])
+def test_drag_derivatives_in_trim_by_hand(lynx, lynx_no_drag, speed):
+    """At the trim state (u, w) = V (cos theta, sin theta) the drag part of the Jacobian of
+    (f_x, f_z) over (u, w) is, from -k V (u, w): d/du = -k (V + u^2/V), d/dw = -k u w / V,
+    and the same with u, w swapped. In level trim the force equals the reference's -D (cos, sin)
+    (to 1e-12 relative), so the trims are unchanged; the derivatives are not: X_u differs from the
+    reference form's -2 k V cos^2 theta by -k V sin^2 theta."""
+    point = numeric_trim(lynx, speed)
+    u, w, theta, _ = point.state
+    v = math.hypot(u, w)
+    p = lynx.params
+    k = 0.5 * p.drag_coefficient * p.air_density * p.drag_area / p.mass
+    from rotorcue.heli.equations import OUTPUTS
+    x_rows = [OUTPUTS.index("specific_force_x"), OUTPUTS.index("specific_force_z")]
+    jac = jacobians(lynx, point.state, point.controls)[2] - jacobians(lynx_no_drag, point.state, point.controls)[2]
+    expected = -k * np.array([[v + u**2 / v, u * w / v], [u * w / v, v + w**2 / v]])
+    np.testing.assert_allclose(jac[np.ix_(x_rows, [0, 1])], expected, rtol=1e-9)
+    force = -k * v * np.array([u, w])
+    np.testing.assert_allclose(force, -k * v**2 * np.array([math.cos(theta), math.sin(theta)]), rtol=1e-12)

@@ -6,7 +6,7 @@ from pathlib import Path
 import rotorcue
 
 PACKAGE = Path(rotorcue.__file__).parent
-LAYERS = {"config": 0, "errors": 0, "signals": 0, "traces": 0, "progress": 0, "tables": 0, "models": 0,
+LAYERS = {"config": 0, "errors": 0, "signals": 0, "traces": 0, "progress": 0, "phase": 0, "tables": 0, "models": 0,
           "heli": 1, "mte": 2, "cueing": 3, "omct": 4, "pipeline": 5, "plots": 5, "reports": 6, "cli": 7}
 
 

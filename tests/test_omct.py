@@ -1,6 +1,7 @@
 """OMCT against closed forms, variants, describing function vs time domain, sweeps, criteria."""
 import json
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -38,26 +39,34 @@ def lp2(s, w, z):
     return w**2 / (s**2 + 2 * z * w * s + w**2)
 
 
-def closed_form(test, omega):
+def closed_form(test, omega, structure="reid-nahon"):
     """The paper washout (Table 2: pitch K 0.7, wn 0.8; surge K 0.7, wn 1, wLP 2; heave K 0.5,
-    wn 2.5, wb 0.2; all zeta 1), small angles, rate limiter inactive.
+    wn 2.5, wb 0.2; all zeta 1), small angles, rate limiter inactive, s = j omega.
 
     Test 1, f_x = g sin(theta_ac) ~ g theta_ac: the pitch channel gives K_q HP_q theta_ac, the
       tilt gives asin(LP K_x g theta_ac / g) ~ K_x LP theta_ac, so theta_sim / theta_ac =
-      K_q HP_q + K_x LP (and the acceleration ratio equals the angle ratio).
-    Test 6: tilt theta = K_x LP f / g; the translational channel sees K_x f - g theta =
-      K_x f (1 - LP) and high-passes it; the pilot feels a_sim + g theta:
-      K_x [HP_x (1 - LP) + LP].
-    Test 7: simulator pitch angle per unit f_x: K_x LP / g.
-    Test 10: K_z HP_z s / (s + w_b).
+      K_q HP_q + K_x LP (and the acceleration ratio equals the angle ratio). Both structures.
+    Test 2, a_x = f_sim,x - g theta_sim = a_sim,x (linear), theta_ac = q_dot / s^2:
+      reid-nahon: a_I,x = K_x f_x - g theta_sim = g theta_ac [K_x (1 - LP) - K_q HP_q];
+      uncompensated: a_I,x = K_x f_x - g theta_rot = g theta_ac (K_x - K_q HP_q);
+      a_x / q_dot = HP_x a_I,x / (theta_ac s^2).
+    Test 6: tilt theta = K_x LP f / g; the pilot feels a_sim + g theta:
+      reid-nahon: the translational channel sees K_x f - g theta = K_x f (1 - LP) and
+      high-passes it, K_x [HP_x (1 - LP) + LP]; uncompensated: it sees K_x f, K_x (HP_x + LP).
+    Test 7: simulator pitch angle per unit f_x: K_x LP / g. Both structures.
+    Test 10: K_z HP_z s / (s + w_b). Both structures.
     """
     s = 1j * np.asarray(omega)
+    hp_x, lp, hp_q = hp2(s, 1.0, 1.0), lp2(s, 2.0, 1.0), hp2(s, 0.8, 1.0)
+    tilt_seen = (1 - lp) if structure == "reid-nahon" else 1.0  # what is left of K_x f after -g theta_T
     if test == 1:
-        return 0.7 * hp2(s, 0.8, 1.0) + 0.7 * lp2(s, 2.0, 1.0)
+        return 0.7 * hp_q + 0.7 * lp
+    if test == 2:
+        return G * hp_x * (0.7 * tilt_seen - 0.7 * hp_q) / s**2
     if test == 6:
-        return 0.7 * (hp2(s, 1.0, 1.0) * (1 - lp2(s, 2.0, 1.0)) + lp2(s, 2.0, 1.0))
+        return 0.7 * (hp_x * tilt_seen + lp)
     if test == 7:
-        return 0.7 * lp2(s, 2.0, 1.0) / G
+        return 0.7 * lp / G
     return 0.5 * hp2(s, 2.5, 1.0) * s / (s + 0.2)
 
 
@@ -65,11 +74,20 @@ def _rows(rows, test, method):
     return [r for r in rows if r["test"] == test and r["method"] == method]
 
 
-@pytest.mark.parametrize("test", [1, 6, 7, 10])
-def test_closed_forms_analytic_and_time(paper, table, test):
-    unlimited = paper.with_overrides({"tilt.rate_limit": 1e4})
-    rows = run_omct(unlimited, tests=[test], method="both", table=table)
-    expected = closed_form(test, table.frequencies)
+@pytest.mark.parametrize("structure", ["reid-nahon", "uncompensated"])
+@pytest.mark.parametrize("test", [1, 2, 6, 7, 10])
+def test_closed_forms_analytic_and_time(paper, table, test, structure):
+    """Analytic to 1e-9, time domain to 0.5 % / 0.5 deg. Test 2 nearly cancels at high frequency
+    (|H2| ~ 0.003 at 15.8 rad/s), so its time run settles 30 s and samples at 400 Hz: with the
+    table's 10 s / 100 Hz the start transient and the sampling part it by 0.9 % / 2.7 deg. Its
+    amplitude is a tenth of the table's: at 0.1 rad/s the table's 0.1 deg/s^2 is a 10 deg pitch
+    attitude, whose sin(theta) - theta terms move the uncompensated test 2 by 1 %."""
+    unlimited = paper.with_overrides({"tilt.rate_limit": 1e4, "structure": structure})
+    options = {"table": table}
+    if test == 2:
+        options = {"settle_time": 30.0, "table": replace(table, sample_rate=400.0), "amplitude_scale": 0.1}
+    rows = run_omct(unlimited, tests=[test], method="both", **options)
+    expected = closed_form(test, table.frequencies, structure)
     analytic, time = _rows(rows, test, "analytic"), _rows(rows, test, "time")
     for r, h in zip(analytic, expected):
         assert r["gain"] == pytest.approx(abs(h), rel=1e-9)
@@ -106,9 +124,11 @@ def test_describing_function_regimes_against_sampled_limiter():
     assert rate_limiter_df(1.0, 1.0, 1.0) == 1.0
 
 
+@pytest.mark.parametrize("structure", ["reid-nahon", "uncompensated"])
 @pytest.mark.parametrize("amplitude", [0.5, 1.0, 1.5, 2.0])
-def test_describing_function_predicts_test6_with_limiter(paper, table, amplitude):
-    rows = run_omct(paper, tests=[6], method="both", amplitude_scale=amplitude, table=table)
+def test_describing_function_predicts_test6_with_limiter(paper, table, amplitude, structure):
+    rows = run_omct(paper.with_overrides({"structure": structure}), tests=[6], method="both",
+                    amplitude_scale=amplitude, table=table)
     a = [r for r in _rows(rows, 6, "analytic") if r["omega_rad_s"] == 1.0][0]
     t = [r for r in _rows(rows, 6, "time") if r["omega_rad_s"] == 1.0][0]
     assert t["gain"] == pytest.approx(a["gain"], rel=0.02)
@@ -225,3 +245,27 @@ def test_criteria_by_hand(paper, capsys):
     assert points[5]["fidelity"] == "low"
     assert main(["criteria", "--json"]) == 0
     assert all(p["approximate"] for p in json.loads(capsys.readouterr().out))
+
+
+def test_settle_time_removes_the_test2_start_transient(table):
+    """Test 2 at 10 rad/s, SRS settings: the table's 10 s settle leaves the start transient on
+    nearly cancelling terms (0.6 % apart); 30 s brings the time domain to the analytic gain
+    within 0.05 %. A negative settle time is refused by name."""
+    washout = load_washout("srs_reference")
+
+    def gap(settle):
+        rows = run_omct(washout, tests=[2], method="both", settle_time=settle, table=table)
+        a, t = (next(r for r in rows if r["method"] == m and r["omega_rad_s"] == 10.0) for m in ("analytic", "time"))
+        return abs(t["gain"] / a["gain"] - 1)
+    assert gap(None) > 3e-3
+    assert gap(30.0) < 5e-4
+    with pytest.raises(RotorcueError, match="settle_time = -1.0"):
+        run_omct(washout, tests=[2], settle_time=-1.0)
+
+
+def test_cli_settle_time_and_structure(capsys):
+    assert main(["omct", "--tests", "6", "--method", "time", "--settle-time", "20", "--structure",
+                 "uncompensated", "--amplitude-scale", "0.1", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    at_one = next(r for r in rows if r["omega_rad_s"] == 1.0)
+    assert at_one["gain"] == pytest.approx(abs(closed_form(6, 1.0, "uncompensated")), rel=5e-3)  # 0.350

@@ -60,6 +60,16 @@ def test_quoted_numbers_are_the_library_results(built, lynx, lynx_hub):
     rows = run_omct(load_washout("paper"), tests=[6], method="analytic", amplitude_scale=2.0)
     at_one = next(r for r in rows if r["omega_rad_s"] == 1.0)
     assert _fact(built, "omct-sensitivity", "test6_2ms2") == pytest.approx(at_one["gain"], rel=1e-12)
+    uncompensated = load_washout("paper", structure="uncompensated")
+    rows = run_omct(uncompensated, tests=[6], method="analytic", amplitude_scale=2.0)
+    at_one = next(r for r in rows if r["omega_rad_s"] == 1.0)
+    assert _fact(built, "omct-sensitivity", "test6_2ms2_uncompensated") == pytest.approx(at_one["gain"], rel=1e-12)
+    # Linear limit K |HP(j) + LP(j)| = 0.7 |j/2 + 4/(3 + 4j)| = 0.7 * 0.5 (0.1 m/s^2 leaves the limiter idle).
+    assert _fact(built, "omct-sensitivity", "test6_low_amplitude_uncompensated") == pytest.approx(0.35, rel=1e-9)
+    tip = lynx.params.tip_speed
+    assert _fact(built, "heli-trim-derivatives", "theta1c_numeric_mu03") == pytest.approx(
+        np.degrees(numeric_trim(lynx, 0.3 * tip).theta1c_rad), rel=1e-9)
+    assert _fact(built, "tailored-omct", "imu_sigma_rate_deg_s") == pytest.approx(0.03 * np.sqrt(5), rel=1e-12)
     trace = fly_task(lynx, "takeoff-abort")
     assert _fact(built, "mte", "takeoff_peak_speed_m_s") == pytest.approx(np.max(trace["ground_speed"]), rel=1e-12)
 

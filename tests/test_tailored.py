@@ -7,9 +7,10 @@ import pytest
 
 from rotorcue.cli import main
 from rotorcue.cueing.parameters import load_washout
+from rotorcue.errors import RotorcueError
 from rotorcue.mte.tasks import fly_task
 from rotorcue.omct.definitions import load_signal_table
-from rotorcue.omct.tailored import imu_check, load_imu, run_tailored, statistics
+from rotorcue.omct.tailored import imu_check, imu_noise, load_imu, run_tailored, statistics
 from rotorcue.omct.tailored_analysis import tailored_omct
 from rotorcue.omct.tailored_inputs import estimate_inputs
 
@@ -133,17 +134,37 @@ def test_hover_tailored_findings(hover_result):
             assert r["gain"] == pytest.approx(test10[r["omega_rad_s"]]["gain"], rel=0.05)
 
 
-def test_imu_noise_levels_match_reference():
-    """Eq. 5-2 with 0.03 deg/s/sqrt(Hz), 80 micro-g, dt 0.3 s: 0.055 deg/s and ~0.0015 m/s^2."""
+def test_imu_noise_from_its_density_by_simulation():
+    """A second method for sigma = N0 / sqrt(2 dt): white noise whose one-sided density (scipy's
+    Welch estimate, the datasheet's convention) is N0, averaged over each output interval dt,
+    has that standard deviation. The IMU's 0.1 s gives 0.03 sqrt(5) = 0.0671 deg/s and
+    80e-6 g sqrt(5) = 0.00175 m/s^2 (the reference's N0 / sqrt(dt) at 0.3 s: 0.055, 0.0014)."""
+    from scipy.signal import welch
     imu = load_imu()
-    assert imu["gyro_noise_density"] / math.sqrt(imu["output_interval"]) == pytest.approx(0.055, abs=5e-4)
-    sigma_f = imu["accelerometer_noise_density"] * 1e-6 * imu["standard_gravity"] / math.sqrt(imu["output_interval"])
-    assert sigma_f == pytest.approx(0.0015, abs=1e-4)
-    row = {"omega_rad_s": 10.0, "pitch_acceleration_amp": 0.01, "surge_amp": 0.01, "heave_amp": 0.001,
+    sigma = imu_noise(imu)
+    assert math.degrees(sigma["rate"]) == pytest.approx(0.03 * math.sqrt(5), rel=1e-12)
+    assert sigma["acceleration"] == pytest.approx(80e-6 * 9.80665 * math.sqrt(5), rel=1e-12)
+    fast, n0 = 1000.0, 1.0  # Hz; unit density
+    noise = np.random.default_rng(1).normal(0.0, n0 * math.sqrt(fast / 2), 2_000_000)
+    _, psd = welch(noise, fs=fast, nperseg=4096)
+    assert np.sqrt(np.mean(psd)) == pytest.approx(n0, rel=0.01)
+    block = int(imu["output_interval"] * fast)
+    averaged = noise[: noise.size // block * block].reshape(-1, block).mean(axis=1)
+    unit = imu_noise({**imu, "gyro_noise_density": math.degrees(n0)})["rate"]
+    assert np.std(averaged) == pytest.approx(unit, rel=0.01)
+    row = {"omega_rad_s": 10.0, "pitch_acceleration_amp": 0.02, "surge_amp": 0.01, "heave_amp": 0.003,
            "surge_phase_deg": 0.0, "heave_phase_deg": 0.0, "missing_reason": None}
-    flagged = {f["axis"] for f in imu_check([row])}
-    # pitch limit 2 * 0.055 deg/s * 10 rad/s = 0.0192 rad/s^2 > 0.01; heave 0.001 < 0.0029
-    assert flagged == {"pitch", "heave"}
+    # pitch limit 2 * 0.0671 deg/s * 10 rad/s = 0.0234 rad/s^2 > 0.02; heave 0.003 < 2 * 0.00175
+    assert {f["axis"] for f in imu_check([row])} == {"pitch", "heave"}
+
+
+def test_imu_check_refuses_an_aliasing_interval():
+    """15.849 rad/s needs dt <= pi / 15.849 = 0.198 s; the reference's 0.3 s aliases it."""
+    row = {"omega_rad_s": 1.0, "pitch_acceleration_amp": 1.0, "surge_amp": 1.0, "heave_amp": 1.0,
+           "surge_phase_deg": 0.0, "heave_phase_deg": 0.0, "missing_reason": None}
+    with pytest.raises(RotorcueError, match=r"output_interval = 0.3 .*0\.1982 s"):
+        imu_check([row], imu={**load_imu(), "output_interval": 0.3})
+    assert imu_check([row], imu={**load_imu(), "output_interval": 0.198}) == []
 
 
 def test_statistics_over_runs():

@@ -160,3 +160,40 @@ def test_swap_a_channel_for_a_user_system(paper):
 def test_both_packaged_sets_load():
     assert load_washout("srs_reference").axes["roll"]["gain"] == 0.6
     assert load_washout("paper").axes["pitch"]["omega_n"] == 0.8
+
+
+def test_structure_is_a_file_setting_and_an_override(tmp_path, capsys):
+    """The packaged sets carry reid-nahon; a file may say uncompensated; a bad value is named."""
+    from rotorcue.cli import main
+    assert load_washout("paper").structure == load_washout("srs_reference").structure == "reid-nahon"
+    text = default_path("washout/paper.toml").read_text()
+    path = tmp_path / "mca.toml"
+    path.write_text(text.replace('structure = { value = "reid-nahon"', 'structure = { value = "uncompensated"'))
+    assert load_washout(path).structure == "uncompensated"
+    assert load_washout(path, structure="reid-nahon").structure == "reid-nahon"
+    path.write_text(text.replace('structure = { value = "reid-nahon"', 'structure = { value = "compensated"'))
+    with pytest.raises(RotorcueError, match=r"structure = 'compensated' .*reid-nahon \| uncompensated"):
+        load_washout(path)
+    assert main(["mca", "show", "--structure", "uncompensated"]) == 0
+    assert "to_inertial rotates with: highpass_roll_angle" in capsys.readouterr().out
+    with pytest.raises(SystemExit) as exit_:
+        main(["omct", "--structure", "compensated"])
+    assert exit_.value.code == 2 and "--structure" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("structure, rotating", [("reid-nahon", "simulator_pitch"),
+                                                  ("uncompensated", "highpass_pitch_angle")])
+def test_structure_is_one_switch_of_the_interconnection(paper, structure, rotating):
+    """The only block that changes is to_inertial, and only the attitude it rotates with."""
+    blocks = washout_blocks(paper.with_overrides({"structure": structure}))
+    other = washout_blocks(paper)
+    assert rotating in blocks["to_inertial"].input_labels
+    assert [n for n in blocks if blocks[n].input_labels != other[n].input_labels] == (
+        [] if structure == "reid-nahon" else ["to_inertial"])
+
+
+def test_sweep_payload_keeps_the_structure(paper):
+    """Sweeps ship the settings table to workers: the structure travels with it."""
+    from rotorcue.cueing.parameters import from_table
+    setting = paper.with_overrides({"structure": "uncompensated"})
+    assert from_table(setting.with_overrides({"surge.omega_n": 0.5}).as_table()).structure == "uncompensated"

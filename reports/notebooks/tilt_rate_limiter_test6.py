@@ -19,7 +19,6 @@
 import numpy as np
 
 from rotorcue.cueing.parameters import load_washout
-from rotorcue.omct.amplitude import amplitude_dependence, matching_rate_limit
 from rotorcue.omct.describing import rate_limiter_df
 
 washout = load_washout("paper")
@@ -37,15 +36,26 @@ for amplitude in (0.5, 1.0, 2.0):
           f"describing function |N| = {abs(n):.3f}, phase {np.degrees(np.angle(n)):.1f} deg")
 
 # %% [markdown]
-# Through the whole washout, analytic (describing function) and nonlinear time domain:
+# Through the whole washout, analytic (describing function) and nonlinear time domain, in both
+# washout structures. `reid-nahon` rotates the scaled specific force into the inertial frame with
+# the whole simulator attitude, tilt included, so the translational high-pass sees f - g sin(tilt)
+# and makes up for a tilt the limiter holds back; `uncompensated` rotates it with the rotational
+# channel's attitude only, so nothing makes up for the limited tilt.
 
 # %%
-for row in amplitude_dependence(washout, (0.5, 1.0, 1.5, 2.0)):
-    print(f"{row['amplitude_m_s2']:4} m/s^2  {row['method']:8}  gain {row['gain']:.3f}  phase {row['phase_deg']:7.1f}")
+from rotorcue.omct.amplitude import amplitude_study
+
+rows, matches = amplitude_study(washout, (0.1, 1.0, 1.5, 2.0))
+for row in rows:
+    print(f"{row['structure']:13}  {row['amplitude_m_s2']:4} m/s^2  {row['method']:8}  gain {row['gain']:.3f}  "
+          f"phase {row['phase_deg']:7.1f}")
 
 # %% [markdown]
-# The reference reads test 6 at 1 rad/s falling to about 0.05 at 2 m/s^2, with an unstated limit.
-# The describing function depends on R / (a omega) only, so the gain at one frequency has a floor:
+# The reference reads test 6 at 1 rad/s falling from about 0.3 to about 0.05 at 2 m/s^2, with an
+# unstated limit. The describing function depends on R / (a omega) only, so for each structure the
+# gain at one frequency has a floor over all limits; only the uncompensated structure gets down to 0.05:
 
 # %%
-print(matching_rate_limit(washout))
+for structure, match in matches.items():
+    print(f"{structure:13}  closest to 0.05: {match['gain']:.3f} at {match['rate_limit_deg_s']:.2f} deg/s "
+          f"(reachable: {match['reachable']})")

@@ -5,7 +5,14 @@ import sys
 
 import numpy as np
 
+from .cueing.parameters import STRUCTURES
 from .errors import RotorcueError
+
+
+def _washout(args, default=None):
+    """The washout of ``--mca``, ``--set`` and ``--structure``."""
+    from .cueing.parameters import load_washout, parse_overrides
+    return load_washout(args.mca or default, parse_overrides(args.set), structure=args.structure)
 
 
 def _trim(args):
@@ -51,19 +58,17 @@ def _plot(args):
 
 
 def _mca_show(args):
-    from .cueing.parameters import load_washout, parse_overrides
     from .cueing.washout import describe_washout
-    return describe_washout(load_washout(args.mca, parse_overrides(args.set)))
+    return describe_washout(_washout(args))
 
 
 def _mca_simulate(args):
     from .cueing.hexapod import load_geometry
     from .cueing.motion import TRACE_INPUTS, simulate_motion
-    from .cueing.parameters import load_washout, parse_overrides
     from .traces import read_trace, write_trace
     trace = read_trace(args.input, allowed=("t",) + TRACE_INPUTS)
     time = trace.pop("t")
-    outputs, stroke = simulate_motion(load_washout(args.mca, parse_overrides(args.set)), load_geometry(),
+    outputs, stroke = simulate_motion(_washout(args), load_geometry(),
                                       time, trace, stroke_limit=args.stroke_limit, pilot_offset=args.pilot_offset)
     columns = {"t": time, **{k: v for k, v in outputs.items() if np.shape(v) == np.shape(time)}}
     write_trace(args.out, columns)
@@ -83,7 +88,8 @@ _OMCT_COLUMNS = ["test", "method", "omega_rad_s", "gain", "phase_deg", "gain_uni
 
 def _omct_options(args):
     return {"tests": args.tests, "method": args.method, "amplitude_scale": args.amplitude_scale,
-            "test1_surge": args.test1_surge, "cross_output": args.cross_output, "stroke_limit": args.stroke_limit}
+            "test1_surge": args.test1_surge, "cross_output": args.cross_output, "stroke_limit": args.stroke_limit,
+            "settle_time": args.settle_time}
 
 
 def _omct_table(rows, extra=()):
@@ -93,12 +99,11 @@ def _omct_table(rows, extra=()):
 
 
 def _omct(args):
-    from .cueing.parameters import load_washout, parse_overrides
     from .omct.curves import omct_curves
     from .omct.definitions import load_signal_table
     from .omct.run import run_omct
     from .plots import plot_omct
-    washout = load_washout(args.mca, parse_overrides(args.set))
+    washout = _washout(args)
     table = load_signal_table()
     rows = run_omct(washout, table=table, **_omct_options(args))
     if args.plot:
@@ -116,10 +121,9 @@ def _omct(args):
 
 
 def _sweep(args):
-    from .cueing.parameters import load_washout, parse_overrides
     from .omct.sweep import run_sweep
     from .plots import plot_sweep
-    washout = load_washout(args.mca, parse_overrides(args.set))
+    washout = _washout(args)
     options = _omct_options(args)
     if args.tailored:
         from .heli.analysis import build_model
@@ -139,14 +143,13 @@ def _sweep(args):
 
 
 def _tune(args):
-    from .cueing.parameters import load_washout, parse_overrides
     from .heli.analysis import build_model
     from .mte.tasks import fly_task
     from .omct.tuning import tuning_view
     from .plots import plot_tuning
     from .traces import read_trace
     trace = read_trace(args.trace) if args.trace else fly_task(build_model(args.model), args.mte, seed=args.seed)
-    view = tuning_view(load_washout(args.mca, parse_overrides(args.set)), args.param, args.values, args.test, trace)
+    view = tuning_view(_washout(args), args.param, args.values, args.test, trace)
     if args.plot:
         plot_tuning(view, args.plot)
     summary = [{"value": v, "in_stroke": view["in_stroke"][v], "actuator_min_m": view["actuator_range"][v][0],
@@ -158,12 +161,11 @@ def _tune(args):
 
 
 def _criteria(args):
-    from .cueing.parameters import load_washout, parse_overrides
     from .omct.criteria import criteria, load_regions
     from .plots import plot_criteria
     from .tables import format_table
     regions = load_regions()
-    points = criteria(load_washout(args.mca, parse_overrides(args.set)), method=args.method, regions=regions)
+    points = criteria(_washout(args), method=args.method, regions=regions)
     if args.plot:
         plot_criteria(points, regions, args.plot)
     if args.json:
@@ -173,26 +175,24 @@ def _criteria(args):
 
 
 def _amplitude(args):
-    from .cueing.parameters import load_washout, parse_overrides
-    from .omct.amplitude import REFERENCE_READING, amplitude_dependence, matching_rate_limit
+    from .omct.amplitude import REFERENCE_READING, amplitude_study
     from .tables import format_amplitude_report
-    washout = load_washout(args.mca, parse_overrides(args.set))
-    rows = amplitude_dependence(washout, args.amplitudes)
-    match = matching_rate_limit(washout)
+    washout = _washout(args)
+    structures = [args.structure] if args.structure else STRUCTURES  # both side by side unless one is named
+    rows, matches = amplitude_study(washout, args.amplitudes, structures)
     if args.json:
         return json.dumps({"test6_at_1_rad_s": rows, "reference_reading": REFERENCE_READING,
-                           "matching_rate_limit": match}, indent=1)
-    return format_amplitude_report(rows, match, REFERENCE_READING)
+                           "matching_rate_limit": matches}, indent=1)
+    return format_amplitude_report(rows, matches, REFERENCE_READING)
 
 
 def _mte(args):
-    from .cueing.parameters import load_washout, parse_overrides
     from .heli.analysis import build_model
     from .pipeline import DEFAULT_MCA, run_mte
     from .plots import plot_mte
     from .traces import write_trace
     turbulence = None if args.turbulence is None else args.turbulence == "on"
-    washout = load_washout(args.mca or DEFAULT_MCA, parse_overrides(args.set))
+    washout = _washout(args, DEFAULT_MCA)
     summary, trace = run_mte(build_model(args.model), args.task, seed=args.seed, turbulence=turbulence,
                              washout=washout)
     summary["trace"] = args.out
@@ -239,11 +239,10 @@ def _tailored_traces(args):
 
 
 def _tailored(args):
-    from .cueing.parameters import load_washout, parse_overrides
     from .omct.tailored_analysis import tailored_omct
     from .plots import plot_tailored
     from .tables import format_table
-    washout = load_washout(args.mca, parse_overrides(args.set))
+    washout = _washout(args)
     result = tailored_omct(washout, _tailored_traces(args), fit=args.fit, method=args.method,
                            sections=args.sections, window=args.window, stroke_limit=args.stroke_limit)
     if args.plot:
@@ -277,6 +276,14 @@ def build_parser():
             p.add_argument("--method", choices=("numeric", "analytic"), default="numeric", help="trim method")
             p.add_argument("--json", action="store_true", help="machine-readable output")
 
+    def washout_options(p, default="paper"):
+        p.add_argument("--mca", help=f"washout settings file, or 'paper' / 'srs_reference' (default: {default})")
+        p.add_argument("--set", nargs="*", action="extend", metavar="KEY=VALUE",
+                       help="override settings, e.g. surge.omega_n=0.5 (repeatable)")
+        p.add_argument("--structure", choices=STRUCTURES,
+                       help="washout wiring: reid-nahon rotates the specific force with the whole simulator "
+                            "attitude, uncompensated with the rotational channel's only (default: the file's)")
+
     p = sub.add_parser("trim", help="level-flight trim")
     common(p)
     p.set_defaults(run=_trim)
@@ -295,8 +302,7 @@ def build_parser():
     p.set_defaults(run=_plot)
 
     def omct_options(p):
-        p.add_argument("--mca", help="washout settings file, or 'paper' / 'srs_reference' (default: paper)")
-        p.add_argument("--set", nargs="*", metavar="KEY=VALUE", help="override settings, e.g. surge.omega_n=0.5")
+        washout_options(p)
         p.add_argument("--tests", type=int, nargs="+", help="OMCT test numbers (default: all ten)")
         p.add_argument("--method", choices=("analytic", "time", "both"), default="both")
         p.add_argument("--amplitude-scale", type=float, default=1.0, help="multiply every input amplitude")
@@ -305,6 +311,8 @@ def build_parser():
         p.add_argument("--cross-output", choices=("angle", "acceleration"), default="angle",
                        help="output of tests 7/9")
         p.add_argument("--stroke-limit", action="store_true", help="time domain through the stroke-limited hexapod")
+        p.add_argument("--settle-time", type=float, metavar="SECONDS",
+                       help="time domain: transient discarded before the 10 analysed periods, s (default: 10)")
         p.add_argument("--json", action="store_true")
         p.add_argument("--plot", help="PNG Bode figure")
 
@@ -335,15 +343,13 @@ def build_parser():
     p.add_argument("--param", required=True)
     p.add_argument("--values", type=float, nargs="+", required=True)
     p.add_argument("--test", type=int, default=6)
-    p.add_argument("--mca")
-    p.add_argument("--set", nargs="*", metavar="KEY=VALUE")
+    washout_options(p)
     p.add_argument("--json", action="store_true")
     p.add_argument("--plot", help="PNG figure")
     p.set_defaults(run=_tune)
 
     p = sub.add_parser("criteria", help="Sinacori-Schroeder placement of the direct tests at 1 rad/s")
-    p.add_argument("--mca")
-    p.add_argument("--set", nargs="*", metavar="KEY=VALUE")
+    washout_options(p)
     p.add_argument("--method", choices=("analytic", "time", "both"), default="analytic")
     p.add_argument("--json", action="store_true")
     p.add_argument("--plot", help="PNG figure")
@@ -351,8 +357,7 @@ def build_parser():
 
     p = sub.add_parser("amplitude", help="test 6 against input amplitude (tilt rate limiter), and the "
                                          "rate limit matching the reference")
-    p.add_argument("--mca")
-    p.add_argument("--set", nargs="*", metavar="KEY=VALUE")
+    washout_options(p)
     p.add_argument("--amplitudes", type=float, nargs="+", default=[0.1, 0.25, 0.5, 1.0, 1.5, 2.0])
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=_amplitude)
@@ -365,8 +370,7 @@ def build_parser():
                    help="still air (default for take-off & abort)")
     p.add_argument("--turbulence", dest="turbulence", action="store_const", const="on",
                    help="Dryden gusts (default for hover)")
-    p.add_argument("--mca", help="washout settings (default: srs_reference, as the reference)")
-    p.add_argument("--set", nargs="*", metavar="KEY=VALUE")
+    washout_options(p, "srs_reference")
     p.add_argument("--out", help="write the trace CSV")
     p.add_argument("--json", action="store_true")
     p.add_argument("--plot", help="PNG figure")
@@ -388,8 +392,7 @@ def build_parser():
     p.add_argument("--fit", choices=("spline", "nearest", "direct"), default="spline")
     p.add_argument("--sections", type=int, default=100, help="spline sections on 0.1-15.8 rad/s")
     p.add_argument("--window", help="FFT window (default none, as the reference)")
-    p.add_argument("--mca", help="washout settings (default: paper, Table 2, as the reference)")
-    p.add_argument("--set", nargs="*", metavar="KEY=VALUE")
+    washout_options(p)
     p.add_argument("--method", choices=("analytic", "time", "both"), default="both")
     p.add_argument("--json", action="store_true")
     p.add_argument("--stroke-limit", action="store_true", help="time domain through the stroke-limited hexapod")
@@ -407,8 +410,7 @@ def build_parser():
     for name, helptext, run in (("show", "print the interconnection", _mca_show),
                                 ("simulate", "run recorded aircraft motion", _mca_simulate)):
         p = mca.add_parser(name, help=helptext)
-        p.add_argument("--mca", help="washout settings file, or 'paper' / 'srs_reference' (default: paper)")
-        p.add_argument("--set", nargs="*", metavar="KEY=VALUE", help="override settings, e.g. surge.omega_n=0.5")
+        washout_options(p)
         p.set_defaults(run=run)
         if name == "simulate":
             p.add_argument("--input", required=True, help="CSV: t, specific_force_x/y/z, roll/pitch/yaw_acceleration")

@@ -6,6 +6,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from .phase import response_phase  # noqa: E402
+
 
 def _save(fig, path):
     fig.tight_layout()
@@ -159,7 +161,7 @@ def plot_omct(rows, curves, path, frequencies=OMCT_FREQUENCIES):
     for j, test in enumerate(tests):
         if test in curves:
             omega, response = curves[test]
-            phase = np.degrees(np.unwrap(np.angle(response)))
+            phase = response_phase(response)
             tabulated = ([r for r in rows if r["test"] == test and r["method"] == "analytic"]
                          or [r for r in rows if r["test"] == test])
             if tabulated:  # each curve point on the branch of the tabulated phases near it
@@ -362,7 +364,7 @@ def plot_tuning(view, path, frequencies=OMCT_FREQUENCIES):
         colour = cmap(i / max(len(view["values"]) - 1, 1))
         suffix = "" if view["in_stroke"][value] else " (out of stroke)"
         gain_ax.plot(omega, np.abs(response), style, color=colour, label=f"{view['param']} = {value:g}{suffix}")
-        phase_ax.plot(omega, np.degrees(np.unwrap(np.angle(response))), style, color=colour)
+        phase_ax.plot(omega, response_phase(response), style, color=colour)
     twin = gain_ax.twinx()
     spec_omega, spec = view["spectrum"]
     twin.plot(spec_omega, spec, color="0.5", lw=0.7)

@@ -56,11 +56,15 @@ def format_mte_summary(summary):
     return "\n".join(lines)
 
 
-def format_amplitude_report(rows, match, reference):
-    """Readable text for the test-6 amplitude dependence and the matching rate limit."""
-    verdict = ("reproduces it" if match["reachable"] else
-               f"cannot reach it: the closest, {match['gain']:.3f}, needs {match['rate_limit_deg_s']:.2f} deg/s")
-    return (format_table(rows, ["amplitude_m_s2", "method", "gain", "phase_deg", "rate_limited"])
-            + f"\n\nreference reads test 6 at 1 rad/s from {reference['gains'][0]} to "
-            f"{reference['gains'][1]} over {reference['amplitudes_m_s2'][0]}-"
-            f"{reference['amplitudes_m_s2'][1]} m/s^2; with this washout a tilt-rate limit {verdict}.")
+def format_amplitude_report(rows, matches, reference):
+    """Readable text for the test-6 amplitude dependence per washout structure and the matching
+    rate limit of each."""
+    lines = [format_table(rows, ["structure", "amplitude_m_s2", "method", "gain", "phase_deg", "rate_limited"]), "",
+             f"reference reads test 6 at 1 rad/s from {reference['gains'][0]} to {reference['gains'][1]} over "
+             f"{reference['amplitudes_m_s2'][0]}-{reference['amplitudes_m_s2'][1]} m/s^2:"]
+    for structure, match in matches.items():
+        verdict = (f"a tilt-rate limit of {match['rate_limit_deg_s']:.2f} deg/s reproduces it" if match["reachable"]
+                   else f"no tilt-rate limit reaches it: the closest, {match['gain']:.3f}, needs "
+                        f"{match['rate_limit_deg_s']:.2f} deg/s")
+        lines.append(f"  {structure}: {verdict}")
+    return "\n".join(lines)

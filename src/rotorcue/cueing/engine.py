@@ -145,7 +145,10 @@ class WashoutEngine:
         gravity = np.array([0.0, 0.0, g])
         scaled_force = scaled_dev + np.array([0.0, 0.0, -g])
         attitude = body_from_inertial(roll, pitch, yaw)
-        inertial = to_inertial(scaled_force, matrix=attitude) + gravity  # a_I = L_IS f_s + g
+        # a_I = L_IS(beta_T) f_s + g; beta_T per structure (washout.translational_attitude).
+        rotating = attitude if self.params.structure == "reid-nahon" else body_from_inertial(
+            angles["roll"], angles["pitch"], angles["yaw"])
+        inertial = to_inertial(scaled_force, matrix=rotating) + gravity
         acceleration = np.empty_like(inertial)
         for i, (axis, c) in enumerate(zip(TRANSLATIONAL_AXES, _XYZ)):
             acceleration[..., i] = self._filter(f"highpass_{axis}", inertial[..., i])

@@ -16,6 +16,11 @@ TILT_AXES = ("surge", "sway")  # axes with a tilt-coordination low-pass
 _AXIS_KEYS = {"gain": ">= 0", "omega_n": "> 0", "zeta": "> 0", "omega_b": ">= 0 (0: no first-order term)"}
 _TILT_KEYS = {"omega_lp": "> 0", "zeta_lp": "> 0"}
 _GLOBAL_KEYS = {"rate_limit": "> 0 deg/s", "gravity": "> 0 m/s^2"}
+# Which attitude rotates the scaled specific force into the inertial frame (see washout.py):
+# "reid-nahon" the whole simulator attitude (rotational channel + tilt), "uncompensated" the
+# rotational-channel attitude only (the tilt is added to the output attitude alone).
+STRUCTURES = ("reid-nahon", "uncompensated")
+DEFAULT_STRUCTURE = "reid-nahon"
 
 
 @dataclass(frozen=True)
@@ -31,11 +36,14 @@ class WashoutParameters:
         Tilt-coordination rate limit (rad/s).
     gravity : float
         g (m/s^2).
+    structure : {"reid-nahon", "uncompensated"}
+        Washout wiring (:data:`STRUCTURES`).
     """
 
     axes: dict
     rate_limit: float
     gravity: float
+    structure: str = DEFAULT_STRUCTURE
 
     def value(self, key):
         """Look up ``"surge.omega_n"`` or ``"tilt.rate_limit"`` (rate limit in deg/s, as files)."""
@@ -45,9 +53,13 @@ class WashoutParameters:
         return self.axes[axis][name]
 
     def with_overrides(self, overrides):
-        """Return a copy with ``{"surge.omega_n": 0.5, "tilt.rate_limit": 5}`` applied and validated."""
+        """Return a copy with ``{"surge.omega_n": 0.5, "tilt.rate_limit": 5}`` applied and validated
+        (``{"structure": "uncompensated"}`` changes the wiring)."""
         table = self.as_table()
         for key, value in overrides.items():
+            if key == "structure":
+                table["structure"] = value
+                continue
             axis, _, name = key.partition(".")
             known = (axis in AXES and name in table[axis]) or (axis == "tilt" and name in _GLOBAL_KEYS)
             if not known:
@@ -62,6 +74,7 @@ class WashoutParameters:
         """Nested dict in file units (rate limit deg/s)."""
         table = copy.deepcopy(self.axes)
         table["tilt"] = {"rate_limit": math.degrees(self.rate_limit), "gravity": self.gravity}
+        table["structure"] = self.structure
         return table
 
 
@@ -92,17 +105,24 @@ def _section(name, entries, allowed):
 
 
 def from_table(table):
-    """Validate a nested settings table (file units) into :class:`WashoutParameters`."""
-    unknown_sections = set(table) - set(AXES) - {"tilt"}
+    """Validate a nested settings table (file units) into :class:`WashoutParameters`.
+
+    ``table["structure"]`` (optional, default :data:`DEFAULT_STRUCTURE`) names the wiring."""
+    unknown_sections = set(table) - set(AXES) - {"tilt", "structure"}
     if unknown_sections:
-        raise RotorcueError(f"unknown washout section(s) {sorted(unknown_sections)}; valid: {list(AXES) + ['tilt']}")
+        raise RotorcueError(f"unknown washout section(s) {sorted(unknown_sections)}; "
+                            f"valid: {list(AXES) + ['tilt', 'structure']}")
+    structure = table.get("structure", DEFAULT_STRUCTURE)
+    if structure not in STRUCTURES:
+        raise out_of_range("structure", structure, " | ".join(STRUCTURES))
     axes = {axis: _section(axis, table.get(axis, {}), dict(_AXIS_KEYS, **(_TILT_KEYS if axis in TILT_AXES else {})))
             for axis in AXES}
     tilt = _section("tilt", table.get("tilt", {}), _GLOBAL_KEYS)
-    return WashoutParameters(axes=axes, rate_limit=math.radians(tilt["rate_limit"]), gravity=tilt["gravity"])
+    return WashoutParameters(axes=axes, rate_limit=math.radians(tilt["rate_limit"]), gravity=tilt["gravity"],
+                             structure=structure)
 
 
-def load_washout(path=None, overrides=None):
+def load_washout(path=None, overrides=None, structure=None):
     """Load washout settings (default ``models/washout/paper.toml``) and apply overrides.
 
     Parameters
@@ -111,12 +131,17 @@ def load_washout(path=None, overrides=None):
         A settings file, or the name of a packaged set (``"paper"``, ``"srs_reference"``).
     overrides : dict, optional
         ``{"surge.omega_n": 0.5}``; unknown keys and invalid values raise :class:`RotorcueError`.
+    structure : {"reid-nahon", "uncompensated"}, optional
+        Replace the file's washout structure.
     """
     if path is None or path in ("paper", "srs_reference"):
         source = default_path(f"washout/{path or 'paper'}.toml")
     else:
         source = path
     params = from_table(table_values(load_toml(source), str(source)))
+    overrides = dict(overrides or {})
+    if structure is not None:
+        overrides["structure"] = structure
     return params.with_overrides(overrides) if overrides else params
 
 

@@ -9,6 +9,16 @@ Block diagram (DESIGN section 5), every arrow a named signal:
                                                                  simulator_acceleration_* --> integrate --> simulator_x/y/z
                                             to_simulator: L_SI(beta)(a_sim - g) --> simulator_specific_force_*
 
+Two structures, one switch (:func:`translational_attitude`): the attitude that ``to_inertial``
+rotates the scaled specific force with, a_I = L_IS(beta_T) f_s + g.
+
+* ``reid-nahon`` (Reid & Nahon): beta_T = simulator attitude, rotational channel + tilt. The
+  translational high-pass then sees f_s - g sin(tilt) and makes up for a lagging tilt;
+  test 6 (linear) = K [HP (1 - LP) + LP].
+* ``uncompensated``: beta_T = rotational-channel attitude only; the tilt is added to the
+  output attitude alone. Test 6 (linear) = K (HP + LP), the sum of a high-pass translational
+  and a low-pass tilt channel (reference App. D-4).
+
 The nonlinear system uses Euler rotations, asin and the rate limiter; the linear one
 (``linear=True``) uses small angles, a linear tilt and no rate limiter, and takes
 *deviations from rest* (f - (0, 0, -g)) as its specific-force inputs and outputs.
@@ -19,7 +29,7 @@ import control as ct
 import numpy as np
 
 from .filters import highpass, lowpass
-from .parameters import ROTATIONAL_AXES, TRANSLATIONAL_AXES
+from .parameters import ROTATIONAL_AXES, STRUCTURES, TRANSLATIONAL_AXES
 from .rotations import to_body, to_inertial
 
 SPECIFIC_FORCES = ("specific_force_x", "specific_force_y", "specific_force_z")
@@ -33,6 +43,17 @@ _TILT_AXIS = {"surge": "x", "sway": "y"}
 # d(tilt)/dt = clip((command - tilt) / tau, -R, R). tau = 1 ms keeps its lag (tau*omega)
 # below 1e-3 rad of phase at the OMCT's tilt frequencies while staying integrable.
 TRACKING_TIME_CONSTANT = 1e-3
+
+
+def translational_attitude(structure):
+    """The attitude signals (roll, pitch, yaw) that rotate the scaled specific force into the
+    inertial frame: the whole simulator attitude (``reid-nahon``) or the rotational channel's
+    alone (``uncompensated``)."""
+    if structure == "reid-nahon":
+        return ["simulator_roll", "simulator_pitch", "simulator_yaw"]
+    if structure == "uncompensated":
+        return ["highpass_roll_angle", "highpass_pitch_angle", "highpass_yaw_angle"]
+    raise ValueError(f"structure {structure!r}; valid: {STRUCTURES}")
 
 
 def _filter_block(num, den, inp, out, name):
@@ -107,20 +128,21 @@ def washout_blocks(params, linear=False):
         ["highpass_roll_angle", "highpass_pitch_angle", "highpass_yaw_angle", "tilt_pitch", "tilt_roll"],
         ["simulator_roll", "simulator_pitch", "simulator_yaw"], "attitude")
     attitude = ["simulator_roll", "simulator_pitch", "simulator_yaw"]
+    rotating = translational_attitude(params.structure)
     inertial = [f"inertial_acceleration_{c}" for c in _XYZ]
     sim_acc = [f"simulator_acceleration_{c}" for c in _XYZ]
     sim_f = [f"simulator_specific_force_{c}" for c in _XYZ]
     if linear:
         # a_I = L_IS f_s + g ~ (df_x - g theta, df_y + g phi, df_z); f_sim ~ (a_x + g theta, a_y - g phi, a_z).
         blocks["to_inertial"] = static_gain([[1, 0, 0, 0, -g, 0], [0, 1, 0, g, 0, 0], [0, 0, 1, 0, 0, 0]],
-                                        scaled_f + attitude, inertial, "to_inertial")
+                                        scaled_f + rotating, inertial, "to_inertial")
         blocks["to_simulator"] = static_gain([[1, 0, 0, 0, g, 0], [0, 1, 0, -g, 0, 0], [0, 0, 1, 0, 0, 0]],
                                          sim_acc + attitude, sim_f, "to_simulator")
     else:
         gravity = np.array([0.0, 0.0, g])
         blocks["to_inertial"] = ct.nlsys(
             None, lambda t, x, u, p: to_inertial(u[:3], u[3], u[4], u[5]) + gravity,
-            inputs=scaled_f + attitude, outputs=inertial, name="to_inertial")
+            inputs=scaled_f + rotating, outputs=inertial, name="to_inertial")
         blocks["to_simulator"] = ct.nlsys(
             None, lambda t, x, u, p: to_body(u[:3] - gravity, u[3], u[4], u[5]),
             inputs=sim_acc + attitude, outputs=sim_f, name="to_simulator")
@@ -179,7 +201,8 @@ def linear_frequency_response(params, output, input_, omega):
 
 def describe_washout(params):
     """Readable description of the interconnection: blocks, their signals, parameters."""
-    lines = ["classical washout (nonlinear interconnection)", "", "blocks:"]
+    lines = [f"classical washout, structure {params.structure} (nonlinear interconnection)", "",
+             f"to_inertial rotates with: {', '.join(translational_attitude(params.structure))}", "", "blocks:"]
     for name, block in washout_blocks(params).items():
         kind = "nonlinear" if not isinstance(block, ct.StateSpace) else f"linear, {block.nstates} states"
         lines.append(f"  {name:<28} {', '.join(block.input_labels)} -> {', '.join(block.output_labels)}  ({kind})")
@@ -191,4 +214,5 @@ def describe_washout(params):
 
 def _flat_settings(params):
     table = params.as_table()
-    return {f"{axis}.{key}": value for axis, entries in table.items() for key, value in entries.items()}
+    return {f"{axis}.{key}": value for axis, entries in table.items() if isinstance(entries, dict)
+            for key, value in entries.items()}

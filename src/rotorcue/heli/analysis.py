@@ -4,7 +4,7 @@ from .model import HelicopterModel
 from .modes import name_modes
 from .padfield import AXIS_NOTES, padfield_derivatives
 from .parameters import load_parameters
-from .trim import trim
+from .trim import analytic_trim, numeric_trim, trim
 
 
 def build_model(model_file=None, hub_stiffness=False):
@@ -52,3 +52,31 @@ def derivative_report(model, speed, method="numeric", compare_padfield=False):
             f"hub_stiffness_{'off' if model.hub_stiffness else 'on'}": {"stability": other_stability,
                                                                         "control": other_control}}
     return report
+
+
+def drag_area_for_cyclic(model, speed, theta1c, bracket=(1e-3, None)):
+    """The drag area (m^2, at the model's drag coefficient) whose exact level trim at ``speed``
+    needs longitudinal cyclic ``theta1c`` (rad); brentq over fresh models.
+
+    Parameters
+    ----------
+    bracket : (float, float or None)
+        Search interval (m^2); None is the model's own drag area, which must need more cyclic.
+    """
+    from scipy.optimize import brentq
+
+    def gap(area):
+        return numeric_trim(HelicopterModel(model.params.with_values(drag_area=area)), speed).theta1c_rad - theta1c
+    low, high = bracket[0], bracket[1] or model.params.drag_area
+    return float(brentq(gap, low, high, xtol=1e-6))
+
+
+def analytic_trim_residual(model, speeds):
+    """What the analytic trim leaves unbalanced in the nonlinear model: ``mu, u_dot, w_dot, q_dot``
+    per speed (m/s^2, rad/s^2)."""
+    rows = []
+    for speed in speeds:
+        point = analytic_trim(model, speed)
+        rest = model.evaluate(point.state, point.controls)[0][[0, 1, 3]]
+        rows.append({"mu": point.mu, **dict(zip(("u_dot", "w_dot", "q_dot"), map(float, rest)))})
+    return rows

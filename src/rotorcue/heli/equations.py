@@ -15,7 +15,8 @@ Conventions (DESIGN section 3):
   inflow due to flight, positive down (climb gives lambda_c > 0).
 * Specific force f = a - g_vec in body axes: at rest f = (0, -g).
 * Gusts ``gust_u``, ``gust_w``: wind velocity components along body x and z (m/s). The
-  rotor and drag see the air-relative velocity (u - gust_u, w - gust_w); the kinematic
+  rotor and drag see the air-relative velocity (u - gust_u, w - gust_w); the drag opposes
+  it (-D u_air / V, -D w_air / V; not the reference's -D cos theta, DESIGN section 11); the kinematic
   terms (-qw, +qu, gravity) use the inertial u, w. Zero in trim and linearisation.
 """
 from functools import lru_cache
@@ -29,6 +30,10 @@ PARAMETERS = ("mass", "pitch_inertia", "rotor_radius", "rotor_speed", "solidity"
               "lift_curve_slope", "lock_number", "hub_height", "hub_stiffness",
               "blade_count", "drag_coefficient", "drag_area", "air_density", "gravity",
               "hub_stiffness_on")
+# m/s: regularises the airspeed in the drag, sqrt(u^2 + w^2 + floor^2), so its AD derivative is
+# finite at V = 0; it changes the drag by floor^2 / (2 V^2) relative (1e-21 at 20 m/s) and the hover
+# drag derivatives by -(1/2) C_D rho S floor / m (1.5e-12 1/s).
+AIRSPEED_FLOOR = 1e-9
 # Outputs besides the state derivative, in this order.
 OUTPUTS = ("thrust", "a1", "lambda_i", "mu", "lambda_c", "drag",
            "specific_force_x", "specific_force_z", "pitch_acceleration")
@@ -74,12 +79,18 @@ def longitudinal_equations():
 
     # eq. 3-12a (DESIGN section 11: not C_T 1/2 rho V^2 S).
     thrust = ct_blade * p["air_density"] * tip_speed**2 * sp.pi * p["rotor_radius"]**2
-    # eq. 3-2b; as eq. 5a/5b the drag acts along the earth horizontal, backwards.
-    drag = p["drag_coefficient"] * p["air_density"] * (u_air**2 + w_air**2) * p["drag_area"] / 2
+    # eq. 3-2b. The drag opposes the air-relative velocity: (-D u_air / V, -D w_air / V), written
+    # as -(1/2) C_D rho S V (u_air, w_air), smooth at V = 0. The reference's eq. 5a/5b
+    # (-D cos theta, -D sin theta) equals it only for forward airflow along the earth horizontal
+    # (u_air, w_air) = V (cos theta, sin theta), i.e. in level trim; DESIGN section 11.
+    # V is regularised by AIRSPEED_FLOOR so that AD stays finite in hover (d sqrt / dx at 0).
+    airspeed = sp.sqrt(u_air**2 + w_air**2 + AIRSPEED_FLOOR**2)
+    drag_factor = p["drag_coefficient"] * p["air_density"] * p["drag_area"] / 2
+    drag = drag_factor * airspeed**2
     disc_tilt = theta1c - a1  # forward tilt of thrust from the shaft (= body z axis)
 
-    specific_force_x = (thrust * sp.sin(disc_tilt) - drag * sp.cos(theta)) / p["mass"]
-    specific_force_z = (-thrust * sp.cos(disc_tilt) - drag * sp.sin(theta)) / p["mass"]
+    specific_force_x = (thrust * sp.sin(disc_tilt) - drag_factor * airspeed * u_air) / p["mass"]
+    specific_force_z = (-thrust * sp.cos(disc_tilt) - drag_factor * airspeed * w_air) / p["mass"]
     # eq. 5c (h_R restored, DESIGN section 11); optional hingeless-hub moment.
     pitch_moment = (-thrust * p["hub_height"] * sp.sin(disc_tilt)
                     - p["hub_stiffness_on"] * p["blade_count"] / 2 * p["hub_stiffness"] * disc_tilt)

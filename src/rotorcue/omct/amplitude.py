@@ -2,7 +2,10 @@
 App. H, Fig. 7 / 4-8), and the tilt-rate limit that reproduces the reference's reading.
 
 The reference reads test 6's gain at 1 rad/s falling from about 0.3 to about 0.05 as the
-surge amplitude grows from 0.1 to 2 m/s^2, but never states its rate limit.
+surge amplitude grows from 0.1 to 2 m/s^2, the dip deepening and moving left, but never
+states its rate limit or its washout structure. :func:`amplitude_study` runs both
+structures side by side: the ``uncompensated`` washout (K (HP + LP) in the linear limit)
+reproduces the reading with the default 3 deg/s, the ``reid-nahon`` one cannot reach it.
 """
 import math
 from dataclasses import replace
@@ -10,6 +13,7 @@ from dataclasses import replace
 import numpy as np
 from scipy.optimize import minimize_scalar
 
+from ..cueing.parameters import STRUCTURES
 from .analytic import analytic_point, responses_at
 from .definitions import load_signal_table
 from .run import run_omct
@@ -34,6 +38,24 @@ def amplitude_dependence(washout, amplitudes=(0.1, 0.25, 0.5, 1.0, 1.5, 2.0), om
                 rows.append({"amplitude_m_s2": float(amplitude), "method": row["method"], "gain": row["gain"],
                              "phase_deg": row["phase_deg"], "rate_limited": row["rate_limited"]})
     return rows
+
+
+def amplitude_study(washout, amplitudes=(0.1, 0.25, 0.5, 1.0, 1.5, 2.0), structures=STRUCTURES, table=None):
+    """:func:`amplitude_dependence` and :func:`matching_rate_limit` for each washout structure.
+
+    Returns
+    -------
+    rows : list of dict
+        ``structure`` plus the :func:`amplitude_dependence` fields.
+    matches : dict
+        ``{structure: matching_rate_limit result}``.
+    """
+    rows, matches = [], {}
+    for structure in structures:
+        setting = washout.with_overrides({"structure": structure})
+        rows += [{"structure": structure, **r} for r in amplitude_dependence(setting, amplitudes, table=table)]
+        matches[structure] = matching_rate_limit(setting)
+    return rows, matches
 
 
 def test6_gain(washout, amplitude, omega=1.0, responses=None):

@@ -5,12 +5,14 @@ Each row: ``test, method, omega_rad_s, gain, phase_deg`` (output minus input, de
 also ``methods_disagree`` (gain apart by more than 1 % or phase by more than 1 deg).
 """
 import math
+from dataclasses import replace
 
 import numpy as np
 
 from ..cueing.hexapod import load_geometry
 from ..cueing.motion import simulate_motion
 from ..errors import out_of_range
+from ..phase import nearest_branch, response_phase
 from ..signals import single_bin_dft
 from .analytic import analytic_point, drive_for, predicted_lengths, responses_at
 from .definitions import load_signal_table, output_signal, record, surge_sign, time_inputs
@@ -20,13 +22,8 @@ METHODS = ("analytic", "time", "both")
 GAIN_TOLERANCE, PHASE_TOLERANCE_DEG = 0.01, 1.0
 
 
-def _nearest_branch(phase_deg, reference_deg):
-    return phase_deg + 360.0 * round((reference_deg - phase_deg) / 360.0)
-
-
 def _phase_guide(washout, test, grid, responses, test1_surge, cross_output):
-    """Continuous linear phase (deg) of a test on a dense grid, on the branch that puts the
-    phase where the gain is largest (where the response matters most) inside (-180, 180].
+    """Linear phase (deg) of a test on a dense grid by the branch rule of :mod:`rotorcue.phase`.
 
     Twelve points alone cannot tell which way the phase turned through a deep dip (test 6
     near 1.4 rad/s); the dense curve can.
@@ -35,9 +32,7 @@ def _phase_guide(washout, test, grid, responses, test1_surge, cross_output):
     response = np.array([analytic_point(responses, washout, k, w, drive_for(test.input, w, 1.0, washout.gravity,
                                                                             test1_surge), [output], False)[0][output]
                          for k, w in enumerate(grid)])
-    phase = np.degrees(np.unwrap(np.angle(response)))
-    anchor = phase[int(np.argmax(np.abs(response)))]
-    return phase - 360.0 * np.ceil((anchor - 180.0) / 360.0)
+    return response_phase(response)
 
 
 def _row(test, unit, method, omega, value, limited, lengths, geometry):
@@ -57,7 +52,8 @@ def _check_tests(table, tests):
 
 
 def run_omct(washout, tests=None, method="both", amplitude_scale=1.0, test1_surge="gravity",
-             cross_output="angle", stroke_limit=False, table=None, geometry=None, progress=None):
+             cross_output="angle", stroke_limit=False, table=None, geometry=None, progress=None,
+             settle_time=None):
     """Run OMCT tests.
 
     Parameters
@@ -78,6 +74,9 @@ def run_omct(washout, tests=None, method="both", amplitude_scale=1.0, test1_surg
     geometry : HexapodGeometry, optional
     progress : callable, optional
         Called with (done, total) after each frequency.
+    settle_time : float, optional
+        Time-domain transient t0 (s) before the analysed periods (default: the signal
+        table's 10 s): n1 = ceil(t0 omega / 2 pi) periods are discarded.
 
     Returns
     -------
@@ -90,6 +89,10 @@ def run_omct(washout, tests=None, method="both", amplitude_scale=1.0, test1_surg
         raise out_of_range("amplitude_scale", amplitude_scale, "> 0")
     surge_sign(test1_surge)
     table = table or load_signal_table()
+    if settle_time is not None:
+        if not (isinstance(settle_time, (int, float)) and math.isfinite(settle_time) and settle_time >= 0):
+            raise out_of_range("settle_time", settle_time, ">= 0 s")
+        table = replace(table, settle_time=float(settle_time))
     geometry = geometry or load_geometry()
     tests = _check_tests(table, tests)
     g = washout.gravity
@@ -138,9 +141,9 @@ def run_omct(washout, tests=None, method="both", amplitude_scale=1.0, test1_surg
                           _phase_guide(washout, table.tests[n], grid, dense, test1_surge, cross_output))
         analytic = rows[("analytic", n)]
         for a, reference in zip(analytic, guide):
-            a["phase_deg"] = float(_nearest_branch(a["phase_deg"], reference))
+            a["phase_deg"] = float(nearest_branch(a["phase_deg"], reference))
         for a, t in zip(analytic, rows[("time", n)]):
-            t["phase_deg"] = float(_nearest_branch(t["phase_deg"], a["phase_deg"]))
+            t["phase_deg"] = float(nearest_branch(t["phase_deg"], a["phase_deg"]))
             if method == "both":
                 disagree = (abs(t["gain"] - a["gain"]) > GAIN_TOLERANCE * max(a["gain"], 1e-12)
                             or abs(t["phase_deg"] - a["phase_deg"]) > PHASE_TOLERANCE_DEG)

@@ -14,11 +14,13 @@ import numpy as np
 from ..config import default_path, load_toml, table_values
 from ..cueing.hexapod import load_geometry
 from ..cueing.motion import simulate_motion
+from ..phase import branch_curve, circular_mean, circular_std, nearest_branch
+from ..errors import out_of_range
 from ..signals import single_bin_dft
 from .analytic import analytic_point, predicted_lengths, responses_at
 from .definitions import load_signal_table, record
 from .outputs import nonlinear_signal
-from .run import GAIN_TOLERANCE, PHASE_TOLERANCE_DEG, _nearest_branch
+from .run import GAIN_TOLERANCE, PHASE_TOLERANCE_DEG
 from .tailored_inputs import trace_fft
 
 AXES = {"pitch": ("pitch_acceleration", "pitch_acceleration"),
@@ -90,7 +92,7 @@ def run_tailored(washout, inputs, method="both", table=None, geometry=None, stro
             bins = single_bin_dft(time, np.stack([signals[inp], signal]), omega, discard)
             t_row = _frf_row(axis, "time", omega, factor * bins[1] / bins[0], outputs["rate_limited"],
                              (stroke["actuator_min_m"], stroke["actuator_max_m"]), geometry)
-            t_row["phase_deg"] = float(_nearest_branch(t_row["phase_deg"], analytic[axis]["phase_deg"]))
+            t_row["phase_deg"] = float(nearest_branch(t_row["phase_deg"], analytic[axis]["phase_deg"]))
             if method == "both":
                 a_row = analytic[axis]
                 disagree = (abs(t_row["gain"] - a_row["gain"]) > GAIN_TOLERANCE * a_row["gain"]
@@ -104,20 +106,16 @@ def run_tailored(washout, inputs, method="both", table=None, geometry=None, stro
 
 
 def _unwrap_per_axis(rows):
-    """Analytic phases unwrapped over frequency per axis (the phase at the largest gain in
-    (-180, 180]); time-domain phases on the branch of their analytic partner."""
+    """The branch rule (:mod:`rotorcue.phase`) per axis: analytic phases continuous over
+    frequency, anchored at the largest gain; time-domain phases on their analytic partner's."""
     for axis in AXES:
         analytic = [r for r in rows if r["axis"] == axis and r["method"] == "analytic"]
-        if analytic:
-            phases = np.degrees(np.unwrap(np.radians([r["phase_deg"] for r in analytic])))
-            anchor = phases[int(np.argmax([r["gain"] for r in analytic]))]
-            phases -= 360.0 * np.ceil((anchor - 180.0) / 360.0)
-            for r, p in zip(analytic, phases):
-                r["phase_deg"] = float(p)
+        for r, p in zip(analytic, branch_curve([r["phase_deg"] for r in analytic], [r["gain"] for r in analytic])):
+            r["phase_deg"] = float(p)
         partner = {r["omega_rad_s"]: r["phase_deg"] for r in analytic}
         for r in rows:
             if r["axis"] == axis and r["method"] == "time" and r["omega_rad_s"] in partner:
-                r["phase_deg"] = float(_nearest_branch(r["phase_deg"], partner[r["omega_rad_s"]]))
+                r["phase_deg"] = float(nearest_branch(r["phase_deg"], partner[r["omega_rad_s"]]))
 
 
 def direct_frf(trace, simulator, table=None, window=None):
@@ -162,35 +160,81 @@ def load_imu(path=None):
     return table_values(load_toml(source), str(source))
 
 
-def imu_check(inputs, imu=None):
-    """Input amplitudes below ``noise_multiple`` times the IMU noise (reference eq. 5-2, Fig. 5-8).
+def imu_noise(imu=None, highest_frequency=None):
+    """White-noise standard deviations of the IMU's sampled outputs.
 
-    sigma = N0 / sqrt(dt). The gyro measures rate, so a pitch acceleration A reads as a rate
-    A / omega: its limit is noise_multiple * sigma_q * omega.
+    A sensor whose noise has the one-sided amplitude spectral density N0 (the datasheet's
+    "noise density", units per sqrt(Hz)), sampled every dt behind an anti-alias filter at the
+    Nyquist frequency 1/(2 dt) (or averaged over dt, whose equivalent noise bandwidth is the
+    same 1/(2 dt)), has variance N0^2 * 1/(2 dt):
+
+        sigma = N0 / sqrt(2 dt)
+
+    (e.g. IEEE Std 952-1997 App. C, where the two-sided density N^2 = N0^2 / 2 gives the angle
+    random walk sigma(tau) = N / sqrt(tau)). The reference's eq. 5-2, sigma = N0 / sqrt(dt),
+    treats N0 as two-sided: it overstates sigma by sqrt(2).
+
+    Parameters
+    ----------
+    imu : dict, optional
+        :func:`load_imu` values.
+    highest_frequency : float, optional
+        rad/s; ``dt`` must resolve it (pi / dt >= it), else :class:`RotorcueError`.
+
+    Returns
+    -------
+    dict
+        ``rate`` (rad/s) and ``acceleration`` (m/s^2) standard deviations, ``dt`` (s).
+    """
+    imu = imu or load_imu()
+    dt = imu["output_interval"]
+    if not (isinstance(dt, (int, float)) and dt > 0):
+        raise out_of_range("output_interval", dt, "> 0 s")
+    if highest_frequency is not None and dt > math.pi / highest_frequency:
+        raise out_of_range("output_interval", dt, f"0 < dt <= pi / {highest_frequency:g} rad/s = "
+                           f"{math.pi / highest_frequency:.4f} s (Nyquist; a longer interval aliases the "
+                           "highest OMCT frequency)")
+    bandwidth = 1.0 / (2.0 * dt)
+    return {"dt": dt, "rate": math.radians(imu["gyro_noise_density"]) * math.sqrt(bandwidth),
+            "acceleration": imu["accelerometer_noise_density"] * 1e-6 * imu["standard_gravity"] * math.sqrt(bandwidth)}
+
+
+def imu_limits(imu=None, highest_frequency=None):
+    """``{axis: limit(omega)}``: ``noise_multiple`` times the noise, as input amplitudes. The gyro
+    measures rate, so a pitch acceleration A reads as a rate A / omega: its limit is k sigma_q omega."""
+    imu = imu or load_imu()
+    sigma, k = imu_noise(imu, highest_frequency), imu["noise_multiple"]
+    return {"pitch": lambda w: k * sigma["rate"] * np.asarray(w, dtype=float),
+            "surge": lambda w: np.full(np.shape(w), k * sigma["acceleration"]),
+            "heave": lambda w: np.full(np.shape(w), k * sigma["acceleration"])}
+
+
+def imu_check(inputs, imu=None, table=None):
+    """Input amplitudes below ``noise_multiple`` times the IMU noise (reference §5-2-3, Fig. 5-8),
+    with the noise of :func:`imu_noise`; the IMU interval must resolve the table's highest frequency.
 
     Returns
     -------
     list of dict
         ``omega_rad_s, axis, amplitude, limit, unit`` for each point below its limit.
     """
-    imu = imu or load_imu()
-    dt, multiple = imu["output_interval"], imu["noise_multiple"]
-    sigma_rate = math.radians(imu["gyro_noise_density"]) / math.sqrt(dt)
-    sigma_acc = imu["accelerometer_noise_density"] * 1e-6 * imu["standard_gravity"] / math.sqrt(dt)
+    table = table or load_signal_table()
+    limits = imu_limits(imu, float(table.frequencies[-1]))
+    keys = {"pitch": ("pitch_acceleration_amp", "rad/s^2"), "surge": ("surge_amp", "m/s^2"),
+            "heave": ("heave_amp", "m/s^2")}
     flagged = []
     for row in inputs:
         if row["missing_reason"] is not None:
             continue
         w = row["omega_rad_s"]
-        for axis, key, limit, unit in (("pitch", "pitch_acceleration_amp", multiple * sigma_rate * w, "rad/s^2"),
-                                       ("surge", "surge_amp", multiple * sigma_acc, "m/s^2"),
-                                       ("heave", "heave_amp", multiple * sigma_acc, "m/s^2")):
+        for axis, (key, unit) in keys.items():
+            limit = float(limits[axis](w))
             if row[key] < limit:
                 flagged.append({"omega_rad_s": w, "axis": axis, "amplitude": row[key], "limit": limit, "unit": unit})
     return flagged
 
 
-def statistics(tables, keys, group):
+def statistics(tables, keys, group, phases=None):
     """Mean and standard deviation over runs of numeric ``keys``, grouped by ``group`` fields.
 
     Parameters
@@ -199,13 +243,20 @@ def statistics(tables, keys, group):
         One list of rows per run (missing values are None and are left out).
     keys : list of str
     group : tuple of str
-        Fields identifying a row across runs (e.g. ``("omega_rad_s",)``).
+        Fields identifying a row across runs (e.g. ``("omega_rad_s",)``); the last one is
+        the frequency along which a phase curve runs.
+    phases : dict, optional
+        ``{phase key: gain key}``: these keys are angles (deg). Their mean and standard
+        deviation are circular (scipy ``circmean``/``circstd``), and each curve of means
+        (rows sharing every group field but the last) follows the branch rule of
+        :mod:`rotorcue.phase`, anchored at the largest mean of its gain key.
 
     Returns
     -------
     mean, std : list of dict
         With ``count``, the number of runs contributing.
     """
+    phases = phases or {}
     buckets = {}
     for rows in tables:
         for row in rows:
@@ -216,9 +267,22 @@ def statistics(tables, keys, group):
         m, s = dict(base), dict(base)
         for key in keys:
             values = np.array([r[key] for r in rows if r.get(key) is not None], dtype=float)
-            m[key] = float(values.mean()) if values.size else None
-            s[key] = float(values.std(ddof=1)) if values.size > 1 else None
+            if key in phases:
+                m[key] = circular_mean(values) if values.size else None
+                s[key] = circular_std(values) if values.size > 1 else None
+            else:
+                m[key] = float(values.mean()) if values.size else None
+                s[key] = float(values.std(ddof=1)) if values.size > 1 else None
         m["count"] = s["count"] = len(rows)
         mean.append(m)
         std.append(s)
+    for phase_key, gain_key in phases.items():
+        curves = {}
+        for m in mean:
+            if m[phase_key] is not None:
+                curves.setdefault(tuple(m[g] for g in group[:-1]), []).append(m)
+        for rows in curves.values():
+            rows.sort(key=lambda r: r[group[-1]])
+            for r, p in zip(rows, branch_curve([r[phase_key] for r in rows], [r[gain_key] or 0.0 for r in rows])):
+                r[phase_key] = float(p)
     return mean, std

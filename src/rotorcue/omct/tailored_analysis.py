@@ -34,7 +34,8 @@ def tailored_omct(washout, traces, fit="spline", method="both", sections=100, wi
     dict
         ``inputs`` and ``frf`` (rows carry ``run`` when several traces), ``imu``, ``notes``,
         ``original`` (tests 1, 6, 10 at the same amplitude-free settings) and, with several
-        traces, ``mean`` and ``std`` (each ``{"inputs": [...], "frf": [...]}``).
+        traces, ``mean`` and ``std`` (each ``{"inputs": [...], "frf": [...]}``; phases
+        circular, see :func:`rotorcue.omct.tailored.statistics`).
     """
     table = table or load_signal_table()
     all_inputs, all_frf, imu, notes, curves = [], [], [], [], []
@@ -45,7 +46,7 @@ def tailored_omct(washout, traces, fit="spline", method="both", sections=100, wi
             rows, curve = direct_frf(trace, _simulator_response(washout, trace), table, window)
             frf += rows
             curves.append(curve)
-        flagged = imu_check(inputs)
+        flagged = imu_check(inputs, table=table)
         if len(traces) > 1:
             for row in inputs + frf + flagged:
                 row["run"] = run
@@ -60,8 +61,10 @@ def tailored_omct(washout, traces, fit="spline", method="both", sections=100, wi
     if curves:
         result["direct_curves"] = curves
     if len(traces) > 1:
-        mean_in, std_in = statistics(all_inputs, INPUT_KEYS, ("omega_rad_s",))
-        mean_frf, std_frf = statistics(all_frf, ("gain", "phase_deg"), ("axis", "method", "omega_rad_s"))
+        mean_in, std_in = statistics(all_inputs, INPUT_KEYS, ("omega_rad_s",),
+                                     phases={"surge_phase_deg": "surge_amp", "heave_phase_deg": "heave_amp"})
+        mean_frf, std_frf = statistics(all_frf, ("gain", "phase_deg"), ("axis", "method", "omega_rad_s"),
+                                       phases={"phase_deg": "gain"})
         result["mean"] = {"inputs": mean_in, "frf": mean_frf}
         result["std"] = {"inputs": std_in, "frf": std_frf}
     return result

@@ -20,6 +20,7 @@ import numpy as np
 from scipy.interpolate import make_lsq_spline
 
 from ..errors import out_of_range
+from ..phase import branch_curve
 from .definitions import load_signal_table
 
 FITS = ("spline", "nearest", "direct")
@@ -132,4 +133,8 @@ def estimate_inputs(trace, fit="spline", sections=100, window=None, table=None):
                        surge_phase_deg=phase["specific_force_x"], heave_amp=amp["specific_force_z"],
                        heave_phase_deg=phase["specific_force_z"])
         rows.append(row)
+    for phase_key, amp_key in (("surge_phase_deg", "surge_amp"), ("heave_phase_deg", "heave_amp")):
+        present = [r for r in rows if r[phase_key] is not None]  # the branch rule of rotorcue.phase
+        for r, p in zip(present, branch_curve([r[phase_key] for r in present], [r[amp_key] for r in present])):
+            r[phase_key] = float(p)
     return rows, notes

@@ -2,13 +2,36 @@
 import numpy as np
 
 from .. import plots
-from ..heli.analysis import build_model, derivative_report
+from ..heli.analysis import analytic_trim_residual, build_model, derivative_report, drag_area_for_cyclic
+from ..heli.model import HelicopterModel
 from ..heli.linearise import linearise
 from ..heli.padfield import KNOT, padfield_longitudinal_eigenvalues
 from ..heli.simulate import cyclic_block_response
 from ..heli.trim import MAX_ADVANCE_RATIO, analytic_trim, numeric_trim
 
 PADFIELD_SPEEDS_KT = (0, 20, 40, 60, 80, 100, 120)  # 140 kt is beyond mu = 0.3 for this rotor
+
+
+def _valid_mu(residual, threshold=0.05):
+    return max(r["mu"] for r in residual if abs(r["u_dot"]) < threshold and abs(r["w_dot"]) < threshold)
+
+
+def _trim_end(report, model, numeric_end, analytic_end, speeds):
+    """The mu = 0.3 end of reference Fig. 3-7 against its text's "up to 4 deg"."""
+    area = drag_area_for_cyclic(model, numeric_end.speed_m_s, np.radians(4.0))
+    small = HelicopterModel(model.params.with_values(drag_area=area))
+    report.text(
+        f"At the mu = {numeric_end.mu:.1f} end of the curve the exact trim needs theta1c = "
+        f"{report.fact('theta1c_numeric_mu03', np.degrees(numeric_end.theta1c_rad), '{:.2f}')} deg (analytic "
+        f"{report.fact('theta1c_analytic_mu03', np.degrees(analytic_end.theta1c_rad), '{:.2f}')} deg) with the drag "
+        f"the reference states (C_D {model.params.drag_coefficient:g} on the disc area, "
+        f"{model.params.drag_area:.1f} m^2), not the \"up to 4 deg\" of its text. Reaching 4 deg needs a drag area "
+        f"of {report.fact('drag_area_for_4deg_m2', area, '{:.2f}')} m^2, and with that the analytic trim stays below "
+        f"the otolith threshold up to mu = {report.fact('analytic_trim_valid_mu_4deg', _valid_mu(analytic_trim_residual(small, speeds)), '{:.2f}')}, "
+        "not the reference's 0.2: no single drag area gives both its \"up to 4 deg\" and its \"valid up to "
+        "mu = 0.2\" (DESIGN section 11). Drag acts against the air-relative velocity (-D u/V, -D w/V); in "
+        "level trim that is the reference's -D (cos theta, sin theta), so these trims are the reference's "
+        "equations.")
 
 
 def build(report, quick=False, progress=None):
@@ -31,13 +54,13 @@ def build(report, quick=False, progress=None):
     report.table("trim.csv", [p.as_dict() for p in analytic + numeric],
                  ["method", "speed_m_s", "mu", "theta0_rad", "theta1c_rad", "pitch_rad", "a1_rad", "residual"],
                  "Trim points behind the figure; residual is max |du, dw, dq| of the nonlinear model.")
-    residual = [{"mu": a.mu, **dict(zip(("u_dot", "w_dot", "q_dot"),
-                                         model.evaluate(a.state, a.controls)[0][[0, 1, 3]]))} for a in analytic]
+    residual = analytic_trim_residual(model, speeds)
     report.figure("trim_residual.png", lambda p: plots.plot_trim_residual(residual, p),
                   "Reference Fig. 3-8: what the analytic trim leaves unbalanced in the nonlinear model, against "
                   "the 0.05 m/s^2 otolith threshold. It stays below it up to mu = "
-                  f"{report.fact('analytic_trim_valid_mu', max(r['mu'] for r in residual if abs(r['u_dot']) < 0.05 and abs(r['w_dot']) < 0.05), '{:.2f}')} "
+                  f"{report.fact('analytic_trim_valid_mu', _valid_mu(residual), '{:.2f}')} "
                   "on this grid (the reference: 0.2); the exact trim's residual is below 1e-9 everywhere.")
+    _trim_end(report, model, numeric[-1], analytic[-1], speeds)
     rows = []
     for kt in PADFIELD_SPEEDS_KT:
         for variant, m in (("reference", model), ("hub stiffness", hub)):

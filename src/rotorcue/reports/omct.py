@@ -1,7 +1,11 @@
 """Reports ``omct-verification``, ``omct-sensitivity`` and ``criteria`` (reference ch. 4, App. D, E, H)."""
+from dataclasses import replace
+
 from .. import plots
 from ..cueing.parameters import load_washout
-from ..omct.amplitude import amplitude_dependence, matching_rate_limit
+from ..cueing.parameters import STRUCTURES
+from ..omct.amplitude import amplitude_study
+from ..omct.structures import structure_evidence
 from ..omct.criteria import criteria, load_regions
 from ..omct.curves import omct_curves
 from ..omct.definitions import load_signal_table
@@ -30,10 +34,35 @@ def build_verification(report, quick=False, progress=None):
             progress()
     test6 = next(r for r in rows if r["test"] == 6 and r["method"] == "analytic" and r["omega_rad_s"] == 1.0)
     report.text(f"The methods agree within 1 % and 1 deg except at {report.fact('disagreeing_points', len(flagged), '{:d}')} "
-                f"point(s) ({', '.join(f'test {t} at {w:g} rad/s' for t, w in flagged) or 'none'}), where the gain is "
-                "tiny and the g sin(theta) terms the linear model drops matter. Test 6 at 1 rad/s reads "
-                f"{report.fact('test6_gain_1rad', test6['gain'])} with the default 3 deg/s tilt-rate limit active.")
+                f"point(s) ({', '.join(f'test {t} at {w:g} rad/s' for t, w in flagged) or 'none'}). "
+                f"Test 6 at 1 rad/s reads {report.fact('test6_gain_1rad', test6['gain'])} with the default 3 deg/s "
+                "tilt-rate limit active.")
+    _test2_settling(report, washout, table)
     report.table("omct.csv", rows, COLUMNS, "All rows.")
+
+
+def _test2_settling(report, washout, table):
+    """Where test 2's methods part at high frequency: start transient and sampling, measured."""
+    def gap(settle, rate, omega, scale=1.0):
+        rows = run_omct(washout, tests=[2], method="both", settle_time=settle, amplitude_scale=scale,
+                        table=replace(table, sample_rate=rate))
+        a, t = (next(r for r in rows if r["method"] == m and r["omega_rad_s"] == omega) for m in ("analytic", "time"))
+        return abs(t["gain"] / a["gain"] - 1) * 100, abs(t["phase_deg"] - a["phase_deg"])
+    top = float(table.frequencies[-1])
+    default, settled, fine = (gap(st, fs, w) for st, fs, w in ((table.settle_time, table.sample_rate, 10.0),
+                                                               (30.0, table.sample_rate, 10.0), (30.0, 400.0, top)))
+    small = gap(table.settle_time, table.sample_rate, 10.0, 0.1)
+    report.text(
+        "Test 2 is where the methods part, at 10 and 15.8 rad/s: its gain there is 0.01-0.003 (m/s^2)/(rad/s^2), "
+        "the small difference of the tilt and pitch terms, so a small error in either shows. It is the start "
+        "transient, not the g sin(theta) terms the linear model drops: at 10 rad/s the gap is "
+        f"{report.fact('test2_gap_10rad_pct', default[0], '{:.2f}')} % / {report.fact('test2_gap_10rad_deg', default[1], '{:.2f}')} deg "
+        f"with the table's {table.settle_time:g} s settle and {report.fact('test2_gap_10rad_settled_pct', settled[0], '{:.3f}')} % / "
+        f"{report.fact('test2_gap_10rad_settled_deg', settled[1], '{:.2f}')} deg with a 30 s settle (`--settle-time 30`); "
+        "the phase that remains is the 100 Hz sampling, and at 400 Hz with a 30 s settle 15.8 rad/s agrees to "
+        f"{report.fact('test2_gap_top_fine_pct', fine[0], '{:.3f}')} % / {report.fact('test2_gap_top_fine_deg', fine[1], '{:.2f}')} deg. "
+        f"A tenth of the input amplitude leaves the default gap unchanged ({report.fact('test2_gap_10rad_small_pct', small[0], '{:.2f}')} %), "
+        "as a linear effect does.")
 
 
 SENSITIVITY = (("pitch.omega_n", (0.4, 0.8, 1.2, 1.6), (1, 2), "App. E-1 / Fig. 6 (pitch high-pass: pitch-to-surge cross-talk)"),
@@ -58,26 +87,7 @@ def build_sensitivity(report, quick=False, progress=None):
         report.table(f"{name}.csv", rows, ["value"] + COLUMNS[:-1])
         if progress:
             progress()
-    amplitudes = (0.1, 1.0, 2.0) if quick else (0.1, 0.25, 0.5, 1.0, 1.5, 2.0)
-    dependence = amplitude_dependence(washout, amplitudes, table=table)
-    match = matching_rate_limit(washout)
-    low = next(r["gain"] for r in dependence if r["method"] == "analytic" and r["amplitude_m_s2"] == amplitudes[0])
-    high = next(r["gain"] for r in dependence if r["method"] == "analytic" and r["amplitude_m_s2"] == 2.0)
-    rows = run_sweep(washout, "amplitude", amplitudes, tests=[6], method="both", progress=False, workers=1,
-                     table=table)
-    report.figure("amplitude_test6.png", lambda p: plots.plot_sweep(rows, "amplitude [m/s^2]", p),
-                  "Reference Fig. 7 / 4-8 and App. H: test 6 against input amplitude, describing function "
-                  "(lines) and nonlinear time domain (markers). Above about 1 m/s^2 the 3 deg/s tilt-rate "
-                  "limit moves the dip left; with rotorcue's washout (the tilt enters the frame rotation "
-                  "after the limiter, DESIGN section 5) the dip also fills rather than deepens.")
-    report.table("amplitude.csv", dependence, ["amplitude_m_s2", "method", "gain", "phase_deg", "rate_limited"],
-                 "Test 6 at 1 rad/s against amplitude.")
-    report.text(
-        f"With the default 3 deg/s limit, test 6 at 1 rad/s goes from {report.fact('test6_low_amplitude', low, '{:.3f}')} "
-        f"at {amplitudes[0]:g} m/s^2 to {report.fact('test6_2ms2', high, '{:.3f}')} at 2 m/s^2; the reference reads "
-        "about 0.3 to 0.05. No tilt-rate limit reaches 0.05 with this washout: the describing function depends "
-        "on R / (a omega) only, and the lowest test-6 value it can give at 1 rad/s is "
-        f"{report.fact('test6_floor', match['gain'], '{:.3f}')}, at {report.fact('rate_limit_floor_deg_s', match['rate_limit_deg_s'], '{:.2f}')} deg/s.")
+    _amplitude_section(report, washout, table, quick)
     variants = {v: run_omct(washout, tests=[1], method="analytic", test1_surge=v, table=table)
                 for v in ("gravity", "zero", "inverted")}
     merged = [dict(r, test=f"1 ({v})") for v, rows_ in variants.items() for r in rows_]
@@ -86,6 +96,56 @@ def build_sensitivity(report, quick=False, progress=None):
                   f"-g sin(theta). At 0.1 rad/s the gains are {report.fact('test1_gravity_low', variants['gravity'][0]['gain'], '{:.3f}')}, "
                   f"{report.fact('test1_zero_low', variants['zero'][0]['gain'], '{:.3f}')} and "
                   f"{report.fact('test1_inverted_low', variants['inverted'][0]['gain'], '{:.3f}')}.")
+
+
+def _amplitude_section(report, washout, table, quick):
+    """Reference Fig. 7 / 4-8 in both washout structures, and which structure the figures describe."""
+    amplitudes = (0.1, 1.0, 2.0) if quick else (0.1, 0.25, 0.5, 1.0, 1.5, 2.0)
+    dependence, matches = amplitude_study(washout, amplitudes, table=table)
+    rows = []
+    for structure in STRUCTURES:
+        setting = washout.with_overrides({"structure": structure})
+        rows += [dict(r, test=f"6 ({structure})") for r in
+                 run_sweep(setting, "amplitude", amplitudes, tests=[6], method="both", progress=False, workers=1,
+                           table=table)]
+    report.text("## Input amplitude and the washout structure (reference Fig. 7 / 4-8, App. H)")
+    report.figure("amplitude_test6.png", lambda p: plots.plot_sweep(rows, "amplitude [m/s^2]", p),
+                  "Reference Fig. 7 / 4-8: test 6 against input amplitude in both washout structures, describing "
+                  "function (lines) and nonlinear time domain (markers), 3 deg/s tilt-rate limit. reid-nahon "
+                  "rotates the scaled specific force with the whole simulator attitude (the tilt included), "
+                  "uncompensated with the rotational channel's only.")
+    report.table("amplitude.csv", dependence, ["structure", "amplitude_m_s2", "method", "gain", "phase_deg",
+                                               "rate_limited"], "Test 6 at 1 rad/s against amplitude.")
+
+    def gain(structure, amplitude):
+        return next(r["gain"] for r in dependence if r["structure"] == structure and r["method"] == "analytic"
+                    and r["amplitude_m_s2"] == amplitude)
+    rn, un = matches["reid-nahon"], matches["uncompensated"]
+    report.text(
+        "The reference reads test 6 at 1 rad/s from about 0.3 at 0.1 m/s^2 to about 0.05 at 2 m/s^2, the dip "
+        "deepening and moving left. With the 3 deg/s limit the reid-nahon washout goes from "
+        f"{report.fact('test6_low_amplitude', gain('reid-nahon', amplitudes[0]), '{:.3f}')} to "
+        f"{report.fact('test6_2ms2', gain('reid-nahon', 2.0), '{:.3f}')}, and no limit reaches 0.05: the "
+        "describing function depends on R / (a omega) only, and the lowest value it can give is "
+        f"{report.fact('test6_floor', rn['gain'], '{:.3f}')} at "
+        f"{report.fact('rate_limit_floor_deg_s', rn['rate_limit_deg_s'], '{:.2f}')} deg/s, because its translational "
+        "high-pass sees f - g sin(tilt) and makes up for the lagging tilt. The uncompensated washout goes from "
+        f"{report.fact('test6_low_amplitude_uncompensated', gain('uncompensated', amplitudes[0]), '{:.3f}')} "
+        "(K (HP + LP) = 0.350 in the linear limit) to "
+        f"{report.fact('test6_2ms2_uncompensated', gain('uncompensated', 2.0), '{:.3f}')}: it reproduces the "
+        f"reference with the default limit (exactly 0.05 at {report.fact('rate_limit_match_uncompensated_deg_s', un['rate_limit_deg_s'], '{:.2f}')} deg/s).")
+    evidence = structure_evidence(washout, table)
+    report.table("structure_evidence.csv", evidence, ["source", "claim", "structure", "reproduced", "measured"],
+                 "What the reference's text says of each figure, measured on both structures (paper settings).")
+    split = {s: [r["source"] for r in evidence if r["structure"] == s and r["reproduced"]
+                 and not all(e["reproduced"] for e in evidence if e["source"] == r["source"])] for s in STRUCTURES}
+    report.text(
+        "Which structure is the reference's? Tests 1, 7 and 10 are identical in both, so its figures of those "
+        "tests cannot tell. Of the figures that can, only the uncompensated structure reproduces "
+        f"{report.fact('structure_uncompensated_only', ', '.join(split['uncompensated']), '{}')}, and only "
+        f"reid-nahon reproduces {report.fact('structure_reid_nahon_only', ', '.join(split['reid-nahon']), '{}')}. "
+        "No single wiring reproduces every figure, so the settings files keep reid-nahon and say so, and "
+        "`--structure uncompensated` reproduces the amplitude study.")
 
 
 def build_criteria(report, quick=False, progress=None):

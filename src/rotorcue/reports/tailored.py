@@ -1,5 +1,4 @@
 """Report ``tailored-omct``: inputs, tailored vs original, sensitivity, IMU check, many runs (reference ch. 5)."""
-import math
 
 import numpy as np
 
@@ -8,18 +7,10 @@ from ..cueing.parameters import load_washout
 from ..heli.analysis import build_model
 from ..mte.tasks import fly_task
 from ..omct.sweep import run_sweep
-from ..omct.tailored import load_imu
+from ..omct.definitions import load_signal_table
+from ..omct.tailored import imu_limits, imu_noise
 from ..omct.tailored_analysis import tailored_omct
 from ..omct.tailored_inputs import estimate_inputs
-
-
-def _imu_limits():
-    imu = load_imu()
-    dt, k = imu["output_interval"], imu["noise_multiple"]
-    rate = math.radians(imu["gyro_noise_density"]) / math.sqrt(dt)
-    acc = imu["accelerometer_noise_density"] * 1e-6 * imu["standard_gravity"] / math.sqrt(dt)
-    return {"pitch": lambda w: k * rate * w, "surge": lambda w: np.full_like(w, k * acc),
-            "heave": lambda w: np.full_like(w, k * acc)}
 
 
 def build(report, quick=False, progress=None):
@@ -40,7 +31,7 @@ def build(report, quick=False, progress=None):
     high = [r for r in first if r["omega_rad_s"] >= 1.0]
     phase_gap = float(np.mean([abs((r["surge_phase_deg"] - 180 + 180) % 360 - 180) for r in high]))
     for task, result in results.items():
-        report.figure(f"inputs_{task}.png", lambda p, r=result: plots.plot_tailored_inputs(r, _imu_limits(), p),
+        report.figure(f"inputs_{task}.png", lambda p, r=result: plots.plot_tailored_inputs(r, imu_limits(), p),
                       f"Reference Fig. 11, 5-4, 5-5, 5-8: tailored inputs from the {task} with twice the Xsens "
                       f"MTi-10 noise; {len([f for f in result['imu'] if f.get('run', 0) == 0])} point(s) of the "
                       "first run fall below it.")
@@ -56,6 +47,14 @@ def build(report, quick=False, progress=None):
                 f"surge sits on average {report.fact('hover_surge_phase_gap_deg', phase_gap, '{:.1f}')} deg from "
                 "anti-phase with pitch, the reference's 180 deg finding (a nose-up pitch acceleration comes with "
                 "a backward thrust tilt).")
+    sigma = imu_noise(highest_frequency=float(load_signal_table().frequencies[-1]))
+    report.text(
+        f"The IMU check samples every {report.fact('imu_dt_s', sigma['dt'], '{:g}')} s (Nyquist "
+        f"{np.pi / sigma['dt']:.1f} rad/s, above the 15.8 rad/s test frequency; the reference's 0.3 s aliases it). "
+        "From the Xsens MTi-10 noise densities, one-sided and band-limited at Nyquist, sigma = N0 / sqrt(2 dt): "
+        f"{report.fact('imu_sigma_rate_deg_s', np.degrees(sigma['rate']), '{:.4f}')} deg/s and "
+        f"{report.fact('imu_sigma_acc_m_s2', sigma['acceleration'], '{:.5f}')} m/s^2 (the reference's eq. 5-2, "
+        "N0 / sqrt(dt) at 0.3 s, gives 0.055 deg/s and 0.0014 m/s^2).")
     if "mean" in hover:
         mean = [r for r in hover["mean"]["frf"] if r["method"] == "analytic"]
         std = {(r["axis"], r["omega_rad_s"]): r for r in hover["std"]["frf"] if r["method"] == "analytic"}
@@ -63,7 +62,13 @@ def build(report, quick=False, progress=None):
                  "phase_std": std[(m["axis"], m["omega_rad_s"])]["phase_deg"]} for m in mean]
         report.table("hover_statistics.csv", rows, ["axis", "omega_rad_s", "count", "gain", "gain_std",
                                                     "phase_deg", "phase_std"],
-                     f"Reference App. L, M: mean and standard deviation over {len(seeds)} turbulence seeds.")
+                     f"Reference App. L, M: mean and standard deviation over {len(seeds)} turbulence seeds; phases "
+                     "by circular mean and circular standard deviation (rotorcue.phase).")
+        surge10 = next((r for r in rows if r["axis"] == "surge" and r["omega_rad_s"] == 10.0), None)
+        if surge10 and surge10["phase_std"] is not None:
+            report.text(f"Surge at 10 rad/s reads {report.fact('hover_surge10_phase_mean_deg', surge10['phase_deg'], '{:.1f}')} "
+                        f"+/- {report.fact('hover_surge10_phase_std_deg', surge10['phase_std'], '{:.1f}')} deg over the "
+                        "seeds: phases straddling +/-180 deg are averaged as angles, not as numbers.")
     inputs, _ = estimate_inputs(traces["hover"][0], "spline")
     for param, values, figure in (("surge.omega_lp", (0.5, 1.0, 2.0, 3.0), "Fig. 13 / 5-10b"),
                                   ("pitch.omega_n", (0.5, 0.8, 1.2, 1.5), "Fig. 14 / App. I")):

@@ -1,0 +1,107 @@
+"""Which washout structure do the reference's figures describe?
+
+Each claim the reference's text makes about a figure (its figures are not in the text) is
+measured on both structures (``reid-nahon``, ``uncompensated``; see
+:mod:`rotorcue.cueing.washout`) with the paper's settings, and judged reproduced or not.
+Tests 1, 7 and 10 do not depend on the structure at all (the structure changes only how the
+scaled specific force is rotated, which no angle and no heave output sees), so only tests 2
+and 6 can tell the two apart.
+"""
+import numpy as np
+
+from ..cueing.parameters import STRUCTURES
+from .analytic import analytic_curve
+from .definitions import load_signal_table
+
+_GRID = np.logspace(-1, np.log10(15.849), 400)
+
+
+def _dip(washout, test, amplitude=None):
+    """(frequency, gain) of the deepest point of a test's gain curve on 0.1-15.8 rad/s."""
+    amplitudes = None if amplitude is None else np.full_like(_GRID, amplitude)
+    gain = np.abs(analytic_curve(washout, test, _GRID, amplitudes))
+    k = int(np.argmin(gain))
+    return float(_GRID[k]), float(gain[k])
+
+
+def _at(washout, test, omega, amplitude=None):
+    return float(abs(analytic_curve(washout, test, [omega], None if amplitude is None else [amplitude])[0]))
+
+
+def _amplitude_claim(washout, table):
+    """Fig. 4-8 / paper Fig. 7: test 6 at 1 rad/s from about 0.3 to 0.05 as the amplitude goes
+    0.1 -> 2 m/s^2; after 1 m/s^2 the dip moves left and deepens."""
+    test = table.tests[6]
+    low, high = _at(washout, test, 1.0, 0.1), _at(washout, test, 1.0, 2.0)
+    (w1, d1), (w2, d2) = _dip(washout, test, 1.0), _dip(washout, test, 2.0)
+    holds = abs(low - 0.3) < 0.075 and abs(high - 0.05) < 0.025 and w2 < w1 and d2 < d1
+    return holds, (f"test 6 at 1 rad/s {low:.3f} -> {high:.3f}; dip {w1:.2f} -> {w2:.2f} rad/s, "
+                   f"{d1:.3f} -> {d2:.3f} (1 -> 2 m/s^2)")
+
+
+def _surge_break_claim(washout, table):
+    """Fig. 4-5: lowering the surge high-pass break frequency shifts the dip near 1 rad/s to the
+    left and smooths it out."""
+    test = table.tests[6]
+    dips = [_dip(washout.with_overrides({"surge.omega_n": v}), test) for v in (1.0, 0.5, 0.1)]
+    holds = dips[0][0] > dips[1][0] > dips[2][0] and dips[0][1] < dips[1][1] < dips[2][1]
+    return holds, "omega_nx 1 -> 0.5 -> 0.1: dip at " + " -> ".join(f"{w:.2f}" for w, _ in dips) + \
+        " rad/s, gain " + " -> ".join(f"{d:.3f}" for _, d in dips)
+
+
+def _test2_lowpass_claim(washout, table):
+    """App. D-3: test 2 'resembles a low pass filter': flat at low frequency (the gain at
+    0.1 rad/s within 10 % of its largest), falling at high frequency."""
+    test = table.tests[2]
+    gain = np.abs(analytic_curve(washout, test, _GRID))
+    holds = gain[0] >= 0.9 * gain.max() and gain[-1] < 0.1 * gain.max()
+    return holds, (f"|H2| {gain[0]:.3f} at 0.1 rad/s, largest {gain.max():.3f} at "
+                   f"{_GRID[int(np.argmax(gain))]:.2f} rad/s, {gain[-1]:.4f} at 15.8 rad/s")
+
+
+def _pitch_break_claim(washout, table):
+    """Paper Fig. 6 / App. E-1: a higher pitch high-pass break frequency gives more pitch-to-surge
+    cross-talk (test 2 at 1 rad/s grows from omega_n 0.4 to 1.6)."""
+    gains = [_at(washout.with_overrides({"pitch.omega_n": v}), table.tests[2], 1.0) for v in (0.4, 0.8, 1.2, 1.6)]
+    return bool(np.all(np.diff(gains) > 0)), "test 2 at 1 rad/s: " + ", ".join(f"{g:.3f}" for g in gains)
+
+
+def _independent_claim(washout, table):
+    """Tests 1, 7 and 10 are the same in both structures (reference Fig. 4, 5, App. E-2, E-3, H)."""
+    other = washout.with_overrides({"structure": "uncompensated" if washout.structure == "reid-nahon"
+                                    else "reid-nahon"})
+    worst = max(float(np.max(np.abs(analytic_curve(washout, table.tests[n], _GRID)
+                                    / analytic_curve(other, table.tests[n], _GRID) - 1))) for n in (1, 7, 10))
+    return worst < 1e-12, f"largest relative difference of tests 1, 7, 10 between structures {worst:.1e}"
+
+
+CLAIMS = (("Fig. 4-8 / paper Fig. 7", "test 6 at 1 rad/s falls from about 0.3 to 0.05 with amplitude; "
+           "the dip moves left and deepens", _amplitude_claim),
+          ("Fig. 4-5", "lower surge break frequency: the dip moves left and smooths out", _surge_break_claim),
+          ("App. D-3", "test 2 resembles a low-pass filter", _test2_lowpass_claim),
+          ("paper Fig. 6, App. E-1", "higher pitch break frequency: more pitch-to-surge cross-talk",
+           _pitch_break_claim),
+          ("Fig. 4, 5, App. E-2, E-3, H", "tests 1, 7 and 10 (identical in both structures)", _independent_claim))
+
+
+def structure_evidence(washout, table=None):
+    """Every claim of :data:`CLAIMS` measured on each structure.
+
+    Parameters
+    ----------
+    washout : WashoutParameters
+        The settings (the paper's, Table 2, as the reference); its structure is replaced.
+
+    Returns
+    -------
+    list of dict
+        ``source, claim, structure, reproduced, measured``.
+    """
+    table = table or load_signal_table()
+    rows = []
+    for source, claim, measure in CLAIMS:
+        for structure in STRUCTURES:
+            holds, measured = measure(washout.with_overrides({"structure": structure}), table)
+            rows.append({"source": source, "claim": claim, "structure": structure, "reproduced": bool(holds),
+                         "measured": measured})
+    return rows

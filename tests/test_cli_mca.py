@@ -26,7 +26,7 @@ def test_mca_simulate_round_trip(tmp_path, capsys):
     by the second-order tilt terms g (1 - cos theta) (under 5 % of the surge excursion)."""
     path = _trace(tmp_path, specific_force_x=lambda t: np.where((t > 1) & (t < 3), 1.0, 0.0))
     out = tmp_path / "out.csv"
-    assert main(["mca", "simulate", "--input", str(path), "--out", str(out)]) == 0
+    assert main(["mca", "simulate", "--input", str(path), "--out", str(out), "--json"]) == 0
     summary = json.loads(capsys.readouterr().out)
     assert summary["stroke"]["in_stroke"]
     result = read_trace(out)
@@ -53,10 +53,10 @@ def test_stroke_limited_run_stays_in_stroke(tmp_path, capsys):
     """5 m/s^2 surge at 0.5 rad/s asks ~1.3 m of surge, past the buffers; --stroke-limit keeps the legs inside."""
     path = _trace(tmp_path, specific_force_x=lambda t: 5.0 * np.sin(0.5 * t) * (t < 12.6))
     free, limited = tmp_path / "free.csv", tmp_path / "limited.csv"
-    assert main(["mca", "simulate", "--input", str(path), "--out", str(free)]) == 0
+    assert main(["mca", "simulate", "--input", str(path), "--out", str(free), "--json"]) == 0
     report = json.loads(capsys.readouterr().out)["stroke"]
     assert not report["in_stroke"]
-    assert main(["mca", "simulate", "--input", str(path), "--out", str(limited), "--stroke-limit"]) == 0
+    assert main(["mca", "simulate", "--input", str(path), "--out", str(limited), "--stroke-limit", "--json"]) == 0
     capsys.readouterr()
     lim = read_trace(limited)
     legs = np.column_stack([lim[f"actuator_{i}"] for i in range(1, 7)])
@@ -69,5 +69,5 @@ def test_stroke_limited_run_stays_in_stroke(tmp_path, capsys):
 
 def test_motion_space_plot(tmp_path):
     out = tmp_path / "ms.png"
-    assert main(["plot", "motion-space", "--out", str(out)]) == 0
+    assert main(["plot", "motion-space", "--out", str(out), "--json"]) == 0
     assert out.read_bytes()[:4] == b"\x89PNG"

@@ -59,7 +59,7 @@ def test_cli_bad_speed_exits_2_without_traceback():
     proc = subprocess.run([sys.executable, "-m", "rotorcue.cli", "trim", "--speed", "nan"],
                           capture_output=True, text=True)
     assert proc.returncode == 2
-    assert "speed = nan" in proc.stderr and "Traceback" not in proc.stderr
+    assert "--speed: 'nan' is out of range" in proc.stderr and "Traceback" not in proc.stderr
 
 
 def test_cli_missing_model_file_exits_2(capsys):

@@ -55,10 +55,12 @@ def test_same_seed_same_gusts_different_seed_different():
 
 
 def test_cli_bad_seed_and_unwritable_output_exit_2(tmp_path, capsys):
-    assert main(["mte", "hover", "--seed", "-1"]) == 2
-    assert "seed = -1" in capsys.readouterr().err
-    assert main(["mte", "takeoff-abort", "--out", str(tmp_path / "missing" / "trace.csv")]) == 2
-    assert "No such file or directory" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exit_:
+        main(["mte", "hover", "--seed", "-1"])
+    assert exit_.value.code == 2 and "--seed: '-1' is out of range" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exit_:
+        main(["mte", "takeoff-abort", "--out", str(tmp_path / "missing" / "trace.csv")])
+    assert exit_.value.code == 2 and "does not exist" in capsys.readouterr().err
 
 
 def test_dryden_rejects_bad_altitude():

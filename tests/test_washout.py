@@ -142,7 +142,7 @@ def test_unknown_key_in_file(tmp_path):
     path = tmp_path / "mca.toml"
     path.write_text(default_path("washout/paper.toml").read_text()
                     + '\n[extra]\nfoo = { value = 1, unit = "-", source = "test" }\n')
-    with pytest.raises(RotorcueError, match="unknown washout section"):
+    with pytest.raises(RotorcueError, match=r"unknown parameter\(s\) \['extra'\]"):
         load_washout(path)
 
 

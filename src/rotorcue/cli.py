@@ -1,18 +1,33 @@
-"""Command line: parses arguments and calls the library; nothing else lives here."""
+"""rotorcue: how faithfully does a flight simulator's motion system cue helicopter motion?
+
+Model the Lynx helicopter (trim, derivatives against Padfield), fly ADS-33 tasks, cue them
+through a classical washout on the SIMONA hexapod, and measure the cueing with the Objective
+Motion Cueing Test (ICAO 9625), analytic and time-domain, original and tailored to the
+helicopter's own spectra. Every command prints a readable table; --json gives the same numbers
+for machines. Bad input: one line naming the option, its value and the valid range, exit 2.
+"""
 import argparse
 import json
 import sys
 
 import numpy as np
 
+from .cliargs import (Parser, check_outputs, check_unique, csv_file, figure_file, finite_float, nonnegative_float,
+                      nonnegative_int, positive_float, positive_int, version_line)
 from .cueing.parameters import STRUCTURES
 from .errors import RotorcueError
+from .outputs import command_outputs
 
 
 def _washout(args, default=None):
     """The washout of ``--mca``, ``--set`` and ``--structure``."""
     from .cueing.parameters import load_washout, parse_overrides
     return load_washout(args.mca or default, parse_overrides(args.set), structure=args.structure)
+
+
+def _rest(washout):
+    """Values of the 3-DOF task's signals at rest: a trace column left out is these."""
+    return {"specific_force_x": 0.0, "specific_force_z": -washout.gravity, "pitch_acceleration": 0.0}
 
 
 def _trim(args):
@@ -54,42 +69,64 @@ def _plot(args):
     elif args.figure == "phugoid":
         point = numeric_trim(model, 0.0)
         plots.plot_cyclic_block(cyclic_block_response(model, point, linearise(model, point)), args.out)
-    return f"wrote {args.out}"
+    return _wrote(args, [args.out])
+
+
+def _wrote(args, paths):
+    """What a figure- or file-only command prints: the files, as a table or JSON."""
+    if args.json:
+        return json.dumps({"wrote": [str(p) for p in paths]}, indent=1)
+    return "\n".join(f"wrote {p}" for p in paths)
 
 
 def _mca_show(args):
-    from .cueing.washout import describe_washout
-    return describe_washout(_washout(args))
+    from .cueing.washout import describe_washout, washout_description
+    washout = _washout(args)
+    return json.dumps(washout_description(washout), indent=1) if args.json else describe_washout(washout)
+
+
+def _read_trace(args, path, defaults=None, **options):
+    """A trace file, resampled to ``--resample`` Hz when given (stated in ``args.notes``); missing
+    columns of ``defaults`` take their constant rest value."""
+    from .traces import read_trace, resample_trace, with_defaults
+    trace = read_trace(path, **options)
+    if defaults:
+        trace = with_defaults(trace, defaults)
+    if getattr(args, "resample", None):
+        trace = resample_trace(trace, args.resample)
+        args.notes.append(f"{path}: resampled to {args.resample:g} Hz ({len(trace['t'])} samples, cubic spline)")
+    return trace
 
 
 def _mca_simulate(args):
     from .cueing.hexapod import load_geometry
     from .cueing.motion import TRACE_INPUTS, simulate_motion
-    from .traces import read_trace, write_trace
-    trace = read_trace(args.input, allowed=("t",) + TRACE_INPUTS)
+    from .tables import format_table
+    from .traces import write_trace
+    trace = _read_trace(args, args.input, allowed=("t",) + TRACE_INPUTS)
     time = trace.pop("t")
     outputs, stroke = simulate_motion(_washout(args), load_geometry(),
                                       time, trace, stroke_limit=args.stroke_limit, pilot_offset=args.pilot_offset)
     columns = {"t": time, **{k: v for k, v in outputs.items() if np.shape(v) == np.shape(time)}}
     write_trace(args.out, columns)
-    return json.dumps({"out": args.out, "rate_limited": bool(outputs["rate_limited"]), "stroke": stroke}, indent=1)
+    result = {"out": args.out, "samples": int(len(time)), "rate_limited": bool(outputs["rate_limited"]),
+              "stroke": stroke, "notes": args.notes}
+    if args.json:
+        return json.dumps(result, indent=1)
+    summary = [{"out": args.out, "samples": len(time), "rate_limited": result["rate_limited"],
+                **{k: v for k, v in stroke.items() if not isinstance(v, (list, dict))}}]
+    return "\n".join([format_table(summary, list(summary[0]))] + [f"note: {n}" for n in args.notes])
 
 
 def _plot_motion_space(args):
     from .cueing.hexapod import load_geometry
     from .plots import plot_motion_space
     plot_motion_space(load_geometry(args.geometry), args.out)
-    return f"wrote {args.out}"
+    return _wrote(args, [args.out])
 
 
 _OMCT_COLUMNS = ["test", "method", "omega_rad_s", "gain", "phase_deg", "gain_unit", "rate_limited",
                  "actuator_min_m", "actuator_max_m", "in_stroke"]
-
-
-def _omct_options(args):
-    return {"tests": args.tests, "method": args.method, "amplitude_scale": args.amplitude_scale,
-            "test1_surge": args.test1_surge, "cross_output": args.cross_output, "stroke_limit": args.stroke_limit,
-            "settle_time": args.settle_time}
 
 
 def _omct_table(rows, extra=()):
@@ -105,7 +142,7 @@ def _omct(args):
     from .plots import plot_omct
     washout = _washout(args)
     table = load_signal_table()
-    rows = run_omct(washout, table=table, **_omct_options(args))
+    rows = run_omct(washout, table=table, **_options(args))
     if args.plot:
         tests = sorted({r["test"] for r in rows})
         plot_omct(rows, omct_curves(washout, table, tests, args.amplitude_scale, args.test1_surge,
@@ -124,7 +161,7 @@ def _sweep(args):
     from .omct.sweep import run_sweep
     from .plots import plot_sweep
     washout = _washout(args)
-    options = _omct_options(args)
+    options = _options(args)
     if args.tailored:
         from .heli.analysis import build_model
         from .mte.tasks import fly_task
@@ -147,9 +184,10 @@ def _tune(args):
     from .mte.tasks import fly_task
     from .omct.tuning import tuning_view
     from .plots import plot_tuning
-    from .traces import read_trace
-    trace = read_trace(args.trace) if args.trace else fly_task(build_model(args.model), args.mte, seed=args.seed)
-    view = tuning_view(_washout(args), args.param, args.values, args.test, trace)
+    washout = _washout(args)
+    trace = (_read_trace(args, args.trace, _rest(washout)) if args.trace
+             else fly_task(build_model(args.model), args.mte, seed=args.seed))
+    view = tuning_view(washout, args.param, args.values, args.test, trace)
     if args.plot:
         plot_tuning(view, args.plot)
     summary = [{"value": v, "in_stroke": view["in_stroke"][v], "actuator_min_m": view["actuator_range"][v][0],
@@ -209,31 +247,34 @@ def _mte(args):
 def _spectrum(args):
     from .mte.spectra import trace_spectra
     from .plots import plot_spectra
-    from .traces import read_trace
-    spectra = trace_spectra(read_trace(args.trace), window=args.window)
+    spectra = trace_spectra(_read_trace(args, args.trace), window=args.window)
     if args.plot:
         plot_spectra(spectra, args.plot)
     if args.json:
         return json.dumps({name: {"omega_rad_s": o.tolist(), "amplitude": a.tolist(), "phase_deg": p.tolist()}
                            for name, (o, a, p) in spectra.items()})
     lines = []
-    for name, (omega, amplitude, _) in spectra.items():
+    for name, (omega, amplitude, phase) in spectra.items():
         k = 1 + int(np.argmax(amplitude[1:]))
+        mean = amplitude[0] * np.cos(np.radians(phase[0]))  # the 0 rad/s bin keeps the mean's sign in its phase
         lines.append(f"{name}: {len(omega)} bins to {omega[-1]:.1f} rad/s, resolution {omega[1]:.4f} rad/s, "
-                     f"mean {amplitude[0]:.4g}, largest {amplitude[k]:.4g} at {omega[k]:.3f} rad/s")
-    return "\n".join(lines)
+                     f"mean {mean:.4g}, largest {amplitude[k]:.4g} at {omega[k]:.3f} rad/s")
+    return "\n".join(lines + [f"note: {n}" for n in args.notes])
 
 
 def _tailored_traces(args):
     from .heli.analysis import build_model
     from .mte.tasks import fly_task
-    from .traces import read_trace
     if args.trace:
         from pathlib import Path
         paths = []
         for path in map(Path, args.trace):  # a folder stands for its CSV files, in name order
-            paths += sorted(path.glob("*.csv")) if path.is_dir() else [path]
-        return [read_trace(path) for path in paths]
+            found = sorted(path.glob("*.csv")) if path.is_dir() else [path]
+            if not found:
+                raise RotorcueError(f"--trace {str(path)!r} is a folder with no .csv file; valid: trace CSV files "
+                                    "or folders holding them")
+            paths += found
+        return [_read_trace(args, path, _rest(_washout(args))) for path in paths]
     model = build_model(args.model)
     return [fly_task(model, args.mte, seed=seed) for seed in args.seed]
 
@@ -248,11 +289,23 @@ def _tailored(args):
     if args.plot:
         plot_tailored(result, args.plot)
     result.pop("direct_curves", None)
+    result["notes"] += args.notes
     if args.json:
         return json.dumps(result, indent=1)
-    parts = [format_table(result["inputs"], ["omega_rad_s", "pitch_acceleration_amp", "surge_amp", "surge_phase_deg",
-                                             "heave_amp", "heave_phase_deg", "missing_reason"]),
-             format_table(result["frf"], ["axis", "method", "omega_rad_s", "gain", "phase_deg", "in_stroke"])]
+    run = ["run"] if "mean" in result else []
+    parts = ["inputs:\n" + format_table(result["inputs"], run + [
+                 "omega_rad_s", "pitch_acceleration_amp", "surge_amp", "surge_phase_deg", "heave_amp",
+                 "heave_phase_deg", "missing_reason"]),
+             "tailored FRF:\n" + format_table(result["frf"], run + ["axis", "method", "omega_rad_s", "gain", "phase_deg",
+                                                                    "in_stroke"])]
+    if "mean" in result:
+        std = {(r["axis"], r["method"], r["omega_rad_s"]): r for r in result["std"]["frf"]}
+        rows = [{**m, "gain_std": std[(m["axis"], m["method"], m["omega_rad_s"])]["gain"],
+                 "phase_std_deg": std[(m["axis"], m["method"], m["omega_rad_s"])]["phase_deg"]}
+                for m in result["mean"]["frf"]]
+        parts.append(f"statistics over {len({r['run'] for r in result['frf']})} runs (phases circular):\n"
+                     + format_table(rows, ["axis", "method", "omega_rad_s", "count", "gain", "gain_std", "phase_deg",
+                                           "phase_std_deg"]))
     parts += [f"note: {n}" for n in result["notes"]]
     parts.append(f"{len(result['imu'])} input point(s) below twice the reference IMU noise")
     return "\n\n".join(parts)
@@ -260,181 +313,240 @@ def _tailored(args):
 
 def _report(args):
     from .reports import build_reports
-    written = build_reports(args.names, args.out, quick=args.quick)
-    return "\n".join(f"wrote {path}" for path in written)
+    return _wrote(args, build_reports(args.names, args.out, quick=args.quick, force=args.force))
+
+
+_LIST_OPTIONS = ("speed", "tests", "values", "seed", "amplitudes", "trace", "names", "set")
+_OUTPUT_OPTIONS = ("out", "plot")
+
+
+def _washout_options(p, default="paper"):
+    p.add_argument("--mca", metavar="NAME_OR_FILE",
+                   help=f"washout settings: a packaged set, 'paper' or 'srs_reference', or a file (default: {default})")
+    p.add_argument("--set", nargs="+", action="extend", metavar="KEY=VALUE",
+                   help="override settings in the file's units, e.g. surge.omega_n=0.5 (rad/s) or "
+                        "tilt.rate_limit=5 (deg/s); repeatable, each key once")
+    p.add_argument("--structure", choices=STRUCTURES,
+                   help="washout wiring: reid-nahon rotates the specific force with the whole simulator "
+                        "attitude, uncompensated with the rotational channel's only (default: the file's)")
+
+
+def _output_options(p, plot=True):
+    p.add_argument("--json", action="store_true", help="machine-readable output (default: a readable table)")
+    if plot:
+        p.add_argument("--plot", type=figure_file, metavar="FILE", help="also draw a figure (.png, .pdf, .svg, ...)")
+
+
+def _model_option(p, purpose=""):
+    p.add_argument("--model", metavar="FILE", help=f"helicopter parameter file{purpose} (default: the packaged "
+                                                   "3-DOF Lynx, models/lynx.toml)")
+
+
+def _resample_option(p):
+    p.add_argument("--resample", type=positive_float, metavar="HZ",
+                   help="first resample the trace to this rate, Hz (cubic spline), for uneven sample times "
+                        "(default: the trace's own times, which must be even within 5 %% of the interval)")
+
+
+def _omct_options(p):
+    _washout_options(p)
+    p.add_argument("--tests", type=positive_int, nargs="+", metavar="N", help="OMCT test numbers 1-10 (default: all ten)")
+    p.add_argument("--method", choices=("analytic", "time", "both"), default="both",
+                   help="analytic (linear + rate-limiter describing function), time (nonlinear MCA), or both "
+                        "(default: both)")
+    p.add_argument("--amplitude-scale", type=positive_float, default=1.0, metavar="FACTOR",
+                   help="multiply every input amplitude of the signal table (default: 1)")
+    p.add_argument("--test1-surge", choices=("gravity", "zero", "inverted"), default="gravity",
+                   help="surge input of tests 1/2: f_x = g sin(theta), 0, -g sin(theta) (default: gravity)")
+    p.add_argument("--cross-output", choices=("angle", "acceleration"), default="angle",
+                   help="output of tests 7/9: simulator angle (rad per m/s^2) or angular acceleration (default: angle)")
+    p.add_argument("--stroke-limit", action="store_true", help="time domain through the stroke-limited hexapod")
+    p.add_argument("--settle-time", type=nonnegative_float, metavar="SECONDS",
+                   help="time domain: transient discarded before the 10 analysed periods, s (default: 10)")
+    _output_options(p)
+
+
+def _options(args):
+    return {"tests": args.tests, "method": args.method, "amplitude_scale": args.amplitude_scale,
+            "test1_surge": args.test1_surge, "cross_output": args.cross_output, "stroke_limit": args.stroke_limit,
+            "settle_time": args.settle_time}
 
 
 def build_parser():
     """The ``rotorcue`` argument parser."""
-    parser = argparse.ArgumentParser(prog="rotorcue", description=__doc__)
-    sub = parser.add_subparsers(dest="command", required=True)
+    parser = Parser(prog="rotorcue", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=version_line())
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=Parser)
 
-    def common(p, speeds=True):
-        p.add_argument("--model", help="helicopter parameter file (default: packaged Lynx)")
-        if speeds:
-            p.add_argument("--speed", type=float, nargs="+", default=[0.0], help="airspeed(s) in m/s")
-            p.add_argument("--method", choices=("numeric", "analytic"), default="numeric", help="trim method")
-            p.add_argument("--json", action="store_true", help="machine-readable output")
+    def command(name, helptext, run, parent=sub):
+        p = parent.add_parser(name, help=helptext, description=helptext, formatter_class=argparse.RawDescriptionHelpFormatter)
+        p.set_defaults(run=run, parser=p)
+        return p
 
-    def washout_options(p, default="paper"):
-        p.add_argument("--mca", help=f"washout settings file, or 'paper' / 'srs_reference' (default: {default})")
-        p.add_argument("--set", nargs="*", action="extend", metavar="KEY=VALUE",
-                       help="override settings, e.g. surge.omega_n=0.5 (repeatable)")
-        p.add_argument("--structure", choices=STRUCTURES,
-                       help="washout wiring: reid-nahon rotates the specific force with the whole simulator "
-                            "attitude, uncompensated with the rotational channel's only (default: the file's)")
+    def speeds(p):
+        _model_option(p)
+        p.add_argument("--speed", type=finite_float, nargs="+", default=[0.0], metavar="M_S",
+                       help="airspeed(s), m/s, 0 to mu = 0.3 (68.4 m/s for the Lynx) (default: 0)")
+        p.add_argument("--method", choices=("numeric", "analytic"), default="numeric",
+                       help="trim: exact Newton (numeric) or the reference's eq. 3-11..3-17 (default: numeric)")
+        _output_options(p, plot=False)
 
-    p = sub.add_parser("trim", help="level-flight trim")
-    common(p)
-    p.set_defaults(run=_trim)
+    p = command("trim", "level-flight trim: controls, attitude, flapping, inflow, thrust", _trim)
+    speeds(p)
 
-    p = sub.add_parser("derivatives", help="stability and control derivatives, eigenvalues")
-    common(p)
-    p.add_argument("--hub-stiffness", action="store_true", help="add the hingeless-hub moment")
-    p.add_argument("--compare", choices=("padfield",), help="side-by-side with Padfield's Helisim Lynx")
-    p.set_defaults(run=_derivatives)
+    p = command("derivatives", "stability and control derivatives (Padfield's normalisation), eigenvalues, "
+                               "named modes", _derivatives)
+    speeds(p)
+    p.add_argument("--hub-stiffness", action="store_true", help="add the hingeless-hub moment (default: off, "
+                                                                 "the reference's spring-less hinge)")
+    p.add_argument("--compare", choices=("padfield",), help="side by side with Padfield's Helisim Lynx")
 
-    p = sub.add_parser("plot", help="figures")
-    common(p, speeds=False)
-    p.add_argument("figure", choices=("trim", "eigenvalues", "phugoid", "motion-space"))
-    p.add_argument("--out", required=True, help="PNG file to write")
-    p.add_argument("--geometry", help="hexapod geometry file (motion-space; default: SRS)")
-    p.set_defaults(run=_plot)
+    p = command("plot", "helicopter and hexapod figures", _plot)
+    _model_option(p)
+    p.add_argument("figure", choices=("trim", "eigenvalues", "phugoid", "motion-space"),
+                   help="trim vs mu (Fig. 3-7), eigenvalues 0-60 m/s, phugoid block response, hexapod motion space")
+    p.add_argument("--out", required=True, type=figure_file, metavar="FILE", help="figure file (.png, .pdf, .svg, ...)")
+    p.add_argument("--geometry", metavar="FILE", help="hexapod geometry file for motion-space (default: the SRS, "
+                                                      "models/srs_geometry.toml)")
+    _output_options(p, plot=False)
 
-    def omct_options(p):
-        washout_options(p)
-        p.add_argument("--tests", type=int, nargs="+", help="OMCT test numbers (default: all ten)")
-        p.add_argument("--method", choices=("analytic", "time", "both"), default="both")
-        p.add_argument("--amplitude-scale", type=float, default=1.0, help="multiply every input amplitude")
-        p.add_argument("--test1-surge", choices=("gravity", "zero", "inverted"), default="gravity",
-                       help="surge input of tests 1/2: f_x = g sin(theta), 0, -g sin(theta)")
-        p.add_argument("--cross-output", choices=("angle", "acceleration"), default="angle",
-                       help="output of tests 7/9")
-        p.add_argument("--stroke-limit", action="store_true", help="time domain through the stroke-limited hexapod")
-        p.add_argument("--settle-time", type=float, metavar="SECONDS",
-                       help="time domain: transient discarded before the 10 analysed periods, s (default: 10)")
-        p.add_argument("--json", action="store_true")
-        p.add_argument("--plot", help="PNG Bode figure")
+    p = command("omct", "Objective Motion Cueing Test, analytic and time-domain", _omct)
+    _omct_options(p)
 
-    p = sub.add_parser("omct", help="Objective Motion Cueing Test, analytic and time-domain")
-    omct_options(p)
-    p.set_defaults(run=_omct)
-
-    p = sub.add_parser("sweep", help="OMCT sensitivity to one MCA setting or the input amplitude")
-    omct_options(p)
-    p.add_argument("--param", required=True, help="e.g. surge.omega_n, pitch.omega_n, tilt.rate_limit, amplitude")
-    p.add_argument("--values", type=float, nargs="+", required=True)
-    p.add_argument("--dask", metavar="ADDRESS", help="Dask scheduler address (default: local processes)")
-    p.add_argument("--workers", type=int, help="local worker processes (default: CPU count)")
+    p = command("sweep", "OMCT sensitivity to one washout setting or the input amplitude", _sweep)
+    _omct_options(p)
+    p.add_argument("--param", required=True, help="setting to sweep, e.g. surge.omega_n (rad/s), tilt.rate_limit "
+                                                  "(deg/s), or 'amplitude' (the amplitude scale)")
+    p.add_argument("--values", type=finite_float, nargs="+", required=True, metavar="VALUE",
+                   help="values of --param, in the settings file's units")
+    p.add_argument("--dask", metavar="ADDRESS", help="Dask scheduler, e.g. tcp://127.0.0.1:8786 (default: local "
+                                                     "processes)")
+    p.add_argument("--workers", type=positive_int, metavar="N", help="local worker processes, >= 1 (default: the "
+                                                                     "CPU count)")
     p.add_argument("--tailored", choices=("hover", "takeoff-abort"),
                    help="sweep the tailored OMCT of this task instead (inputs from its spectra)")
-    p.add_argument("--seed", type=int, default=0, help="turbulence seed for --tailored")
-    p.add_argument("--fit", choices=("spline", "nearest"), default="spline", help="input fit for --tailored")
-    p.add_argument("--model", help="helicopter parameter file for --tailored")
-    p.set_defaults(run=_sweep)
+    p.add_argument("--seed", type=nonnegative_int, default=0, help="turbulence seed for --tailored (default: 0)")
+    p.add_argument("--fit", choices=("spline", "nearest"), default="spline",
+                   help="input fit for --tailored (default: spline)")
+    _model_option(p, " for --tailored")
 
-    p = sub.add_parser("tune", help="tuning view: a test per setting, the task's dominant frequencies, "
-                                    "settings that leave the stroke dotted")
+    p = command("tune", "tuning view: a test per setting, the task's dominant frequencies, settings that leave "
+                        "the stroke dotted", _tune)
     source = p.add_mutually_exclusive_group(required=True)
-    source.add_argument("--mte", choices=("hover", "takeoff-abort"))
-    source.add_argument("--trace", help="trace CSV")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--model")
-    p.add_argument("--param", required=True)
-    p.add_argument("--values", type=float, nargs="+", required=True)
-    p.add_argument("--test", type=int, default=6)
-    washout_options(p)
-    p.add_argument("--json", action="store_true")
-    p.add_argument("--plot", help="PNG figure")
-    p.set_defaults(run=_tune)
+    source.add_argument("--mte", choices=("hover", "takeoff-abort"), help="fly this task")
+    source.add_argument("--trace", metavar="CSV", help="trace CSV (missing signal columns are zero)")
+    _resample_option(p)
+    p.add_argument("--seed", type=nonnegative_int, default=0, help="turbulence seed for --mte (default: 0)")
+    _model_option(p)
+    p.add_argument("--param", required=True, help="setting to sweep, e.g. surge.omega_n")
+    p.add_argument("--values", type=finite_float, nargs="+", required=True, metavar="VALUE",
+                   help="values of --param, in the settings file's units")
+    p.add_argument("--test", type=positive_int, default=6, help="OMCT test driven by pitch, surge or heave "
+                                                                "(1, 2, 6, 7, 10; default: 6)")
+    _washout_options(p)
+    _output_options(p)
 
-    p = sub.add_parser("criteria", help="Sinacori-Schroeder placement of the direct tests at 1 rad/s")
-    washout_options(p)
-    p.add_argument("--method", choices=("analytic", "time", "both"), default="analytic")
-    p.add_argument("--json", action="store_true")
-    p.add_argument("--plot", help="PNG figure")
-    p.set_defaults(run=_criteria)
+    p = command("criteria", "Sinacori-Schroeder placement of the direct tests at 1 rad/s", _criteria)
+    _washout_options(p)
+    p.add_argument("--method", choices=("analytic", "time", "both"), default="analytic",
+                   help="OMCT method (default: analytic)")
+    _output_options(p)
 
-    p = sub.add_parser("amplitude", help="test 6 against input amplitude (tilt rate limiter), and the "
-                                         "rate limit matching the reference")
-    washout_options(p)
-    p.add_argument("--amplitudes", type=float, nargs="+", default=[0.1, 0.25, 0.5, 1.0, 1.5, 2.0])
-    p.add_argument("--json", action="store_true")
-    p.set_defaults(run=_amplitude)
+    p = command("amplitude", "test 6 against input amplitude (tilt rate limiter) in both washout structures, and "
+                             "the rate limit matching the reference", _amplitude)
+    _washout_options(p)
+    p.add_argument("--amplitudes", type=positive_float, nargs="+", default=[0.1, 0.25, 0.5, 1.0, 1.5, 2.0],
+                   metavar="M_S2", help="surge input amplitudes, m/s^2 (default: 0.1 0.25 0.5 1 1.5 2)")
+    _output_options(p, plot=False)
 
-    p = sub.add_parser("mte", help="fly a mission task element, score it (ADS-33), cue it")
-    p.add_argument("task", choices=("takeoff-abort", "hover"))
-    p.add_argument("--model", help="helicopter parameter file (default: packaged Lynx)")
-    p.add_argument("--seed", type=int, default=0, help="turbulence seed")
+    p = command("mte", "fly a mission task element, score it (ADS-33), cue it", _mte)
+    p.add_argument("task", choices=("takeoff-abort", "hover"), help="the task")
+    _model_option(p)
+    p.add_argument("--seed", type=nonnegative_int, default=0, help="turbulence seed, >= 0 (default: 0)")
     p.add_argument("--no-turbulence", dest="turbulence", action="store_const", const="off",
                    help="still air (default for take-off & abort)")
     p.add_argument("--turbulence", dest="turbulence", action="store_const", const="on",
                    help="Dryden gusts (default for hover)")
-    washout_options(p, "srs_reference")
-    p.add_argument("--out", help="write the trace CSV")
-    p.add_argument("--json", action="store_true")
-    p.add_argument("--plot", help="PNG figure")
-    p.set_defaults(run=_mte, turbulence=None)
+    _washout_options(p, "srs_reference")
+    p.add_argument("--out", type=csv_file, metavar="CSV", help="write the trace CSV")
+    _output_options(p)
+    p.set_defaults(turbulence=None)
 
-    p = sub.add_parser("spectrum", help="amplitude and phase spectra of a trace CSV")
-    p.add_argument("trace")
-    p.add_argument("--window", help="window name (default none, as the reference), e.g. hann")
-    p.add_argument("--json", action="store_true")
-    p.add_argument("--plot", help="PNG figure")
-    p.set_defaults(run=_spectrum)
+    p = command("spectrum", "amplitude and phase spectra of the signals in a trace CSV", _spectrum)
+    p.add_argument("trace", help="trace CSV with t and any of specific_force_x, specific_force_z, pitch_acceleration")
+    _resample_option(p)
+    p.add_argument("--window", help="FFT window, a scipy.signal.get_window name, e.g. hann (default: none, as the "
+                                    "reference)")
+    _output_options(p)
 
-    p = sub.add_parser("tailored", help="tailored OMCT from helicopter spectra (MTE runs or recorded traces)")
+    p = command("tailored", "tailored OMCT from helicopter spectra (task runs or recorded traces)", _tailored)
     source = p.add_mutually_exclusive_group(required=True)
     source.add_argument("--mte", choices=("hover", "takeoff-abort"), help="fly this task (one run per --seed)")
-    source.add_argument("--trace", nargs="+", help="trace CSV file(s) or folder(s) of them")
-    p.add_argument("--seed", type=int, nargs="+", default=[0], help="turbulence seed(s) for --mte")
-    p.add_argument("--model", help="helicopter parameter file (default: packaged Lynx)")
-    p.add_argument("--fit", choices=("spline", "nearest", "direct"), default="spline")
-    p.add_argument("--sections", type=int, default=100, help="spline sections on 0.1-15.8 rad/s")
-    p.add_argument("--window", help="FFT window (default none, as the reference)")
-    washout_options(p)
-    p.add_argument("--method", choices=("analytic", "time", "both"), default="both")
-    p.add_argument("--json", action="store_true")
+    source.add_argument("--trace", nargs="+", metavar="CSV", help="trace CSV file(s) or folder(s) of them "
+                                                                   "(missing signal columns are zero)")
+    _resample_option(p)
+    p.add_argument("--seed", type=nonnegative_int, nargs="+", default=[0], help="turbulence seed(s) for --mte "
+                                                                                 "(default: 0)")
+    _model_option(p)
+    p.add_argument("--fit", choices=("spline", "nearest", "direct"), default="spline",
+                   help="input estimate: LSQ spline, nearest FFT bin, or direct FRF (default: spline)")
+    p.add_argument("--sections", type=positive_int, default=100, help="spline sections on 0.1-15.8 rad/s, >= 1 "
+                                                                     "(default: 100)")
+    p.add_argument("--window", help="FFT window (default: none, as the reference)")
+    _washout_options(p)
+    p.add_argument("--method", choices=("analytic", "time", "both"), default="both", help="(default: both)")
     p.add_argument("--stroke-limit", action="store_true", help="time domain through the stroke-limited hexapod")
-    p.add_argument("--plot", help="PNG: tailored vs original OMCT per axis")
-    p.set_defaults(run=_tailored)
+    _output_options(p)
 
-    p = sub.add_parser("report", help="regenerate the analyses of the reference as markdown/HTML reports")
-    p.add_argument("names", nargs="*", default=["all"], help="report names or 'all'")
-    p.add_argument("--out", default="reports", help="output folder (default: reports/)")
-    p.add_argument("--quick", action="store_true", help="fewer points: a smoke run")
-    p.set_defaults(run=_report)
+    p = command("report", "regenerate the analyses of the reference as markdown/HTML reports", _report)
+    p.add_argument("names", nargs="*", default=["all"], help="report names or 'all' (default: all)")
+    p.add_argument("--out", default="reports", metavar="FOLDER", help="output folder (default: reports)")
+    p.add_argument("--quick", action="store_true", help="fewer points: a smoke run (refuses to replace a full "
+                                                        "build unless --force)")
+    p.add_argument("--force", action="store_true", help="let --quick replace a full build")
+    _output_options(p, plot=False)
 
-    mca = sub.add_parser("mca", help="the classical washout motion cueing algorithm").add_subparsers(
-        dest="mca_command", required=True)
-    for name, helptext, run in (("show", "print the interconnection", _mca_show),
-                                ("simulate", "run recorded aircraft motion", _mca_simulate)):
-        p = mca.add_parser(name, help=helptext)
-        washout_options(p)
-        p.set_defaults(run=run)
-        if name == "simulate":
-            p.add_argument("--input", required=True, help="CSV: t, specific_force_x/y/z, roll/pitch/yaw_acceleration")
-            p.add_argument("--out", required=True, help="CSV of simulator motion and actuator lengths")
-            p.add_argument("--stroke-limit", action="store_true", help="clip actuators to the operational stroke")
-            p.add_argument("--pilot-offset", type=float, nargs=3, default=(0.0, 0.0, 0.0), metavar=("X", "Y", "Z"),
-                           help="pilot eye from the upper-gimbal centroid, body axes, m (z down)")
+    mca = command("mca", "the classical washout motion cueing algorithm", None).add_subparsers(
+        dest="mca_command", required=True, metavar="SUBCOMMAND", parser_class=Parser)
+    p = command("show", "print the interconnection: blocks, signals, settings", _mca_show, mca)
+    _washout_options(p)
+    _output_options(p, plot=False)
+    p = command("simulate", "run recorded aircraft motion through the washout and the hexapod", _mca_simulate, mca)
+    _washout_options(p)
+    p.add_argument("--input", required=True, metavar="CSV",
+                   help="CSV: t (s) and any of specific_force_x/y/z (m/s^2), roll/pitch/yaw_acceleration (rad/s^2)")
+    _resample_option(p)
+    p.add_argument("--out", required=True, type=csv_file, metavar="CSV", help="CSV of simulator motion and actuator lengths")
+    p.add_argument("--stroke-limit", action="store_true", help="clip actuators to the operational stroke")
+    p.add_argument("--pilot-offset", type=finite_float, nargs=3, default=(0.0, 0.0, 0.0), metavar=("X", "Y", "Z"),
+                   help="pilot eye from the upper-gimbal centroid, body axes, m, z down (default: 0 0 0)")
+    _output_options(p, plot=False)
     return parser
 
 
 def main(argv=None):
-    """Entry point; returns the exit status (2 for bad input, with a message, no traceback)."""
+    """Entry point; returns the exit status: 0, 2 for bad input (one message line, no traceback),
+    130 when interrupted (Ctrl-C). A command that fails removes the files it wrote."""
     parser = build_parser()
     args = parser.parse_args(argv)
+    args.notes = []
+    check_unique(args.parser, args, _LIST_OPTIONS)
+    check_outputs(args.parser, args, _OUTPUT_OPTIONS if args.command != "report" else ("plot",))
+    name = f"rotorcue {args.command}" + (f" {args.mca_command}" if args.command == "mca" else "")
     try:
-        print(args.run(args))
+        with command_outputs():
+            print(args.run(args))
     except RotorcueError as exc:
-        print(f"rotorcue {args.command}: error: {exc}", file=sys.stderr)
+        print(f"{name}: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print(f"{name}: interrupted; no partial output left", file=sys.stderr)
+        return 130
     except BrokenPipeError:  # output piped into e.g. `head`: stop quietly
         sys.stderr.close()
         return 0
     except OSError as exc:  # an output file or folder that cannot be written
-        print(f"rotorcue {args.command}: error: {exc.strerror or exc}: {exc.filename!r}", file=sys.stderr)
+        print(f"{name}: error: {exc.strerror or exc}: {exc.filename!r}", file=sys.stderr)
         return 2
     return 0
 

@@ -13,7 +13,18 @@ try:
 except ModuleNotFoundError:  # Python < 3.11
     import tomli as tomllib
 
+from scipy import constants
+
 from .errors import RotorcueError
+
+# Exact unit conversions a user's file may use in place of the packaged file's unit
+# (value_in_expected = value * factor); anything else is refused.
+CONVERSIONS = {("deg", "rad"): constants.degree, ("rad", "deg"): 1 / constants.degree,
+               ("deg/s", "rad/s"): constants.degree, ("rad/s", "deg/s"): 1 / constants.degree,
+               ("ft", "m"): constants.foot, ("m", "ft"): 1 / constants.foot,
+               ("kt", "m/s"): constants.knot, ("m/s", "kt"): 1 / constants.knot,
+               ("mm", "m"): constants.milli, ("km", "m"): constants.kilo,
+               ("t", "kg"): 1000.0, ("g", "kg"): constants.gram}
 
 
 def default_path(name):
@@ -62,3 +73,74 @@ def table_values(table, path="model file"):
             raise RotorcueError(f"{path}: {key} = {value!r} is not a finite number")
         values[key] = value
     return values
+
+
+def unit_table(table):
+    """``{name: unit}`` (nested like :func:`table_values`) of a parameter table."""
+    units = {}
+    for key, entry in table.items():
+        if isinstance(entry, dict):
+            units[key] = entry.get("unit") if "value" in entry else unit_table(entry)
+    return units
+
+
+def _convert(values, units, expected, path, prefix=""):
+    """Check every leaf's unit against ``expected`` (converting exact alternatives in place)."""
+    for key, value in values.items():
+        want = expected.get(key)
+        name = f"{prefix}{key}"
+        if isinstance(value, dict):
+            if isinstance(want, dict):
+                _convert(value, units[key], want, path, f"{name}.")
+            continue
+        have = units.get(key)
+        if want is None or have == want:
+            continue
+        factor = CONVERSIONS.get((have, want))
+        if factor is None or not isinstance(value, (int, float, list)) or isinstance(value, bool):
+            alternatives = sorted(a for a, b in CONVERSIONS if b == want)
+            raise RotorcueError(f"{path}: {name} has unit {have!r}; valid: {want!r}"
+                                + (f" or {', '.join(map(repr, alternatives))}" if alternatives else ""))
+        values[key] = [v * factor for v in value] if isinstance(value, list) else value * factor
+
+
+def load_values(path, default_name, optional=()):
+    """Values of a parameter file checked against the packaged file of the same kind.
+
+    The keys must be the packaged file's (a missing or unknown key, e.g. a washout file given
+    as a helicopter, is named), and each unit the packaged file's or an exact conversion of it
+    (:data:`CONVERSIONS`), converted to it.
+
+    Parameters
+    ----------
+    path : str, pathlib.Path or None
+        The user's file (None: the packaged one).
+    default_name : str
+        The packaged file, e.g. ``"lynx.toml"``.
+    optional : tuple of str
+        Top-level keys a user's file may leave out.
+    """
+    default = default_path(default_name)
+    source = default if path is None else path
+    table = load_toml(source)
+    values = table_values(table, str(source))
+    if path is not None:
+        reference = load_toml(default)
+        expected = unit_table(reference)
+        known = {k: v for k, v in table_values(reference).items() if k in values or k not in optional}
+        _check_keys(values, known, str(source), default_name)
+        _convert(values, unit_table(table), expected, str(source))
+    return values
+
+
+def _check_keys(values, reference, path, default_name, prefix=""):
+    unknown = sorted(f"{prefix}{k}" for k in set(values) - set(reference))
+    missing = sorted(f"{prefix}{k}" for k in set(reference) - set(values))
+    if unknown:
+        raise RotorcueError(f"{path}: unknown parameter(s) {unknown}; valid: the keys of models/{default_name} "
+                            f"({', '.join(sorted(map(str, reference)))}): is this the right kind of file?")
+    if missing:
+        raise RotorcueError(f"{path}: missing parameter(s) {missing} (see models/{default_name})")
+    for key, value in values.items():
+        if isinstance(value, dict) and isinstance(reference[key], dict):
+            _check_keys(value, reference[key], path, default_name, f"{prefix}{key}.")

@@ -6,13 +6,17 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .phase import response_phase  # noqa: E402
+from .outputs import atomic_path  # noqa: E402
+from .phase import nearest_branch, response_phase  # noqa: E402
 
 
 def _save(fig, path):
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    try:
+        with atomic_path(path) as temporary:  # whole or absent (rotorcue.outputs)
+            fig.savefig(temporary, dpi=120)
+    finally:
+        plt.close(fig)
     return path
 
 
@@ -44,7 +48,7 @@ def plot_trim_residual(rows, path, threshold=0.05):
     ax.axhline(threshold, color="r", ls=":", label=f"otolith threshold {threshold} m/s^2")
     ax.set_yscale("log")
     ax.set_xlabel("advance ratio mu [-]")
-    ax.set_ylabel("|residual|")
+    ax.set_ylabel("|residual| [m/s^2 or rad/s^2]")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
     return _save(fig, path)
@@ -77,7 +81,7 @@ def plot_cyclic_block(response, path):
     """Linear vs nonlinear response to a cyclic block from hover (reference Fig. 3-11)."""
     fig, axes = plt.subplots(3, 1, figsize=(7, 7), sharex=True)
     t = response["time"]
-    axes[0].plot(t, np.degrees(response["theta1c"]))
+    axes[0].plot(t, np.degrees(response["theta1c"]), label="cyclic block (input)")
     axes[0].set_ylabel("theta1c [deg]")
     for key, style in (("nonlinear", "-"), ("linear", "--")):
         axes[1].plot(t, response[key]["u"], style, label=key)
@@ -87,7 +91,7 @@ def plot_cyclic_block(response, path):
     axes[2].set_xlabel("time [s]")
     for ax in axes:
         ax.grid(True)
-    axes[1].legend()
+        ax.legend(fontsize=8)
     return _save(fig, path)
 
 
@@ -201,7 +205,8 @@ def plot_sweep(rows, param, path, frequencies=OMCT_FREQUENCIES):
                 phase = np.array([r["phase_deg"] for r in pts])
                 ok = np.array([r["in_stroke"] for r in pts])
                 if marker:
-                    axes[0, j].plot(w, gain, marker, color=colour, mfc="none", ms=4)
+                    axes[0, j].plot(w, gain, marker, color=colour, mfc="none", ms=4,
+                                    label=f"{param} = {value:g}, time domain")
                     axes[1, j].plot(w, phase, marker, color=colour, mfc="none", ms=4)
                     continue
                 for k in range(len(w) - 1):
@@ -249,7 +254,7 @@ def plot_mte(trace, summary, path):
     axes[0, 1].plot(t, trace["x"], label="x")
     axes[0, 1].plot(t, trace["x_ref"], "--", label="reference")
     axes[0, 1].set_ylabel("distance [m]")
-    axes[1, 0].plot(t, trace["altitude"] - trace["altitude_ref"])
+    axes[1, 0].plot(t, trace["altitude"] - trace["altitude_ref"], label="altitude - reference")
     axes[1, 0].set_ylabel("altitude error [m]")
     axes[1, 1].plot(t, np.degrees(trace["theta0"]), label="theta0")
     axes[1, 1].plot(t, np.degrees(trace["theta1c"]), label="theta1c")
@@ -262,92 +267,146 @@ def plot_mte(trace, summary, path):
         ax.plot(t, trace[f"simulator_{name}"], label="simulator")
         ax.set_ylabel(label)
     for i in range(1, 7):
-        axes[3, 1].plot(t, trace[f"actuator_{i}"], lw=0.8)
+        axes[3, 1].plot(t, trace[f"actuator_{i}"], lw=0.8, label=f"actuator {i}")
     low, high = summary["simulator"]["operational_range_m"]
-    for limit in (low, high):
-        axes[3, 1].axhline(limit, color="r", ls=":")
+    for limit, label in ((low, "operational stroke"), (high, None)):
+        axes[3, 1].axhline(limit, color="r", ls=":", label=label)
     axes[3, 1].set_ylabel("actuator length [m]")
     for ax in axes.ravel():
         ax.grid(True, alpha=0.3)
         if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize=7)
+            ax.legend(fontsize=7, ncol=2 if ax is axes[3, 1] else 1)
     for ax in axes[-1]:
         ax.set_xlabel("time [s]")
     fig.suptitle(f"{summary['task']}: ADS-33 level {summary['ads33']['level']}")
     return _save(fig, path)
 
 
+SIGNAL_UNITS = {"specific_force_x": "m/s^2", "specific_force_y": "m/s^2", "specific_force_z": "m/s^2",
+                "pitch_acceleration": "rad/s^2", "roll_acceleration": "rad/s^2", "yaw_acceleration": "rad/s^2"}
+RELIABLE_FRACTION = 0.01  # phase drawn grey where the amplitude is below this fraction of the peak
+
+
 def plot_spectra(spectra, path, frequencies=OMCT_FREQUENCIES):
-    """Amplitude (log axes) and phase (deg) spectra per signal against rad/s, OMCT frequencies marked."""
+    """Amplitude (log axes) and phase (deg) spectra per signal against rad/s, OMCT frequencies marked;
+    phases of bins below 1 % of the peak amplitude (noise) are grey."""
     fig, axes = plt.subplots(2, len(spectra), figsize=(4.5 * len(spectra), 6), sharex=True, squeeze=False)
     for j, (name, (omega, amplitude, phase)) in enumerate(spectra.items()):
         keep = omega > 0
-        axes[0, j].loglog(omega[keep], amplitude[keep], lw=0.8)
-        axes[1, j].semilogx(omega[keep], phase[keep], ".", ms=2)
+        axes[0, j].loglog(omega[keep], amplitude[keep], lw=0.8, label="amplitude")
+        strong = keep & (amplitude >= RELIABLE_FRACTION * amplitude[keep].max())
+        weak = keep & ~strong
+        axes[1, j].semilogx(omega[strong], phase[strong], ".", ms=2, color="C0", label="phase")
+        axes[1, j].semilogx(omega[weak], phase[weak], ".", ms=1.5, color="0.75",
+                            label=f"phase, amplitude < {RELIABLE_FRACTION:.0%} of peak")
         axes[0, j].set_title(name)
-        axes[0, j].set_ylabel("amplitude")
+        axes[0, j].set_ylabel(f"amplitude [{SIGNAL_UNITS.get(name, '-')}]")
         axes[1, j].set_ylabel("phase [deg]")
         axes[1, j].set_xlabel("frequency [rad/s]")
         for ax in axes[:, j]:
             ax.grid(True, which="both", alpha=0.3)
+            ax.legend(fontsize=7, loc="lower left")
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return _save(fig, path)
 
 
 def plot_tailored(result, path, frequencies=OMCT_FREQUENCIES):
     """Tailored vs original OMCT per axis (reference Fig. 12): pitch vs test 1, surge vs test 6,
-    heave vs test 10; direct FRF as a thin line when present."""
+    heave vs test 10; direct FRF as a thin line when present.
+
+    One colour per run; with several runs the circular mean and a +/-1 standard-deviation band,
+    each run's phase drawn on the branch nearest the mean; points whose input lies below twice
+    the IMU noise drawn grey. The original test is a wide pale dashed line under the tailored
+    markers, so a tailored curve equal to it stays visible."""
     axes_order = (("pitch", 1), ("surge", 6), ("heave", 10))
     fig, axes = _bode_axes(3)
+    runs = sorted({r.get("run", 0) for r in result["frf"]}) or [0]
+    several = len(runs) > 1
+    noisy = {(f["omega_rad_s"], f["axis"], f.get("run", 0)) for f in result.get("imu", [])}
     for j, (axis, test) in enumerate(axes_order):
         original = [r for r in result["original"] if r["test"] == test]
-        axes[0, j].plot([r["omega_rad_s"] for r in original], [r["gain"] for r in original], "k--",
-                        label=f"original test {test}")
-        axes[1, j].plot([r["omega_rad_s"] for r in original], [r["phase_deg"] for r in original], "k--")
+        axes[0, j].plot([r["omega_rad_s"] for r in original], [r["gain"] for r in original], "--", color="0.4",
+                        lw=2.5, alpha=0.5, label=f"original test {test}")
+        axes[1, j].plot([r["omega_rad_s"] for r in original], [r["phase_deg"] for r in original], "--", color="0.4",
+                        lw=2.5, alpha=0.5)
         for curve in result.get("direct_curves", []):
             omega, frf = curve[axis]
             keep = (omega >= frequencies[0]) & (omega <= frequencies[-1])
-            axes[0, j].plot(omega[keep], np.abs(frf[keep]), color="0.6", lw=0.6)
-        runs = sorted({r.get("run", 0) for r in result["frf"]}) or [0]
-        for method, style in (("analytic", "-"), ("time", "o"), ("direct", "s")):
-            for run in runs:
+            axes[0, j].plot(omega[keep], np.abs(frf[keep]), color="0.6", lw=0.6, label="direct FRF (trace)")
+        mean = {(r["omega_rad_s"], r["method"]): r for r in result.get("mean", {}).get("frf", []) if r["axis"] == axis}
+        for method, marker in (("analytic", "o-"), ("time", "s"), ("direct", "^")):
+            for i, run in enumerate(runs):
                 pts = [r for r in result["frf"] if r["axis"] == axis and r["method"] == method
                        and r.get("run", 0) == run]
                 if not pts:
                     continue
-                w = [r["omega_rad_s"] for r in pts]
-                label = f"tailored, {method}" if run == runs[0] else None
-                colour = {"analytic": "C0", "time": "C3", "direct": "C2"}[method]
-                axes[0, j].plot(w, [r["gain"] for r in pts], style, color=colour, mfc="none", label=label)
-                axes[1, j].plot(w, [r["phase_deg"] for r in pts], style, color=colour, mfc="none")
+                w = np.array([r["omega_rad_s"] for r in pts])
+                gain = np.array([r["gain"] for r in pts])
+                phase = np.array([r["phase_deg"] for r in pts])
+                if several and method != "direct":
+                    phase = np.array([nearest_branch(p, mean[(x, method)]["phase_deg"])
+                                      if (x, method) in mean else p for p, x in zip(phase, w)])
+                colour = f"C{i % 10}" if several else {"analytic": "C0", "time": "C3", "direct": "C2"}[method]
+                label = f"run {run}, {method}" if several else f"tailored, {method}"
+                size = 4 + 2.5 * (len(runs) - 1 - i)  # concentric markers: equal runs stay visible
+                axes[0, j].plot(w, gain, marker, color=colour, mfc="none", ms=size, lw=0.9, label=label)
+                axes[1, j].plot(w, phase, marker, color=colour, mfc="none", ms=size, lw=0.9)
+                grey = np.array([(x, axis, run) in noisy for x in w])
+                if grey.any():
+                    first = "input below 2 x IMU noise" not in axes[0, j].get_legend_handles_labels()[1]
+                    axes[0, j].plot(w[grey], gain[grey], "x", color="0.6", ms=6,
+                                    label="input below 2 x IMU noise" if first else "_noise")
+                    axes[1, j].plot(w[grey], phase[grey], "x", color="0.6", ms=6)
+        _mean_band(axes[:, j], [m for m in result.get("mean", {}).get("frf", []) if m["axis"] == axis],
+                   {(r["method"], r["omega_rad_s"]): r for r in result.get("std", {}).get("frf", [])
+                    if r["axis"] == axis})
         _label_bode(axes, j, f"{axis} (tailored) vs test {test}")
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return _save(fig, path)
 
 
+def _mean_band(pair, mean, std):
+    """Mean over runs (black) and a +/-1 standard-deviation band, gain and phase."""
+    for method in sorted({m["method"] for m in mean}):
+        rows = sorted((m for m in mean if m["method"] == method), key=lambda m: m["omega_rad_s"])
+        w = np.array([m["omega_rad_s"] for m in rows])
+        spread = [std.get((method, x), {}) for x in w]
+        for ax, key in zip(pair, ("gain", "phase_deg")):
+            centre = np.array([m[key] for m in rows], dtype=float)
+            width = np.array([s.get(key) or 0.0 for s in spread], dtype=float)
+            low = np.maximum(centre - width, centre * 0.05) if key == "gain" else centre - width
+            ax.plot(w, centre, "k-", lw=1.6, zorder=1, label=f"mean, {method}" if key == "gain" else None)
+            ax.fill_between(w, low, centre + width, color="k", alpha=0.12, zorder=0,
+                            label="+/-1 std over runs" if key == "gain" else None)
+
+
 def plot_tailored_inputs(result, imu_limits, path, frequencies=OMCT_FREQUENCIES):
-    """Tailored amplitudes and relative phases (reference Fig. 11) with twice the IMU noise (Fig. 5-8)."""
+    """Tailored amplitudes and relative phases (reference Fig. 11) with twice the IMU noise (Fig. 5-8);
+    one colour per run (several runs: marker size falls with the run, so equal points stay visible)."""
     fig, axes = plt.subplots(2, 3, figsize=(13, 6), sharex=True)
     keys = (("pitch", "pitch_acceleration_amp", None), ("surge", "surge_amp", "surge_phase_deg"),
             ("heave", "heave_amp", "heave_phase_deg"))
     rows = [r for r in result["inputs"] if r["missing_reason"] is None]
-    w = np.array([r["omega_rad_s"] for r in rows])
+    runs = sorted({r.get("run", 0) for r in rows}) or [0]
+    w_all = np.array(sorted({r["omega_rad_s"] for r in rows}))
     for j, (axis, amp, phase) in enumerate(keys):
-        axes[0, j].loglog(w, [r[amp] for r in rows], "o", mfc="none", label="tailored")
-        limit = imu_limits[axis](w)
-        axes[0, j].loglog(w, limit, "r:", label="2 x IMU noise")
+        for i, run in enumerate(runs):
+            pts = [r for r in rows if r.get("run", 0) == run]
+            w = np.array([r["omega_rad_s"] for r in pts])
+            label = f"run {run}" if len(runs) > 1 else "tailored"
+            size = 4 + 1.5 * (len(runs) - 1 - i)
+            axes[0, j].loglog(w, [r[amp] for r in pts], "o", mfc="none", ms=size, color=f"C{i % 10}", label=label)
+            values = [r[phase] for r in pts] if phase else np.zeros_like(w)
+            axes[1, j].semilogx(w, values, "o", mfc="none", ms=size, color=f"C{i % 10}", label=label)
+        if w_all.size:
+            axes[0, j].loglog(w_all, imu_limits[axis](w_all), "r:", label="2 x IMU noise")
         axes[0, j].set_title(axis)
         axes[0, j].set_ylabel("amplitude [rad/s^2]" if axis == "pitch" else "amplitude [m/s^2]")
-        if phase:
-            axes[1, j].semilogx(w, [r[phase] for r in rows], "o", mfc="none")
-            axes[1, j].set_ylabel("phase relative to pitch [deg]")
-        else:
-            axes[1, j].set_ylabel("phase (reference, 0) [deg]")
-            axes[1, j].semilogx(w, np.zeros_like(w), "o", mfc="none")
+        axes[1, j].set_ylabel("phase relative to pitch [deg]" if phase else "phase (reference, 0) [deg]")
         axes[1, j].set_xlabel("frequency [rad/s]")
-        axes[0, j].legend(fontsize=7)
         for ax in axes[:, j]:
             ax.grid(True, which="both", alpha=0.3)
+            ax.legend(fontsize=6, ncol=2 if len(runs) > 4 else 1)
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return _save(fig, path)
 

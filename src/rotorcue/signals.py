@@ -51,8 +51,15 @@ def single_bin_dft(time, signal, omega, start=0.0):
     return 2.0 / count * np.sum(x * np.exp(-1j * omega * t), axis=-1)
 
 
-def sample_interval(time, name="t", min_samples=3, max_interval=None):
-    """The constant sample interval of ``time`` (s), or an error naming ``name``.
+EVENNESS_TOLERANCE = 0.05  # largest offset from the fitted uniform grid, as a fraction of the interval
+
+
+def sample_interval(time, name="t", min_samples=3, max_interval=None, tolerance=EVENNESS_TOLERANCE):
+    """The sample interval of ``time`` (s), or an error naming ``name``.
+
+    Evenness is judged by each time's distance from the least-squares uniform grid
+    t0 + k dt, as a fraction of dt (default 5 %): recorded times rounded to 0.1 ms (1.5 % at
+    300 Hz) or stored as float32 pass, a dropped or doubled sample does not.
 
     Parameters
     ----------
@@ -60,14 +67,26 @@ def sample_interval(time, name="t", min_samples=3, max_interval=None):
         Fewest samples accepted.
     max_interval : float, optional
         Largest interval accepted (e.g. 0.01 s for the 100 Hz motion system).
+    tolerance : float
+        Largest offset from the uniform grid, as a fraction of the interval.
     """
     time = np.asarray(time, dtype=float)
     if time.ndim != 1 or len(time) < min_samples or not np.all(np.isfinite(time)):
         raise out_of_range(name, f"{time.size} samples", f"at least {min_samples} finite, evenly spaced times")
     steps = np.diff(time)
-    dt = steps.mean()
-    if dt <= 0 or not np.allclose(steps, dt, rtol=1e-6, atol=1e-9):
-        raise out_of_range(name, f"steps {steps.min():.4g}..{steps.max():.4g} s", "evenly spaced, increasing")
+    if np.any(steps <= 0):
+        k = int(np.argmax(steps <= 0)) + 1
+        raise RotorcueError(f"{name} does not increase: {time[k]:.10g} s at sample {k} after {time[k - 1]:.10g} s; "
+                            "valid: strictly increasing times")
+    index = np.arange(time.size)
+    slope, start = np.polyfit(index, time, 1)
+    offset = time - (start + slope * index)
+    dt = steps.mean()  # (t[-1] - t[0]) / (n - 1): the interval the record spans, as the FFT grid uses
+    k = int(np.argmax(np.abs(offset)))
+    if abs(offset[k]) > tolerance * dt:
+        raise RotorcueError(f"{name} is not evenly spaced: sample {k} at {time[k]:.10g} s lies "
+                            f"{abs(offset[k]) / dt:.1%} of the {dt:.6g} s interval off the uniform grid; valid: every "
+                            f"time within {tolerance:.0%} of it (resample an uneven record with --resample HZ)")
     if max_interval is not None and dt > max_interval * (1 + 1e-9):
-        raise out_of_range(name, f"sample interval {dt:.4g} s", f"<= {max_interval:g} s (>= {1 / max_interval:g} Hz)")
+        raise out_of_range(name, f"sample interval {dt:.6g} s", f"<= {max_interval:g} s (>= {1 / max_interval:g} Hz)")
     return float(dt)

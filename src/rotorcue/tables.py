@@ -5,8 +5,8 @@ def format_table(rows, columns, float_format="{:.4g}"):
     """Render ``rows`` (list of dicts) as an aligned text table over ``columns``."""
     cells = [[c for c in columns]]
     for row in rows:
-        cells.append([float_format.format(row[c]) if isinstance(row[c], float) else str(row[c])
-                      for c in columns])
+        cells.append([float_format.format(row[c]) if isinstance(row.get(c), float) else
+                      ("" if row.get(c) is None and c not in row else str(row.get(c))) for c in columns])
     widths = [max(len(r[i]) for r in cells) for i in range(len(columns))]
     lines = ["  ".join(cell.rjust(w) for cell, w in zip(r, widths)) for r in cells]
     lines.insert(1, "  ".join("-" * w for w in widths))

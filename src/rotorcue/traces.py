@@ -1,10 +1,38 @@
-"""Time-trace CSV files: a header row of column names, one row per sample."""
+"""Time-trace CSV files: a header row of column names, one row per sample.
+
+Files are read and written in chunks (peak memory about the size of the numbers, not of the
+text), with a progress bar for large files; a file is written whole or not at all
+(:mod:`rotorcue.outputs`). Sample times may be rounded (e.g. to 0.1 ms) or stored as float32:
+evenness is judged by :func:`rotorcue.signals.sample_interval` against a fitted uniform grid.
+"""
+import itertools
+import os
+
 import numpy as np
 
-from .errors import RotorcueError
+from .errors import RotorcueError, out_of_range
+from .outputs import atomic_path
+from .progress import ProgressBar
+
+CHUNK_ROWS = 100_000
+PROGRESS_BYTES = 20_000_000  # files larger than this show a progress bar on a terminal
 
 
-def read_trace(path, allowed=None, required=("t",)):
+def _header(path, handle):
+    line = handle.readline()
+    if not line.strip():
+        raise RotorcueError(f"trace file {str(path)!r} is empty; valid: a header row of column names, then one "
+                            "row of numbers per sample")
+    header = [name.strip() for name in line.strip().split(",")]
+    if any(not name for name in header):
+        raise RotorcueError(f"trace file {str(path)!r}: empty column name in the header {line.strip()!r}")
+    repeated = sorted({name for name in header if header.count(name) > 1})
+    if repeated:
+        raise RotorcueError(f"trace file {str(path)!r}: column(s) {repeated} appear more than once")
+    return header
+
+
+def read_trace(path, allowed=None, required=("t",), progress=None):
     """Read a trace CSV into ``{column: ndarray}``.
 
     Parameters
@@ -14,32 +42,98 @@ def read_trace(path, allowed=None, required=("t",)):
         Column names accepted; any other column is an error.
     required : iterable of str
         Columns that must be present.
+    progress : bool or None
+        Progress bar on stderr (None: on a terminal, for files over 20 MB).
     """
     try:
-        with open(path) as handle:
-            header = [name.strip() for name in handle.readline().strip().split(",")]
-        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+        size = os.path.getsize(path)
+        handle = open(path)
     except FileNotFoundError:
         raise RotorcueError(f"trace file {str(path)!r} not found") from None
-    except ValueError as exc:
-        raise RotorcueError(f"trace file {str(path)!r}: {exc}") from None
-    if data.shape[1] != len(header):
-        raise RotorcueError(f"trace file {str(path)!r}: {len(header)} header names but {data.shape[1]} columns")
-    if allowed is not None:
-        unknown = [name for name in header if name not in set(allowed)]
-        if unknown:
-            raise RotorcueError(f"trace file {str(path)!r}: unknown column(s) {unknown}; valid: {list(allowed)}")
-    missing = [name for name in required if name not in header]
-    if missing:
-        raise RotorcueError(f"trace file {str(path)!r}: missing column(s) {missing}")
-    if not np.all(np.isfinite(data)):
-        raise RotorcueError(f"trace file {str(path)!r} contains non-finite values")
+    except IsADirectoryError:
+        raise RotorcueError(f"trace file {str(path)!r} is a folder; valid: a CSV file") from None
+    with handle:
+        header = _header(path, handle)
+        if allowed is not None:
+            unknown = [name for name in header if name not in set(allowed)]
+            if unknown:
+                raise RotorcueError(f"trace file {str(path)!r}: unknown column(s) {unknown}; valid: {list(allowed)}")
+        missing = [name for name in required if name not in header]
+        if missing:
+            raise RotorcueError(f"trace file {str(path)!r}: missing column(s) {missing}")
+        chunks, row = [], 1
+        show = (size > PROGRESS_BYTES) if progress is None else progress
+        with ProgressBar(size, f"reading {os.path.basename(str(path))}", show=None if show else False,
+                         unit="B") as bar:
+            while True:
+                lines = [line for line in itertools.islice(handle, CHUNK_ROWS) if line.strip()]
+                if not lines:
+                    break
+                try:
+                    chunk = np.loadtxt(lines, delimiter=",", ndmin=2)
+                except ValueError as exc:
+                    raise RotorcueError(f"trace file {str(path)!r}, rows {row + 1}-{row + len(lines)}: {exc}") from None
+                if chunk.shape[1] != len(header):
+                    raise RotorcueError(f"trace file {str(path)!r}: {len(header)} header names but "
+                                        f"{chunk.shape[1]} columns from row {row + 1}")
+                chunks.append(chunk)
+                row += len(lines)
+                bar.update(sum(len(line) for line in lines))
+    if not chunks:
+        raise RotorcueError(f"trace file {str(path)!r} has a header but no samples")
+    data = np.concatenate(chunks) if len(chunks) > 1 else chunks[0]
+    bad = ~np.isfinite(data)
+    if bad.any():
+        r, c = np.argwhere(bad)[0]
+        raise RotorcueError(f"trace file {str(path)!r} contains non-finite values (first: column {header[c]!r}, "
+                            f"data row {r + 1})")
     return {name: data[:, i] for i, name in enumerate(header)}
 
 
-def write_trace(path, columns):
-    """Write ``{column: 1-D array}`` (same lengths) as CSV with a header row."""
+def with_defaults(trace, defaults):
+    """The trace with each missing column of ``defaults`` filled by its constant value
+    (``{"specific_force_z": -9.81, "pitch_acceleration": 0.0}``: a missing signal is at rest)."""
+    filled = dict(trace)
+    for name, value in defaults.items():
+        if name not in filled:
+            filled[name] = np.full(np.shape(trace["t"]), float(value))
+    return filled
+
+
+def write_trace(path, columns, progress=None):
+    """Write ``{column: 1-D array}`` (same lengths) as CSV with a header row, whole or absent."""
     names = list(columns)
-    table = np.column_stack([np.asarray(columns[n], dtype=float) for n in names])
-    np.savetxt(path, table, delimiter=",", header=",".join(names), comments="", fmt="%.10g")
+    arrays = [np.asarray(columns[n], dtype=float) for n in names]
+    rows = len(arrays[0]) if arrays else 0
+    show = (rows * len(names) * 12 > PROGRESS_BYTES) if progress is None else progress
+    with atomic_path(path) as temporary, open(temporary, "w") as handle:
+        handle.write(",".join(names) + "\n")
+        with ProgressBar(rows, f"writing {os.path.basename(str(path))}", show=None if show else False) as bar:
+            for start in range(0, rows, CHUNK_ROWS):
+                block = np.column_stack([a[start:start + CHUNK_ROWS] for a in arrays])
+                np.savetxt(handle, block, delimiter=",", fmt="%.10g")
+                bar.update(len(block))
     return path
+
+
+def resample_trace(trace, rate):
+    """The trace on a uniform grid at ``rate`` Hz from its first to its last time (cubic spline
+    through each column, scipy's ``CubicSpline``), for records with uneven sample times.
+
+    Returns
+    -------
+    dict
+        The same columns, ``t`` uniform.
+    """
+    from scipy.interpolate import CubicSpline
+    if not (isinstance(rate, (int, float)) and np.isfinite(rate) and rate > 0):
+        raise out_of_range("--resample", rate, "a sample rate > 0 Hz")
+    time = np.asarray(trace["t"], dtype=float)
+    order = np.argsort(time, kind="stable")
+    if np.any(np.diff(time[order]) <= 0):
+        raise RotorcueError("--resample: the trace repeats a sample time; valid: distinct times")
+    grid = time[order][0] + np.arange(int(np.floor((time[order][-1] - time[order][0]) * rate + 1e-9)) + 1) / rate
+    if grid.size < 4:
+        raise out_of_range("--resample", rate, f"a rate giving at least 4 samples over the {np.ptp(time):.3g} s record")
+    return {"t": grid, **{name: CubicSpline(time[order], np.asarray(values)[order])(grid)
+                          for name, values in trace.items() if name != "t"}}

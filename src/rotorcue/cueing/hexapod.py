@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..config import default_path, load_toml, table_values
+from ..config import load_values
 from ..errors import RotorcueError, out_of_range
 from .rotations import body_from_inertial, to_inertial
 
@@ -55,8 +55,8 @@ def load_geometry(path=None):
     Each upper point is joined to the nearest lower point of the neighbouring pair
     (the classic 6-6 arrangement with crossing-free legs).
     """
-    source = default_path("srs_geometry.toml") if path is None else path
-    v = table_values(load_toml(source), str(source))
+    source = "models/srs_geometry.toml" if path is None else path
+    v = load_values(path, "srs_geometry.toml")
     for key in ("upper_radius", "lower_radius", "upper_pair_spacing", "lower_pair_spacing", "neutral_height"):
         if not v[key] > 0:
             raise out_of_range(key, v[key], "> 0")

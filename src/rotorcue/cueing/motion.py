@@ -41,6 +41,7 @@ def simulate_motion(washout, geometry, time, inputs, stroke_limit=False, rate_li
         :func:`rotorcue.cueing.hexapod.stroke_report` of the commanded lengths.
     """
     dt = sample_interval(time, max_interval=1 / MIN_SAMPLE_RATE)
+    inputs = inputs or {"pitch_acceleration": np.zeros(np.shape(time))}  # no signal column: all at rest
     for name, values in inputs.items():
         if np.shape(values) != np.shape(time):
             raise RotorcueError(f"input {name} has {np.size(values)} samples, t has {len(time)}")

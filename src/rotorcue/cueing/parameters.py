@@ -6,7 +6,7 @@ import copy
 import math
 from dataclasses import dataclass
 
-from ..config import default_path, load_toml, table_values
+from ..config import default_path, load_toml, load_values, table_values
 from ..errors import RotorcueError, out_of_range
 
 TRANSLATIONAL_AXES = ("surge", "sway", "heave")
@@ -136,9 +136,10 @@ def load_washout(path=None, overrides=None, structure=None):
     """
     if path is None or path in ("paper", "srs_reference"):
         source = default_path(f"washout/{path or 'paper'}.toml")
-    else:
-        source = path
-    params = from_table(table_values(load_toml(source), str(source)))
+        values = table_values(load_toml(source), str(source))
+    else:  # keys and units checked against the packaged set (structure optional)
+        values = load_values(path, "washout/paper.toml", optional=("structure",))
+    params = from_table(values)
     overrides = dict(overrides or {})
     if structure is not None:
         overrides["structure"] = structure
@@ -152,6 +153,8 @@ def parse_overrides(items):
         key, sep, value = item.partition("=")
         if not sep:
             raise RotorcueError(f"--set {item!r}: expected KEY=VALUE, e.g. surge.omega_n=0.5")
+        if key.strip() in overrides:
+            raise RotorcueError(f"--set {item!r}: {key.strip()} is set twice; valid: each key once")
         try:
             overrides[key.strip()] = float(value)
         except ValueError:

@@ -199,15 +199,24 @@ def linear_frequency_response(params, output, input_, omega):
     return np.asarray(response.complex)[i, j]
 
 
+def washout_description(params):
+    """The interconnection as data: structure, blocks (inputs, outputs, kind), signals, settings."""
+    blocks = [{"name": name, "inputs": list(block.input_labels), "outputs": list(block.output_labels),
+               "kind": "nonlinear" if not isinstance(block, ct.StateSpace) else f"linear, {block.nstates} states"}
+              for name, block in washout_blocks(params).items()]
+    return {"structure": params.structure, "to_inertial_attitude": translational_attitude(params.structure),
+            "blocks": blocks, "inputs": list(INPUTS), "outputs": list(OUTPUTS), "settings": _flat_settings(params)}
+
+
 def describe_washout(params):
     """Readable description of the interconnection: blocks, their signals, parameters."""
-    lines = [f"classical washout, structure {params.structure} (nonlinear interconnection)", "",
-             f"to_inertial rotates with: {', '.join(translational_attitude(params.structure))}", "", "blocks:"]
-    for name, block in washout_blocks(params).items():
-        kind = "nonlinear" if not isinstance(block, ct.StateSpace) else f"linear, {block.nstates} states"
-        lines.append(f"  {name:<28} {', '.join(block.input_labels)} -> {', '.join(block.output_labels)}  ({kind})")
-    lines += ["", f"inputs:  {', '.join(INPUTS)}", f"outputs: {', '.join(OUTPUTS)}", "", "parameters:"]
-    for key, value in _flat_settings(params).items():
+    d = washout_description(params)
+    lines = [f"classical washout, structure {d['structure']} (nonlinear interconnection)", "",
+             f"to_inertial rotates with: {', '.join(d['to_inertial_attitude'])}", "", "blocks:"]
+    for b in d["blocks"]:
+        lines.append(f"  {b['name']:<28} {', '.join(b['inputs'])} -> {', '.join(b['outputs'])}  ({b['kind']})")
+    lines += ["", f"inputs:  {', '.join(d['inputs'])}", f"outputs: {', '.join(d['outputs'])}", "", "parameters:"]
+    for key, value in d["settings"].items():
         lines.append(f"  {key:<20} {value:g}")
     return "\n".join(lines)
 

@@ -14,6 +14,7 @@ import math
 import numpy as np
 
 from ..config import default_path, load_json
+from ..errors import RotorcueError
 
 KNOT = 0.514444  # m/s
 AXIS_NOTES = (
@@ -31,8 +32,24 @@ def load_padfield(path=None):
     return load_json(default_path("padfield_lynx.json") if path is None else path)
 
 
+SPEED_TOLERANCE = 0.05  # m/s: how close a speed must be to one Padfield tabulates
+
+
+def tabulated_speed_kt(speed_m_s, data=None):
+    """Padfield's tabulated speed (kt) within 0.05 m/s of ``speed_m_s``, or an error listing them."""
+    data = data or load_padfield()
+    speeds = np.array(data["speeds_kt"], dtype=float)
+    k = int(np.argmin(np.abs(speeds * KNOT - speed_m_s)))
+    if abs(speeds[k] * KNOT - speed_m_s) > SPEED_TOLERANCE:
+        listed = ", ".join(f"{v * KNOT:.3f} ({v:g} kt)" for v in speeds)
+        raise RotorcueError(f"--compare padfield: speed = {speed_m_s:g} m/s is not a speed Padfield tabulates; "
+                            f"valid: within {SPEED_TOLERANCE} m/s of {listed} m/s")
+    return int(speeds[k])
+
+
 def padfield_derivatives(speed_m_s, data=None):
-    """Padfield's longitudinal derivatives at the tabulated speed nearest ``speed_m_s``.
+    """Padfield's longitudinal derivatives at the tabulated speed within 0.05 m/s of ``speed_m_s``
+    (:func:`tabulated_speed_kt`; another speed is an error).
 
     Parameters
     ----------
@@ -48,8 +65,7 @@ def padfield_derivatives(speed_m_s, data=None):
         ``control`` dicts with rotorcue's names and sign conventions.
     """
     data = data or load_padfield()
-    speeds = np.array(data["speeds_kt"], dtype=float)
-    speed_kt = int(speeds[np.argmin(np.abs(speeds - speed_m_s / KNOT))])
+    speed_kt = tabulated_speed_kt(speed_m_s, data)
     a = np.array(data["A"][str(speed_kt)])
     b = np.array(data["B"][str(speed_kt)])
     states, controls = data["state_order"], data["control_order"]

@@ -2,7 +2,7 @@
 import math
 from dataclasses import dataclass, fields, replace
 
-from ..config import default_path, load_toml, table_values
+from ..config import default_path, load_values
 from ..errors import RotorcueError, out_of_range
 
 
@@ -83,7 +83,7 @@ def load_parameters(path=None):
     HelicopterParameters
     """
     source = default_path("lynx.toml") if path is None else path
-    values = table_values(load_toml(source), str(source))
+    values = load_values(path, "lynx.toml")
     names = {f.name for f in fields(HelicopterParameters)}
     unknown = set(values) - names
     missing = names - set(values)

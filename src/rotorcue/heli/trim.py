@@ -53,7 +53,9 @@ def _check_speed(model, speed):
         raise out_of_range("speed", speed, "a finite number in m/s")
     limit = MAX_ADVANCE_RATIO * model.params.tip_speed
     if speed < 0 or speed > limit:
-        raise out_of_range("speed", speed, f"0 <= speed <= {limit:.2f} m/s (0 <= mu <= {MAX_ADVANCE_RATIO})")
+        # The printed limit is rounded down, so a value typed from the message is accepted.
+        raise out_of_range("speed", speed, f"0 <= speed <= {math.floor(limit * 1e4) / 1e4:.4f} m/s "
+                                           f"(0 <= mu <= {MAX_ADVANCE_RATIO})")
 
 
 def _residual(model, x, controls):

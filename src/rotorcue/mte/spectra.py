@@ -49,8 +49,9 @@ def amplitude_phase(time, signal, window=None):
 
 
 def trace_spectra(trace, window=None, signals=SPECTRUM_SIGNALS):
-    """Spectra of the standard signals of a trace dict: ``{signal: (omega, amplitude, phase)}``."""
-    missing = [name for name in signals if name not in trace]
-    if missing:
-        raise RotorcueError(f"trace has no column(s) {missing}; needed for the spectrum")
-    return {name: amplitude_phase(trace["t"], trace[name], window) for name in signals}
+    """Spectra of the standard signals the trace holds: ``{signal: (omega, amplitude, phase)}``
+    (signals it lacks are left out; a trace with none of them is an error)."""
+    present = [name for name in signals if name in trace]
+    if not present:
+        raise RotorcueError(f"trace has none of the columns {list(signals)}; valid: t and at least one of them")
+    return {name: amplitude_phase(trace["t"], trace[name], window) for name in present}

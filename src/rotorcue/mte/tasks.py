@@ -15,7 +15,7 @@ import math
 import casadi as ca
 import numpy as np
 
-from ..config import default_path, load_toml, table_values
+from ..config import load_values
 from ..errors import RotorcueError, out_of_range
 from ..heli.equations import OUTPUTS
 from ..heli.trim import numeric_trim
@@ -27,8 +27,14 @@ TASKS = ("takeoff-abort", "hover")
 
 def load_mte_settings(path=None):
     """Controller gains, trajectories, limits and turbulence (``models/mte.toml``)."""
-    source = default_path("mte.toml") if path is None else path
-    return table_values(load_toml(source), str(source))
+    return load_values(path, "mte.toml")
+
+
+def _describe(state):
+    """``u = ... m/s, w = ..., theta = ... deg, q = ... deg/s`` of a (u, w, theta, q, ...) state."""
+    u, w, theta, q = state[:4]
+    return (f"state u = {u:.3g} m/s, w = {w:.3g} m/s, theta = {np.degrees(theta):.3g} deg, "
+            f"q = {np.degrees(q):.3g} deg/s (speed {np.hypot(u, w):.3g} m/s)")
 
 
 def reference_trajectory(task, settings, time):
@@ -154,9 +160,11 @@ def fly_task(model, task, seed=0, turbulence=None, settings=None):
         try:
             state = np.asarray(step(state, stages, gusts[k], trim_controls)).ravel()
         except RuntimeError:
-            raise RotorcueError(f"{task}: inflow did not converge at t = {time[k]:.2f} s") from None
+            raise RotorcueError(f"{task}: inflow did not converge at t = {time[k]:.2f} s, "
+                                f"{_describe(states[k])}") from None
         if not np.all(np.isfinite(state)):
-            raise RotorcueError(f"{task}: the simulation diverged at t = {time[k]:.2f} s")
+            raise RotorcueError(f"{task}: the simulation diverged at t = {time[k]:.2f} s, last finite "
+                                f"{_describe(states[k])}")
     limited, demanded = control.map(len(time))(states.T, references, trim_controls)
     controls, demanded = np.asarray(limited).T, np.asarray(demanded).T
     saturated = np.any(np.abs(controls - demanded) > 0, axis=1)

@@ -14,9 +14,10 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 from ..cueing.parameters import STRUCTURES
+from ..errors import out_of_range
 from .analytic import analytic_point, responses_at
 from .definitions import load_signal_table
-from .run import run_omct
+from .run import max_amplitude_scale, run_omct
 
 REFERENCE_READING = {"omega_rad_s": 1.0, "amplitudes_m_s2": (0.1, 2.0), "gains": (0.3, 0.05)}
 
@@ -32,7 +33,13 @@ def amplitude_dependence(washout, amplitudes=(0.1, 0.25, 0.5, 1.0, 1.5, 2.0), om
     table = table or load_signal_table()
     rows = []
     for amplitude in amplitudes:
+        if not (isinstance(amplitude, (int, float)) and math.isfinite(amplitude) and amplitude > 0):
+            raise out_of_range("amplitudes", amplitude, "> 0 m/s^2")
         scale = amplitude / table.translational_amplitude[omega_index]
+        limit = max_amplitude_scale(washout, table, ["surge"]) * table.translational_amplitude[omega_index]
+        if amplitude > limit:
+            raise out_of_range("amplitudes", float(amplitude), f"<= {math.floor(limit * 1e6) / 1e6:.6f} m/s^2 (the "
+                               "tilt's low-passed specific force stays below 1 g)")
         for row in run_omct(washout, tests=[6], method="both", amplitude_scale=scale, table=table):
             if math.isclose(row["omega_rad_s"], table.frequencies[omega_index]):
                 rows.append({"amplitude_m_s2": float(amplitude), "method": row["method"], "gain": row["gain"],

@@ -14,7 +14,7 @@ from ..cueing.motion import simulate_motion
 from ..errors import out_of_range
 from ..phase import nearest_branch, response_phase
 from ..signals import single_bin_dft
-from .analytic import analytic_point, drive_for, predicted_lengths, responses_at
+from .analytic import analytic_point, drive_for, predicted_lengths, responses_at, tilt_amplitudes
 from .definitions import load_signal_table, output_signal, record, surge_sign, time_inputs
 from .outputs import nonlinear_signal
 
@@ -33,6 +33,24 @@ def _phase_guide(washout, test, grid, responses, test1_surge, cross_output):
                                                                             test1_surge), [output], False)[0][output]
                          for k, w in enumerate(grid)])
     return response_phase(response)
+
+
+def max_amplitude_scale(washout, table, axes, test1_surge="gravity"):
+    """The largest amplitude scale whose tilt commands (small-angle: K LP f / g) stay within 1 g
+    at every frequency of the table, for drives on ``axes`` (inf when no axis tilts)."""
+    worst = max((max(tilt_amplitudes(washout, drive_for(axis, w, table.amplitude(axis, k), washout.gravity,
+                                                        test1_surge), w))
+                 for axis in axes for k, w in enumerate(table.frequencies)), default=0.0)
+    return math.inf if worst == 0 else 1.0 / worst
+
+
+def _check_tilt(washout, table, axes, amplitude_scale, test1_surge):
+    """Refuse, as the time domain does, amplitudes whose tilt would need asin of more than 1 g."""
+    limit = max_amplitude_scale(washout, table, axes, test1_surge)
+    if amplitude_scale > limit:
+        raise out_of_range("amplitude_scale", amplitude_scale,
+                           f"<= {math.floor(limit * 1e6) / 1e6:.6f} (above it the tilt's low-passed specific "
+                           "force exceeds 1 g, where asin is undefined)")
 
 
 def _row(test, unit, method, omega, value, limited, lengths, geometry):
@@ -107,6 +125,7 @@ def run_omct(washout, tests=None, method="both", amplitude_scale=1.0, test1_surg
     by_axis = {}
     for number in tests:
         by_axis.setdefault(table.tests[number].input, []).append(number)
+    _check_tilt(washout, table, by_axis, amplitude_scale, test1_surge)
     rows = {("analytic", n): [] for n in tests}
     rows.update({("time", n): [] for n in tests})
     for k, omega in enumerate(omegas):

@@ -50,6 +50,26 @@ def sweep_payloads(washout, param, values, options):
     return payloads
 
 
+def _dask_client(address, timeout=10):
+    """A client of the scheduler at ``address``, or one error line saying what is wrong with it."""
+    try:
+        from dask.distributed import Client
+    except ImportError:
+        raise RotorcueError("--dask needs the optional dependency: pip install 'rotorcue[dask]'") from None
+    from distributed.comm import parse_address
+    try:
+        parse_address(address)
+        if ":" not in address.split("://")[-1]:
+            raise ValueError("no port")
+    except (ValueError, TypeError):
+        raise RotorcueError(f"--dask = {address!r} is not a scheduler address; valid: e.g. tcp://127.0.0.1:8786") from None
+    try:
+        return Client(address, timeout=timeout)
+    except (OSError, TimeoutError) as exc:
+        raise RotorcueError(f"--dask = {address!r}: no Dask scheduler answered within {timeout} s "
+                            f"({type(exc).__name__})") from None
+
+
 def run_sweep(washout, param, values, dask=None, workers=None, progress=None, **options):
     """OMCT for each value of one parameter.
 
@@ -78,8 +98,8 @@ def run_sweep(washout, param, values, dask=None, workers=None, progress=None, **
     results = {}
     with ProgressBar(len(payloads), f"sweep {param}", show=progress) as bar:
         if dask is not None:
-            from dask.distributed import Client, as_completed as dask_completed
-            client = dask if hasattr(dask, "submit") else Client(dask)
+            from dask.distributed import as_completed as dask_completed
+            client = dask if hasattr(dask, "submit") else _dask_client(dask)
             futures = client.map(_job, payloads, pure=False)
             for future in dask_completed(futures):
                 index, rows = future.result()

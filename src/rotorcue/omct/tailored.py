@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from ..config import default_path, load_toml, table_values
+from ..config import load_values
 from ..cueing.hexapod import load_geometry
 from ..cueing.motion import simulate_motion
 from ..phase import branch_curve, circular_mean, circular_std, nearest_branch
@@ -156,8 +156,7 @@ def direct_frf(trace, simulator, table=None, window=None):
 
 def load_imu(path=None):
     """Reference IMU noise figures (``models/imu_xsens_mti10.toml``)."""
-    source = default_path("imu_xsens_mti10.toml") if path is None else path
-    return table_values(load_toml(source), str(source))
+    return load_values(path, "imu_xsens_mti10.toml")
 
 
 def imu_noise(imu=None, highest_frequency=None):

@@ -86,7 +86,9 @@ def estimate_inputs(trace, fit="spline", sections=100, window=None, table=None):
     duration = trace["t"][-1] - trace["t"][0] + (trace["t"][1] - trace["t"][0])
     resolved = MIN_PERIODS * 2 * math.pi / duration
     pitch = spectra["pitch_acceleration"]
-    relative = {name: spectra[name] / np.where(np.abs(pitch) > 0, pitch / np.abs(pitch), 1.0)
+    magnitude = np.abs(pitch)
+    pitch_phase = np.divide(pitch, magnitude, out=np.ones_like(pitch), where=magnitude > 0)  # 1 where pitch is 0
+    relative = {name: spectra[name] / pitch_phase
                 for name in ("specific_force_x", "specific_force_z")}
     notes = []
     low, high = max(table.frequencies[0], resolved), table.frequencies[-1]

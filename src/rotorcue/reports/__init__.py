@@ -13,8 +13,15 @@ REPORTS = {
 }
 
 
-def build_reports(names, out_dir, quick=False, progress=None):
+BUILD_FILE = "build.json"  # {"quick": bool}: what kind of build a report folder holds
+
+
+def build_reports(names, out_dir, quick=False, progress=None, force=False):
     """Build reports and ``index.md`` listing all; return the written index paths.
+
+    Each report is built into a temporary folder and swapped in for the old one only when every
+    report asked for is complete (:func:`rotorcue.outputs.atomic_folder`), so an interrupted or
+    failing build leaves the previous reports as they were.
 
     Parameters
     ----------
@@ -25,26 +32,44 @@ def build_reports(names, out_dir, quick=False, progress=None):
         Fewer points (a smoke test for CI).
     progress : bool or None
         Progress bar (None: on a terminal only).
+    force : bool
+        Let a quick build replace a full one (refused otherwise).
     """
+    import json
+    from contextlib import ExitStack
     from pathlib import Path
 
-    from ..errors import out_of_range
+    from ..errors import RotorcueError, out_of_range
+    from ..outputs import atomic_folder, atomic_path
     names = list(REPORTS) if names in (None, [], ["all"]) else names
     for name in names:
         if name not in REPORTS:
             raise out_of_range("report", name, " | ".join(["all", *REPORTS]))
     out = Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise RotorcueError(f"--out = {str(out)!r} is a file; valid: a folder")
     out.mkdir(parents=True, exist_ok=True)
+    if quick and not force:
+        full = [n for n in names if (out / n / BUILD_FILE).exists()
+                and not json.loads((out / n / BUILD_FILE).read_text()).get("quick", True)]
+        if full:
+            raise RotorcueError(f"--quick would replace the full build of {full} in {str(out)!r}; valid: another "
+                                "--out folder, or --force")
     total = sum(REPORTS[n][2] + 1 for n in names)
     written = []
-    with ProgressBar(total, "reports", show=progress) as bar:
+    with ExitStack() as folders, ProgressBar(total, "reports", show=progress) as bar:
         for name in names:
             title, build, _ = REPORTS[name]
-            report = ReportBuilder(name, title, out)
+            folder = folders.enter_context(atomic_folder(out / name))
+            report = ReportBuilder(name, title + (" (quick build)" if quick else ""), folder.parent,
+                                   folder=folder)
             build(report, quick=quick, progress=bar.update)
-            written.append(report.write())
+            report.write()
+            (folder / BUILD_FILE).write_text(json.dumps({"quick": bool(quick)}) + "\n")
+            written.append(out / name / "index.md")
             bar.update()
     lines = ["# rotorcue reports", "", "Regenerate with `rotorcue report all` (add `--quick` for a smoke run).", ""]
     lines += [f"- [{REPORTS[n][0]}]({n}/index.md)" for n in REPORTS if (out / n / "index.md").exists()]
-    (out / "index.md").write_text("\n".join(lines) + "\n")
+    with atomic_path(out / "index.md") as temporary:
+        temporary.write_text("\n".join(lines) + "\n")
     return written

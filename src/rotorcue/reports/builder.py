@@ -19,11 +19,14 @@ class ReportBuilder:
         Folder name under the output directory.
     title : str
     out_dir : pathlib.Path
+    folder : pathlib.Path, optional
+        Where to write (default ``out_dir / name``); the report builder gives a temporary folder
+        that is swapped in when the report is complete.
     """
 
-    def __init__(self, name, title, out_dir):
+    def __init__(self, name, title, out_dir, folder=None):
         self.name, self.title = name, title
-        self.folder = Path(out_dir) / name
+        self.folder = Path(folder) if folder is not None else Path(out_dir) / name
         self.folder.mkdir(parents=True, exist_ok=True)
         self.blocks, self.facts, self.figures = [f"# {title}\n"], {}, []
 

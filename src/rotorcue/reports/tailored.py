@@ -11,6 +11,7 @@ from ..omct.definitions import load_signal_table
 from ..omct.tailored import imu_limits, imu_noise
 from ..omct.tailored_analysis import tailored_omct
 from ..omct.tailored_inputs import estimate_inputs
+from ..phase import wrap
 
 
 def build(report, quick=False, progress=None):
@@ -68,7 +69,9 @@ def build(report, quick=False, progress=None):
         if surge10 and surge10["phase_std"] is not None:
             report.text(f"Surge at 10 rad/s reads {report.fact('hover_surge10_phase_mean_deg', surge10['phase_deg'], '{:.1f}')} "
                         f"+/- {report.fact('hover_surge10_phase_std_deg', surge10['phase_std'], '{:.1f}')} deg over the "
-                        "seeds: phases straddling +/-180 deg are averaged as angles, not as numbers.")
+                        f"seeds ({wrap(surge10['phase_deg']):.1f} deg on the principal branch; the curve's branch "
+                        "follows rotorcue's rule, continuous from its largest gain at 0.4 rad/s): phases straddling "
+                        "+/-180 deg are averaged as angles, not as numbers.")
     inputs, _ = estimate_inputs(traces["hover"][0], "spline")
     for param, values, figure in (("surge.omega_lp", (0.5, 1.0, 2.0, 3.0), "Fig. 13 / 5-10b"),
                                   ("pitch.omega_n", (0.5, 0.8, 1.2, 1.5), "Fig. 14 / App. I")):

@@ -31,24 +31,52 @@ def _rest(washout):
 
 
 def _trim(args):
-    from .heli.analysis import build_model
+    from .heli.analysis import build_model, model_kind
     from .heli.trim import trim
     from .tables import format_table
-    model = build_model(args.model)
-    points = [trim(model, s, args.method).as_dict() for s in args.speed]
+    if model_kind(args.model) == "6dof":
+        from .heli.sixdof import build_sixdof, trim_sixdof
+        if args.method != "numeric":
+            raise RotorcueError("--method analytic is the 3-DOF model's closed-form trim; the 6-DOF trim is numeric")
+        model = build_sixdof(None if args.model == "lynx-6dof" else args.model)
+        points = [trim_sixdof(model, s).as_dict() for s in args.speed]
+    else:
+        model = build_model(args.model)
+        points = [trim(model, s, args.method).as_dict() for s in args.speed]
     if args.json:
         return json.dumps(points, indent=1)
     return format_table(points, list(points[0]))
 
 
 def _derivatives(args):
-    from .heli.analysis import build_model, derivative_report
+    from .heli.analysis import build_model, derivative_report, model_kind
     from .tables import format_derivative_report
+    if model_kind(args.model) == "6dof":
+        return _derivatives_6dof(args)
     model = build_model(args.model, hub_stiffness=args.hub_stiffness)
     reports = [derivative_report(model, s, args.method, args.compare == "padfield") for s in args.speed]
     if args.json:
         return json.dumps(reports, indent=1)
     return "\n\n".join(format_derivative_report(r) for r in reports)
+
+
+def _derivatives_6dof(args):
+    from .heli.sixdof import build_sixdof
+    from .heli.sixdof_analysis import sixdof_report
+    from .tables import format_sixdof_report
+    if args.hub_stiffness:
+        raise RotorcueError("--hub-stiffness is the 3-DOF model's option; the 6-DOF Lynx always has its hub spring")
+    if args.method != "numeric":
+        raise RotorcueError("--method analytic is the 3-DOF model's closed-form trim; the 6-DOF trim is numeric")
+    if args.compare == "padfield":  # refuse an untabulated speed before any work
+        from .heli.padfield import tabulated_speed_kt
+        for speed in args.speed:
+            tabulated_speed_kt(speed)
+    model = build_sixdof(None if args.model == "lynx-6dof" else args.model)
+    reports = [sixdof_report(model, s, args.compare == "padfield") for s in args.speed]
+    if args.json:
+        return json.dumps(reports, indent=1)
+    return "\n\n".join(format_sixdof_report(r) for r in reports)
 
 
 def _plot(args):
@@ -338,8 +366,9 @@ def _output_options(p, plot=True):
 
 
 def _model_option(p, purpose=""):
-    p.add_argument("--model", metavar="FILE", help=f"helicopter parameter file{purpose} (default: the packaged "
-                                                   "3-DOF Lynx, models/lynx.toml)")
+    p.add_argument("--model", metavar="NAME_OR_FILE",
+                   help=f"helicopter{purpose}: 'lynx' (the reference's 3-DOF), 'lynx-6dof' (trim and derivatives "
+                        "only, for now) or a parameter file (default: lynx)")
 
 
 def _resample_option(p):

@@ -1,4 +1,5 @@
 """Plain-text tables for the command line (the JSON output carries the same numbers)."""
+import math
 
 
 def format_table(rows, columns, float_format="{:.4g}"):
@@ -67,4 +68,26 @@ def format_amplitude_report(rows, matches, reference):
                    else f"no tilt-rate limit reaches it: the closest, {match['gain']:.3f}, needs "
                         f"{match['rate_limit_deg_s']:.2f} deg/s")
         lines.append(f"  {structure}: {verdict}")
+    return "\n".join(lines)
+
+
+def format_sixdof_report(report):
+    """Readable text for one :func:`rotorcue.heli.sixdof_analysis.sixdof_report` result: the trim,
+    the principal derivatives (beside Padfield's, with the percentage difference) and the modes."""
+    trim = report["trim"]
+    lines = [f"speed {report['speed_m_s']:g} m/s (6-DOF Lynx{', Padfield ' + str(report['speed_kt']) + ' kt' if 'speed_kt' in report else ''})",
+             "  trim: " + ", ".join(f"{k[:-4]} {math.degrees(v):.3f} deg" for k, v in trim.items() if k.endswith("_rad"))
+             + f", residual {trim['residual']:.2g}"]
+    rows = []
+    for name, value in report["principal"].items():
+        row = {"derivative": name, "rotorcue": value}
+        if "padfield_principal" in report:
+            theirs = report["padfield_principal"][name]
+            row.update(Padfield=theirs, difference_pct=100 * (value - theirs) / abs(theirs) if theirs else None)
+        rows.append(row)
+    lines.append(format_table(rows, list(rows[0])))
+    for key, label in (("modes", "rotorcue"), ("padfield_modes", "Padfield")):
+        for mode in report.get(key, []):
+            re, im = mode["eigenvalue"]
+            lines.append(f"  {label:<9} {mode['mode']:<17} {re:+.4f} {'+/-' if im else '   '} {abs(im):.4f}j")
     return "\n".join(lines)

@@ -1,0 +1,220 @@
+"""The six-degree-of-freedom Lynx: parameters, CasADi functions, trim, exact linearisation.
+
+Generated from :func:`rotorcue.heli.sixdof_equations.sixdof_equations`. The rotor's internal
+unknowns (uniform inflow, three flapping harmonics, tail-rotor inflow) are solved by CasADi's
+Newton rootfinder inside every evaluation, and differentiated through it by the implicit
+function theorem, so the Jacobians are exact.
+"""
+import math
+from dataclasses import dataclass
+from functools import cached_property
+
+import casadi as ca
+import control as ct
+import numpy as np
+import sympy as sp
+
+from ..config import load_values
+from ..errors import RotorcueError, out_of_range
+from .sixdof_equations import CONTROLS, OUTPUTS, PARAMETERS, ROTOR_UNKNOWNS, STATES, sixdof_equations
+
+MODEL_FILE = "lynx_6dof.toml"
+_CASADI_MODULE = [{"sin": ca.sin, "cos": ca.cos, "tan": ca.tan, "sqrt": ca.sqrt, "pi": math.pi}, "math"]
+ROTOR_TOLERANCE = 1e-12
+TRIM_TOLERANCE = 1e-9
+_POSITIVE = ("mass", "roll_inertia", "pitch_inertia", "yaw_inertia", "rotor_radius", "rotor_speed", "blade_chord",
+             "blade_count", "lift_curve_slope", "lock_number", "flap_frequency_ratio_squared", "tail_rotor_radius",
+             "tail_rotor_solidity", "tail_rotor_gearing", "tail_rotor_lift_curve_slope", "air_density", "gravity")
+_OPTIONS = ("tail_on", "spring_on")  # switches for the reduction to the 3-DOF physics (1 = on)
+
+
+def load_sixdof_parameters(path=None):
+    """Parameters of ``models/lynx_6dof.toml`` (or a user file with its keys and units), validated.
+
+    Returns
+    -------
+    dict
+        ``{name: value}`` in SI units, plus the switches ``tail_on`` and ``spring_on`` (1.0).
+    """
+    values = load_values(path, MODEL_FILE)
+    for name, value in values.items():
+        if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
+            raise out_of_range(name, value, "a finite number")
+        if name in _POSITIVE and value <= 0:
+            raise out_of_range(name, value, "> 0")
+    if values["roll_inertia"] * values["yaw_inertia"] <= values["product_of_inertia"] ** 2:
+        raise out_of_range("product_of_inertia", values["product_of_inertia"],
+                           "|I_xz| < sqrt(I_xx I_zz) (a positive-definite inertia)")
+    return {**{k: float(v) for k, v in values.items()}, "tail_on": 1.0, "spring_on": 1.0}
+
+
+@dataclass(frozen=True)
+class SixDofModel:
+    """The nonlinear 6-DOF model for one parameter set (a dict from :func:`load_sixdof_parameters`).
+
+    Use :meth:`with_values` for variants (e.g. ``tail_on=0``); instances are hashable by
+    their parameter tuple, so CasADi functions are built once per parameter set.
+    """
+
+    values: tuple  # ((name, value), ...) in PARAMETERS order
+
+    @classmethod
+    def from_parameters(cls, params):
+        return cls(tuple((name, float(params[name])) for name in PARAMETERS))
+
+    @property
+    def params(self):
+        return dict(self.values)
+
+    def with_values(self, **changes):
+        unknown = set(changes) - set(PARAMETERS)
+        if unknown:
+            raise RotorcueError(f"unknown 6-DOF parameter(s) {sorted(unknown)}")
+        return SixDofModel.from_parameters({**self.params, **changes})
+
+    @cached_property
+    def _functions(self):
+        eqs = sixdof_equations()
+        sym = eqs["symbols"]
+        args = list(sym["states"]) + list(sym["controls"]) + list(sym["unknowns"]) + list(sym["parameters"])
+        exprs = [*eqs["rotor_residuals"], *eqs["state_derivative"], *eqs["outputs"]]
+        to_casadi = sp.lambdify(args, exprs, modules=_CASADI_MODULE, cse=True)
+        x, u, z = ca.SX.sym("x", len(STATES)), ca.SX.sym("u", len(CONTROLS)), ca.SX.sym("z", len(ROTOR_UNKNOWNS))
+        values = [self.params[name] for name in PARAMETERS]
+        out = to_casadi(*[x[i] for i in range(x.numel())], *[u[i] for i in range(u.numel())],
+                        *[z[i] for i in range(z.numel())], *values)
+        n_res, n_der = len(ROTOR_UNKNOWNS), len(STATES) + 1
+        residual = ca.vertcat(*out[:n_res])
+        derivative = ca.vertcat(*out[n_res:n_res + n_der])
+        outputs = ca.vertcat(*out[n_res + n_der:])
+        return x, u, z, residual, derivative, outputs
+
+    @cached_property
+    def rotor_solver(self):
+        """Rootfinder (z guess, [x; u]) -> rotor unknowns z = (lambda0, beta0, beta1c, beta1s, lambda0T)."""
+        x, u, z, residual, _, _ = self._functions
+        function = ca.Function("rotor_residual", [z, ca.vertcat(x, u)], [residual])
+        return ca.rootfinder("rotor", "newton", function, {"abstol": ROTOR_TOLERANCE, "max_iter": 50,
+                                                             "error_on_fail": True})
+
+    @property
+    def rotor_guess(self):
+        p = self.params
+        ct_hover = p["mass"] * p["gravity"] / (p["air_density"] * (p["rotor_speed"] * p["rotor_radius"]) ** 2
+                                               * math.pi * p["rotor_radius"] ** 2)
+        return [math.sqrt(ct_hover / 2), 0.05, 0.0, 0.0, 0.05]
+
+    @cached_property
+    def dynamics(self):
+        """CasADi function (x, u) -> (x_dot in :data:`STATES` order, psi_dot; outputs)."""
+        x, u, z, _, derivative, outputs = self._functions
+        with_rotor = ca.Function("with_rotor", [x, u, z], [derivative, outputs])
+        xm, um = ca.MX.sym("x", len(STATES)), ca.MX.sym("u", len(CONTROLS))
+        zm = self.rotor_solver(self.rotor_guess, ca.vertcat(xm, um))
+        der, out = with_rotor(xm, um, zm)
+        return ca.Function("sixdof_dynamics", [xm, um], [der, out], ["x", "controls"], ["x_dot", "outputs"])
+
+    def evaluate(self, x, controls):
+        """(x_dot with psi_dot, outputs dict) at a state and controls; a rotor that does not
+        converge is an error naming the point."""
+        try:
+            der, out = self.dynamics(np.asarray(x, float), np.asarray(controls, float))
+        except RuntimeError:
+            point = ", ".join(f"{n}={v:.4g}" for n, v in zip(STATES + CONTROLS, list(x) + list(controls)))
+            raise RotorcueError(f"6-DOF rotor (inflow and flapping) did not converge at {point}") from None
+        return np.asarray(der).ravel(), dict(zip(OUTPUTS, np.asarray(out).ravel()))
+
+    @cached_property
+    def _jacobians(self):
+        xm, um = ca.MX.sym("x", len(STATES)), ca.MX.sym("u", len(CONTROLS))
+        der, _ = self.dynamics(xm, um)
+        der = der[: len(STATES)]
+        return ca.Function("sixdof_jacobians", [xm, um], [ca.jacobian(der, xm), ca.jacobian(der, um)])
+
+    def jacobians(self, x, controls):
+        """Exact (A, B) in Padfield's state and control order (gravity and kinematics included)."""
+        a, b = self._jacobians(np.asarray(x, float), np.asarray(controls, float))
+        return np.asarray(a), np.asarray(b)
+
+
+def build_sixdof(path=None):
+    """The 6-DOF model from a parameter file (default: the packaged Lynx)."""
+    return SixDofModel.from_parameters(load_sixdof_parameters(path))
+
+
+@dataclass(frozen=True)
+class SixDofTrim:
+    """Straight and level trim: controls (rad, Padfield's convention), attitudes, state."""
+
+    speed_m_s: float
+    controls: np.ndarray
+    theta: float
+    phi: float
+    state: np.ndarray
+    outputs: dict
+    residual: float
+
+    def as_dict(self):
+        return {"speed_m_s": self.speed_m_s, **{f"{n}_rad": float(v) for n, v in zip(CONTROLS, self.controls)},
+                "theta_rad": self.theta, "phi_rad": self.phi,
+                **{k: float(self.outputs[k]) for k in ("beta0", "beta1c", "beta1s", "lambda0", "lambda0T", "mu",
+                                                        "thrust", "tail_rotor_thrust")},
+                "residual": self.residual}
+
+
+def level_state(speed, theta, phi):
+    """Body state of straight and level flight at ``speed`` along the heading, no sideslip."""
+    return ca.vertcat(speed * ca.cos(theta), speed * ca.cos(phi) * ca.sin(theta), 0, theta,
+                      speed * ca.sin(phi) * ca.sin(theta), 0, phi, 0)
+
+
+_TRIM_EQUATIONS = ("u_dot", "w_dot", "q_dot", "v_dot", "p_dot", "r_dot")
+
+
+def trim_sixdof(model, speed, initial=None):
+    """Straight and level trim at ``speed`` (m/s): the four controls and both attitudes.
+
+    Newton on (u_dot, w_dot, q_dot, v_dot, p_dot, r_dot) = 0 in the unknowns
+    (theta0, theta1s, theta1c, theta0T, theta, phi); residual below 1e-9.
+
+    Raises
+    ------
+    RotorcueError
+        Naming the speed and the largest unbalanced equation when Newton fails.
+    """
+    if not (isinstance(speed, (int, float)) and math.isfinite(speed) and 0 <= speed <= 80.0):
+        raise out_of_range("speed", speed, "0 <= speed <= 80 m/s (156 kt)")
+    z = ca.MX.sym("z", 6)
+    x = level_state(speed, z[4], z[5])
+    der, _ = model.dynamics(x, z[:4])
+    rows = [STATES.index(n) for n in ("u", "w", "q", "v", "p", "r")]
+    equations = ca.Function("trim", [z], [der[rows]])
+    solver = ca.rootfinder("trim6", "newton", equations, {"abstol": 1e-12, "max_iter": 60, "error_on_fail": False})
+    start = initial if initial is not None else [0.14, 0.0, 0.0, 0.1, 0.05, -0.03]
+    try:
+        solution = np.asarray(solver(start)).ravel()
+        state = np.asarray(ca.evalf(ca.substitute(level_state(speed, z[4], z[5]), z, ca.DM(solution)))).ravel()
+        derivative, outputs = model.evaluate(state, solution[:4])
+    except (RuntimeError, RotorcueError):
+        raise RotorcueError(f"6-DOF trim at speed = {speed:g} m/s: the rotor did not converge on the way") from None
+    residual_vector = derivative[rows]
+    worst = int(np.argmax(np.abs(residual_vector)))
+    residual = float(np.abs(residual_vector).max())
+    if not residual < TRIM_TOLERANCE:
+        raise RotorcueError(f"6-DOF trim at speed = {speed:g} m/s did not converge: {_TRIM_EQUATIONS[worst]} "
+                            f"= {residual_vector[worst]:.3g} left unbalanced")
+    return SixDofTrim(float(speed), solution[:4], float(solution[4]), float(solution[5]), state, outputs, residual)
+
+
+def linearise_sixdof(model, point):
+    """Padfield's linear model at a trim: states (u, w, q, theta, v, p, phi, r), controls
+    (theta0, theta1s, theta1c, theta0T), SI units and rad, gravity and kinematics in A.
+
+    Returns
+    -------
+    control.StateSpace
+        Outputs are the states.
+    """
+    a, b = model.jacobians(point.state, point.controls)
+    return ct.ss(a, b, np.eye(len(STATES)), np.zeros((len(STATES), len(CONTROLS))), states=list(STATES),
+                 inputs=list(CONTROLS), outputs=list(STATES), name="lynx_6dof_linear")

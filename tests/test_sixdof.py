@@ -1,0 +1,170 @@
+"""The 6-DOF Lynx: hover closed forms, AD against finite differences, trim, Padfield's matrices."""
+import math
+
+import numpy as np
+import pytest
+
+from rotorcue.cli import main
+from rotorcue.config import default_path
+from rotorcue.errors import RotorcueError
+from rotorcue.heli.modes import name_modes_6dof
+from rotorcue.heli.padfield import KNOT, load_padfield
+from rotorcue.heli.sixdof import build_sixdof, load_sixdof_parameters, trim_sixdof
+from rotorcue.heli.sixdof_analysis import principal, sixdof_report
+from rotorcue.heli.sixdof_equations import CONTROLS, STATES
+
+
+@pytest.fixture(scope="module")
+def lynx6():
+    return build_sixdof()
+
+
+@pytest.fixture(scope="module")
+def hover(lynx6):
+    point = trim_sixdof(lynx6, 0.0)
+    a, b = lynx6.jacobians(point.state, point.controls)
+    return point, principal(a, b)
+
+
+def test_hover_heave_derivatives_by_momentum_and_blade_element(lynx6, hover):
+    """Hover, uniform inflow, linear twist: C_T = (a s / 2)(theta0/3 + theta_tw/4 - lambda/2) and
+    C_T = 2 lambda^2 give dC_T/dlambda_c = -2 a s lambda / (16 lambda + a s) and
+    dC_T/dtheta0 = (8/3) a s lambda / (16 lambda + a s) (the 3-DOF closed forms; twist shifts theta0
+    only). Z_w, Z_theta0 follow with rho pi R^2 (Omega R)^2 / m, the shaft tilt gamma_s resolving
+    them into body axes (cos gamma_s) at the trimmed inflow."""
+    point, d = hover
+    p = lynx6.params
+    lam = point.outputs["lambda0"]
+    a_s = p["lift_curve_slope"] * p["blade_count"] * p["blade_chord"] / (math.pi * p["rotor_radius"])
+    tip = p["rotor_speed"] * p["rotor_radius"]
+    scale = p["air_density"] * math.pi * p["rotor_radius"] ** 2 * tip**2 / p["mass"]
+    tilt = p["shaft_forward_tilt"]
+    zw = -2 * a_s * lam / (16 * lam + a_s) * scale / tip * math.cos(tilt) ** 2
+    z_theta0 = -(8 / 3) * a_s * lam / (16 * lam + a_s) * scale * math.cos(tilt)
+    assert d["Zw"] == pytest.approx(zw, rel=5e-3)
+    assert d["Z_theta0"] == pytest.approx(z_theta0, rel=5e-3)
+    assert lam == pytest.approx(math.sqrt(point.outputs["ct"] / 2), rel=1e-9)  # Glauert in hover
+
+
+def test_hover_roll_and_pitch_damping_of_the_spring_hub(lynx6, hover):
+    """Hover, quasi-steady flapping under a pitch rate qbar = q / Omega (rotorcue's flap equation):
+    beta'' + lambda_beta^2 beta = -2 qbar sin + (gamma/8)(-beta' + qbar cos); with
+    S = 8 (lambda_beta^2 - 1) / gamma the cos and sin harmonics give S b1c + b1s = qbar and
+    -b1c + S b1s = -16 qbar / gamma, so b1c = qbar (16/gamma + S) / (1 + S^2) (the disc lags,
+    tilting forward). The hub moment -(T h_R + N_b K_beta / 2) b1c makes
+    M_q = -(T h_R + N_b K_beta / 2)(16/gamma + S) / (Omega I_yy (1 + S^2)); L_p the same with the
+    roll inertia coupled through I_xz (L' = (I_zz L + I_xz N) / (I_xx I_zz - I_xz^2)). Within 5 %
+    (the closed form leaves out the in-plane forces, the hub offset and the shaft tilt).
+    DESIGN 11b's -(16/gamma)/(1 + S^2) omits the S term: -1.67 against this -1.84."""
+    point, d = hover
+    p = lynx6.params
+    s_beta = 8 * (p["flap_frequency_ratio_squared"] - 1) / p["lock_number"]
+    moment = point.outputs["thrust"] * p["hub_height"] + p["blade_count"] / 2 * p["hub_stiffness"]
+    damping = moment * (16 / p["lock_number"] + s_beta) / (p["rotor_speed"] * (1 + s_beta**2))
+    ixx, izz, ixz = p["roll_inertia"], p["yaw_inertia"], p["product_of_inertia"]
+    assert d["Mq"] == pytest.approx(-damping / p["pitch_inertia"], rel=0.05)
+    assert d["Lp"] == pytest.approx(-damping * izz / (ixx * izz - ixz**2), rel=0.05)
+
+
+def test_hover_trim_attitudes_are_padfields(hover):
+    """Padfield's hover A matrix holds Theta_e (gravity column: -g cos Theta_e) and Phi_e
+    (theta_dot row: -sin Phi_e in the r column); the trim reproduces both to 0.05 deg."""
+    point, _ = hover
+    a = np.array(load_padfield()["A"]["0"])
+    theta_e = math.acos(-a[0, 3] / 9.81)
+    phi_e = -math.asin(a[3, 7])
+    assert math.degrees(point.theta) == pytest.approx(math.degrees(theta_e), abs=0.05)
+    assert math.degrees(point.phi) == pytest.approx(math.degrees(phi_e), abs=0.05)
+
+
+@pytest.mark.parametrize("kt", [0, 40, 80, 140])
+def test_trim_residual_and_level_flight(lynx6, kt):
+    point = trim_sixdof(lynx6, kt * KNOT)
+    assert point.residual < 1e-9
+    u, w, q, theta, v, p, phi, r = point.state
+    # Earth velocity (V, 0, 0): body components V (cos theta, sin phi sin theta, cos phi sin theta).
+    assert math.hypot(math.hypot(u, v), w) == pytest.approx(kt * KNOT, abs=1e-12)
+    assert p == q == r == 0
+
+
+@pytest.mark.parametrize("kt", [0, 80])
+def test_ad_equals_central_differences(lynx6, kt):
+    point = trim_sixdof(lynx6, kt * KNOT)
+    a, b = lynx6.jacobians(point.state, point.controls)
+    step = 1e-6
+    for matrix, base, is_state in ((a, point.state, True), (b, point.controls, False)):
+        for k in range(len(base)):
+            dx = np.zeros(len(base))
+            dx[k] = step
+            plus = lynx6.evaluate(point.state + dx, point.controls) if is_state else \
+                lynx6.evaluate(point.state, point.controls + dx)
+            minus = lynx6.evaluate(point.state - dx, point.controls) if is_state else \
+                lynx6.evaluate(point.state, point.controls - dx)
+            column = (plus[0] - minus[0])[: len(STATES)] / (2 * step)
+            scale = np.maximum(np.abs(matrix[:, k]), 1e-3 * np.abs(matrix).max())
+            assert np.max(np.abs(column - matrix[:, k]) / scale) < 1e-6, (is_state, k)
+
+
+def test_modes_of_padfields_hover_matrix_are_named():
+    """DESIGN 11b: Padfield's hover roots -10.87 (roll subsidence), -2.22, -0.31, -0.245,
+    -0.17 +/- 0.60j, +0.24 +/- 0.53j."""
+    modes = {m["mode"]: m["eigenvalue"] for m in name_modes_6dof(np.array(load_padfield()["A"]["0"]))}
+    assert modes["roll subsidence"][0] == pytest.approx(-10.87, abs=0.01)
+    assert modes["pitch subsidence"][0] == pytest.approx(-2.22, abs=0.01)
+    assert modes["Dutch roll"] == pytest.approx([-0.17, 0.60], abs=0.01)
+    assert modes["phugoid"] == pytest.approx([0.24, 0.53], abs=0.01)
+
+
+def test_report_compares_one_to_one_and_refuses_untabulated_speeds(lynx6):
+    report = sixdof_report(lynx6, 80 * KNOT, compare_padfield=True)
+    assert report["speed_kt"] == 80 and report["states"] == list(STATES) and report["controls"] == list(CONTROLS)
+    pa = np.array(report["padfield_A"])
+    assert pa.shape == (8, 8) and np.array(report["B"]).shape == (8, 4)
+    k = STATES.index("w"), STATES.index("w")
+    assert report["relative_error_A"][k[0]][k[1]] == pytest.approx(
+        abs(report["A"][k[0]][k[1]] - pa[k]) / abs(pa[k]), rel=1e-12)
+    with pytest.raises(RotorcueError, match=r"speed = 30 m/s is not a speed Padfield tabulates"):
+        sixdof_report(lynx6, 30.0, compare_padfield=True)
+
+
+def _model_file(tmp_path, key, value):
+    text = default_path("lynx_6dof.toml").read_text()
+    start = text.index(f"[{key}]\nvalue = ") + len(f"[{key}]\nvalue = ")
+    end = text.index("\n", start)
+    path = tmp_path / "heli6.toml"
+    path.write_text(text[:start] + value + text[end:])
+    return path
+
+
+@pytest.mark.parametrize("key, value, named", [("roll_inertia", "-1.0", "roll_inertia"),
+                                               ("rotor_speed", "0.0", "rotor_speed"),
+                                               ("product_of_inertia", "9000.0", "product_of_inertia")])
+def test_bad_model_files_are_named(tmp_path, capsys, key, value, named):
+    path = _model_file(tmp_path, key, value)
+    with pytest.raises(RotorcueError, match=named):
+        load_sixdof_parameters(path)
+    assert main(["trim", "--model", str(path)]) == 2
+    assert named in capsys.readouterr().err
+
+
+def test_missing_and_unknown_keys_are_named(tmp_path):
+    text = default_path("lynx_6dof.toml").read_text()
+    path = tmp_path / "heli6.toml"
+    path.write_text(text.replace("[fin_height]", "[fin_heigth]"))
+    with pytest.raises(RotorcueError, match=r"unknown parameter\(s\) \['fin_heigth'\]"):
+        load_sixdof_parameters(path)
+
+
+def test_cli_trim_and_derivatives_json(capsys):
+    assert main(["trim", "--model", "lynx-6dof", "--speed", "0", "20", "--json"]) == 0
+    import json
+    points = json.loads(capsys.readouterr().out)
+    assert [p["speed_m_s"] for p in points] == [0.0, 20.0] and all(p["residual"] < 1e-9 for p in points)
+    assert {"theta0_rad", "theta1s_rad", "theta1c_rad", "theta0T_rad", "theta_rad", "phi_rad", "beta1c",
+            "lambda0", "thrust", "tail_rotor_thrust"} <= set(points[0])
+    assert main(["derivatives", "--model", "lynx-6dof", "--speed", "20.578", "--compare", "padfield", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)[0]
+    assert {"speed_m_s", "states", "controls", "A", "B", "padfield_A", "padfield_B", "relative_error_A",
+            "relative_error_B", "eigenvalues", "padfield_eigenvalues", "modes", "padfield_modes"} <= set(report)
+    assert main(["mte", "hover", "--model", "lynx-6dof"]) == 2
+    assert "flies no task yet" in capsys.readouterr().err

@@ -9,7 +9,7 @@ from rotorcue.config import default_path
 from rotorcue.errors import RotorcueError
 from rotorcue.heli.modes import name_modes_6dof
 from rotorcue.heli.padfield import KNOT, load_padfield
-from rotorcue.heli.sixdof import build_sixdof, load_sixdof_parameters, trim_sixdof
+from rotorcue.heli.sixdof import build_sixdof, linearise_sixdof, load_sixdof_parameters, trim_sixdof
 from rotorcue.heli.sixdof_analysis import principal, sixdof_report
 from rotorcue.heli.sixdof_equations import CONTROLS, STATES
 
@@ -168,3 +168,41 @@ def test_cli_trim_and_derivatives_json(capsys):
             "relative_error_B", "eigenvalues", "padfield_eigenvalues", "modes", "padfield_modes"} <= set(report)
     assert main(["mte", "hover", "--model", "lynx-6dof"]) == 2
     assert "flies no task yet" in capsys.readouterr().err
+
+
+def test_reduced_to_the_3dof_physics_it_agrees_in_hover(lynx):
+    """Tail rotor, fin, tailplane, fuselage drag, twist, shaft tilt, hub offset, profile drag and
+    hub spring removed (lambda_beta = 1): the hover trim and the thrust, inflow and control-tilt
+    derivatives are the 3-DOF model's to 1e-6 (the same momentum and blade-element physics).
+    Rate and speed derivatives part, by design: the 6-DOF rotor carries the blade-element
+    in-plane (H) force of the lagging disc, which the 3-DOF model leaves out (X_q 0.28 against
+    0.62, and through h_R, M_q -0.11 against -0.24; X_u, M_u by 3 %)."""
+    from rotorcue.heli.linearise import derivative_table
+    from rotorcue.heli.trim import numeric_trim
+    reduced = build_sixdof().with_values(
+        tail_on=0.0, spring_on=0.0, blade_twist=0.0, shaft_forward_tilt=0.0, hub_forward_offset=0.0,
+        flap_frequency_ratio_squared=1.0, profile_drag_delta0=0.0, profile_drag_delta2=0.0, fuselage_drag_area=0.0)
+    point = trim_sixdof(reduced, 0.0, longitudinal=True)
+    a, b = reduced.jacobians(point.state, point.controls)
+    ours = principal(a, b)
+    trim3 = numeric_trim(lynx, 0.0)
+    stability, control = derivative_table(lynx, trim3)
+    assert point.controls[0] == pytest.approx(trim3.theta0_rad, rel=1e-9)
+    assert ours["Zw"] == pytest.approx(stability["Zw"], rel=1e-6)
+    assert ours["Z_theta0"] == pytest.approx(control["Z_theta0"], rel=1e-6)
+    assert ours["M_theta1s"] == pytest.approx(-control["M_theta1c"], rel=1e-6)  # theta1c (3-DOF) = -theta1s
+    assert ours["X_theta1s"] == pytest.approx(-control["X_theta1c"], rel=1e-6)
+
+
+def test_nine_state_form_adds_the_heading(lynx6):
+    """psi_dot = (q sin phi + r cos phi) / cos theta: in trim its row has sin(phi_e)/cos(theta_e)
+    in q and cos(phi_e)/cos(theta_e) in r; the heading drives nothing."""
+    point = trim_sixdof(lynx6, 40 * KNOT)
+    nine = linearise_sixdof(lynx6, point, heading=True)
+    eight = linearise_sixdof(lynx6, point)
+    a = np.asarray(nine.A)
+    assert nine.nstates == 9 and list(nine.state_labels)[-1] == "psi"
+    np.testing.assert_array_equal(a[:8, :8], np.asarray(eight.A))
+    assert a[8, STATES.index("q")] == pytest.approx(math.sin(point.phi) / math.cos(point.theta), rel=1e-12)
+    assert a[8, STATES.index("r")] == pytest.approx(math.cos(point.phi) / math.cos(point.theta), rel=1e-12)
+    assert not np.any(a[:, 8])

@@ -19,13 +19,53 @@ from ..errors import RotorcueError, out_of_range
 from .sixdof_equations import CONTROLS, OUTPUTS, PARAMETERS, ROTOR_UNKNOWNS, STATES, sixdof_equations
 
 MODEL_FILE = "lynx_6dof.toml"
-_CASADI_MODULE = [{"sin": ca.sin, "cos": ca.cos, "tan": ca.tan, "sqrt": ca.sqrt, "pi": math.pi}, "math"]
 ROTOR_TOLERANCE = 1e-12
 TRIM_TOLERANCE = 1e-9
 _POSITIVE = ("mass", "roll_inertia", "pitch_inertia", "yaw_inertia", "rotor_radius", "rotor_speed", "blade_chord",
              "blade_count", "lift_curve_slope", "lock_number", "flap_frequency_ratio_squared", "tail_rotor_radius",
              "tail_rotor_solidity", "tail_rotor_gearing", "tail_rotor_lift_curve_slope", "air_density", "gravity")
 _OPTIONS = ("tail_on", "spring_on")  # switches for the reduction to the 3-DOF physics (1 = on)
+
+
+_FUNCTIONS = {sp.sin: ca.sin, sp.cos: ca.cos, sp.tan: ca.tan}
+
+
+def to_casadi(expr, leaves, cache):
+    """A sympy expression as CasADi, walking its DAG once (shared subexpressions converted once).
+
+    ``leaves`` maps each free symbol to a CasADi symbol or a number; ``cache`` carries converted
+    subexpressions between calls (the equations share most of theirs). This replaces
+    ``sympy.lambdify``, whose code printing took seconds for the quadrature sums.
+    """
+    stack = [expr]
+    while stack:
+        e = stack[-1]
+        if e in cache:
+            stack.pop()
+            continue
+        if e.is_Symbol:
+            cache[e] = leaves[e]
+        elif e.is_Number or e is sp.pi:
+            cache[e] = float(e)
+        else:
+            pending = [a for a in e.args if a not in cache]
+            if pending:
+                stack.extend(pending)
+                continue
+            args = [cache[a] for a in e.args]
+            if e.is_Add or e.is_Mul:
+                value = args[0]
+                for a in args[1:]:
+                    value = value + a if e.is_Add else value * a
+            elif e.is_Pow:
+                value = ca.sqrt(args[0]) if e.args[1] == sp.Rational(1, 2) else args[0] ** args[1]
+            elif e.func in _FUNCTIONS:
+                value = _FUNCTIONS[e.func](args[0])
+            else:
+                raise TypeError(f"no CasADi form for {e.func}")
+            cache[e] = value
+        stack.pop()
+    return cache[expr]
 
 
 def load_sixdof_parameters(path=None):
@@ -76,18 +116,15 @@ class SixDofModel:
     def _functions(self):
         eqs = sixdof_equations()
         sym = eqs["symbols"]
-        args = list(sym["states"]) + list(sym["controls"]) + list(sym["unknowns"]) + list(sym["parameters"])
-        exprs = [*eqs["rotor_residuals"], *eqs["state_derivative"], *eqs["outputs"]]
-        to_casadi = sp.lambdify(args, exprs, modules=_CASADI_MODULE, cse=True)
         x, u, z = ca.SX.sym("x", len(STATES)), ca.SX.sym("u", len(CONTROLS)), ca.SX.sym("z", len(ROTOR_UNKNOWNS))
-        values = [self.params[name] for name in PARAMETERS]
-        out = to_casadi(*[x[i] for i in range(x.numel())], *[u[i] for i in range(u.numel())],
-                        *[z[i] for i in range(z.numel())], *values)
-        n_res, n_der = len(ROTOR_UNKNOWNS), len(STATES) + 1
-        residual = ca.vertcat(*out[:n_res])
-        derivative = ca.vertcat(*out[n_res:n_res + n_der])
-        outputs = ca.vertcat(*out[n_res + n_der:])
-        return x, u, z, residual, derivative, outputs
+        leaves = {**dict(zip(sym["states"], ca.vertsplit(x))), **dict(zip(sym["controls"], ca.vertsplit(u))),
+                  **dict(zip(sym["unknowns"], ca.vertsplit(z))),
+                  **{s: self.params[name] for s, name in zip(sym["parameters"], PARAMETERS)}}
+        cache = {}
+        convert = [to_casadi(e, leaves, cache) for e in eqs["rotor_residuals"]]
+        derivative = [to_casadi(e, leaves, cache) for e in eqs["state_derivative"]]
+        outputs = [to_casadi(e, leaves, cache) for e in eqs["outputs"]]
+        return x, u, z, ca.vertcat(*convert), ca.vertcat(*derivative), ca.vertcat(*outputs)
 
     @cached_property
     def rotor_solver(self):
@@ -168,14 +205,17 @@ def level_state(speed, theta, phi):
                       speed * ca.sin(phi) * ca.sin(theta), 0, phi, 0)
 
 
-_TRIM_EQUATIONS = ("u_dot", "w_dot", "q_dot", "v_dot", "p_dot", "r_dot")
-
-
-def trim_sixdof(model, speed, initial=None):
+def trim_sixdof(model, speed, initial=None, longitudinal=False):
     """Straight and level trim at ``speed`` (m/s): the four controls and both attitudes.
 
     Newton on (u_dot, w_dot, q_dot, v_dot, p_dot, r_dot) = 0 in the unknowns
     (theta0, theta1s, theta1c, theta0T, theta, phi); residual below 1e-9.
+
+    Parameters
+    ----------
+    longitudinal : bool
+        Balance u_dot, w_dot, q_dot only, in theta0, theta1s, theta (theta1c, theta0T, phi
+        held at 0): for the reduced model without a tail rotor (the 3-DOF physics).
 
     Raises
     ------
@@ -184,16 +224,20 @@ def trim_sixdof(model, speed, initial=None):
     """
     if not (isinstance(speed, (int, float)) and math.isfinite(speed) and 0 <= speed <= 80.0):
         raise out_of_range("speed", speed, "0 <= speed <= 80 m/s (156 kt)")
-    z = ca.MX.sym("z", 6)
-    x = level_state(speed, z[4], z[5])
-    der, _ = model.dynamics(x, z[:4])
-    rows = [STATES.index(n) for n in ("u", "w", "q", "v", "p", "r")]
+    names = ("u", "w", "q") if longitudinal else ("u", "w", "q", "v", "p", "r")
+    free = [0, 1, 4] if longitudinal else [0, 1, 2, 3, 4, 5]  # of (theta0, theta1s, theta1c, theta0T, theta, phi)
+    z = ca.MX.sym("z", len(free))
+    full = ca.vertcat(*[z[free.index(i)] if i in free else 0 for i in range(6)])
+    der, _ = model.dynamics(level_state(speed, full[4], full[5]), full[:4])
+    rows = [STATES.index(n) for n in names]
     equations = ca.Function("trim", [z], [der[rows]])
     solver = ca.rootfinder("trim6", "newton", equations, {"abstol": 1e-12, "max_iter": 60, "error_on_fail": False})
-    start = initial if initial is not None else [0.14, 0.0, 0.0, 0.1, 0.05, -0.03]
+    start = np.array(initial if initial is not None else [0.14, 0.0, 0.0, 0.1, 0.05, -0.03])[free]
     try:
-        solution = np.asarray(solver(start)).ravel()
-        state = np.asarray(ca.evalf(ca.substitute(level_state(speed, z[4], z[5]), z, ca.DM(solution)))).ravel()
+        solved = np.asarray(solver(start)).ravel()
+        solution = np.zeros(6)
+        solution[free] = solved
+        state = np.asarray(ca.evalf(level_state(speed, solution[4], solution[5]))).ravel()
         derivative, outputs = model.evaluate(state, solution[:4])
     except (RuntimeError, RotorcueError):
         raise RotorcueError(f"6-DOF trim at speed = {speed:g} m/s: the rotor did not converge on the way") from None
@@ -201,20 +245,38 @@ def trim_sixdof(model, speed, initial=None):
     worst = int(np.argmax(np.abs(residual_vector)))
     residual = float(np.abs(residual_vector).max())
     if not residual < TRIM_TOLERANCE:
-        raise RotorcueError(f"6-DOF trim at speed = {speed:g} m/s did not converge: {_TRIM_EQUATIONS[worst]} "
+        raise RotorcueError(f"6-DOF trim at speed = {speed:g} m/s did not converge: {names[worst]}_dot "
                             f"= {residual_vector[worst]:.3g} left unbalanced")
     return SixDofTrim(float(speed), solution[:4], float(solution[4]), float(solution[5]), state, outputs, residual)
 
 
-def linearise_sixdof(model, point):
+def linearise_sixdof(model, point, heading=False):
     """Padfield's linear model at a trim: states (u, w, q, theta, v, p, phi, r), controls
     (theta0, theta1s, theta1c, theta0T), SI units and rad, gravity and kinematics in A.
+
+    Parameters
+    ----------
+    heading : bool
+        Add psi as a ninth state (its row psi_dot = (q sin phi + r cos phi) / cos theta; nothing
+        depends on it), the form a simulation integrates.
 
     Returns
     -------
     control.StateSpace
         Outputs are the states.
     """
-    a, b = model.jacobians(point.state, point.controls)
-    return ct.ss(a, b, np.eye(len(STATES)), np.zeros((len(STATES), len(CONTROLS))), states=list(STATES),
-                 inputs=list(CONTROLS), outputs=list(STATES), name="lynx_6dof_linear")
+    if not heading:
+        a, b = model.jacobians(point.state, point.controls)
+        states = list(STATES)
+    else:
+        xm, um = ca.MX.sym("x", len(STATES)), ca.MX.sym("u", len(CONTROLS))
+        der, _ = model.dynamics(xm, um)
+        jac = ca.Function("jac9", [xm, um], [ca.jacobian(der, xm), ca.jacobian(der, um)])
+        a8, b8 = (np.asarray(m) for m in jac(point.state, point.controls))
+        a = np.zeros((9, 9))
+        a[:, :8] = a8
+        b = b8
+        states = list(STATES) + ["psi"]
+    n = len(states)
+    return ct.ss(a, b, np.eye(n), np.zeros((n, len(CONTROLS))), states=states, inputs=list(CONTROLS),
+                 outputs=states, name="lynx_6dof_linear")

@@ -206,3 +206,17 @@ def test_nine_state_form_adds_the_heading(lynx6):
     assert a[8, STATES.index("q")] == pytest.approx(math.sin(point.phi) / math.cos(point.theta), rel=1e-12)
     assert a[8, STATES.index("r")] == pytest.approx(math.cos(point.phi) / math.cos(point.theta), rel=1e-12)
     assert not np.any(a[:, 8])
+
+
+def test_fit_is_reproducible_and_hits_its_one_speed(lynx6):
+    """The file's fitted unknowns are what fit_unknowns finds (to the 4 decimals written), and
+    they make Y_v, M_w, N_theta0T and N_v Padfield's at the fit speed, 100 kt, to 1e-3 relative."""
+    from rotorcue.heli.sixdof_analysis import FIT_SPEED_KT, FITTED, fit_unknowns, padfield_matrices
+    found = fit_unknowns(lynx6)
+    for name in FITTED:
+        assert found[name] == pytest.approx(lynx6.params[name], abs=1e-4), name
+    point = trim_sixdof(lynx6, FIT_SPEED_KT * KNOT)
+    ours = principal(*lynx6.jacobians(point.state, point.controls))
+    theirs = principal(*padfield_matrices(FIT_SPEED_KT * KNOT)[:2])
+    for derivative in FITTED.values():
+        assert ours[derivative] == pytest.approx(theirs[derivative], rel=1e-3), derivative

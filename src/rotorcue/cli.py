@@ -81,12 +81,14 @@ def _derivatives_6dof(args):
 
 def _plot(args):
     from . import plots
-    from .heli.analysis import build_model, derivative_report
+    from .heli.analysis import build_model, derivative_report, model_kind
     from .heli.linearise import linearise
     from .heli.simulate import cyclic_block_response
     from .heli.trim import analytic_trim, numeric_trim
     if args.figure == "motion-space":
         return _plot_motion_space(args)
+    if args.figure == "padfield" or (args.figure == "eigenvalues" and model_kind(args.model) == "6dof"):
+        return _plot_sixdof(args)
     model = build_model(args.model)
     if args.figure == "trim":
         speeds = np.linspace(0, 0.3 * model.params.tip_speed, 16)
@@ -97,6 +99,21 @@ def _plot(args):
     elif args.figure == "phugoid":
         point = numeric_trim(model, 0.0)
         plots.plot_cyclic_block(cyclic_block_response(model, point, linearise(model, point)), args.out)
+    return _wrote(args, [args.out])
+
+
+def _plot_sixdof(args):
+    from . import plots
+    from .heli.analysis import model_kind
+    from .heli.sixdof import build_sixdof
+    from .heli.sixdof_analysis import padfield_speeds_m_s, sixdof_report
+    if model_kind(args.model) != "6dof":
+        raise RotorcueError(f"plot {args.figure}: --model {args.model or 'lynx'!r} is the 3-DOF model; "
+                            "valid: --model lynx-6dof or a 6-DOF file")
+    model = build_sixdof(None if args.model == "lynx-6dof" else args.model)
+    reports = [sixdof_report(model, s, compare_padfield=True) for s in padfield_speeds_m_s()]
+    draw = plots.plot_padfield_derivatives if args.figure == "padfield" else plots.plot_eigenvalues_6dof
+    draw(reports, args.out)
     return _wrote(args, [args.out])
 
 
@@ -432,8 +449,10 @@ def build_parser():
 
     p = command("plot", "helicopter and hexapod figures", _plot)
     _model_option(p)
-    p.add_argument("figure", choices=("trim", "eigenvalues", "phugoid", "motion-space"),
-                   help="trim vs mu (Fig. 3-7), eigenvalues 0-60 m/s, phugoid block response, hexapod motion space")
+    p.add_argument("figure", choices=("trim", "eigenvalues", "phugoid", "motion-space", "padfield"),
+                   help="trim vs mu (Fig. 3-7), eigenvalues (3-DOF 0-60 m/s; 6-DOF 0-140 kt with Padfield's), "
+                        "phugoid block response, hexapod motion space, padfield (6-DOF principal derivatives "
+                        "against Padfield's, 0-140 kt)")
     p.add_argument("--out", required=True, type=figure_file, metavar="FILE", help="figure file (.png, .pdf, .svg, ...)")
     p.add_argument("--geometry", metavar="FILE", help="hexapod geometry file for motion-space (default: the SRS, "
                                                       "models/srs_geometry.toml)")

@@ -39,6 +39,71 @@ def plot_trim(analytic, numeric, path):
     return _save(fig, path)
 
 
+def plot_padfield_derivatives(reports, path):
+    """The 6-DOF model's principal derivatives against speed (lines) with Padfield's (markers),
+    one panel each (kt on x, SI units per unit mass or inertia)."""
+    names = list(reports[0]["principal"])
+    columns = 6
+    rows = -(-len(names) // columns)
+    fig, axes = plt.subplots(rows, columns, figsize=(3.0 * columns, 2.4 * rows), sharex=True, squeeze=False)
+    kt = [r["speed_kt"] for r in reports]
+    for ax, name in zip(axes.ravel(), names):
+        ax.plot(kt, [r["principal"][name] for r in reports], "C0-", label="rotorcue 6-DOF")
+        ax.plot(kt, [r["padfield_principal"][name] for r in reports], "ko", mfc="none", ms=4, label="Padfield")
+        ax.set_title(name, fontsize=9)
+        ax.grid(True, alpha=0.3)
+        ax.tick_params(labelsize=7)
+        ax.legend(fontsize=6)
+    for ax in axes[-1]:
+        ax.set_xlabel("speed [kt]", fontsize=8)
+    for ax in axes.ravel()[len(names):]:
+        ax.set_visible(False)
+    fig.suptitle("Principal derivatives: rotorcue 6-DOF Lynx (lines) and Padfield's Helisim (markers); "
+                 "X, Y, Z per m [1/s or m/s^2/rad], L', M, N' per inertia [1/(m s) or 1/s^2 per rad]", fontsize=9)
+    return _save(fig, path)
+
+
+def plot_error_heatmap(reports, path):
+    """Relative error |ours - Padfield| / |Padfield| of each principal derivative at each speed."""
+    names = list(reports[0]["principal"])
+    error = np.array([[r["principal_error"][n] if r["principal_error"][n] is not None else np.nan for r in reports]
+                      for n in names])
+    fig, ax = plt.subplots(figsize=(7, 7))
+    image = ax.imshow(np.minimum(error * 100, 100), cmap="RdYlGn_r", vmin=0, vmax=100, aspect="auto")
+    ax.set_xticks(range(len(reports)), [f"{r['speed_kt']}" for r in reports])
+    ax.set_yticks(range(len(names)), names)
+    ax.set_xlabel("speed [kt]")
+    for i in range(len(names)):
+        for j in range(len(reports)):
+            if np.isfinite(error[i, j]):
+                ax.text(j, i, f"{100 * error[i, j]:.0f}", ha="center", va="center", fontsize=6)
+    fig.colorbar(image, ax=ax, label="relative error [%] (capped at 100)")
+    ax.set_title("6-DOF Lynx against Padfield: |error| / |Padfield| [%]")
+    return _save(fig, path)
+
+
+def plot_eigenvalues_6dof(reports, path):
+    """Roots of the 6-DOF model and of Padfield's matrices over speed, in the complex plane."""
+    fig, ax = plt.subplots(figsize=(7, 5))
+    cmap = plt.get_cmap("viridis")
+    top = max(r["speed_kt"] for r in reports) or 1
+    for r in reports:
+        colour = cmap(r["speed_kt"] / top)
+        ours, theirs = np.array(r["eigenvalues"]), np.array(r["padfield_eigenvalues"])
+        ax.plot(ours[:, 0], ours[:, 1], "o", color=colour, ms=4)
+        ax.plot(theirs[:, 0], theirs[:, 1], "x", color=colour, ms=5)
+    ax.plot([], [], "ko", ms=4, label="rotorcue 6-DOF")
+    ax.plot([], [], "kx", ms=5, label="Padfield (Helisim)")
+    ax.axvline(0, color="k", lw=0.8)
+    ax.set_xscale("symlog", linthresh=1.0)
+    ax.set_xlabel("real [1/s] (linear within +/-1)")
+    ax.set_ylabel("imaginary [rad/s]")
+    ax.set_title(f"Eigenvalues 0-{top} kt (dark to light)")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    return _save(fig, path)
+
+
 def plot_trim_residual(rows, path, threshold=0.05):
     """Accelerations the analytic trim leaves in the nonlinear model against mu (reference Fig. 3-8)."""
     fig, ax = plt.subplots(figsize=(6, 4))

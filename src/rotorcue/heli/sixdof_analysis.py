@@ -7,6 +7,7 @@ inertia-coupled L', N').
 """
 import numpy as np
 
+from ..errors import RotorcueError
 from .modes import name_modes_6dof
 from .padfield import KNOT, load_padfield, tabulated_speed_kt
 from .sixdof import linearise_sixdof, trim_sixdof
@@ -81,3 +82,75 @@ def padfield_speeds_m_s(data=None):
     """Padfield's tabulated speeds in m/s."""
     data = data or load_padfield()
     return [kt * KNOT for kt in data["speeds_kt"]]
+
+
+def mode_errors(report):
+    """``{mode: |lambda - lambda_P| / |lambda_P|}``, modes matched by name (a mode either side lacks
+    is matched to the other side's nearest root)."""
+    ours = {m["mode"]: complex(*m["eigenvalue"]) for m in report["modes"]}
+    errors = {}
+    for mode in report["padfield_modes"]:
+        theirs = complex(*mode["eigenvalue"])
+        mine = ours.get(mode["mode"])
+        if mine is None:
+            mine = min((complex(*m["eigenvalue"]) for m in report["modes"]), key=lambda z: abs(z - theirs))
+        errors[mode["mode"]] = abs(mine - theirs) / abs(theirs)
+    return errors
+
+
+def goal_summary(reports):
+    """The issue's goals, measured per speed: the fraction of the rotor-dominated derivatives within
+    10 % of Padfield, of all principal derivatives within 25 % (asked at 0-80 kt) and of the modes
+    within 15 % (|lambda - lambda_P| / |lambda_P|).
+
+    Returns
+    -------
+    list of dict
+        ``speed_kt, rotor_within_10pct, all_within_25pct, modes_within_15pct`` (fractions) and
+        the names that miss: ``rotor_misses``, ``all_misses``, ``mode_misses``.
+    """
+    rows = []
+    for r in reports:
+        error = r["principal_error"]
+        rotor_miss = [n for n in ROTOR_DOMINATED if error[n] is None or error[n] > 0.10]
+        all_miss = [n for n, e in error.items() if e is None or e > 0.25]
+        modes = mode_errors(r)
+        mode_miss = [n for n, e in modes.items() if e > 0.15]
+        rows.append({"speed_kt": r["speed_kt"],
+                     "rotor_within_10pct": 1 - len(rotor_miss) / len(ROTOR_DOMINATED),
+                     "all_within_25pct": 1 - len(all_miss) / len(error),
+                     "modes_within_15pct": 1 - len(mode_miss) / len(modes),
+                     "rotor_misses": ", ".join(rotor_miss), "all_misses": ", ".join(all_miss),
+                     "mode_misses": ", ".join(mode_miss)})
+    return rows
+
+
+FIT_SPEED_KT = 100  # the one speed the unknowns are fitted at
+# Unknowns Padfield's table does not give, each fitted to the one derivative it governs most.
+FITTED = {"fuselage_side_area": "Yv", "fuselage_pitch_volume": "Mw", "tail_rotor_lock_number": "N_theta0T",
+          "fin_lift_curve_slope": "Nv"}
+
+
+def fit_unknowns(model, speed_kt=FIT_SPEED_KT, start=(13.0, 17.0, 4.0, 3.0)):
+    """Fuselage side area, fuselage pitching-moment volume, tail-rotor Lock number and fin lift
+    slope that make Y_v, M_w, N_theta0T and N_v equal Padfield's at one speed (scipy's ``root``
+    on the four relative errors). Every other derivative, speed and mode is a prediction.
+
+    Returns
+    -------
+    dict
+        ``{parameter: value}`` for :data:`FITTED`.
+    """
+    from scipy.optimize import root
+    pa, pb, _ = padfield_matrices(speed_kt * KNOT)
+    target = principal(pa, pb)
+
+    def errors(values):
+        trial = model.with_values(**dict(zip(FITTED, values)))
+        point = trim_sixdof(trial, speed_kt * KNOT)
+        ours = principal(*trial.jacobians(point.state, point.controls))
+        return [(ours[d] - target[d]) / abs(target[d]) for d in FITTED.values()]
+    solution = root(errors, list(start), method="hybr", options={"xtol": 1e-10})
+    if not solution.success:
+        raise RotorcueError(f"fit of {list(FITTED)} at {speed_kt} kt did not converge: {solution.message}")
+    return {name: float(value) for name, value in zip(FITTED, solution.x)}

@@ -32,10 +32,11 @@ Physics
   -(N_b/2) K_beta beta1c, the torque reaction, all moved to the c.g.
 * Tail rotor: collective only, uniform inflow with its own Glauert relation, at
   (-l_T, 0, -h_T); thrust along +y, reduced by Helisim's fin blockage factor
-  1 - 3 S_fn / (4 pi R_T^2) (Padfield ch. 3). Delta-3 is not modelled (no tail-rotor Lock number).
+  1 - 3 S_fn / (4 pi R_T^2) (Padfield ch. 3), with delta-3 acting through the quasi-steady
+  coning (its Lock number fitted, see the model file).
 * Tailplane and fin: lift slope times the local flow angle (smooth small-angle form, zero in
   hover), the tailplane in K lambda_0 Omega R of rotor downwash; fuselage drag
-  -(1/2) rho f V (u, v, w).
+  -(1/2) rho f V (u, v, w), side force -(1/2) rho S_y V v and pitching moment (1/2) rho K_M u w.
 * Rigid body: Euler's equations with I_xz; Euler-angle kinematics.
 
 The rotor's internal unknowns (lambda_0, beta0, beta1c, beta1s, lambda_0T) are the roots of
@@ -54,9 +55,11 @@ PARAMETERS = ("mass", "roll_inertia", "pitch_inertia", "yaw_inertia", "product_o
               "flap_frequency_ratio_squared", "hub_stiffness", "shaft_forward_tilt", "hub_height",
               "hub_forward_offset", "profile_drag_delta0", "profile_drag_delta2", "tail_rotor_radius",
               "tail_rotor_solidity", "tail_rotor_gearing", "tail_rotor_lift_curve_slope", "tail_rotor_delta0",
+              "tail_rotor_delta3", "tail_rotor_lock_number",
               "tail_rotor_arm", "tail_rotor_height", "tailplane_area", "tailplane_arm", "tailplane_incidence",
               "tailplane_lift_curve_slope", "tailplane_wash_factor", "fin_area", "fin_arm", "fin_incidence",
-              "fin_lift_curve_slope", "fin_height", "fuselage_drag_area", "air_density", "gravity",
+              "fin_lift_curve_slope", "fin_height", "fuselage_drag_area", "fuselage_side_area", "fuselage_pitch_volume",
+              "air_density", "gravity",
               "tail_on", "spring_on")
 OUTPUTS = ("thrust", "tail_rotor_thrust", "rotor_torque", "ct", "mu", "lambda0", "beta0", "beta1c", "beta1s",
            "lambda0T", "specific_force_x", "specific_force_y", "specific_force_z")
@@ -167,7 +170,14 @@ def _tail_rotor(p, velocity, rates, theta0t, lam0t):
     mu_z = -local[1]
     mu2 = local[0]**2 + local[2]**2
     a, s = p["tail_rotor_lift_curve_slope"], p["tail_rotor_solidity"]
-    ct = a * s / 2 * (theta0t * (sp.Rational(1, 3) + mu2 / 2) + (mu_z - lam0t) / 2)
+    # Delta-3: the blades' pitch falls by -tan(delta_3) per radian of coning, theta* = theta0T +
+    # tan(delta_3) beta0T, with the hinged tail rotor's quasi-steady coning
+    # beta0T = (gamma_T / 8)(theta* (1 + mu^2) + (4/3)(mu_z - lambda_0T)), solved in closed form.
+    k3, lock = sp.tan(p["tail_rotor_delta3"]), p["tail_rotor_lock_number"]
+    forcing = lock / 8 * (theta0t * (1 + mu2) + sp.Rational(4, 3) * (mu_z - lam0t))
+    coning = forcing / (1 - lock / 8 * k3 * (1 + mu2))
+    pitch = theta0t + k3 * coning
+    ct = a * s / 2 * (pitch * (sp.Rational(1, 3) + mu2 / 2) + (mu_z - lam0t) / 2)
     glauert = 2 * lam0t * sp.sqrt(mu2 + (lam0t - mu_z)**2)
     thrust = p["tail_on"] * ct * p["air_density"] * tip**2 * sp.pi * p["tail_rotor_radius"]**2
     # Helisim's fin blockage: the fin behind the tail rotor takes 3 S_fn / (4 pi R_T^2) of its force.
@@ -194,8 +204,12 @@ def _surfaces(p, velocity, rates, lam0):
     f_fn = sp.Matrix([0, y_fn, 0])
     speed = sp.sqrt(velocity.dot(velocity) + sp.Float(1e-18))
     f_fus = -half_rho * p["fuselage_drag_area"] * speed * velocity
+    f_fus[1] += -half_rho * p["fuselage_side_area"] * speed * velocity[1]
+    # Fuselage pitching moment: the simplest unstable (Munk-like) form, 1/2 rho K_M u w (K_M a
+    # volume, m^3): nose-up with the angle of attack, zero in hover.
+    m_fus = sp.Matrix([0, half_rho * p["fuselage_pitch_volume"] * velocity[0] * velocity[2], 0])
     force = f_tp + f_fn + f_fus
-    moment = _cross(tp, f_tp) + _cross(fn, f_fn)
+    moment = _cross(tp, f_tp) + _cross(fn, f_fn) + m_fus
     return force, moment
 
 

@@ -100,6 +100,12 @@ BAD = [
     ("criteria --method foo", "--method"), ("criteria --plot x.xyz", "--plot"),
     ("amplitude --amplitudes 0", "--amplitudes"), ("amplitude --amplitudes 100", "amplitudes"),
     ("amplitude --amplitudes 1 1", "--amplitudes"), ("nonsense", "COMMAND"),
+    ("trim --model lynx-6dof --speed 100", "speed"), ("trim --model lynx-6dof --speed 10 --climb-rate 50", "climb_rate"),
+    ("trim --model lynx-6dof --speed 10 --sideslip 100", "sideslip"), ("trim --speed 10 --climb-rate 1", "--climb-rate"),
+    ("trim --model lynx-6dof --method analytic", "--method"),
+    ("derivatives --model lynx-6dof --speed 5 --compare padfield", "speed = 5"),
+    ("derivatives --model lynx-6dof --hub-stiffness", "--hub-stiffness"), ("plot padfield --out p.png", "--model"),
+    ("mte hover --model lynx-6dof", "--model"),
 ]
 
 

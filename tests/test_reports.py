@@ -70,6 +70,9 @@ def test_quoted_numbers_are_the_library_results(built, lynx, lynx_hub):
     assert _fact(built, "heli-trim-derivatives", "theta1c_numeric_mu03") == pytest.approx(
         np.degrees(numeric_trim(lynx, 0.3 * tip).theta1c_rad), rel=1e-9)
     assert _fact(built, "tailored-omct", "imu_sigma_rate_deg_s") == pytest.approx(0.03 * np.sqrt(5), rel=1e-12)
+    from rotorcue.heli.sixdof import build_sixdof, trim_sixdof
+    assert _fact(built, "heli-trim-derivatives", "sixdof_hover_theta_deg") == pytest.approx(
+        np.degrees(trim_sixdof(build_sixdof(), 0.0).theta), rel=1e-9)
     trace = fly_task(lynx, "takeoff-abort")
     assert _fact(built, "mte", "takeoff_peak_speed_m_s") == pytest.approx(np.max(trace["ground_speed"]), rel=1e-12)
 

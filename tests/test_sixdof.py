@@ -220,3 +220,20 @@ def test_fit_is_reproducible_and_hits_its_one_speed(lynx6):
     theirs = principal(*padfield_matrices(FIT_SPEED_KT * KNOT)[:2])
     for derivative in FITTED.values():
         assert ours[derivative] == pytest.approx(theirs[derivative], rel=1e-3), derivative
+
+
+def test_climb_and_sideslip_trim_by_hand(lynx6):
+    """Climbing at 5 m/s at 30 m/s: the earth-frame velocity has -5 m/s down; 5 deg sideslip puts
+    V_h sin(5 deg) to the right of the heading. Both are read back from the trimmed body state
+    through L_Eb; a climb needs more collective than level flight."""
+    level = trim_sixdof(lynx6, 30.0)
+    climb = trim_sixdof(lynx6, 30.0, climb_rate=5.0, sideslip=math.radians(5.0))
+    u, w, q, theta, v, p, phi, r = climb.state
+    c_t, s_t, c_p, s_p = math.cos(theta), math.sin(theta), math.cos(phi), math.sin(phi)
+    earth = np.array([[c_t, s_p * s_t, c_p * s_t], [0, c_p, -s_p], [-s_t, s_p * c_t, c_p * c_t]]) @ [u, v, w]
+    horizontal = math.sqrt(30.0**2 - 5.0**2)
+    np.testing.assert_allclose(earth, [horizontal * math.cos(math.radians(5)), horizontal * math.sin(math.radians(5)),
+                                       -5.0], atol=1e-9)
+    assert climb.residual < 1e-9 and climb.controls[0] > level.controls[0]
+    with pytest.raises(RotorcueError, match="climb_rate"):
+        trim_sixdof(lynx6, 3.0, climb_rate=5.0)

@@ -39,9 +39,13 @@ def _trim(args):
         if args.method != "numeric":
             raise RotorcueError("--method analytic is the 3-DOF model's closed-form trim; the 6-DOF trim is numeric")
         model = build_sixdof(None if args.model == "lynx-6dof" else args.model)
-        points = [trim_sixdof(model, s).as_dict() for s in args.speed]
+        points = [trim_sixdof(model, s, climb_rate=args.climb_rate, sideslip=np.radians(args.sideslip)).as_dict()
+                  for s in args.speed]
     else:
         model = build_model(args.model)
+        if args.climb_rate or args.sideslip:
+            raise RotorcueError("--climb-rate and --sideslip trim the 6-DOF model (--model lynx-6dof); the 3-DOF "
+                                "model trims in level flight")
         points = [trim(model, s, args.method).as_dict() for s in args.speed]
     if args.json:
         return json.dumps(points, indent=1)
@@ -439,6 +443,10 @@ def build_parser():
 
     p = command("trim", "level-flight trim: controls, attitude, flapping, inflow, thrust", _trim)
     speeds(p)
+    p.add_argument("--climb-rate", type=finite_float, default=0.0, metavar="M_S",
+                   help="6-DOF: climb rate, m/s, up positive, at most the speed (default: 0, level)")
+    p.add_argument("--sideslip", type=finite_float, default=0.0, metavar="DEG",
+                   help="6-DOF: velocity to the right of the heading, deg, within +/-90 (default: 0)")
 
     p = command("derivatives", "stability and control derivatives (Padfield's normalisation), eigenvalues, "
                                "named modes", _derivatives)

@@ -199,14 +199,22 @@ class SixDofTrim:
                 "residual": self.residual}
 
 
-def level_state(speed, theta, phi):
-    """Body state of straight and level flight at ``speed`` along the heading, no sideslip."""
-    return ca.vertcat(speed * ca.cos(theta), speed * ca.cos(phi) * ca.sin(theta), 0, theta,
-                      speed * ca.sin(phi) * ca.sin(theta), 0, phi, 0)
+def level_state(speed, theta, phi, climb_rate=0.0, sideslip=0.0):
+    """Body state of straight flight at airspeed ``speed`` (m/s), climbing at ``climb_rate`` (m/s,
+    up positive), with the velocity ``sideslip`` (rad) to the right of the heading (psi = 0):
+    earth velocity V_E = (V_h cos beta, V_h sin beta, -climb_rate), V_h = sqrt(V^2 - climb_rate^2),
+    into body axes by L_bE(phi, theta, 0); rates zero."""
+    horizontal = ca.sqrt(speed**2 - climb_rate**2)
+    earth = ca.vertcat(horizontal * ca.cos(sideslip), horizontal * ca.sin(sideslip), -climb_rate)
+    c_t, s_t, c_p, s_p = ca.cos(theta), ca.sin(theta), ca.cos(phi), ca.sin(phi)
+    u = c_t * earth[0] - s_t * earth[2]
+    v = s_p * s_t * earth[0] + c_p * earth[1] + s_p * c_t * earth[2]
+    w = c_p * s_t * earth[0] - s_p * earth[1] + c_p * c_t * earth[2]
+    return ca.vertcat(u, w, 0, theta, v, 0, phi, 0)
 
 
-def trim_sixdof(model, speed, initial=None, longitudinal=False):
-    """Straight and level trim at ``speed`` (m/s): the four controls and both attitudes.
+def trim_sixdof(model, speed, initial=None, longitudinal=False, climb_rate=0.0, sideslip=0.0):
+    """Straight-flight trim at ``speed`` (m/s): the four controls and both attitudes.
 
     Newton on (u_dot, w_dot, q_dot, v_dot, p_dot, r_dot) = 0 in the unknowns
     (theta0, theta1s, theta1c, theta0T, theta, phi); residual below 1e-9.
@@ -216,6 +224,10 @@ def trim_sixdof(model, speed, initial=None, longitudinal=False):
     longitudinal : bool
         Balance u_dot, w_dot, q_dot only, in theta0, theta1s, theta (theta1c, theta0T, phi
         held at 0): for the reduced model without a tail rotor (the 3-DOF physics).
+    climb_rate : float
+        m/s, up positive, |climb_rate| <= speed (default 0: level).
+    sideslip : float
+        rad, the velocity to the right of the heading (default 0).
 
     Raises
     ------
@@ -224,11 +236,15 @@ def trim_sixdof(model, speed, initial=None, longitudinal=False):
     """
     if not (isinstance(speed, (int, float)) and math.isfinite(speed) and 0 <= speed <= 80.0):
         raise out_of_range("speed", speed, "0 <= speed <= 80 m/s (156 kt)")
+    if not (math.isfinite(climb_rate) and abs(climb_rate) <= speed):
+        raise out_of_range("climb_rate", climb_rate, f"|climb_rate| <= speed = {speed:g} m/s")
+    if not (math.isfinite(sideslip) and abs(sideslip) <= math.pi / 2):
+        raise out_of_range("sideslip", sideslip, "|sideslip| <= pi/2 rad")
     names = ("u", "w", "q") if longitudinal else ("u", "w", "q", "v", "p", "r")
     free = [0, 1, 4] if longitudinal else [0, 1, 2, 3, 4, 5]  # of (theta0, theta1s, theta1c, theta0T, theta, phi)
     z = ca.MX.sym("z", len(free))
     full = ca.vertcat(*[z[free.index(i)] if i in free else 0 for i in range(6)])
-    der, _ = model.dynamics(level_state(speed, full[4], full[5]), full[:4])
+    der, _ = model.dynamics(level_state(speed, full[4], full[5], climb_rate, sideslip), full[:4])
     rows = [STATES.index(n) for n in names]
     equations = ca.Function("trim", [z], [der[rows]])
     solver = ca.rootfinder("trim6", "newton", equations, {"abstol": 1e-12, "max_iter": 60, "error_on_fail": False})
@@ -237,7 +253,7 @@ def trim_sixdof(model, speed, initial=None, longitudinal=False):
         solved = np.asarray(solver(start)).ravel()
         solution = np.zeros(6)
         solution[free] = solved
-        state = np.asarray(ca.evalf(level_state(speed, solution[4], solution[5]))).ravel()
+        state = np.asarray(ca.evalf(level_state(speed, solution[4], solution[5], climb_rate, sideslip))).ravel()
         derivative, outputs = model.evaluate(state, solution[:4])
     except (RuntimeError, RotorcueError):
         raise RotorcueError(f"6-DOF trim at speed = {speed:g} m/s: the rotor did not converge on the way") from None

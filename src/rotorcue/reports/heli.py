@@ -131,3 +131,86 @@ def build(report, quick=False, progress=None):
                   "20 deg, as the reference found: the largest nonlinear pitch in 30 s is "
                   f"{report.fact('pitch_peak_nonlinear', np.degrees(np.max(np.abs(response['nonlinear']['theta']))), '{:.1f}')} deg, "
                   f"the linear model's {report.fact('pitch_peak_linear', np.degrees(np.max(np.abs(response['linear']['theta']))), '{:.1f}')} deg.")
+    _sixdof_section(report, progress)
+
+
+# Why the largest remaining disagreements remain: the physical term responsible, measured by the
+# section below where it can be (the text quotes only measured numbers).
+_CAUSES = {
+    "Lr": "the roll moment from yaw rate, which in Helisim grows with speed: it needs a side force acting above "
+          "the roll axis that grows with speed (the fin, in the rotor wake), while rotorcue's fin lift slope is "
+          "fitted to N_v and its height is an assumption",
+    "Nr": "yaw damping from the tail rotor and the fin together, whose split rotorcue cannot pin down with the "
+          "fin lift slope fitted to N_v",
+    "Nv": "weathercock stability at low speed, where the tail rotor in sideslip dominates and the fitted fin "
+          "(fitted at 100 kt) does not",
+    "Xw": "the fuselage's X force with angle of attack: rotorcue's fuselage is a drag area only, without the "
+          "lift and drag tables of Helisim's fuselage",
+    "Zu": "the rotor's Z force with speed near its minimum, where both values are small and a small absolute "
+          "difference is a large relative one",
+    "X_theta1s": "the rotor's in-plane (H) force under cyclic: rotorcue resolves blade-element in-plane forces in "
+                 "shaft axes, Helisim in hub-wind axes with its own H-force terms",
+    "Lv": "lateral flapping with sideslip: Helisim's inflow has first-harmonic (wake-skew) terms that rotorcue's "
+          "uniform inflow has not",
+}
+
+
+def _sixdof_section(report, progress=None):
+    """The 6-DOF Lynx against Padfield's Helisim matrices, 0-140 kt."""
+    from ..heli.sixdof import build_sixdof
+    from ..heli.sixdof_analysis import FITTED, FIT_SPEED_KT, goal_summary, mode_errors, padfield_speeds_m_s, sixdof_report
+    model = build_sixdof()
+    reports = [sixdof_report(model, s, compare_padfield=True) for s in padfield_speeds_m_s()]
+    if progress:
+        progress()
+    hover, fast = reports[0], reports[-1]
+    report.text("## The 6-DOF Lynx against Padfield's Helisim (0-140 kt)")
+    report.text(
+        "rotorcue's `lynx-6dof` model (`models/lynx_6dof.toml`): blade-element rotor with quasi-steady "
+        "centre-spring flapping and Glauert's uniform inflow, tail rotor with delta-3, tailplane, fin and a "
+        "fuselage, trimmed in straight and level flight and linearised exactly in Padfield's form. Four "
+        f"unknowns Padfield's table does not give ({', '.join(FITTED)}) are fitted at {FIT_SPEED_KT} kt only, "
+        f"each to one derivative ({', '.join(FITTED.values())}); everything else is a prediction. The hover "
+        f"trim attitudes come out at Theta_e {report.fact('sixdof_hover_theta_deg', np.degrees(hover['trim']['theta_rad']), '{:.2f}')} deg "
+        f"and Phi_e {report.fact('sixdof_hover_phi_deg', np.degrees(hover['trim']['phi_rad']), '{:.2f}')} deg "
+        "(Padfield's A matrix: 4.22 and -3.05 deg); at 140 kt Theta_e is "
+        f"{report.fact('sixdof_140kt_theta_deg', np.degrees(fast['trim']['theta_rad']), '{:.2f}')} deg (Padfield: -3.60).")
+    report.figure("sixdof_derivatives.png", lambda p: plots.plot_padfield_derivatives(reports, p),
+                  "The principal derivatives against speed: rotorcue's 6-DOF Lynx (lines) and Padfield's Helisim "
+                  "(markers).")
+    report.figure("sixdof_error_heatmap.png", lambda p: plots.plot_error_heatmap(reports, p),
+                  "Relative error of each principal derivative at each of Padfield's speeds, %.")
+    report.figure("sixdof_eigenvalues.png", lambda p: plots.plot_eigenvalues_6dof(reports, p),
+                  "Eigenvalues of both models over 0-140 kt (dark to light).")
+    goals = goal_summary(reports)
+    report.table("sixdof_goals.csv", goals, ["speed_kt", "rotor_within_10pct", "all_within_25pct", "modes_within_15pct",
+                                             "rotor_misses", "all_misses", "mode_misses"],
+                 "The goals per speed: fraction of the rotor-dominated derivatives (Zw, Z_theta0, Mq, M_theta1s, "
+                 "Lp, L_theta1c, X_theta1s) within 10 %, of all 22 principal derivatives within 25 %, of the six "
+                 "modes within 15 % (|lambda - lambda_P| / |lambda_P|), and what misses.", fmt="{:.2f}")
+    low = [g for g in goals if g["speed_kt"] <= 80]
+    rotor_misses = "; ".join(f"{g['speed_kt']} kt {g['rotor_misses']}" for g in goals if g["rotor_misses"])
+    report.text(
+        "Rotor-dominated derivatives within 10 %: at "
+        f"{report.fact('sixdof_rotor_speeds_met', sum(g['rotor_within_10pct'] == 1 for g in goals), '{:d}')} of "
+        f"{len(goals)} speeds (misses: {rotor_misses or 'none'}). "
+        f"All principal derivatives within 25 % at 0-80 kt: {report.fact('sixdof_all_low_fraction', min(g['all_within_25pct'] for g in low), '{:.2f}')} "
+        "of them at the worst of those speeds. Modes within 15 %: "
+        f"{report.fact('sixdof_modes_min_fraction', min(g['modes_within_15pct'] for g in goals), '{:.2f}')} to "
+        f"{report.fact('sixdof_modes_max_fraction', max(g['modes_within_15pct'] for g in goals), '{:.2f}')} per speed; "
+        "the spiral misses everywhere, the hover Dutch roll and phugoid too.")
+    rows = []
+    for r in reports:
+        rows.append({"speed_kt": r["speed_kt"], **{f"{k} [%]": 100 * v if v is not None else None
+                                                  for k, v in r["principal_error"].items()},
+                     **{f"{k} mode [%]": 100 * v for k, v in mode_errors(r).items()}})
+    report.table("sixdof_errors.csv", rows, list(rows[0]), "Every relative error, % (full table as CSV).",
+                 fmt="{:.1f}")
+    misses = sorted({name for g in goals for name in g["all_misses"].split(", ") if name})
+    report.text("Where the model falls short, and why:")
+    for name in misses:
+        off = [r for r in reports if r["principal_error"][name] is None or r["principal_error"][name] > 0.25]
+        worst = max(off, key=lambda r: r["principal_error"][name] or np.inf)
+        report.text(f"- {name}, more than 25 % off at {', '.join(str(r['speed_kt']) for r in off)} kt (worst "
+                    f"{worst['speed_kt']} kt: rotorcue {worst['principal'][name]:.4g}, Padfield "
+                    f"{worst['padfield_principal'][name]:.4g}): {_CAUSES.get(name, 'not yet traced to one term')}.")

@@ -206,6 +206,7 @@ def _sixdof_section(report, progress=None):
                      **{f"{k} mode [%]": 100 * v for k, v in mode_errors(r).items()}})
     report.table("sixdof_errors.csv", rows, list(rows[0]), "Every relative error, % (full table as CSV).",
                  fmt="{:.1f}")
+    _reduction(report)
     misses = sorted({name for g in goals for name in g["all_misses"].split(", ") if name})
     report.text("Where the model falls short, and why:")
     for name in misses:
@@ -214,3 +215,31 @@ def _sixdof_section(report, progress=None):
         report.text(f"- {name}, more than 25 % off at {', '.join(str(r['speed_kt']) for r in off)} kt (worst "
                     f"{worst['speed_kt']} kt: rotorcue {worst['principal'][name]:.4g}, Padfield "
                     f"{worst['padfield_principal'][name]:.4g}): {_CAUSES.get(name, 'not yet traced to one term')}.")
+
+
+def _reduction(report):
+    """The 6-DOF model reduced to the 3-DOF physics, against the 3-DOF model in hover."""
+    from ..heli.linearise import derivative_table
+    from ..heli.sixdof import build_sixdof, trim_sixdof
+    from ..heli.sixdof_analysis import principal
+    reduced = build_sixdof().with_values(
+        tail_on=0.0, spring_on=0.0, blade_twist=0.0, shaft_forward_tilt=0.0, hub_forward_offset=0.0,
+        flap_frequency_ratio_squared=1.0, profile_drag_delta0=0.0, profile_drag_delta2=0.0, fuselage_drag_area=0.0,
+        fuselage_side_area=0.0, fuselage_pitch_volume=0.0)
+    point = trim_sixdof(reduced, 0.0, longitudinal=True)
+    a, b = reduced.jacobians(point.state, point.controls)
+    six = principal(a, b)
+    xq6 = float(a[0, 2])
+    three = build_model()
+    stability, control = derivative_table(three, numeric_trim(three, 0.0))
+    report.text(
+        "Reduced to the 3-DOF physics (no tail rotor, fin, tailplane, fuselage, twist, shaft tilt, hub offset, "
+        "profile drag or hub spring) the 6-DOF model gives the 3-DOF hover Z_w "
+        f"({report.fact('reduced_Zw', six['Zw'], '{:.6f}')} against {report.fact('three_dof_Zw', stability['Zw'], '{:.6f}')}) and Z_theta0 "
+        f"({report.fact('reduced_Ztheta0', six['Z_theta0'], '{:.4f}')} against {report.fact('three_dof_Ztheta0', control['Z_theta0'], '{:.4f}')}): the "
+        "thrust, the inflow and the control tilt are the same physics. The rate and speed derivatives part "
+        "by design: the 6-DOF blades carry the in-plane (H) force of the lagging disc, which the 3-DOF model "
+        f"leaves out, so X_q is {report.fact('reduced_Xq', xq6, '{:.3f}')} against {report.fact('three_dof_Xq', stability['Xq'], '{:.3f}')} and, "
+        f"through the hub height, M_q {report.fact('reduced_Mq', six['Mq'], '{:.3f}')} against "
+        f"{report.fact('three_dof_Mq', stability['Mq'], '{:.3f}')}; X_u is {report.fact('reduced_Xu', six['Xu'], '{:.4f}')} "
+        f"against {report.fact('three_dof_Xu', stability['Xu'], '{:.4f}')}.")

@@ -41,7 +41,6 @@ def main(megabytes=200.0):
     baseline = os.path.join(folder, "baseline.csv")
     table = np.column_stack(list(columns.values()))
     _, base_write_s, _ = measure(lambda: np.savetxt(baseline, table, delimiter=",", fmt="%.10g"))
-    del table, columns
     trace, read_s, read_peak = measure(lambda: read_trace(path, progress=False))
     _, base_read_s, base_read_peak = measure(lambda: np.loadtxt(baseline, delimiter=","))
     print(f"file {size / 1e6:.0f} MB, {rows} rows x {len(COLUMNS)} columns ({data_bytes / 1e6:.0f} MB of float64)")

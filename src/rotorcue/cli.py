@@ -35,10 +35,8 @@ def _trim(args):
     from .heli.trim import trim
     from .tables import format_table
     if model_kind(args.model) == "6dof":
-        from .heli.sixdof import build_sixdof, trim_sixdof
-        if args.method != "numeric":
-            raise RotorcueError("--method analytic is the 3-DOF model's closed-form trim; the 6-DOF trim is numeric")
-        model = build_sixdof(None if args.model == "lynx-6dof" else args.model)
+        from .heli.sixdof import trim_sixdof
+        model = _sixdof_model(args)
         points = [trim_sixdof(model, s, climb_rate=args.climb_rate, sideslip=np.radians(args.sideslip)).as_dict()
                   for s in args.speed]
     else:
@@ -64,19 +62,24 @@ def _derivatives(args):
     return "\n\n".join(format_derivative_report(r) for r in reports)
 
 
+def _sixdof_model(args):
+    """The 6-DOF model of ``--model``, refusing the 3-DOF-only options."""
+    from .heli.analysis import build_any_model
+    if getattr(args, "method", "numeric") != "numeric":
+        raise RotorcueError("--method analytic is the 3-DOF model's closed-form trim; the 6-DOF trim is numeric")
+    if getattr(args, "hub_stiffness", False):
+        raise RotorcueError("--hub-stiffness is the 3-DOF model's option; the 6-DOF Lynx always has its hub spring")
+    return build_any_model(args.model)
+
+
 def _derivatives_6dof(args):
-    from .heli.sixdof import build_sixdof
     from .heli.sixdof_analysis import sixdof_report
     from .tables import format_sixdof_report
-    if args.hub_stiffness:
-        raise RotorcueError("--hub-stiffness is the 3-DOF model's option; the 6-DOF Lynx always has its hub spring")
-    if args.method != "numeric":
-        raise RotorcueError("--method analytic is the 3-DOF model's closed-form trim; the 6-DOF trim is numeric")
     if args.compare == "padfield":  # refuse an untabulated speed before any work
         from .heli.padfield import tabulated_speed_kt
         for speed in args.speed:
             tabulated_speed_kt(speed)
-    model = build_sixdof(None if args.model == "lynx-6dof" else args.model)
+    model = _sixdof_model(args)
     reports = [sixdof_report(model, s, args.compare == "padfield") for s in args.speed]
     if args.json:
         return json.dumps(reports, indent=1)
@@ -109,12 +112,11 @@ def _plot(args):
 def _plot_sixdof(args):
     from . import plots
     from .heli.analysis import model_kind
-    from .heli.sixdof import build_sixdof
     from .heli.sixdof_analysis import padfield_speeds_m_s, sixdof_report
     if model_kind(args.model) != "6dof":
         raise RotorcueError(f"plot {args.figure}: --model {args.model or 'lynx'!r} is the 3-DOF model; "
                             "valid: --model lynx-6dof or a 6-DOF file")
-    model = build_sixdof(None if args.model == "lynx-6dof" else args.model)
+    model = _sixdof_model(args)
     reports = [sixdof_report(model, s, compare_padfield=True) for s in padfield_speeds_m_s()]
     draw = plots.plot_padfield_derivatives if args.figure == "padfield" else plots.plot_eigenvalues_6dof
     draw(reports, args.out)

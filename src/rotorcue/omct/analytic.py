@@ -10,6 +10,7 @@ import numpy as np
 
 from ..cueing.filters import frequency_response, lowpass
 from ..cueing.hexapod import actuator_lengths
+from ..cueing.linear import linear_responses
 from ..cueing.washout import INPUTS, OUTPUTS, build_washout, static_gain
 from .definitions import linear_input_coefficients, output_signal
 from .describing import rate_limiter_df
@@ -27,14 +28,25 @@ def _tilt_block(params, pitch=True, roll=True):
 
 
 def responses_at(params, omega, describing_function=True):
-    """Linear responses ``{variant: array[output, input, frequency]}`` for the full interconnection
-    and, for the describing-function split, the two with one tilt angle removed.
+    """Linear responses ``{variant: array[output, input, frequency]}`` for the full washout and,
+    for the describing-function split, the two with one tilt angle removed, from the block
+    transfer functions in closed form (:func:`rotorcue.cueing.linear.linear_responses`; equal to
+    the interconnection's, :func:`interconnection_responses`, to 1e-9).
 
     Parameters
     ----------
     describing_function : bool
-        False builds the full interconnection only (enough for the purely linear response).
+        False computes the full washout only (enough for the purely linear response).
     """
+    result = {"full": linear_responses(params, omega)}
+    if describing_function:
+        result["no_pitch_tilt"] = linear_responses(params, omega, pitch_tilt=False)
+        result["no_roll_tilt"] = linear_responses(params, omega, roll_tilt=False)
+    return result
+
+
+def interconnection_responses(params, omega, describing_function=True):
+    """:func:`responses_at` from the python-control interconnection (the reference; ~100x slower)."""
     variants = {"full": None}
     if describing_function:
         variants.update(no_pitch_tilt=_tilt_block(params, pitch=False), no_roll_tilt=_tilt_block(params, roll=False))
@@ -107,6 +119,24 @@ def analytic_point(responses, params, k, omega, drive, outputs, describing_funct
         values[output] = sum(coef * per_output[OUTPUTS.index(name)] for name, coef in combo.items())
     pose = np.array([per_output[OUTPUTS.index(name)] for name in POSE])
     return values, pose, bool(limited)
+
+
+def linear_test_curve(full, params, axis, output, omega, variant="gravity"):
+    """Linear response of one OMCT output to a unit drive of ``axis`` on a frequency grid,
+    vectorised (no describing function).
+
+    Parameters
+    ----------
+    full : ndarray, shape (9, 6, n)
+        ``responses_at(...)["full"]`` on ``omega``.
+    """
+    omega = np.asarray(omega, dtype=float)
+    drive = np.zeros((len(INPUTS), omega.size), dtype=complex)
+    for name, coefficient in linear_input_coefficients(axis, omega, params.gravity, variant).items():
+        drive[INPUTS.index(name)] = coefficient
+    per_output = np.einsum("oik,ik->ok", full, drive)
+    return sum(np.asarray(coef) * per_output[OUTPUTS.index(name)]
+               for name, coef in linear_combination(output, omega, params.gravity).items())
 
 
 def predicted_lengths(geometry, pose_amplitude):

@@ -14,7 +14,7 @@ from ..cueing.motion import simulate_motion
 from ..errors import out_of_range
 from ..phase import nearest_branch, response_phase
 from ..signals import single_bin_dft
-from .analytic import analytic_point, drive_for, predicted_lengths, responses_at, tilt_amplitudes
+from .analytic import analytic_point, drive_for, linear_test_curve, predicted_lengths, responses_at, tilt_amplitudes
 from .definitions import load_signal_table, output_signal, record, surge_sign, time_inputs
 from .outputs import nonlinear_signal
 
@@ -29,10 +29,7 @@ def _phase_guide(washout, test, grid, responses, test1_surge, cross_output):
     near 1.4 rad/s); the dense curve can.
     """
     output, _ = output_signal(test, cross_output)
-    response = np.array([analytic_point(responses, washout, k, w, drive_for(test.input, w, 1.0, washout.gravity,
-                                                                            test1_surge), [output], False)[0][output]
-                         for k, w in enumerate(grid)])
-    return response_phase(response)
+    return response_phase(linear_test_curve(responses["full"], washout, test.input, output, grid, test1_surge))
 
 
 def max_amplitude_scale(washout, table, axes, test1_surge="gravity"):

@@ -7,7 +7,8 @@ import rotorcue
 
 PACKAGE = Path(rotorcue.__file__).parent
 LAYERS = {"config": 0, "errors": 0, "signals": 0, "traces": 0, "progress": 0, "phase": 0, "tables": 0, "models": 0,
-          "heli": 1, "mte": 2, "cueing": 3, "omct": 4, "pipeline": 5, "plots": 5, "reports": 6, "cli": 7}
+          "heli": 1, "mte": 2, "cueing": 3, "omct": 4, "pipeline": 5, "plots": 5, "reports": 6, "api": 6,
+          "cliargs": 7, "cli": 7, "outputs": 0}
 
 
 def _layer(parts):
@@ -18,7 +19,7 @@ def test_no_module_imports_a_higher_layer():
     violations = []
     for path in PACKAGE.rglob("*.py"):
         rel = path.relative_to(PACKAGE).with_suffix("").parts
-        own = _layer(rel) if rel[0] != "__init__" else 0
+        own = _layer(rel) if rel[0] != "__init__" else 8  # the package root is the public facade over all
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, ast.ImportFrom) and node.level:
                 base = list(rel[:-1])[: len(rel) - node.level] if node.level > 1 else list(rel[:-1])

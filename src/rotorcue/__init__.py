@@ -1,7 +1,30 @@
 """rotorcue: objective motion-cueing analysis of helicopter flight simulation.
 
-Layers (data flows one way): ``rotorcue.heli`` (helicopter model) ->
-``rotorcue.cueing`` (washout MCA, hexapod) -> ``rotorcue.omct`` -> plots/report.
+The library in one import (names from :mod:`rotorcue.api`, loaded on first use so that the
+command line starts fast)::
+
+    import rotorcue as rc
+    w = rc.load_washout("srs_reference", overrides={"surge.omega_n": 0.5})
+    res = rc.omct(w, tests=[1, 6, 10], method="analytic")   # OmctResult
+    frd = res.frd(6)                                         # control.FrequencyResponseData
+    model = rc.helicopter("lynx")
+    lin = rc.linearise(model, rc.trim(model, speed=20.0))    # control.StateSpace
+
+Layers (data flows one way): ``rotorcue.heli`` (helicopter models) -> ``rotorcue.mte`` (tasks)
+-> ``rotorcue.cueing`` (washout MCA, hexapod) -> ``rotorcue.omct`` -> plots/reports -> CLI.
 """
 
 __version__ = "0.1.0"
+__all__ = ["load_washout", "washout_system", "omct", "OmctResult", "helicopter", "trim", "linearise", "fly",
+           "Trace", "tailored_omct"]
+
+
+def __getattr__(name):
+    if name in __all__:
+        from . import api
+        return getattr(api, name)
+    raise AttributeError(f"module 'rotorcue' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(list(globals()) + __all__)

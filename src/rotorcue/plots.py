@@ -215,6 +215,26 @@ def _bode_axes(count):
     return fig, axes
 
 
+def draw_bode_rows(rows, key="test", axes=None, frequencies=OMCT_FREQUENCIES):
+    """Bode panels of OMCT rows (one column per test or axis): gain on log axes, phase in degrees,
+    one style per method, OMCT frequencies marked; returns the axes (no file)."""
+    groups = list(dict.fromkeys(r[key] for r in rows))
+    if axes is None:
+        _, axes = _bode_axes(len(groups))
+    styles = {"analytic": "C0o-", "time": "C3s", "direct": "C2^"}
+    for j, group in enumerate(groups):
+        for method, style in styles.items():
+            pts = [r for r in rows if r[key] == group and r["method"] == method]
+            if pts:
+                w = [r["omega_rad_s"] for r in pts]
+                axes[0, j].plot(w, [r["gain"] for r in pts], style, mfc="none", ms=4, label=method)
+                axes[1, j].plot(w, [r["phase_deg"] for r in pts], style, mfc="none", ms=4, label=method)
+        unit = next((r.get("gain_unit", "-") for r in rows if r[key] == group), "-")
+        _label_bode(axes, j, f"{key} {group}", unit)
+    _mark_omct_frequencies(axes.ravel(), frequencies)
+    return axes
+
+
 def plot_omct(rows, curves, path, frequencies=OMCT_FREQUENCIES):
     """OMCT Bode figure: per test a gain (linear value, log axes) and phase (deg) panel pair.
 

@@ -1,0 +1,59 @@
+"""The library interface: the README example, result objects against python-control, docstrings."""
+import doctest
+import inspect
+import re
+from pathlib import Path
+
+import control as ct
+import numpy as np
+import pytest
+
+import rotorcue
+import rotorcue.api
+
+README = (Path(__file__).parents[1] / "README.md").read_text()
+
+
+def test_readme_library_example_runs():
+    code = re.search(r"## As a library\n\n```python\n(.*?)```", README, flags=re.S).group(1)
+    namespace = {}
+    exec(compile(code, "README.md", "exec"), namespace)
+    assert isinstance(namespace["frd"], ct.FrequencyResponseData)
+    assert isinstance(namespace["lin"], ct.StateSpace) and namespace["tail"].tests == ["pitch", "surge", "heave"]
+
+
+@pytest.mark.parametrize("structure", ["reid-nahon", "uncompensated"])
+def test_frd_equals_the_linear_interconnection(structure):
+    """Limiter idle (1e4 deg/s): test 6's FRD is the linear interconnection's f_x -> f_x response
+    at the twelve frequencies, to 1e-9."""
+    w = rotorcue.load_washout("paper", overrides={"tilt.rate_limit": 1e4}, structure=structure)
+    frd = rotorcue.omct(w, tests=[6]).frd(6)
+    system = rotorcue.washout_system(w, linear=True)
+    i, j = system.output_labels.index("simulator_specific_force_x"), system.input_labels.index("specific_force_x")
+    reference = np.asarray(system.frequency_response(frd.omega).complex)[i, j]
+    np.testing.assert_allclose(np.asarray(frd.complex).ravel(), reference, rtol=1e-9)
+
+
+def test_doctests_run():
+    failures, tried = doctest.testmod(rotorcue.api)
+    assert tried >= 5 and failures == 0
+
+
+def test_every_public_name_is_documented():
+    for name in rotorcue.__all__:
+        obj = getattr(rotorcue, name)
+        doc = inspect.getdoc(obj) or ""
+        assert doc, name
+        if inspect.isfunction(obj):
+            assert "Returns" in doc, name
+            if inspect.signature(obj).parameters:
+                assert "Parameters" in doc, name
+    with pytest.raises(AttributeError):
+        rotorcue.not_a_name  # noqa: B018
+
+
+def test_result_refuses_an_unknown_test():
+    from rotorcue.errors import RotorcueError
+    res = rotorcue.omct(rotorcue.load_washout(), tests=[1])
+    with pytest.raises(RotorcueError, match="test = 6"):
+        res.frd(6)

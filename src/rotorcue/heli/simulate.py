@@ -14,17 +14,13 @@ import numpy as np
 from ..errors import RotorcueError
 from ..signals import sample_interval
 from .equations import OUTPUTS
+from .integrate import rk4_step
 
 
 @lru_cache(maxsize=16)
 def _rk4_step(model, dt):
     x, u = ca.MX.sym("x", 4), ca.MX.sym("controls", 2)
-    f = lambda state: model.dynamics(state, u)[0]
-    k1 = f(x)
-    k2 = f(x + dt / 2 * k1)
-    k3 = f(x + dt / 2 * k2)
-    k4 = f(x + dt * k3)
-    return ca.Function("rk4_step", [x, u], [x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)])
+    return ca.Function("rk4_step", [x, u], [rk4_step(lambda state, _: model.dynamics(state, u)[0], x, dt)])
 
 
 def simulate(model, x0, time, controls):

@@ -18,6 +18,7 @@ import numpy as np
 from ..config import load_values
 from ..errors import RotorcueError, out_of_range
 from ..heli.equations import OUTPUTS
+from ..heli.integrate import rk4_step
 from ..heli.trim import numeric_trim
 from .turbulence import FOOT, DrydenSettings, dryden_gusts
 
@@ -98,11 +99,7 @@ def _closed_loop(model, dt, gains, limits):
         climb = state[0] * ca.sin(theta) - state[1] * ca.cos(theta)
         return ca.vertcat(x_dot, ground, climb)
 
-    k1 = f(s, refs[:, 0])
-    k2 = f(s + dt / 2 * k1, refs[:, 1])
-    k3 = f(s + dt / 2 * k2, refs[:, 1])
-    k4 = f(s + dt * k3, refs[:, 2])
-    step = ca.Function("mte_step", [s, refs, gust, trim], [s + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)])
+    step = ca.Function("mte_step", [s, refs, gust, trim], [rk4_step(lambda state, k: f(state, refs[:, k]), s, dt)])
     ref = ca.MX.sym("ref", 3)
     control = ca.Function("mte_controller", [s, ref, trim], list(_controller(s, ref, trim, gains, limits)))
     return step, control

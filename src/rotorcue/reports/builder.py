@@ -6,7 +6,6 @@ Every number a caption quotes goes through :meth:`ReportBuilder.fact`, which rec
 import csv
 import html
 import json
-import re
 from pathlib import Path
 
 
@@ -68,38 +67,13 @@ class ReportBuilder:
         return self.folder / "index.md"
 
 
-def _inline(text):
-    text = html.escape(text)
-    text = re.sub(r"!\[([^\]]*)\]\(([^)]+)\)", r'<img alt="\1" src="\2">', text)
-    text = re.sub(r"\[([^\]]+)\]\(([^)]+)\)", r'<a href="\2">\1</a>', text)
-    text = re.sub(r"\*\*([^*]+)\*\*", r"<b>\1</b>", text)
-    text = re.sub(r"\*([^*]+)\*", r"<i>\1</i>", text)
-    return re.sub(r"`([^`]+)`", r"<code>\1</code>", text)
+_STYLE = ("body{font-family:sans-serif;max-width:70em;margin:auto}img{max-width:100%}"
+          "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px}")
 
 
 def markdown_to_html(markdown, title):
-    """Render the small markdown subset the reports use (headings, paragraphs, lists, tables, images)."""
-    out = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>",
-           "<style>body{font-family:sans-serif;max-width:70em;margin:auto}img{max-width:100%}"
-           "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px}</style></head><body>"]
-    for block in markdown.split("\n\n"):
-        lines = [line for line in block.strip().splitlines() if line.strip()]
-        if not lines:
-            continue
-        if lines[0].startswith("#"):
-            level = len(lines[0]) - len(lines[0].lstrip("#"))
-            out.append(f"<h{level}>{_inline(lines[0][level:].strip())}</h{level}>")
-            lines = lines[1:]
-            if not lines:
-                continue
-        if lines[0].startswith("|"):
-            rows = [[c.strip() for c in line.strip("|").split("|")] for line in lines if not line.startswith("|---")]
-            out.append("<table>" + "".join("<tr>" + "".join(f"<{'th' if i == 0 else 'td'}>{_inline(c)}"
-                                                              f"</{'th' if i == 0 else 'td'}>" for c in row) + "</tr>"
-                                           for i, row in enumerate(rows)) + "</table>")
-        elif lines[0].startswith("- "):
-            out.append("<ul>" + "".join(f"<li>{_inline(line[2:])}</li>" for line in lines) + "</ul>")
-        else:
-            out.append(f"<p>{_inline(' '.join(lines))}</p>")
-    out.append("</body></html>")
-    return "\n".join(out)
+    """A standalone HTML page of a report's markdown (markdown-it-py, CommonMark with tables)."""
+    from markdown_it import MarkdownIt
+    body = MarkdownIt("commonmark").enable("table").render(markdown)
+    return (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
+            f"<style>{_STYLE}</style></head><body>\n{body}</body></html>\n")

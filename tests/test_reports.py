@@ -87,3 +87,35 @@ def test_notebooks_run_as_scripts(notebook):
     proc = subprocess.run([sys.executable, str(notebook)], capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.strip()
+
+
+def test_figures_have_legends_units_and_uncut_curves(tmp_path, monkeypatch):
+    """Every panel with data lines of the tailored-OMCT and MTE reports (per-run curves, means,
+    bands, phase scatter) has a legend on it or on its gain partner, a y label with a unit, and
+    no line or band beyond its axis limits."""
+    import rotorcue.plots as plots
+    from rotorcue.reports import build_reports
+    problems, save = [], plots._save
+
+    def check(fig, path):
+        fig.canvas.draw()
+        for ax in fig.axes:
+            lines = [line for line in ax.get_lines() if len(line.get_xdata()) > 2]
+            if not lines:
+                continue
+            partner = [a for a in fig.axes if a is not ax and a.get_legend() is not None
+                       and abs(a.get_position().x0 - ax.get_position().x0) < 1e-6]
+            if ax.get_legend() is None and not partner:
+                problems.append((path.name, ax.get_ylabel(), "no legend"))
+            if "[" not in ax.get_ylabel():
+                problems.append((path.name, ax.get_ylabel(), "no unit"))
+            low, high = sorted(ax.get_ylim())
+            for line in lines:
+                y = np.asarray(line.get_ydata(), float)
+                y = y[np.isfinite(y) & ((y > 0) if ax.get_yscale() == "log" else True)]
+                if y.size and (y.min() < low or y.max() > high):
+                    problems.append((path.name, ax.get_ylabel(), "cut"))
+        return save(fig, path)
+    monkeypatch.setattr(plots, "_save", check)
+    build_reports(["tailored-omct", "mte"], tmp_path, quick=True)
+    assert problems == []

@@ -106,6 +106,8 @@ BAD = [
     ("derivatives --model lynx-6dof --speed 5 --compare padfield", "speed = 5"),
     ("derivatives --model lynx-6dof --hub-stiffness", "--hub-stiffness"), ("plot padfield --out p.png", "--model"),
     ("mte hover --model lynx-6dof", "--model"),
+    ("tailored --mte hover --resample 100", "--resample"), ("tune --mte hover --resample 50 --param surge.omega_n "
+                                                             "--values 1", "--resample"),
 ]
 
 
@@ -282,3 +284,17 @@ def test_outputs_module_rolls_back_a_folder(tmp_path):
     with outputs.atomic_folder(target) as folder:
         (folder / "new.txt").write_text("new")
     assert os.listdir(target) == ["new.txt"] and sorted(os.listdir(tmp_path)) == ["report"]
+
+
+@pytest.mark.parametrize("argv, named", [(["mca", "show", "--mca", ""], "--mca"), (["mte", "hover", "--mca", ""], "--mca"),
+                                         (["report", "criteria", "--out", ""], "--out"),
+                                         (["trim", "--model", ""], "''"), (["plot", "trim", "--out", ""], "--out")])
+def test_empty_values_are_refused(tmp_path, monkeypatch, capsys, argv, named):
+    monkeypatch.chdir(tmp_path)
+    try:
+        code = main(argv)
+    except SystemExit as exc:
+        code = exc.code
+    err = capsys.readouterr().err
+    assert code == 2 and named in err and len(err.strip().splitlines()) == 1, err
+    assert os.listdir(tmp_path) == []

@@ -10,7 +10,7 @@ from rotorcue.errors import RotorcueError
 from rotorcue.heli.modes import name_modes_6dof
 from rotorcue.heli.padfield import KNOT, load_padfield
 from rotorcue.heli.sixdof import build_sixdof, linearise_sixdof, load_sixdof_parameters, trim_sixdof
-from rotorcue.heli.sixdof_analysis import principal, sixdof_report
+from rotorcue.heli.sixdof_analysis import principal, reduced_to_3dof_physics, sixdof_report
 from rotorcue.heli.sixdof_equations import CONTROLS, STATES
 
 
@@ -179,9 +179,7 @@ def test_reduced_to_the_3dof_physics_it_agrees_in_hover(lynx):
     0.62, and through h_R, M_q -0.11 against -0.24; X_u, M_u by 3 %)."""
     from rotorcue.heli.linearise import derivative_table
     from rotorcue.heli.trim import numeric_trim
-    reduced = build_sixdof().with_values(
-        tail_on=0.0, spring_on=0.0, blade_twist=0.0, shaft_forward_tilt=0.0, hub_forward_offset=0.0,
-        flap_frequency_ratio_squared=1.0, profile_drag_delta0=0.0, profile_drag_delta2=0.0, fuselage_drag_area=0.0)
+    reduced = reduced_to_3dof_physics(build_sixdof())
     point = trim_sixdof(reduced, 0.0, longitudinal=True)
     a, b = reduced.jacobians(point.state, point.controls)
     ours = principal(a, b)

@@ -22,7 +22,10 @@ from .outputs import command_outputs
 def _washout(args, default=None):
     """The washout of ``--mca``, ``--set`` and ``--structure``."""
     from .cueing.parameters import load_washout, parse_overrides
-    return load_washout(args.mca or default, parse_overrides(args.set), structure=args.structure)
+    if args.mca is not None and not args.mca.strip():
+        raise RotorcueError("--mca = '' is empty; valid: 'paper', 'srs_reference' or a settings file")
+    return load_washout(args.mca if args.mca is not None else default, parse_overrides(args.set),
+                        structure=args.structure)
 
 
 def _rest(washout):
@@ -589,6 +592,10 @@ def main(argv=None):
     args = parser.parse_args(argv)
     args.notes = []
     check_unique(args.parser, args, _LIST_OPTIONS)
+    if getattr(args, "resample", None) and getattr(args, "mte", None):
+        args.parser.error("argument --resample: resamples a --trace file; a flown --mte task is evenly sampled")
+    if args.command == "report" and not args.out.strip():
+        args.parser.error("argument --out: '' is empty; valid: a folder name")
     check_outputs(args.parser, args, _OUTPUT_OPTIONS if args.command != "report" else ("plot",))
     name = f"rotorcue {args.command}" + (f" {args.mca_command}" if args.command == "mca" else "")
     try:

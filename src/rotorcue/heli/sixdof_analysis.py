@@ -154,3 +154,13 @@ def fit_unknowns(model, speed_kt=FIT_SPEED_KT, start=(13.0, 17.0, 4.0, 3.0)):
     if not solution.success:
         raise RotorcueError(f"fit of {list(FITTED)} at {speed_kt} kt did not converge: {solution.message}")
     return {name: float(value) for name, value in zip(FITTED, solution.x)}
+
+
+def reduced_to_3dof_physics(model):
+    """The model stripped to the 3-DOF physics: no tail rotor, fin, tailplane or fuselage forces,
+    no twist, shaft tilt, hub offset, profile drag or hub spring (lambda_beta = 1); trim it with
+    ``trim_sixdof(..., longitudinal=True)``."""
+    return model.with_values(tail_on=0.0, spring_on=0.0, blade_twist=0.0, shaft_forward_tilt=0.0,
+                             hub_forward_offset=0.0, flap_frequency_ratio_squared=1.0, profile_drag_delta0=0.0,
+                             profile_drag_delta2=0.0, fuselage_drag_area=0.0, fuselage_side_area=0.0,
+                             fuselage_pitch_volume=0.0)

@@ -221,11 +221,8 @@ def _reduction(report):
     """The 6-DOF model reduced to the 3-DOF physics, against the 3-DOF model in hover."""
     from ..heli.linearise import derivative_table
     from ..heli.sixdof import build_sixdof, trim_sixdof
-    from ..heli.sixdof_analysis import principal
-    reduced = build_sixdof().with_values(
-        tail_on=0.0, spring_on=0.0, blade_twist=0.0, shaft_forward_tilt=0.0, hub_forward_offset=0.0,
-        flap_frequency_ratio_squared=1.0, profile_drag_delta0=0.0, profile_drag_delta2=0.0, fuselage_drag_area=0.0,
-        fuselage_side_area=0.0, fuselage_pitch_volume=0.0)
+    from ..heli.sixdof_analysis import principal, reduced_to_3dof_physics
+    reduced = reduced_to_3dof_physics(build_sixdof())
     point = trim_sixdof(reduced, 0.0, longitudinal=True)
     a, b = reduced.jacobians(point.state, point.controls)
     six = principal(a, b)

@@ -38,3 +38,49 @@ def test_closed_form_equals_the_interconnection(structure):
             fast = linear_responses(setting, OMEGA, **options)
             scale = np.max(np.abs(reference[variant]), axis=(1, 2), keepdims=True)
             assert np.max(np.abs(fast - reference[variant]) / scale) < 1e-9, variant
+
+
+def test_a_batch_of_settings_equals_each_setting_alone():
+    """Vectorised over settings (both structures mixed in one batch): each slice equals the
+    single-setting evaluation, which the test above holds to the interconnection."""
+    rng = np.random.default_rng(11)
+    settings = [_random_setting(rng, STRUCTURES[k % 2]) for k in range(20)]
+    batch = linear_responses(settings, OMEGA, roll_tilt=False)
+    assert batch.shape == (9, 6, 20, OMEGA.size)
+    for k, setting in enumerate(settings):
+        np.testing.assert_array_equal(batch[:, :, k], linear_responses(setting, OMEGA, roll_tilt=False))
+
+
+def test_vectorised_omct_equals_the_rows_and_the_interconnection():
+    """analytic_batch (settings vectorised, the millisecond path) against run_omct's rows of
+    each setting (gain, branch-ruled phase, rate-limit flag, predicted stroke), and its linear
+    gains (no limiting: rate limit 1e4 deg/s) against the python-control interconnection's
+    frequency response of each test to 1e-9."""
+    from rotorcue.cueing.hexapod import load_geometry
+    from rotorcue.omct.definitions import linear_input_coefficients, load_signal_table
+    from rotorcue.omct.outputs import linear_combination
+    from rotorcue.omct.run import analytic_batch, run_omct
+    from rotorcue.cueing.washout import INPUTS, OUTPUTS
+    rng = np.random.default_rng(12)
+    table = load_signal_table()
+    settings = [_random_setting(rng, STRUCTURES[k % 2]) for k in range(6)]
+    batch = analytic_batch(settings, geometry=load_geometry(), chunk=4)
+    for k, setting in enumerate(settings):
+        rows = run_omct(setting, method="analytic")
+        for key in ("gain", "phase_deg", "actuator_min_m", "actuator_max_m"):
+            np.testing.assert_allclose(np.reshape([r[key] for r in rows], (10, 12)), batch[key][k],
+                                       rtol=1e-12, atol=1e-12)
+        np.testing.assert_array_equal(np.reshape([r["rate_limited"] for r in rows], (10, 12)),
+                                      batch["rate_limited"][k])
+    unlimited = [s.with_overrides({"tilt.rate_limit": 1e4}) for s in settings]
+    linear = analytic_batch(unlimited, tests=[1, 3, 6, 8, 10])
+    w = table.frequencies
+    for k, setting in enumerate(unlimited):
+        h = interconnection_responses(setting, w, describing_function=False)["full"]
+        for j, number in enumerate(linear["tests"]):
+            test = table.tests[number]
+            drive = sum(np.asarray(c) * h[:, INPUTS.index(name)]
+                        for name, c in linear_input_coefficients(test.input, w, setting.gravity).items())
+            expected = sum(np.asarray(c) * drive[OUTPUTS.index(name)]
+                           for name, c in linear_combination(test.output, w, setting.gravity).items())
+            np.testing.assert_allclose(linear["gain"][k, j], np.abs(expected), rtol=1e-9)

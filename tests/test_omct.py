@@ -12,7 +12,8 @@ from rotorcue.cueing.motion import simulate_motion
 from rotorcue.cueing.parameters import load_washout
 from rotorcue.cueing.rate_limiter import rate_limit
 from rotorcue.errors import RotorcueError
-from rotorcue.omct.analytic import analytic_curve, analytic_point, predicted_lengths, responses_at
+from rotorcue.omct.analytic import analytic_curve, axis_excitation
+from rotorcue.omct.core import analytic, predicted_stroke
 from rotorcue.omct.definitions import load_signal_table, record, time_inputs
 from rotorcue.omct.describing import FULLY_LIMITED_RHO, rate_limiter_df
 from rotorcue.omct.run import run_omct
@@ -124,6 +125,38 @@ def test_describing_function_regimes_against_sampled_limiter():
     assert rate_limiter_df(1.0, 1.0, 1.0) == 1.0
 
 
+def test_describing_function_vectorised_against_a_root_finder():
+    """The vectorised bisection for the rejoin angle against scipy's brentq on the same
+    equation, sin phi_m = sin phi_d + rho (phi_m - phi_d), phi_d = -acos(rho), with the first
+    Fourier coefficient integrated numerically (quad); and continuity where the two regimes
+    meet (rho = 2 / sqrt(4 + pi^2), the rejoin at the half-period)."""
+    from scipy.integrate import quad
+    from scipy.optimize import brentq
+    rhos = np.linspace(FULLY_LIMITED_RHO + 1e-6, 1 - 1e-6, 40)
+    vector = rate_limiter_df(1.0 / rhos, 1.0, 1.0)  # a = 1 / rho, omega = R = 1
+    for rho, n in zip(rhos, vector):
+        depart = -math.acos(rho)
+        rejoin = brentq(lambda p: math.sin(p) - math.sin(depart) - rho * (p - depart), 0.0, math.pi + depart,
+                        xtol=1e-15)
+
+        def y(p):  # one period from phi_d, output in units of a
+            p = (p - depart) % (2 * math.pi) + depart
+            if p < rejoin:
+                return math.sin(depart) + rho * (p - depart)
+            if p < math.pi + depart:
+                return math.sin(p)
+            if p < math.pi + rejoin:
+                return -math.sin(depart) - rho * (p - math.pi - depart)
+            return math.sin(p)
+        points = [rejoin, math.pi + depart, math.pi + rejoin]
+        b1 = quad(lambda p: y(p) * math.sin(p), depart, depart + 2 * math.pi, points=points, epsabs=1e-13)[0]
+        a1 = quad(lambda p: y(p) * math.cos(p), depart, depart + 2 * math.pi, points=points, epsabs=1e-13)[0]
+        assert n == pytest.approx(complex(b1, a1) / math.pi, abs=1e-10)
+        assert rate_limiter_df(1.0 / rho, 1.0, 1.0) == n
+    edge = [rate_limiter_df(1.0, 1.0, FULLY_LIMITED_RHO * (1 + e)) for e in (-1e-9, 1e-9)]
+    assert edge[0] == pytest.approx(edge[1], abs=1e-6)
+
+
 @pytest.mark.parametrize("structure", ["reid-nahon", "uncompensated"])
 @pytest.mark.parametrize("amplitude", [0.5, 1.0, 1.5, 2.0])
 def test_describing_function_predicts_test6_with_limiter(paper, table, amplitude, structure):
@@ -151,10 +184,9 @@ def test_predicted_stroke_matches_time_domain_steady_state(paper, table):
     geometry = load_geometry()
     k = 3  # 0.398 rad/s, where surge asks most stroke
     omega = table.frequencies[k]
-    responses = responses_at(paper, table.frequencies)
     unlimited = paper.with_overrides({"tilt.rate_limit": 1e4})
-    _, pose, _ = analytic_point(responses, unlimited, k, omega, {"specific_force_x": 1.0}, ["specific_force_x"])
-    low, high = predicted_lengths(geometry, pose)
+    excitation = axis_excitation("surge", [omega], [1.0], [], G)
+    low, high = predicted_stroke(geometry, analytic([unlimited], excitation).pose[0, :, 0])
     time, discard = record(omega, table)
     inputs, _ = time_inputs("surge", 1.0, omega, time, G)
     out, _ = simulate_motion(unlimited, geometry, time, inputs)

@@ -38,24 +38,26 @@ def branch_curve(phase_deg, gain):
     Parameters
     ----------
     phase_deg : array_like
-        Phases (deg) in frequency order, on any branches.
+        Phases (deg) in frequency order along the last axis, on any branches; leading axes
+        hold independent curves.
     gain : array_like
-        Gains at the same points (only their argmax is used).
+        Gains at the same points (only their argmax along the last axis is used).
 
     Returns
     -------
     ndarray
-        The continuous curve whose phase at ``argmax(gain)`` lies in (-180, 180].
+        The continuous curve(s) whose phase at ``argmax(gain)`` lies in (-180, 180].
     """
-    phase = np.degrees(np.unwrap(np.radians(np.asarray(phase_deg, dtype=float))))
+    phase = np.degrees(np.unwrap(np.radians(np.asarray(phase_deg, dtype=float)), axis=-1))
     if phase.size == 0:
         return phase
-    anchor = phase[int(np.argmax(np.asarray(gain, dtype=float)))]
+    at = np.argmax(np.broadcast_to(np.asarray(gain, dtype=float), phase.shape), axis=-1)[..., None]
+    anchor = np.take_along_axis(phase, at, axis=-1)
     return phase - 360.0 * np.ceil((anchor - 180.0) / 360.0)
 
 
 def response_phase(response):
-    """The branch rule applied to a complex frequency response on a frequency grid (deg)."""
+    """The branch rule applied to complex frequency response(s) on a frequency grid (last axis), deg."""
     response = np.asarray(response, dtype=complex)
     return branch_curve(np.degrees(np.angle(response)), np.abs(response))
 

@@ -10,17 +10,16 @@ inputs linear between samples, which is also how python-control's
 ``input_output_response`` interpolates sampled input; so the two agree up to
 the solver tolerance and the rate limiter's discretisation.
 """
-from functools import cached_property, lru_cache
+from functools import lru_cache
 
 import numpy as np
 from scipy.signal import cont2discrete, lfilter
 
 from ..errors import RotorcueError, out_of_range
-from .filters import double_integrated, highpass, lowpass
-from .parameters import ROTATIONAL_AXES, TRANSLATIONAL_AXES
+from .filters import highpass, lowpass
 from .rate_limiter import rate_limit
 from .rotations import body_from_inertial, to_body, to_inertial
-from .washout import ANGULAR_ACCELERATIONS, SPECIFIC_FORCES
+from .signal_flow import ATTITUDE, INPUTS, OUTPUTS, TILT, signal_flow
 
 MIN_SAMPLE_RATE = 100.0  # Hz
 _XYZ = ("x", "y", "z")
@@ -62,37 +61,78 @@ class WashoutEngine:
             raise out_of_range("pilot_offset", pilot_offset, "three finite numbers (m)")
         self.params, self.dt, self.rate_limiter, self.pilot_offset = params, float(dt), rate_limiter, offset
 
-    @cached_property
-    def _filters(self):
-        f = {}
-        for axis in ROTATIONAL_AXES + TRANSLATIONAL_AXES:
-            num, den = highpass(self.params.axes[axis])
-            f[f"highpass_{axis}"] = discretise(num, den, self.dt)
-            f[f"integrated_{axis}"] = discretise(*double_integrated(num, den), self.dt)
-        for axis in ("surge", "sway"):
-            f[f"lowpass_{axis}"] = discretise(*lowpass(self.params.axes[axis]), self.dt)
-        return f
-
-    def _filter(self, name, signal):
+    def _filter(self, num, den, signal):
         if not np.any(signal):
             return np.zeros(np.shape(signal))  # a channel at rest stays at rest (zero initial state)
-        b, a = self._filters[name]
+        b, a = discretise(num, den, self.dt)
         return lfilter(b, a, signal, axis=-1)
 
-    def _tilt(self, lowpass_force, sign, name):
-        ratio = lowpass_force / self.params.gravity
-        worst = np.max(np.abs(ratio))
-        if worst > 1:
-            raise RotorcueError(f"tilt coordination {name}: low-passed specific force reaches {worst:.3g} g; "
-                                "valid: below 1 g (asin undefined)")
-        command = sign * np.arcsin(ratio)
-        if not self.rate_limiter:
-            return command, np.zeros(command.shape[:-1], dtype=bool)
-        flat = command.reshape(-1, command.shape[-1])
-        results = [rate_limit(row, self.params.rate_limit * self.dt) for row in flat]
-        limited = np.array([r[0] for r in results]).reshape(command.shape)
-        active = np.array([r[1] for r in results]).reshape(command.shape[:-1])
-        return limited, active
+    def _value(self, signal):
+        """The samples of a signal, filtering a pending linear chain once."""
+        if isinstance(signal, _Chain):
+            if signal.value is None:
+                signal.value = self._filter(signal.num, signal.den, signal.source)
+            return signal.value
+        return signal
+
+    def _tilt(self, block, u):
+        commands = []
+        for sign, force in zip(block.signs, u):
+            ratio = self._value(force) / self.params.gravity
+            worst = np.max(np.abs(ratio))
+            if worst > 1:
+                raise RotorcueError(f"{block.name}: low-passed specific force reaches {worst:.3g} g; "
+                                    "valid: below 1 g (asin undefined)")
+            commands.append(sign * np.arcsin(ratio))
+        return commands
+
+    def _rate_limit(self, u):
+        """Each channel through the per-sample limiter; also whether any channel limited."""
+        limited_any = np.zeros(np.shape(self._value(u[0]))[:-1], dtype=bool)
+        outputs = []
+        for command in u:
+            command = self._value(command)
+            if not self.rate_limiter:
+                outputs.append(command)
+                continue
+            flat = command.reshape(-1, command.shape[-1])
+            results = [rate_limit(row, self.params.rate_limit * self.dt) for row in flat]
+            outputs.append(np.array([r[0] for r in results]).reshape(command.shape))
+            limited_any |= np.array([r[1] for r in results]).reshape(command.shape[:-1])
+        return outputs, limited_any
+
+    def _evaluate(self, block, u):
+        """Outputs of one flow block (:mod:`.signal_flow`); linear SISO blocks stay pending chains."""
+        kind, axes, g = block.kind, self.params.axes, self.params.gravity
+        if kind == "scale_force":
+            rest = (0.0, 0.0, -g)
+            return [r + axes[a]["gain"] * (self._value(x) - r) for a, x, r in zip(block.axes, u, rest)]
+        if kind == "scale":
+            return [axes[a]["gain"] * self._value(x) for a, x in zip(block.axes, u)]
+        if kind in ("highpass", "lowpass", "double_integral"):
+            if kind == "double_integral":
+                num, den = [1.0], [1.0, 0.0, 0.0]
+            else:
+                num, den = (highpass if kind == "highpass" else lowpass)(axes[block.axes[0]])
+            return [_Chain.after(u[0], num, den)]
+        if kind == "tilt":
+            return self._tilt(block, u)
+        if kind == "rate_limit":
+            outputs, self._limited = self._rate_limit(u)
+            return outputs
+        if kind == "sum":
+            return [sum(c * self._value(x) for c, x in zip(row, u) if c) for row in block.matrix]
+        values = [self._value(x) for x in u]
+        matrix = body_from_inertial(*values[3:])
+        vector = np.stack(values[:3], axis=-1)
+        gravity = np.array([0.0, 0.0, g])
+        if kind == "to_inertial":
+            result = to_inertial(vector, matrix=matrix) + gravity  # a_I = L_IS f + g
+        elif kind == "to_simulator":
+            result = to_body(vector - gravity, matrix=matrix)  # f = L_SI (a - g)
+        else:
+            raise ValueError(f"block {block.name}: unknown kind {kind!r}")
+        return [result[..., i] for i in range(3)]
 
     def run(self, inputs):
         """Simulate the washout.
@@ -113,55 +153,34 @@ class WashoutEngine:
             from neutral, z down), ``tilt_pitch``, ``tilt_roll`` (rad) and
             ``rate_limited`` (bool per batch entry).
         """
-        unknown = set(inputs) - set(SPECIFIC_FORCES + ANGULAR_ACCELERATIONS)
+        unknown = set(inputs) - set(INPUTS)
         if unknown:
-            raise RotorcueError(f"unknown washout input(s) {sorted(unknown)}; "
-                                f"valid: {list(SPECIFIC_FORCES + ANGULAR_ACCELERATIONS)}")
+            raise RotorcueError(f"unknown washout input(s) {sorted(unknown)}; valid: {list(INPUTS)}")
         shape = np.shape(next(iter(inputs.values())))
-        g, axes = self.params.gravity, self.params.axes
-        rest = {"specific_force_x": 0.0, "specific_force_y": 0.0, "specific_force_z": -g}
+        rest = {"specific_force_z": -self.params.gravity}
         signals = {}
-        for name in SPECIFIC_FORCES + ANGULAR_ACCELERATIONS:
-            value = np.asarray(inputs.get(name, rest.get(name, 0.0)), dtype=float)
-            signal = np.broadcast_to(value, shape)
+        for name in INPUTS:
+            signal = np.broadcast_to(np.asarray(inputs.get(name, rest.get(name, 0.0)), dtype=float), shape)
             if not np.all(np.isfinite(signal)):
                 raise RotorcueError(f"washout input {name} contains non-finite values")
             signals[name] = signal
-        # Scaled specific-force deviation from rest, f_s - f_rest = K (f - f_rest).
-        scaled_dev = np.stack([axes[a]["gain"] * (signals[f] - rest[f])
-                               for a, f in zip(TRANSLATIONAL_AXES, SPECIFIC_FORCES)], axis=-1)
-        out = {}
-        angles = {}
-        for axis, name in zip(ROTATIONAL_AXES, ANGULAR_ACCELERATIONS):
-            scaled = axes[axis]["gain"] * signals[name]
-            out[f"simulator_{axis}_acceleration"] = self._filter(f"highpass_{axis}", scaled)
-            angles[axis] = self._filter(f"integrated_{axis}", scaled)
-        tilt_pitch, pitch_limited = self._tilt(self._filter("lowpass_surge", scaled_dev[..., 0]), 1.0, "pitch")
-        tilt_roll, roll_limited = self._tilt(self._filter("lowpass_sway", scaled_dev[..., 1]), -1.0, "roll")
-        roll, pitch, yaw = angles["roll"] + tilt_roll, angles["pitch"] + tilt_pitch, angles["yaw"]
-        # Tilt contributes its own angular acceleration (second difference of the limited angle).
-        out["simulator_pitch_acceleration"] = out["simulator_pitch_acceleration"] + _second_derivative(tilt_pitch, self.dt)
-        out["simulator_roll_acceleration"] = out["simulator_roll_acceleration"] + _second_derivative(tilt_roll, self.dt)
-        gravity = np.array([0.0, 0.0, g])
-        scaled_force = scaled_dev + np.array([0.0, 0.0, -g])
-        attitude = body_from_inertial(roll, pitch, yaw)
-        # a_I = L_IS(beta_T) f_s + g; beta_T per structure (washout.translational_attitude).
-        rotating = attitude if self.params.structure == "reid-nahon" else body_from_inertial(
-            angles["roll"], angles["pitch"], angles["yaw"])
-        inertial = to_inertial(scaled_force, matrix=rotating) + gravity
-        acceleration = np.empty_like(inertial)
-        for i, (axis, c) in enumerate(zip(TRANSLATIONAL_AXES, _XYZ)):
-            acceleration[..., i] = self._filter(f"highpass_{axis}", inertial[..., i])
-            out[f"simulator_{c}"] = self._filter(f"integrated_{axis}", inertial[..., i])
-        specific_force = to_body(acceleration - gravity, matrix=attitude)  # f_sim = L_SI (a_sim - g)
+        self._limited = np.zeros(shape[:-1], dtype=bool)
+        for block in signal_flow(self.params.structure):
+            signals.update(zip(block.outputs, self._evaluate(block, [signals[n] for n in block.inputs])))
+        out = {name: self._value(signals[name]) for name in OUTPUTS + TILT}
+        # Angular accelerations: the attitude sum applied to its inputs' second derivatives, the
+        # rotational channel's exactly (the chain times s^2), the rate-limited tilt's by differences.
+        attitude = next(b for b in signal_flow(self.params.structure) if b.outputs == ATTITUDE)
+        second = [self._value(_Chain.after(signals[n], [1.0, 0.0, 0.0], [1.0])) if isinstance(signals[n], _Chain)
+                  else _second_derivative(self._value(signals[n]), self.dt) for n in attitude.inputs]
+        for row, name in zip(attitude.matrix, ATTITUDE):
+            out[f"{name}_acceleration"] = sum(c * x for c, x in zip(row, second) if c)
         if np.any(self.pilot_offset):
-            specific_force = specific_force + self._offset_terms(roll, pitch, yaw)
-        for i, c in enumerate(_XYZ):
-            out[f"simulator_specific_force_{c}"] = specific_force[..., i]
-        out.update(simulator_roll=roll, simulator_pitch=pitch, simulator_yaw=yaw, tilt_pitch=tilt_pitch,
-                   tilt_roll=tilt_roll, rate_limited=pitch_limited | roll_limited)
+            offset = self._offset_terms(out["simulator_roll"], out["simulator_pitch"], out["simulator_yaw"])
+            for i, c in enumerate(_XYZ):
+                out[f"simulator_specific_force_{c}"] = out[f"simulator_specific_force_{c}"] + offset[..., i]
+        out["rate_limited"] = self._limited
         return out
-
 
     def _offset_terms(self, roll, pitch, yaw):
         """alpha x r + omega x (omega x r) at the pilot eye, body rates from the Euler angles:
@@ -175,6 +194,31 @@ class WashoutEngine:
         accelerations = np.gradient(rates, self.dt, axis=-2)
         r = np.broadcast_to(self.pilot_offset, rates.shape)
         return np.cross(accelerations, r) + np.cross(rates, np.cross(rates, r))
+
+
+class _Chain:
+    """A signal pending as a linear filter chain num(s)/den(s) applied to ``source`` samples.
+
+    Consecutive linear SISO blocks multiply into one transfer function and are filtered once;
+    a high-pass followed by 1/s^2 cancels the high-pass's double zero at s = 0 exactly
+    (:func:`.filters.double_integrated` is the closed form), so angles and positions come from
+    a proper, bounded filter rather than a discretised double integrator.
+    """
+
+    def __init__(self, num, den, source):
+        self.num, self.den, self.source, self.value = num, den, source, None
+
+    @classmethod
+    def after(cls, signal, num, den):
+        """``signal`` followed by num/den, common factors s^k cancelled."""
+        if isinstance(signal, _Chain):
+            num, den, source = np.polymul(signal.num, num), np.polymul(signal.den, den), signal.source
+        else:
+            source = signal
+        num, den = np.trim_zeros(np.asarray(num, float), "f"), np.trim_zeros(np.asarray(den, float), "f")
+        while len(num) > 1 and len(den) > 1 and num[-1] == 0 and den[-1] == 0:
+            num, den = num[:-1], den[:-1]
+        return cls(num, den, source)
 
 
 def run_parameter_sets(parameter_sets, dt, inputs, rate_limiter=True):

@@ -1,69 +1,195 @@
 """The linear (small-angle) washout's frequency response in closed form, from the block
-transfer functions: microseconds per frequency instead of building and linearising the
-python-control interconnection (:func:`rotorcue.cueing.washout.build_washout`, which stays the
-reference this is tested against).
+transfer functions of :func:`rotorcue.cueing.signal_flow.signal_flow`: microseconds per
+frequency and setting instead of building and linearising the python-control
+interconnection (:func:`rotorcue.cueing.washout.build_washout`, which stays the reference
+this is tested against).
 
-With s = j omega, per-axis gains K, high-passes HP (with the first-order term where omega_b > 0)
-and tilt low-passes LP, inputs the specific-force deviations (df_x, df_y, df_z) and angular
-accelerations (alpha_roll, alpha_pitch, alpha_yaw):
+Each signal is held as its response to every washout input, an array
+``[input, setting, frequency]``; each block multiplies its transfer function in (s = j omega):
+scale K, high-pass HP, 1/s^2, tilt low-pass LP, tilt +-1/g, the attitude sum, and the frame
+rotations at small angles, a_I = (f_x - g theta, f_y + g phi, f_z) and
+f = (a_x + g theta, a_y - g phi, a_z). Specific forces are deviations from rest.
 
-    rotational angles    phi_r = K_roll HP_roll alpha_roll / s^2   (likewise theta_r, psi_r)
-    tilt                 theta_t = K_x LP_x df_x / g,   phi_t = -K_y LP_y df_y / g
-    simulator attitude   phi = phi_r + phi_t,  theta = theta_r + theta_t,  psi = psi_r
-    frame rotation       (phi_T, theta_T) = (phi, theta) (reid-nahon) or (phi_r, theta_r) (uncompensated)
-    inertial accel.      a_I = (K_x df_x - g theta_T,  K_y df_y + g phi_T,  K_z df_z)
-    simulator            a = HP a_I,  position = HP a_I / s^2,
-                         f = (a_x + g theta,  a_y - g phi,  a_z)
-
-The tilt switches ``pitch_tilt`` and ``roll_tilt`` give the variants the describing-function
-split needs (one tilt angle set to zero).
+Settings are vectorised: pass one :class:`WashoutParameters` or a sequence of them.
+The ``zero`` signals (e.g. ``{"tilt_pitch"}``) are held at zero, which gives the variants the
+describing-function split needs (one tilt angle removed).
 """
 import numpy as np
 
-from .filters import frequency_response, highpass, lowpass
-from .parameters import ROTATIONAL_AXES, TRANSLATIONAL_AXES
-from .washout import INPUTS, OUTPUTS
+from .parameters import STRUCTURES
+from .signal_flow import INPUTS, OUTPUTS, signal_flow
+
+_SETTING_KEYS = ("gain", "omega_n", "zeta", "omega_b", "omega_lp", "zeta_lp")
 
 
-def linear_responses(params, omega, pitch_tilt=True, roll_tilt=True):
+class WashoutBatch:
+    """Washout settings as arrays, one row per setting, for the vectorised evaluation.
+
+    Attributes
+    ----------
+    settings : list of WashoutParameters
+    axes : dict
+        ``{axis: {key: ndarray (S, 1)}}`` (rad/s, dimensionless).
+    gravity, rate_limit : ndarray, shape (S, 1)
+        m/s^2, rad/s.
+    """
+
+    def __init__(self, settings):
+        self.settings = [settings] if not isinstance(settings, (list, tuple)) else list(settings)
+        first = self.settings[0]
+        self.axes = {axis: {key: np.array([[p.axes[axis][key]] for p in self.settings], dtype=float)
+                            for key in _SETTING_KEYS if key in first.axes[axis]} for axis in first.axes}
+        self.gravity = np.array([[p.gravity] for p in self.settings], dtype=float)
+        self.rate_limit = np.array([[p.rate_limit] for p in self.settings], dtype=float)
+        self.members = {structure: [k for k, p in enumerate(self.settings) if p.structure == structure]
+                        for structure in STRUCTURES}
+
+    def __len__(self):
+        return len(self.settings)
+
+    def subset(self, members):
+        """The arrays of the settings at indices ``members`` (no copy of the settings list's items)."""
+        part = WashoutBatch.__new__(WashoutBatch)
+        part.settings = [self.settings[k] for k in members]
+        part.axes = {a: {key: v[members] for key, v in entries.items()} for a, entries in self.axes.items()}
+        part.gravity, part.rate_limit = self.gravity[members], self.rate_limit[members]
+        part.members = {structure: [] for structure in STRUCTURES}
+        part.members[self.settings[members[0]].structure] = list(range(len(members)))
+        return part
+
+
+def as_batch(params):
+    """A :class:`WashoutBatch` from one setting, a sequence of settings or a batch."""
+    return params if isinstance(params, WashoutBatch) else WashoutBatch(params)
+
+
+def highpass_response(axis, s):
+    """HP(j omega) per setting: s^2 / (s^2 + 2 zeta omega_n s + omega_n^2) [* s / (s + omega_b)].
+
+    ``s`` = j omega, shape (1, F); ``axis`` entries shape (S, 1). With s^2 = -omega^2 real
+    the denominator is formed from its real and imaginary parts (the same value, fewer
+    complex operations)."""
+    w = s.imag
+    w2 = w**2
+    second = -w2 / ((axis["omega_n"] ** 2 - w2) + 1j * (2 * axis["zeta"] * axis["omega_n"]) * w)
+    if np.any(axis["omega_b"] > 0):
+        second = second * np.where(axis["omega_b"] > 0, s / (s + axis["omega_b"]), 1.0)
+    return second
+
+
+def lowpass_response(axis, s):
+    """LP(j omega) = omega_lp^2 / (s^2 + 2 zeta_lp omega_lp s + omega_lp^2) per setting (shapes as
+    :func:`highpass_response`)."""
+    w = s.imag
+    wl2 = axis["omega_lp"] ** 2
+    return wl2 / ((wl2 - w**2) + 1j * (2 * axis["zeta_lp"] * axis["omega_lp"]) * w)
+
+
+def _evaluate(block, u, axes, g, s):
+    """Outputs (list of arrays [input, setting, frequency]) of one block for inputs ``u``."""
+    kind = block.kind
+    if kind in ("scale", "scale_force"):
+        return [axes[a]["gain"] * x for a, x in zip(block.axes, u)]
+    if kind == "highpass":
+        return [highpass_response(axes[block.axes[0]], s) * u[0]]
+    if kind == "lowpass":
+        return [lowpass_response(axes[block.axes[0]], s) * u[0]]
+    if kind == "double_integral":
+        return [u[0] * (-1.0 / s.imag**2)]  # 1 / s^2 = -1 / omega^2
+    if kind == "tilt":
+        return [sign * x / g for sign, x in zip(block.signs, u)]
+    if kind == "rate_limit":
+        return list(u)
+    if kind == "sum":
+        return [sum(c * x for c, x in zip(row, u) if c) for row in block.matrix]
+    if kind in ("to_inertial", "to_simulator"):
+        sign = 1.0 if kind == "to_inertial" else -1.0
+        return [u[0] - sign * g * u[4], u[1] + sign * g * u[3], u[2]]
+    raise ValueError(f"block {block.name}: unknown kind {kind!r}")
+
+
+def _responses(batch, omega, zero, drive, width):
+    """One pass over the flow for a batch of one structure; leading axis ``width``."""
+    structure = batch.settings[0].structure
+    axes, g = batch.axes, batch.gravity
+    s = 1j * omega[None, :]
+    shape = (width, len(batch), omega.size)
+    if drive is None:  # every input's response: leading axis = input
+        signals = {}
+        for i, name in enumerate(INPUTS):
+            signals[name] = np.zeros(shape, dtype=complex)
+            signals[name][i] = 1.0
+    else:  # one drive applied, repeated along the leading axis
+        signals = {name: np.broadcast_to(d, shape) for name, d in zip(INPUTS, drive)}
+    for block in signal_flow(structure):
+        for name, value in zip(block.outputs, _evaluate(block, [signals[n] for n in block.inputs], axes, g, s)):
+            value = np.broadcast_to(value, shape)
+            if name in zero:
+                value = value.copy()
+                value[zero[name]] = 0.0
+            signals[name] = value
+    return np.stack([signals[name] for name in OUTPUTS])
+
+
+def _evaluate_batch(params, omega, zero, drive, width):
+    batch = as_batch(params)
+    omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    if drive is not None:
+        drive = np.asarray(drive, dtype=complex)
+        drive = drive[:, None] if drive.ndim == 2 else drive
+    result = np.empty((len(OUTPUTS), width, len(batch), omega.size), dtype=complex)
+    for structure, members in batch.members.items():
+        if not members:
+            continue
+        part = batch if len(members) == len(batch) else batch.subset(members)
+        d = None if drive is None else drive[:, members if drive.shape[1] > 1 else slice(None)]
+        result[:, :, members] = _responses(part, omega, zero, d, width)
+    return result
+
+
+def linear_responses(params, omega, pitch_tilt=True, roll_tilt=True, drive=None):
     """Complex responses ``[output, input, frequency]`` (:data:`OUTPUTS` x :data:`INPUTS`).
 
     Parameters
     ----------
-    params : WashoutParameters
+    params : WashoutParameters, sequence of WashoutParameters or WashoutBatch
+        A sequence or batch adds a settings axis: ``[output, input, setting, frequency]``.
     omega : array_like
         Frequencies (rad/s), all > 0.
     pitch_tilt, roll_tilt : bool
         Keep the pitch (roll) tilt-coordination angle; False sets it to zero.
+    drive : array_like of complex, optional
+        Input amplitudes, shape (6, n) or (6, S, n) (:data:`INPUTS` order): the outputs for that
+        drive, ``[output, frequency]`` or ``[output, setting, frequency]`` (six times cheaper
+        than every input's response when only one drive is wanted).
 
     Returns
     -------
-    ndarray of complex, shape (9, 6, n)
+    ndarray of complex, shape (9, 6, n) or (9, 6, S, n); without the input axis given a drive
     """
-    omega = np.atleast_1d(np.asarray(omega, dtype=float))
-    s = 1j * omega
-    g, axes = params.gravity, params.axes
-    hp = {a: frequency_response(*highpass(axes[a]), omega) for a in ROTATIONAL_AXES + TRANSLATIONAL_AXES}
-    gain = {a: axes[a]["gain"] for a in axes}
-    n = omega.size
-    zero = np.zeros(n, dtype=complex)
-    # Each signal as a row vector over the six inputs: signal[input] (shape (6, n)).
-    def unit(name, value):
-        row = np.zeros((len(INPUTS), n), dtype=complex)
-        row[INPUTS.index(name)] = value
-        return row
-    rotation = {a: unit(f"{a}_acceleration", gain[a] * hp[a] / s**2) for a in ROTATIONAL_AXES}
-    tilt_pitch = unit("specific_force_x", gain["surge"] * frequency_response(*lowpass(axes["surge"]), omega) / g)
-    tilt_roll = unit("specific_force_y", -gain["sway"] * frequency_response(*lowpass(axes["sway"]), omega) / g)
-    roll = rotation["roll"] + (tilt_roll if roll_tilt else zero)
-    pitch = rotation["pitch"] + (tilt_pitch if pitch_tilt else zero)
-    yaw = rotation["yaw"]
-    roll_t, pitch_t = (roll, pitch) if params.structure == "reid-nahon" else (rotation["roll"], rotation["pitch"])
-    inertial = [unit("specific_force_x", gain["surge"]) - g * pitch_t,
-                unit("specific_force_y", gain["sway"]) + g * roll_t,
-                unit("specific_force_z", gain["heave"])]
-    acceleration = [hp[a] * i for a, i in zip(TRANSLATIONAL_AXES, inertial)]
-    position = [a / s**2 for a in acceleration]
-    force = [acceleration[0] + g * pitch, acceleration[1] - g * roll, acceleration[2]]
-    signals = dict(zip(OUTPUTS, force + [roll, pitch, yaw] + position))
-    return np.stack([signals[name] for name in OUTPUTS])
+    single = not isinstance(params, (list, tuple, WashoutBatch))
+    zero = {name: slice(None) for name, keep in (("tilt_pitch", pitch_tilt), ("tilt_roll", roll_tilt)) if not keep}
+    if drive is None:
+        result = _evaluate_batch(params, omega, zero, None, len(INPUTS))
+        return result[:, :, 0] if single else result
+    result = _evaluate_batch(params, omega, zero, drive, 1)[:, 0]
+    return result[:, 0] if single else result
+
+
+def tilt_variants(params, omega, drive):
+    """The outputs for a drive with both tilts, without the pitch tilt and without the roll
+    tilt, in one pass: shape (3, 9, S, n) (what the describing-function split needs).
+
+    Parameters
+    ----------
+    params : sequence of WashoutParameters or WashoutBatch
+    omega : array_like
+        Frequencies (rad/s).
+    drive : array_like of complex, shape (6, n) or (6, S, n)
+
+    Returns
+    -------
+    ndarray of complex
+    """
+    result = _evaluate_batch(params, omega, {"tilt_pitch": 1, "tilt_roll": 2}, drive, 3)
+    return np.moveaxis(result, 1, 0)

@@ -1,5 +1,8 @@
 """The six-axis classical washout (Reid & Nahon) as python-control interconnections.
 
+Each block of :func:`rotorcue.cueing.signal_flow.signal_flow` (the wiring, written once)
+becomes a named python-control system; ``ct.interconnect`` joins them by signal name.
+
 Block diagram (DESIGN section 5), every arrow a named signal:
 
     specific_force_* --scale--> scaled_specific_force_* --+--> to_inertial --> inertial_acceleration_*
@@ -20,44 +23,25 @@ rotates the scaled specific force with, a_I = L_IS(beta_T) f_s + g.
   and a low-pass tilt channel (reference App. D-4).
 
 The nonlinear system uses Euler rotations, asin and the rate limiter; the linear one
-(``linear=True``) uses small angles, a linear tilt and no rate limiter, and takes
+(``linear=True``) uses small angles, a linear tilt and a pass-through for the rate limiter, and takes
 *deviations from rest* (f - (0, 0, -g)) as its specific-force inputs and outputs.
 """
-import math
-
 import control as ct
 import numpy as np
 
 from .filters import highpass, lowpass
-from .parameters import ROTATIONAL_AXES, STRUCTURES, TRANSLATIONAL_AXES
 from .rotations import to_body, to_inertial
+from .signal_flow import (ANGULAR_ACCELERATIONS, INPUTS, KINDS, OUTPUTS, SPECIFIC_FORCES,  # noqa: F401
+                          signal_flow, translational_attitude)
 
-SPECIFIC_FORCES = ("specific_force_x", "specific_force_y", "specific_force_z")
-ANGULAR_ACCELERATIONS = ("roll_acceleration", "pitch_acceleration", "yaw_acceleration")
-INPUTS = SPECIFIC_FORCES + ANGULAR_ACCELERATIONS
-OUTPUTS = ("simulator_specific_force_x", "simulator_specific_force_y", "simulator_specific_force_z",
-           "simulator_roll", "simulator_pitch", "simulator_yaw", "simulator_x", "simulator_y", "simulator_z")
-_XYZ = ("x", "y", "z")
-_TILT_AXIS = {"surge": "x", "sway": "y"}
 # The continuous reference approximates the ideal rate limiter by high-gain tracking:
 # d(tilt)/dt = clip((command - tilt) / tau, -R, R). tau = 1 ms keeps its lag (tau*omega)
 # below 1e-3 rad of phase at the OMCT's tilt frequencies while staying integrable.
 TRACKING_TIME_CONSTANT = 1e-3
 
 
-def translational_attitude(structure):
-    """The attitude signals (roll, pitch, yaw) that rotate the scaled specific force into the
-    inertial frame: the whole simulator attitude (``reid-nahon``) or the rotational channel's
-    alone (``uncompensated``)."""
-    if structure == "reid-nahon":
-        return ["simulator_roll", "simulator_pitch", "simulator_yaw"]
-    if structure == "uncompensated":
-        return ["highpass_roll_angle", "highpass_pitch_angle", "highpass_yaw_angle"]
-    raise ValueError(f"structure {structure!r}; valid: {STRUCTURES}")
-
-
-def _filter_block(num, den, inp, out, name):
-    return ct.tf2ss(ct.tf(num, den), inputs=[inp], outputs=[out], name=name)
+def _filter_block(num, den, block):
+    return ct.tf2ss(ct.tf(num, den), inputs=list(block.inputs), outputs=list(block.outputs), name=block.name)
 
 
 def static_gain(matrix, inputs, outputs, name):
@@ -66,14 +50,64 @@ def static_gain(matrix, inputs, outputs, name):
                  np.atleast_2d(matrix), inputs=list(inputs), outputs=list(outputs), name=name)
 
 
+def _static(block, function):
+    return ct.nlsys(None, lambda t, x, u, p: function(u), inputs=list(block.inputs), outputs=list(block.outputs),
+                    name=block.name)
+
+
+def _block_system(block, params, linear):
+    """One flow block (:mod:`.signal_flow`) as a named python-control system."""
+    g, kind = params.gravity, block.kind
+    gains = [params.axes[a]["gain"] for a in block.axes]
+    if kind == "scale_force" and not linear:
+        # Scaling acts on the deviation from rest: f_s = f_rest + K (f - f_rest), f_rest = (0, 0, -g).
+        rest = np.array([0.0, 0.0, -g])
+        return _static(block, lambda u: rest + np.array(gains) * (u - rest))
+    if kind in ("scale", "scale_force"):
+        return static_gain(np.diag(gains), block.inputs, block.outputs, block.name)
+    if kind == "highpass":
+        return _filter_block(*highpass(params.axes[block.axes[0]]), block)
+    if kind == "lowpass":
+        return _filter_block(*lowpass(params.axes[block.axes[0]]), block)
+    if kind == "double_integral":
+        return _filter_block([1.0], [1.0, 0.0, 0.0], block)
+    if kind == "tilt":
+        signs = np.array(block.signs)
+        if linear:
+            return static_gain(np.diag(signs / g), block.inputs, block.outputs, block.name)
+        return _static(block, lambda u: signs * np.arcsin(u / g))
+    if kind == "rate_limit":
+        if linear:
+            return static_gain(np.eye(len(block.inputs)), block.inputs, block.outputs, block.name)
+        return ct.nlsys(
+            lambda t, x, u, p: np.clip((u - x) / p["tilt_tracking_time_constant"],
+                                       -p["tilt_rate_limit"], p["tilt_rate_limit"]),
+            lambda t, x, u, p: x, inputs=list(block.inputs), outputs=list(block.outputs),
+            states=list(block.outputs), name=block.name,
+            params={"tilt_rate_limit": params.rate_limit, "tilt_tracking_time_constant": TRACKING_TIME_CONSTANT})
+    if kind == "sum":
+        return static_gain(block.matrix, block.inputs, block.outputs, block.name)
+    if kind in ("to_inertial", "to_simulator"):
+        sign = 1.0 if kind == "to_inertial" else -1.0
+        if linear:
+            # to_inertial: (f_x - g theta, f_y + g phi, f_z); to_simulator: (a_x + g theta, a_y - g phi, a_z).
+            matrix = [[1, 0, 0, 0, -sign * g, 0], [0, 1, 0, sign * g, 0, 0], [0, 0, 1, 0, 0, 0]]
+            return static_gain(matrix, block.inputs, block.outputs, block.name)
+        gravity = np.array([0.0, 0.0, g])
+        if kind == "to_inertial":
+            return _static(block, lambda u: to_inertial(u[:3], u[3], u[4], u[5]) + gravity)
+        return _static(block, lambda u: to_body(u[:3] - gravity, u[3], u[4], u[5]))
+    raise ValueError(f"block {block.name}: unknown kind {kind!r}; valid: {KINDS}")
+
+
 def washout_blocks(params, linear=False):
-    """Every block of the washout as a named python-control system.
+    """Every block of the washout (:func:`.signal_flow.signal_flow`) as a named python-control system.
 
     Parameters
     ----------
     params : WashoutParameters
     linear : bool
-        Small-angle blocks, no rate limiter (for the analytic frequency response).
+        Small-angle blocks, the rate limiter a pass-through (for the analytic frequency response).
 
     Returns
     -------
@@ -81,78 +115,7 @@ def washout_blocks(params, linear=False):
         ``{block_name: InputOutputSystem}``; replace any entry with a system having
         the same input and output names to swap a channel.
     """
-    g = params.gravity
-    blocks = {}
-    scaled_f = [f"scaled_{name}" for name in SPECIFIC_FORCES]
-    gains = [params.axes[a]["gain"] for a in TRANSLATIONAL_AXES]
-    if linear:
-        blocks["scale_specific_force"] = static_gain(np.diag(gains), SPECIFIC_FORCES, scaled_f, "scale_specific_force")
-    else:
-        # Scaling acts on the deviation from rest: f_s = f_rest + K (f - f_rest), f_rest = (0, 0, -g).
-        rest = np.array([0.0, 0.0, -g])
-        blocks["scale_specific_force"] = ct.nlsys(
-            None, lambda t, x, u, p: rest + np.array(gains) * (u - rest),
-            inputs=list(SPECIFIC_FORCES), outputs=scaled_f, name="scale_specific_force")
-    scaled_alpha = [f"scaled_{name}" for name in ANGULAR_ACCELERATIONS]
-    blocks["scale_angular_acceleration"] = static_gain(
-        np.diag([params.axes[a]["gain"] for a in ROTATIONAL_AXES]), ANGULAR_ACCELERATIONS, scaled_alpha,
-        "scale_angular_acceleration")
-    for axis in ROTATIONAL_AXES:
-        num, den = highpass(params.axes[axis])
-        blocks[f"highpass_{axis}"] = _filter_block(num, den, f"scaled_{axis}_acceleration",
-                                                   f"highpass_{axis}_acceleration", f"highpass_{axis}")
-        blocks[f"integrate_{axis}"] = _filter_block([1.0], [1.0, 0.0, 0.0], f"highpass_{axis}_acceleration",
-                                                    f"highpass_{axis}_angle", f"integrate_{axis}")
-    for axis, c in _TILT_AXIS.items():
-        num, den = lowpass(params.axes[axis])
-        blocks[f"tilt_lowpass_{axis}"] = _filter_block(num, den, f"scaled_specific_force_{c}",
-                                                       f"lowpass_specific_force_{c}", f"tilt_lowpass_{axis}")
-    lp = ["lowpass_specific_force_x", "lowpass_specific_force_y"]
-    # Tilt: pitch nose-up for +f_x (theta = asin(f_x/g)); roll left-wing-down... i.e. phi = -asin(f_y/g)
-    # because a right roll phi turns (0, 0, -g) into body f_y = -g sin(phi) (see rotations.py).
-    if linear:
-        blocks["tilt_angle"] = static_gain([[1 / g, 0.0], [0.0, -1 / g]], lp, ["tilt_pitch", "tilt_roll"], "tilt_angle")
-    else:
-        blocks["tilt_angle"] = ct.nlsys(
-            None, lambda t, x, u, p: np.array([math.asin(u[0] / g), -math.asin(u[1] / g)]),
-            inputs=lp, outputs=["tilt_pitch_command", "tilt_roll_command"], name="tilt_angle")
-        blocks["tilt_rate_limiter"] = ct.nlsys(
-            lambda t, x, u, p: np.clip((u - x) / p["tilt_tracking_time_constant"],
-                                       -p["tilt_rate_limit"], p["tilt_rate_limit"]),
-            lambda t, x, u, p: x,
-            inputs=["tilt_pitch_command", "tilt_roll_command"], outputs=["tilt_pitch", "tilt_roll"],
-            states=["tilt_pitch", "tilt_roll"], name="tilt_rate_limiter",
-            params={"tilt_rate_limit": params.rate_limit, "tilt_tracking_time_constant": TRACKING_TIME_CONSTANT})
-    blocks["attitude"] = static_gain(
-        [[1, 0, 0, 0, 1], [0, 1, 0, 1, 0], [0, 0, 1, 0, 0]],
-        ["highpass_roll_angle", "highpass_pitch_angle", "highpass_yaw_angle", "tilt_pitch", "tilt_roll"],
-        ["simulator_roll", "simulator_pitch", "simulator_yaw"], "attitude")
-    attitude = ["simulator_roll", "simulator_pitch", "simulator_yaw"]
-    rotating = translational_attitude(params.structure)
-    inertial = [f"inertial_acceleration_{c}" for c in _XYZ]
-    sim_acc = [f"simulator_acceleration_{c}" for c in _XYZ]
-    sim_f = [f"simulator_specific_force_{c}" for c in _XYZ]
-    if linear:
-        # a_I = L_IS f_s + g ~ (df_x - g theta, df_y + g phi, df_z); f_sim ~ (a_x + g theta, a_y - g phi, a_z).
-        blocks["to_inertial"] = static_gain([[1, 0, 0, 0, -g, 0], [0, 1, 0, g, 0, 0], [0, 0, 1, 0, 0, 0]],
-                                        scaled_f + rotating, inertial, "to_inertial")
-        blocks["to_simulator"] = static_gain([[1, 0, 0, 0, g, 0], [0, 1, 0, -g, 0, 0], [0, 0, 1, 0, 0, 0]],
-                                         sim_acc + attitude, sim_f, "to_simulator")
-    else:
-        gravity = np.array([0.0, 0.0, g])
-        blocks["to_inertial"] = ct.nlsys(
-            None, lambda t, x, u, p: to_inertial(u[:3], u[3], u[4], u[5]) + gravity,
-            inputs=scaled_f + rotating, outputs=inertial, name="to_inertial")
-        blocks["to_simulator"] = ct.nlsys(
-            None, lambda t, x, u, p: to_body(u[:3] - gravity, u[3], u[4], u[5]),
-            inputs=sim_acc + attitude, outputs=sim_f, name="to_simulator")
-    for axis, c in zip(TRANSLATIONAL_AXES, _XYZ):
-        num, den = highpass(params.axes[axis])
-        blocks[f"highpass_{axis}"] = _filter_block(num, den, f"inertial_acceleration_{c}",
-                                                   f"simulator_acceleration_{c}", f"highpass_{axis}")
-        blocks[f"integrate_{axis}"] = _filter_block([1.0], [1.0, 0.0, 0.0], f"simulator_acceleration_{c}",
-                                                    f"simulator_{c}", f"integrate_{axis}")
-    return blocks
+    return {block.name: _block_system(block, params, linear) for block in signal_flow(params.structure)}
 
 
 def build_washout(params, linear=False, blocks=None):

@@ -9,13 +9,14 @@ reproduces the reading with the default 3 deg/s, the ``reid-nahon`` one cannot r
 """
 import math
 from dataclasses import replace
+from functools import lru_cache
 
 import numpy as np
 from scipy.optimize import minimize_scalar
 
 from ..cueing.parameters import STRUCTURES
 from ..errors import out_of_range
-from .analytic import analytic_point, responses_at
+from .analytic import analytic_curve
 from .definitions import load_signal_table
 from .run import max_amplitude_scale, run_omct
 
@@ -65,12 +66,14 @@ def amplitude_study(washout, amplitudes=(0.1, 0.25, 0.5, 1.0, 1.5, 2.0), structu
     return rows, matches
 
 
-def test6_gain(washout, amplitude, omega=1.0, responses=None):
+def test6_gain(washout, amplitude, omega=1.0):
     """Analytic (describing-function) gain of test 6 at one frequency and amplitude."""
-    responses = responses if responses is not None else responses_at(washout, [omega])
-    drive = {"specific_force_x": amplitude}
-    values, _, _ = analytic_point(responses, washout, 0, omega, drive, ["specific_force_x"])
-    return abs(values["specific_force_x"]) / amplitude
+    return float(abs(analytic_curve(washout, _test6(), [omega], [amplitude])[0]))
+
+
+@lru_cache(maxsize=1)
+def _test6():
+    return load_signal_table().tests[6]
 
 
 def matching_rate_limit(washout, target_gain=REFERENCE_READING["gains"][1],
@@ -86,11 +89,9 @@ def matching_rate_limit(washout, target_gain=REFERENCE_READING["gains"][1],
     dict
         ``rate_limit_deg_s`` (best), ``gain`` (reached there), ``target_gain``, ``reachable``.
     """
-    responses = responses_at(washout, [omega])
-
     def gain(log_limit):
         limited = replace(washout, rate_limit=math.radians(10.0**log_limit))
-        return test6_gain(limited, amplitude, omega, responses)
+        return test6_gain(limited, amplitude, omega)
 
     # The gap is flat (no limiting) above ~a omega and oscillates below: grid, then refine.
     grid = np.linspace(-1.0, 1.5, 251)

@@ -1,5 +1,6 @@
-"""Analytic OMCT: frequency response of the linear washout, with the tilt rate limiter as
-its describing function and the actuator stroke predicted from the linear pose response.
+"""The original OMCT's drives for the measurement core (:mod:`.core`), its analytic curves,
+and the python-control interconnection's responses, the reference the closed form is tested
+against.
 
 The tilt paths enter the outputs linearly, so with the tilt's describing function N
 H = H_full + (N_pitch - 1) (H_full - H_no_pitch_tilt) + (N_roll - 1) (H_full - H_no_roll_tilt),
@@ -8,23 +9,17 @@ where H_no_*_tilt is the same interconnection with that tilt angle set to zero.
 
 import numpy as np
 
-from ..cueing.filters import frequency_response, lowpass
-from ..cueing.hexapod import actuator_lengths
 from ..cueing.linear import linear_responses
 from ..cueing.washout import INPUTS, OUTPUTS, build_washout, static_gain
-from .definitions import linear_input_coefficients, output_signal
-from .describing import rate_limiter_df
-from .outputs import linear_combination
-
-POSE = ("simulator_x", "simulator_y", "simulator_z", "simulator_roll", "simulator_pitch", "simulator_yaw")
-_PHASES = np.linspace(0, 2 * np.pi, 73)[:-1]  # 5 deg steps over a period for the stroke extremes
+from .core import Excitation, Probe, analytic
+from .definitions import linear_input_coefficients, output_signal, time_inputs
 
 
 def _tilt_block(params, pitch=True, roll=True):
     g = params.gravity
     return static_gain([[1 / g if pitch else 0.0, 0.0], [0.0, -1 / g if roll else 0.0]],
-                   ["lowpass_specific_force_x", "lowpass_specific_force_y"], ["tilt_pitch", "tilt_roll"],
-                   "tilt_angle")
+                       ["lowpass_specific_force_x", "lowpass_specific_force_y"],
+                       ["tilt_pitch_command", "tilt_roll_command"], "tilt_angle")
 
 
 def responses_at(params, omega, describing_function=True):
@@ -35,8 +30,16 @@ def responses_at(params, omega, describing_function=True):
 
     Parameters
     ----------
+    params : WashoutParameters
+    omega : array_like
+        Frequencies (rad/s).
     describing_function : bool
         False computes the full washout only (enough for the purely linear response).
+
+    Returns
+    -------
+    dict
+        ``{"full"[, "no_pitch_tilt", "no_roll_tilt"]: ndarray of complex, shape (9, 6, n)}``.
     """
     result = {"full": linear_responses(params, omega)}
     if describing_function:
@@ -46,7 +49,21 @@ def responses_at(params, omega, describing_function=True):
 
 
 def interconnection_responses(params, omega, describing_function=True):
-    """:func:`responses_at` from the python-control interconnection (the reference; ~100x slower)."""
+    """:func:`responses_at` from the python-control interconnection (the reference; ~100x slower).
+
+    Parameters
+    ----------
+    params : WashoutParameters
+    omega : array_like
+        Frequencies (rad/s).
+    describing_function : bool
+        Also the two variants with one tilt angle removed.
+
+    Returns
+    -------
+    dict
+        As :func:`responses_at`.
+    """
     variants = {"full": None}
     if describing_function:
         variants.update(no_pitch_tilt=_tilt_block(params, pitch=False), no_roll_tilt=_tilt_block(params, roll=False))
@@ -57,93 +74,50 @@ def interconnection_responses(params, omega, describing_function=True):
     return result
 
 
-def tilt_amplitudes(params, drive, omega):
-    """Amplitude (rad) of the pitch and roll tilt commands for a drive (small angles).
+def unit_drive(axis, omega, gravity, variant="gravity"):
+    """Washout input amplitudes ``(6, F)`` per unit base signal of an OMCT input axis (small angles)."""
+    omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    drive = np.zeros((len(INPUTS), omega.size), dtype=complex)
+    for name, coefficient in linear_input_coefficients(axis, omega, gravity, variant).items():
+        drive[INPUTS.index(name)] = coefficient
+    return drive
+
+
+def axis_excitation(axis, omega, amplitude, probes, gravity, variant="gravity"):
+    """The original OMCT's drive of one input axis: base A sin(omega t) at each frequency.
 
     Parameters
     ----------
-    drive : dict
-        ``{washout input: complex amplitude (SI)}``.
-    """
-    amplitudes = []
-    for axis, name in (("surge", "specific_force_x"), ("sway", "specific_force_y")):
-        lp = frequency_response(*lowpass(params.axes[axis]), omega)
-        amplitudes.append(float(abs(lp * params.axes[axis]["gain"] * drive.get(name, 0.0) / params.gravity)))
-    return tuple(amplitudes)
-
-
-def drive_for(axis, omega, amplitude, gravity, variant="gravity"):
-    """OMCT drive ``{washout input: complex amplitude}`` of one input axis (small angles)."""
-    return {name: c * amplitude for name, c in linear_input_coefficients(axis, omega, gravity, variant).items()}
-
-
-def analytic_point(responses, params, k, omega, drive, outputs, describing_function=True):
-    """Complex output amplitudes for a (multi-input) sinusoidal drive at frequency index k.
-
-    Parameters
-    ----------
-    responses : dict
-        From :func:`responses_at`.
-    drive : dict
-        ``{washout input: complex amplitude (SI)}``, all inputs at ``omega`` (superposed).
-    outputs : list of str
-        OMCT output signals (:mod:`.outputs`).
-    describing_function : bool
-        Apply the tilt rate limiter's describing function at the drive's tilt amplitude.
+    axis : str
+        Input axis (``pitch``, ``roll``, ``yaw``, ``surge``, ``sway``, ``heave``).
+    omega, amplitude : array_like, shape (F,)
+        Frequencies (rad/s) and base amplitudes (SI).
+    probes : sequence of Probe
+        Referred to ``"base"``.
+    gravity : float
+        m/s^2.
+    variant : {"gravity", "zero", "inverted"}
+        The surge input of a pitch drive (:func:`.definitions.linear_input_coefficients`).
 
     Returns
     -------
-    values : dict
-        ``{output signal: complex amplitude}``.
-    pose : ndarray of complex, shape (6,)
-        Pose amplitudes (m, rad) for the stroke prediction.
-    rate_limited : bool
+    Excitation
     """
-    full = responses["full"][..., k]
-    h = full
-    limited = False
-    if describing_function:
-        pitch_amp, roll_amp = tilt_amplitudes(params, drive, omega)
-        n_pitch = rate_limiter_df(pitch_amp, omega, params.rate_limit)
-        n_roll = rate_limiter_df(roll_amp, omega, params.rate_limit)
-        h = (full + (n_pitch - 1) * (full - responses["no_pitch_tilt"][..., k])
-             + (n_roll - 1) * (full - responses["no_roll_tilt"][..., k]))
-        limited = max(pitch_amp, roll_amp) * omega > params.rate_limit
-    vector = np.zeros(len(INPUTS), dtype=complex)
-    for name, value in drive.items():
-        vector[INPUTS.index(name)] = value
-    per_output = h @ vector
-    values = {}
-    for output in outputs:
-        combo = linear_combination(output, omega, params.gravity)
-        values[output] = sum(coef * per_output[OUTPUTS.index(name)] for name, coef in combo.items())
-    pose = np.array([per_output[OUTPUTS.index(name)] for name in POSE])
-    return values, pose, bool(limited)
+    omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    amplitude = np.broadcast_to(np.asarray(amplitude, dtype=float), omega.shape)
+
+    def time_signals(k, time):
+        inputs, base = time_inputs(axis, amplitude[k], omega[k], time, gravity, variant)
+        return inputs, {"base": base}
+
+    return Excitation(omega, unit_drive(axis, omega, gravity, variant) * amplitude, {"base": amplitude + 0j},
+                      tuple(probes), time_signals, lambda grid: unit_drive(axis, grid, gravity, variant), axis)
 
 
-def linear_test_curve(full, params, axis, output, omega, variant="gravity"):
-    """Linear response of one OMCT output to a unit drive of ``axis`` on a frequency grid,
-    vectorised (no describing function).
-
-    Parameters
-    ----------
-    full : ndarray, shape (9, 6, n)
-        ``responses_at(...)["full"]`` on ``omega``.
-    """
-    omega = np.asarray(omega, dtype=float)
-    drive = np.zeros((len(INPUTS), omega.size), dtype=complex)
-    for name, coefficient in linear_input_coefficients(axis, omega, params.gravity, variant).items():
-        drive[INPUTS.index(name)] = coefficient
-    per_output = np.einsum("oik,ik->ok", full, drive)
-    return sum(np.asarray(coef) * per_output[OUTPUTS.index(name)]
-               for name, coef in linear_combination(output, omega, params.gravity).items())
-
-
-def predicted_lengths(geometry, pose_amplitude):
-    """Actuator length range over one period of the linear pose Im(P exp(j phi))."""
-    poses = np.imag(pose_amplitude[None, :] * np.exp(1j * _PHASES)[:, None])
-    lengths = actuator_lengths(geometry, poses)
-    return float(lengths.min()), float(lengths.max())
+def test_probe(test, cross_output="angle"):
+    """The :class:`Probe` of an OMCT test (its output signal and gain unit)."""
+    output, unit = output_signal(test, cross_output)
+    return Probe(test.number, output, "base", unit)
 
 
 def analytic_curve(params, test, omega, amplitude=None, cross_output="angle", variant="gravity"):
@@ -151,9 +125,15 @@ def analytic_curve(params, test, omega, amplitude=None, cross_output="angle", va
 
     Parameters
     ----------
+    params : WashoutParameters
+    test : OmctTest
+    omega : array_like
+        Frequencies (rad/s).
     amplitude : array_like, optional
         Base input amplitude at each frequency (SI); with it the tilt rate limiter's
         describing function is applied, without it the response is purely linear.
+    cross_output : {"angle", "acceleration"}
+    variant : {"gravity", "zero", "inverted"}
 
     Returns
     -------
@@ -161,11 +141,6 @@ def analytic_curve(params, test, omega, amplitude=None, cross_output="angle", va
     """
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
     amplitudes = np.ones_like(omega) if amplitude is None else np.broadcast_to(amplitude, omega.shape)
-    responses = responses_at(params, omega, describing_function=amplitude is not None)
-    output, _ = output_signal(test, cross_output)
-    result = []
-    for k, (w, a) in enumerate(zip(omega, amplitudes)):
-        drive = drive_for(test.input, w, a, params.gravity, variant)
-        values, _, _ = analytic_point(responses, params, k, w, drive, [output], amplitude is not None)
-        result.append(values[output] / a)
-    return np.array(result)
+    probe = test_probe(test, cross_output)
+    excitation = axis_excitation(test.input, omega, amplitudes, [probe], params.gravity, variant)
+    return analytic([params], excitation, describing_function=amplitude is not None).values[probe.label][0]

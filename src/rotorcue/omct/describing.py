@@ -17,56 +17,74 @@ exactly over the piecewise sine/ramp waveform.
 """
 import math
 
-from scipy.optimize import brentq
+import numpy as np
 
 FULLY_LIMITED_RHO = 2 / math.sqrt(4 + math.pi**2)
+_BISECTIONS = 64  # halves the rejoin bracket (< pi) to below 1e-16 rad
 
 
 def _sine_segment(a, b):
     """(int sin*sin, int sin*cos) of y = sin(phi) over [a, b]."""
-    return ((b - a) / 2 - (math.sin(2 * b) - math.sin(2 * a)) / 4,
-            (math.sin(b) ** 2 - math.sin(a) ** 2) / 2)
+    return ((b - a) / 2 - (np.sin(2 * b) - np.sin(2 * a)) / 4, (np.sin(b) ** 2 - np.sin(a) ** 2) / 2)
 
 
 def _ramp_segment(a, b, value_at_a, slope):
     """(int y sin, int y cos) of y = value_at_a + slope (phi - a) over [a, b]."""
     def primitive(phi):
         y = value_at_a + slope * (phi - a)
-        return -y * math.cos(phi) + slope * math.sin(phi), y * math.sin(phi) + slope * math.cos(phi)
+        return -y * np.cos(phi) + slope * np.sin(phi), y * np.sin(phi) + slope * np.cos(phi)
     (s1, c1), (s0, c0) = primitive(b), primitive(a)
     return s1 - s0, c1 - c0
 
 
+def _rejoin(rho, depart):
+    """phi_m in (0, pi + phi_d) with sin phi_m = sin phi_d + rho (phi_m - phi_d), by bisection
+    (vectorised; the function is positive at 0 and negative at pi + phi_d)."""
+    low, high = np.zeros_like(rho), np.pi + depart
+    for _ in range(_BISECTIONS):
+        middle = 0.5 * (low + high)
+        positive = np.sin(middle) - np.sin(depart) - rho * (middle - depart) > 0
+        low, high = np.where(positive, middle, low), np.where(positive, high, middle)
+    return 0.5 * (low + high)
+
+
+def _partly_limited(rho):
+    depart = -np.arccos(rho)
+    rejoin = _rejoin(rho, depart)
+    parts = [_ramp_segment(depart, rejoin, np.sin(depart), rho),
+             _sine_segment(rejoin, np.pi + depart),
+             _ramp_segment(np.pi + depart, np.pi + rejoin, -np.sin(depart), -rho),
+             _sine_segment(np.pi + rejoin, 2 * np.pi + depart)]
+    return (sum(p[0] for p in parts) + 1j * sum(p[1] for p in parts)) / np.pi
+
+
 def rate_limiter_df(amplitude, omega, rate_limit):
-    """Describing function N of the ideal rate limiter.
+    """Describing function N of the ideal rate limiter, vectorised.
 
     Parameters
     ----------
-    amplitude : float
-        Input sine amplitude a (rad for a tilt angle).
-    omega : float
-        Frequency (rad/s).
-    rate_limit : float
-        R, in amplitude units per second.
+    amplitude : float or array_like
+        Input sine amplitude a (rad for a tilt angle), >= 0.
+    omega : float or array_like
+        Frequency (rad/s), > 0.
+    rate_limit : float or array_like
+        R, in amplitude units per second, > 0.
 
     Returns
     -------
-    complex
-        Output fundamental over input (1 when a omega <= R).
+    complex or ndarray of complex
+        Output fundamental over input (1 where a omega <= R), broadcast over the arguments.
     """
-    if amplitude * omega <= rate_limit:
-        return complex(1.0)
-    rho = rate_limit / (amplitude * omega)
-    if rho <= FULLY_LIMITED_RHO:
-        peak = math.pi - math.asin(rho * math.pi / 2)
-        return 4 * rho / math.pi * complex(math.cos(peak - math.pi / 2), -math.sin(peak - math.pi / 2))
-    depart = -math.acos(rho)
-    rejoin = brentq(lambda p: math.sin(p) - math.sin(depart) - rho * (p - depart), 0.0, math.pi + depart,
-                    xtol=1e-15)
-    parts = [_ramp_segment(depart, rejoin, math.sin(depart), rho),
-             _sine_segment(rejoin, math.pi + depart),
-             _ramp_segment(math.pi + depart, math.pi + rejoin, -math.sin(depart), -rho),
-             _sine_segment(math.pi + rejoin, 2 * math.pi + depart)]
-    b1 = sum(p[0] for p in parts) / math.pi
-    a1 = sum(p[1] for p in parts) / math.pi
-    return complex(b1, a1)
+    a, w, r = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (amplitude, omega, rate_limit)))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rho = np.where(a * w > r, r / (a * w), 1.0)
+    result = np.ones(rho.shape, dtype=complex)
+    full = rho <= FULLY_LIMITED_RHO
+    if np.any(full):
+        # Triangle wave: N = (4 rho / pi) exp(-j (phi_p - pi / 2)), phi_p = pi - asin(rho pi / 2).
+        lag = np.pi / 2 - np.arcsin(rho[full] * np.pi / 2)
+        result[full] = 4 * rho[full] / np.pi * np.exp(-1j * lag)
+    partly = (rho < 1.0) & ~full
+    if np.any(partly):
+        result[partly] = _partly_limited(rho[partly])
+    return complex(result) if result.ndim == 0 else result

@@ -10,34 +10,36 @@ from dataclasses import replace
 import numpy as np
 
 from ..cueing.hexapod import load_geometry
-from ..cueing.motion import simulate_motion
 from ..errors import out_of_range
-from ..phase import nearest_branch, response_phase
-from ..signals import single_bin_dft
-from .analytic import analytic_point, drive_for, linear_test_curve, predicted_lengths, responses_at, tilt_amplitudes
-from .definitions import load_signal_table, output_signal, record, surge_sign, time_inputs
-from .outputs import nonlinear_signal
+from ..cueing.linear import WashoutBatch
+from .analytic import axis_excitation, test_probe
+from .core import (GAIN_TOLERANCE, METHODS, PHASE_TOLERANCE_DEG, analytic, analytic_phases,  # noqa: F401
+                   measure, predicted_stroke, tilt_amplitudes)
+from .definitions import load_signal_table, surge_sign
 
-METHODS = ("analytic", "time", "both")
-GAIN_TOLERANCE, PHASE_TOLERANCE_DEG = 0.01, 1.0
+_METHOD_ORDER = {"analytic": 0, "time": 1}
 
 
-def _phase_guide(washout, test, grid, responses, test1_surge, cross_output):
-    """Linear phase (deg) of a test on a dense grid by the branch rule of :mod:`rotorcue.phase`.
-
-    Twelve points alone cannot tell which way the phase turned through a deep dip (test 6
-    near 1.4 rad/s); the dense curve can.
-    """
-    output, _ = output_signal(test, cross_output)
-    return response_phase(linear_test_curve(responses["full"], washout, test.input, output, grid, test1_surge))
+def omct_excitations(washout, table, tests, amplitude_scale=1.0, test1_surge="gravity", cross_output="angle"):
+    """One :class:`~.core.Excitation` per driven input axis, its tests as probes, at the table's
+    frequencies and amplitudes (times ``amplitude_scale``)."""
+    by_axis = {}
+    for number in tests:
+        by_axis.setdefault(table.tests[number].input, []).append(test_probe(table.tests[number], cross_output))
+    omega = table.frequencies
+    return [axis_excitation(axis, omega, [table.amplitude(axis, k, amplitude_scale) for k in range(omega.size)],
+                            probes, washout.gravity, test1_surge) for axis, probes in by_axis.items()]
 
 
 def max_amplitude_scale(washout, table, axes, test1_surge="gravity"):
     """The largest amplitude scale whose tilt commands (small-angle: K LP f / g) stay within 1 g
     at every frequency of the table, for drives on ``axes`` (inf when no axis tilts)."""
-    worst = max((max(tilt_amplitudes(washout, drive_for(axis, w, table.amplitude(axis, k), washout.gravity,
-                                                        test1_surge), w))
-                 for axis in axes for k, w in enumerate(table.frequencies)), default=0.0)
+    omega = table.frequencies
+    worst = 0.0
+    for axis in axes:
+        excitation = axis_excitation(axis, omega, [table.amplitude(axis, k) for k in range(omega.size)], [],
+                                     washout.gravity, test1_surge)
+        worst = max(worst, *(float(np.max(a)) for a in tilt_amplitudes([washout], excitation)))
     return math.inf if worst == 0 else 1.0 / worst
 
 
@@ -50,12 +52,13 @@ def _check_tilt(washout, table, axes, amplitude_scale, test1_surge):
                            "force exceeds 1 g, where asin is undefined)")
 
 
-def _row(test, unit, method, omega, value, limited, lengths, geometry):
-    low, high = lengths
-    return {"test": test, "method": method, "omega_rad_s": float(omega), "gain": float(abs(value)),
-            "phase_deg": float(np.degrees(np.angle(value))), "gain_unit": unit, "rate_limited": bool(limited),
-            "actuator_min_m": low, "actuator_max_m": high,
-            "in_stroke": bool(geometry.min_operational_length <= low and high <= geometry.max_operational_length)}
+def _check_batch_tilt(settings, excitation, offset):
+    """:func:`_check_tilt` for a batch: the first setting whose tilt needs asin beyond 1 g is named."""
+    worst = np.maximum(*tilt_amplitudes(settings, excitation)).max(axis=-1)
+    if np.any(worst > 1):
+        k = int(np.argmax(worst > 1))
+        raise out_of_range(f"settings[{offset + k}]", f"tilt of {worst[k]:.3g} g on the {excitation.name} drive",
+                           "<= 1 g (asin undefined above it; lower amplitude_scale)")
 
 
 def _check_tests(table, tests):
@@ -110,62 +113,81 @@ def run_omct(washout, tests=None, method="both", amplitude_scale=1.0, test1_surg
         table = replace(table, settle_time=float(settle_time))
     geometry = geometry or load_geometry()
     tests = _check_tests(table, tests)
-    g = washout.gravity
-    omegas = table.frequencies
-    # One linear evaluation serves the 12 points and the dense phase guide; the time method
-    # alone needs only the linear response (for phase branches), not the describing function.
-    analytic_rows = method != "time"
-    grid = np.union1d(np.logspace(np.log10(omegas[0]), np.log10(omegas[-1]), 241), omegas)
-    dense = responses_at(washout, grid, describing_function=analytic_rows)
-    at_table = np.searchsorted(grid, omegas)
-    responses = {name: value[..., at_table] for name, value in dense.items()}
-    by_axis = {}
-    for number in tests:
-        by_axis.setdefault(table.tests[number].input, []).append(number)
-    _check_tilt(washout, table, by_axis, amplitude_scale, test1_surge)
-    rows = {("analytic", n): [] for n in tests}
-    rows.update({("time", n): [] for n in tests})
-    for k, omega in enumerate(omegas):
-        for axis, numbers in by_axis.items():
-            amplitude = table.amplitude(axis, k, amplitude_scale)
-            signals = {n: output_signal(table.tests[n], cross_output) for n in numbers}
-            values, pose, limited = analytic_point(responses, washout, k, omega,
-                                                   drive_for(axis, omega, amplitude, g, test1_surge),
-                                                   [s for s, _ in signals.values()], analytic_rows)
-            predicted = predicted_lengths(geometry, pose) if analytic_rows else (math.nan, math.nan)
-            for n in numbers:
-                rows[("analytic", n)].append(_row(n, signals[n][1], "analytic", omega,
-                                                  values[signals[n][0]] / amplitude, limited, predicted, geometry))
-            if method == "analytic":
-                continue
-            time, discard = record(omega, table)
-            inputs, base = time_inputs(axis, amplitude, omega, time, g, test1_surge)
-            # Stroke extremes of a smooth pose: >= 64 samples per period and >= 20 Hz suffice.
-            outputs, stroke = simulate_motion(washout, geometry, time, inputs, stroke_limit=stroke_limit,
-                                              stroke_check_interval=min(2 * math.pi / omega / 64, 0.05))
-            reached = (stroke["actuator_min_m"], stroke["actuator_max_m"])
-            measured = [nonlinear_signal(signals[n][0], outputs, omega, g) for n in numbers]
-            bins = single_bin_dft(time, np.stack([base] + [signal for signal, _ in measured]), omega, discard)
-            for n, (_, factor), value in zip(numbers, measured, bins[1:]):
-                rows[("time", n)].append(_row(n, signals[n][1], "time", omega, factor * value / bins[0],
-                                              outputs["rate_limited"], reached, geometry))
-        if progress:
-            progress(k + 1, len(omegas))
-    result = []
-    for n in tests:
-        guide = np.interp(np.log(omegas), np.log(grid),
-                          _phase_guide(washout, table.tests[n], grid, dense, test1_surge, cross_output))
-        analytic = rows[("analytic", n)]
-        for a, reference in zip(analytic, guide):
-            a["phase_deg"] = float(nearest_branch(a["phase_deg"], reference))
-        for a, t in zip(analytic, rows[("time", n)]):
-            t["phase_deg"] = float(nearest_branch(t["phase_deg"], a["phase_deg"]))
-            if method == "both":
-                disagree = (abs(t["gain"] - a["gain"]) > GAIN_TOLERANCE * max(a["gain"], 1e-12)
-                            or abs(t["phase_deg"] - a["phase_deg"]) > PHASE_TOLERANCE_DEG)
-                a["methods_disagree"] = t["methods_disagree"] = bool(disagree)
-        if method in ("analytic", "both"):
-            result += analytic
-        if method in ("time", "both"):
-            result += rows[("time", n)]
+    _check_tilt(washout, table, {table.tests[n].input for n in tests}, amplitude_scale, test1_surge)
+    excitations = omct_excitations(washout, table, tests, amplitude_scale, test1_surge, cross_output)
+    rows = measure(washout, excitations, method, table, geometry, stroke_limit,
+                   _per_frequency(progress, len(table.frequencies), len(excitations), method))
+    result = [{"test": row.pop("label"), **row} for row in rows]
+    result.sort(key=lambda r: (r["test"], _METHOD_ORDER[r["method"]], r["omega_rad_s"]))
+    return result
+
+
+def _per_frequency(progress, frequencies, excitations, method):
+    """Report the core's (done, total) runs as (frequencies done, frequencies) to ``progress``."""
+    if progress is None:
+        return None
+    runs = frequencies * excitations if method != "analytic" else excitations
+
+    def report(done, total):
+        progress(math.floor(done * frequencies / runs), frequencies)
+    return report
+
+
+def analytic_batch(settings, tests=None, table=None, amplitude_scale=1.0, test1_surge="gravity",
+                   cross_output="angle", geometry=None, chunk=256):
+    """The analytic OMCT of many washout settings at once (vectorised over settings).
+
+    The same core and branch rule as :func:`run_omct` with ``method="analytic"``, without
+    building a row per point: what a sweep or an optimiser needs.
+
+    Parameters
+    ----------
+    settings : sequence of WashoutParameters
+    tests : list of int, optional
+        Test numbers (default all ten).
+    table : SignalTable, optional
+    amplitude_scale : float
+        Multiplies every input amplitude (> 0).
+    test1_surge : {"gravity", "zero", "inverted"}
+    cross_output : {"angle", "acceleration"}
+    geometry : HexapodGeometry, optional
+        With it, the predicted actuator length range of every point (about 60 % of the cost).
+    chunk : int
+        Settings evaluated together (bounds the memory: ~50 kB per setting).
+
+    Returns
+    -------
+    dict
+        ``tests`` (list, T), ``omega_rad_s`` (F,), ``gain``, ``phase_deg`` (S, T, F) and
+        ``rate_limited`` (S, T, F) and, with a geometry, ``actuator_min_m``,
+        ``actuator_max_m`` (S, T, F).
+    """
+    settings = list(settings)
+    if not settings:
+        raise out_of_range("settings", settings, "at least one washout setting")
+    surge_sign(test1_surge)
+    table = table or load_signal_table()
+    tests = _check_tests(table, tests)
+    shape = (len(settings), len(tests), table.frequencies.size)
+    result = {"tests": tests, "omega_rad_s": table.frequencies, "gain": np.empty(shape),
+              "phase_deg": np.empty(shape), "rate_limited": np.empty(shape, dtype=bool)}
+    if geometry is not None:
+        result.update(actuator_min_m=np.empty(shape), actuator_max_m=np.empty(shape))
+    column = {n: j for j, n in enumerate(tests)}
+    for start in range(0, len(settings), chunk):
+        part = WashoutBatch(settings[start:start + chunk])
+        rows = slice(start, start + len(part))
+        for excitation in omct_excitations(part.settings[0], table, tests, amplitude_scale, test1_surge, cross_output):
+            _check_batch_tilt(part, excitation, start)
+            values = analytic(part, excitation)
+            phases = analytic_phases(part, excitation, values.values)
+            if geometry is not None:
+                low, high = predicted_stroke(geometry, np.moveaxis(values.pose, 1, -1))
+            for probe in excitation.probes:
+                j = column[probe.label]
+                result["gain"][rows, j] = np.abs(values.values[probe.label])
+                result["phase_deg"][rows, j] = phases[probe.label]
+                result["rate_limited"][rows, j] = values.rate_limited
+                if geometry is not None:
+                    result["actuator_min_m"][rows, j], result["actuator_max_m"][rows, j] = low, high
     return result

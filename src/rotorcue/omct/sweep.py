@@ -10,7 +10,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from ..cueing.parameters import from_table, valid_keys
 from ..errors import RotorcueError, out_of_range
 from ..progress import ProgressBar
-from .run import run_omct
+from .run import analytic_batch, run_omct
 from .tailored import run_tailored
 
 AMPLITUDE = "amplitude"  # sweeps the input amplitude scale instead of an MCA setting
@@ -119,3 +119,52 @@ def run_sweep(washout, param, values, dask=None, workers=None, progress=None, **
                     results[index] = rows
                     bar.update()
     return [row for index in sorted(results) for row in results[index]]
+
+
+def _batch_job(payload):
+    """Worker: the analytic OMCT of a chunk of settings (top-level so it pickles)."""
+    return payload["start"], analytic_batch([from_table(t) for t in payload["tables"]], **payload["options"])
+
+
+def analytic_sweep(settings, workers=None, chunk=512, progress=None, **options):
+    """The analytic OMCT of many settings, vectorised in chunks and spread over local processes.
+
+    Parameters
+    ----------
+    settings : sequence of WashoutParameters
+    workers : int, optional
+        Local processes (default: CPU count; 1 runs in this process).
+    chunk : int
+        Settings per job (each job is vectorised over its settings).
+    progress : bool or None
+        Progress bar on stderr (None: only on a terminal).
+    **options
+        Passed to :func:`rotorcue.omct.run.analytic_batch` (tests, amplitude_scale, geometry, ...).
+
+    Returns
+    -------
+    dict
+        As :func:`rotorcue.omct.run.analytic_batch`, all settings in order.
+    """
+    import numpy as np
+    settings = list(settings)
+    if not (isinstance(chunk, int) and chunk >= 1):
+        raise out_of_range("chunk", chunk, "an integer >= 1")
+    workers = workers or os.cpu_count() or 1
+    if workers <= 1 or len(settings) <= chunk:
+        return analytic_batch(settings, chunk=chunk, **options)
+    payloads = [{"start": k, "tables": [p.as_table() for p in settings[k:k + chunk]], "options": options}
+                for k in range(0, len(settings), chunk)]
+    parts = {}
+    with ProgressBar(len(payloads), "analytic sweep", show=progress) as bar, \
+            ProcessPoolExecutor(max_workers=min(workers, len(payloads))) as pool:
+        for future in as_completed([pool.submit(_batch_job, p) for p in payloads]):
+            start, part = future.result()
+            parts[start] = part
+            bar.update()
+    ordered = [parts[k] for k in sorted(parts)]
+    result = dict(ordered[0])
+    for key, value in ordered[0].items():
+        if isinstance(value, np.ndarray) and value.ndim == 3:
+            result[key] = np.concatenate([part[key] for part in ordered])
+    return result

@@ -3,8 +3,9 @@ relative phases, one run per frequency; each axis' FRF is simulator output over 
 on that axis (reference ch. 5, Part I Fig. 12).
 
 Drive at frequency omega: q_dot = A_q sin(omega t), f_x = A_x sin(omega t + phi_x),
-f_z = -g + A_z sin(omega t + phi_z). Analytic: the linear washout's MIMO response to the
-superposed inputs (tilt describing function at the drive's tilt amplitude). Direct: the
+f_z = -g + A_z sin(omega t + phi_z), measured by the one OMCT core (:mod:`.core`) as the
+original OMCT is. Analytic: the linear washout's MIMO response to the superposed inputs
+(tilt describing function at the drive's tilt amplitude). Direct: the
 trace's own simulator FFT over its aircraft FFT at the nearest bins (reference §5-1).
 """
 import math
@@ -13,14 +14,11 @@ import numpy as np
 
 from ..config import load_values
 from ..cueing.hexapod import load_geometry
-from ..cueing.motion import simulate_motion
-from ..phase import branch_curve, circular_mean, circular_std, nearest_branch
+from ..cueing.signal_flow import INPUTS
 from ..errors import out_of_range
-from ..signals import single_bin_dft
-from .analytic import analytic_point, predicted_lengths, responses_at
-from .definitions import load_signal_table, record
-from .outputs import nonlinear_signal
-from .run import GAIN_TOLERANCE, PHASE_TOLERANCE_DEG
+from ..phase import branch_curve, circular_mean, circular_std
+from .core import METHODS, Excitation, Probe, measure
+from .definitions import load_signal_table
 from .tailored_inputs import trace_fft
 
 AXES = {"pitch": ("pitch_acceleration", "pitch_acceleration"),
@@ -36,12 +34,25 @@ def drive_of(row):
             "specific_force_z": row["heave_amp"] * np.exp(1j * math.radians(row["heave_phase_deg"]))}
 
 
-def _frf_row(axis, method, omega, value, limited, lengths, geometry):
-    low, high = lengths
-    return {"axis": axis, "method": method, "omega_rad_s": float(omega), "gain": float(abs(value)),
-            "phase_deg": float(np.degrees(np.angle(value))), "rate_limited": bool(limited),
-            "actuator_min_m": low, "actuator_max_m": high,
-            "in_stroke": bool(geometry.min_operational_length <= low and high <= geometry.max_operational_length)}
+def tailored_excitation(rows, gravity):
+    """The tailored drive (all axes together, one run per frequency) as a core
+    :class:`~.core.Excitation`, one probe per axis referred to that axis' own input."""
+    omega = np.array([r["omega_rad_s"] for r in rows], dtype=float)
+    drives = [drive_of(r) for r in rows]
+    drive = np.zeros((len(INPUTS), omega.size), dtype=complex)
+    for k, d in enumerate(drives):
+        for name, value in d.items():
+            drive[INPUTS.index(name), k] = value
+    references = {name: drive[INPUTS.index(name)] for name, _ in AXES.values()}
+
+    def time_signals(k, time):
+        signals = {name: np.imag(value * np.exp(1j * omega[k] * time)) for name, value in drives[k].items()}
+        references_k = dict(signals)
+        signals["specific_force_z"] = signals["specific_force_z"] - gravity  # at rest f_z = -g
+        return signals, references_k
+
+    probes = tuple(Probe(axis, output, name) for axis, (name, output) in AXES.items())
+    return Excitation(omega, drive, references, probes, time_signals, None, "tailored")
 
 
 def run_tailored(washout, inputs, method="both", table=None, geometry=None, stroke_limit=False):
@@ -53,6 +64,9 @@ def run_tailored(washout, inputs, method="both", table=None, geometry=None, stro
     inputs : list of dict
         From :func:`rotorcue.omct.tailored_inputs.estimate_inputs`; missing rows are skipped.
     method : {"analytic", "time", "both"}
+    table : SignalTable, optional
+        Record lengths and sample rate of the time domain.
+    geometry : HexapodGeometry, optional
     stroke_limit : bool
         Time domain through the stroke-limited hexapod (the "cliff" of reference Fig. 5-11a).
 
@@ -60,62 +74,22 @@ def run_tailored(washout, inputs, method="both", table=None, geometry=None, stro
     -------
     list of dict
         ``axis, method, omega_rad_s, gain, phase_deg, rate_limited, actuator_min_m,
-        actuator_max_m, in_stroke`` (and ``methods_disagree`` with both methods).
+        actuator_max_m, in_stroke`` (and ``methods_disagree`` with both methods), by axis,
+        method, frequency.
     """
+    if method not in METHODS:
+        raise out_of_range("method", method, " | ".join(METHODS))
     table = table or load_signal_table()
     geometry = geometry or load_geometry()
     rows = [r for r in inputs if r["missing_reason"] is None]
     if not rows:
         return []
-    omegas = np.array([r["omega_rad_s"] for r in rows])
-    responses = responses_at(washout, omegas)
-    g = washout.gravity
-    result = []
-    for k, (row, omega) in enumerate(zip(rows, omegas)):
-        drive = drive_of(row)
-        values, pose, limited = analytic_point(responses, washout, k, omega, drive,
-                                               [out for _, out in AXES.values()])
-        analytic = {axis: _frf_row(axis, "analytic", omega, values[out] / drive[inp], limited,
-                                   predicted_lengths(geometry, pose), geometry)
-                    for axis, (inp, out) in AXES.items()}
-        if method in ("analytic", "both"):
-            result += analytic.values()
-        if method == "analytic":
-            continue
-        time, discard = record(omega, table)
-        signals = {name: np.imag(value * np.exp(1j * omega * time)) for name, value in drive.items()}
-        signals["specific_force_z"] = signals["specific_force_z"] - g
-        outputs, stroke = simulate_motion(washout, geometry, time, signals, stroke_limit=stroke_limit,
-                                          stroke_check_interval=min(2 * math.pi / omega / 64, 0.05))
-        for axis, (inp, out) in AXES.items():
-            signal, factor = nonlinear_signal(out, outputs, omega, g)
-            bins = single_bin_dft(time, np.stack([signals[inp], signal]), omega, discard)
-            t_row = _frf_row(axis, "time", omega, factor * bins[1] / bins[0], outputs["rate_limited"],
-                             (stroke["actuator_min_m"], stroke["actuator_max_m"]), geometry)
-            t_row["phase_deg"] = float(nearest_branch(t_row["phase_deg"], analytic[axis]["phase_deg"]))
-            if method == "both":
-                a_row = analytic[axis]
-                disagree = (abs(t_row["gain"] - a_row["gain"]) > GAIN_TOLERANCE * a_row["gain"]
-                            or abs(t_row["phase_deg"] - a_row["phase_deg"]) > PHASE_TOLERANCE_DEG)
-                a_row["methods_disagree"] = t_row["methods_disagree"] = bool(disagree)
-            result.append(t_row)
+    result = [{"axis": row.pop("label"), **row}
+              for row in measure(washout, [tailored_excitation(rows, washout.gravity)], method, table, geometry,
+                                 stroke_limit)]
     order = {"analytic": 0, "time": 1}
     result.sort(key=lambda r: (list(AXES).index(r["axis"]), order[r["method"]], r["omega_rad_s"]))
-    _unwrap_per_axis(result)
     return result
-
-
-def _unwrap_per_axis(rows):
-    """The branch rule (:mod:`rotorcue.phase`) per axis: analytic phases continuous over
-    frequency, anchored at the largest gain; time-domain phases on their analytic partner's."""
-    for axis in AXES:
-        analytic = [r for r in rows if r["axis"] == axis and r["method"] == "analytic"]
-        for r, p in zip(analytic, branch_curve([r["phase_deg"] for r in analytic], [r["gain"] for r in analytic])):
-            r["phase_deg"] = float(p)
-        partner = {r["omega_rad_s"]: r["phase_deg"] for r in analytic}
-        for r in rows:
-            if r["axis"] == axis and r["method"] == "time" and r["omega_rad_s"] in partner:
-                r["phase_deg"] = float(nearest_branch(r["phase_deg"], partner[r["omega_rad_s"]]))
 
 
 def direct_frf(trace, simulator, table=None, window=None):

@@ -1,0 +1,314 @@
+"""The one OMCT measurement core behind the original and the tailored OMCT.
+
+A measurement drives the washout with an :class:`Excitation`: complex amplitudes of the six
+washout inputs at each of its frequencies (small-angle, for the analytic method) and the
+time-domain signals that realise them. Each :class:`Probe` reads one OMCT output signal over
+one reference amplitude. The original OMCT is one excitation per input axis (the signal
+table's amplitudes, one test per probe); the tailored OMCT one multi-axis excitation from a
+task's spectra (one axis per probe).
+
+Analytic (vectorised over frequencies and washout settings): the linear washout response
+(:func:`rotorcue.cueing.linear.linear_responses`) with each tilt path scaled by the rate
+limiter's describing function at that path's tilt amplitude,
+
+    H = H_full + (N_pitch - 1) (H_full - H_no_pitch_tilt) + (N_roll - 1) (H_full - H_no_roll_tilt),
+
+applied to the drive; the stroke predicted by inverse kinematics of the linear pose over a
+period. Time domain: the nonlinear engine on the excitation's signals, single-bin DFTs over
+the analysed periods, the stroke reached.
+
+Phases follow :mod:`rotorcue.phase`: the analytic curve is continuous over frequency (on the
+dense linear curve where the excitation offers one, else over its own points) and anchored
+at its largest gain; time-domain phases take their analytic partner's branch. With both
+methods each pair is flagged ``methods_disagree`` beyond 1 % in gain or 1 deg in phase.
+"""
+import math
+from dataclasses import dataclass, field
+from typing import Callable, Optional
+
+import numpy as np
+
+from ..cueing.hexapod import actuator_lengths
+from ..cueing.linear import as_batch, linear_responses, lowpass_response, tilt_variants
+from ..cueing.motion import simulate_motion
+from ..cueing.signal_flow import INPUTS, OUTPUTS
+from ..phase import branch_curve, nearest_branch, response_phase
+from ..signals import single_bin_dft
+from .definitions import record
+from .describing import rate_limiter_df
+from .outputs import linear_combination, nonlinear_signal
+
+METHODS = ("analytic", "time", "both")
+GAIN_TOLERANCE, PHASE_TOLERANCE_DEG = 0.01, 1.0
+POSE = ("simulator_x", "simulator_y", "simulator_z", "simulator_roll", "simulator_pitch", "simulator_yaw")
+STROKE_PHASES = 72  # 5 deg steps over a period for the predicted stroke extremes
+GUIDE_POINTS = 241  # the dense linear curve the phase branches are read on
+_PHASES = np.linspace(0, 2 * np.pi, STROKE_PHASES + 1)[:-1]
+
+
+@dataclass(frozen=True)
+class Probe:
+    """One measured ratio: an OMCT output signal (:mod:`.outputs`) over a reference amplitude.
+
+    Attributes
+    ----------
+    label : int or str
+        What the row is: a test number (original OMCT) or an axis (tailored).
+    output : str
+        OMCT output signal, e.g. ``"specific_force_x"``, ``"pitch_angle"``.
+    reference : str
+        Key of :attr:`Excitation.references` the gain is referred to.
+    unit : str, optional
+        Gain unit for the rows (None: not reported).
+    """
+
+    label: object
+    output: str
+    reference: str
+    unit: Optional[str] = None
+
+
+@dataclass
+class Excitation:
+    """One drive of the washout at a set of frequencies.
+
+    Attributes
+    ----------
+    omega : ndarray, shape (F,)
+        Frequencies (rad/s).
+    drive : ndarray of complex, shape (6, F)
+        Small-angle washout input amplitudes (:data:`INPUTS` order; specific forces as
+        deviations from rest), output phase referred to sin(omega t).
+    references : dict
+        ``{name: ndarray of complex, shape (F,)}``: the amplitudes the probes' gains refer to.
+    probes : tuple of Probe
+    time_signals : callable
+        ``time_signals(k, time) -> (inputs, references)``: the nonlinear washout input records
+        at frequency index k and the reference records (same keys as :attr:`references`).
+    unit_drive : callable, optional
+        ``unit_drive(grid) -> ndarray (6, G)``: the drive per unit reference on a dense grid,
+        for the phase guide (linear); None reads the branches on the points themselves.
+    """
+
+    omega: np.ndarray
+    drive: np.ndarray
+    references: dict
+    probes: tuple
+    time_signals: Callable
+    unit_drive: Optional[Callable] = None
+    name: str = field(default="")
+
+
+def tilt_amplitudes(settings, excitation):
+    """Pitch and roll tilt-command amplitudes (rad) of an excitation, each shape (S, F):
+    |K LP f / g| for f_x and f_y (small angles)."""
+    batch = as_batch(settings)
+    axes, g = batch.axes, batch.gravity
+    s = 1j * np.asarray(excitation.omega, dtype=float)[None, :]
+    drive = excitation.drive
+    pitch = np.abs(axes["surge"]["gain"] * lowpass_response(axes["surge"], s) * drive[INPUTS.index("specific_force_x")] / g)
+    roll = np.abs(axes["sway"]["gain"] * lowpass_response(axes["sway"], s) * drive[INPUTS.index("specific_force_y")] / g)
+    return pitch, roll
+
+
+def _combine(per_output, output, omega, gravity):
+    """An OMCT output signal from the linear washout outputs (``[output, ..., F]``)."""
+    return sum(np.asarray(c) * per_output[OUTPUTS.index(name)]
+               for name, c in linear_combination(output, omega, gravity).items())
+
+
+@dataclass
+class AnalyticResult:
+    """Analytic values of one excitation for S settings.
+
+    Attributes
+    ----------
+    values : dict
+        ``{probe label: ndarray of complex, shape (S, F)}``, output over reference.
+    rate_limited : ndarray of bool, shape (S, F)
+    pose : ndarray of complex, shape (S, 6, F)
+        Pose amplitudes (m, rad), :data:`POSE` order.
+    """
+
+    values: dict
+    rate_limited: np.ndarray
+    pose: np.ndarray
+
+
+def analytic(settings, excitation, describing_function=True):
+    """Analytic responses of an excitation, vectorised over settings and frequencies.
+
+    Parameters
+    ----------
+    settings : sequence of WashoutParameters
+        S settings (all with the same gravity as their outputs' combination assumes).
+    excitation : Excitation
+    describing_function : bool
+        Scale the tilt paths by the rate limiter's describing function.
+
+    Returns
+    -------
+    AnalyticResult
+    """
+    settings = as_batch(settings)
+    omega = np.asarray(excitation.omega, dtype=float)
+    drive = excitation.drive
+    limited = np.zeros((len(settings), omega.size), dtype=bool)
+    n_pitch = n_roll = None
+    if describing_function:
+        pitch_amp, roll_amp = tilt_amplitudes(settings, excitation)
+        rate = settings.rate_limit
+        n_pitch = rate_limiter_df(pitch_amp, omega[None, :], rate)
+        n_roll = rate_limiter_df(roll_amp, omega[None, :], rate)
+        limited = np.maximum(pitch_amp, roll_amp) * omega[None, :] > rate
+    if n_pitch is None or (np.all(n_pitch == 1) and np.all(n_roll == 1)):
+        per_output = linear_responses(settings, omega, drive=drive)          # (9, S, F)
+    else:
+        full, no_pitch, no_roll = tilt_variants(settings, omega, drive)
+        per_output = full + (n_pitch - 1) * (full - no_pitch) + (n_roll - 1) * (full - no_roll)
+    gravity = settings.settings[0].gravity
+    values = {p.label: _combine(per_output, p.output, omega, gravity) / excitation.references[p.reference]
+              for p in excitation.probes}
+    pose = np.stack([per_output[OUTPUTS.index(name)] for name in POSE], axis=1)
+    return AnalyticResult(values, limited, pose)
+
+
+def predicted_stroke(geometry, pose):
+    """Actuator length range over one period of the linear pose Im(P exp(j phi)).
+
+    Parameters
+    ----------
+    pose : ndarray of complex, shape (..., 6)
+
+    Returns
+    -------
+    low, high : ndarray, shape (...)
+    """
+    pose = np.asarray(pose)
+    poses = np.imag(pose[..., None, :] * np.exp(1j * _PHASES)[:, None])  # (..., phases, 6)
+    lengths = actuator_lengths(geometry, poses)
+    return lengths.min(axis=(-2, -1)), lengths.max(axis=(-2, -1))
+
+
+def analytic_phases(settings, excitation, values):
+    """Phases (deg, shape (S, F)) of each probe's analytic values by the branch rule: on the
+    dense linear curve (:data:`GUIDE_POINTS` points) where the excitation has a unit drive,
+    else along its own points."""
+    settings = as_batch(settings)
+    omega = np.asarray(excitation.omega, dtype=float)
+    raw = {p.label: np.degrees(np.angle(values[p.label])) for p in excitation.probes}
+    if excitation.unit_drive is None or omega.size < 2:
+        return {p.label: branch_curve(raw[p.label], np.abs(values[p.label])) for p in excitation.probes}
+    grid = np.union1d(np.logspace(np.log10(omega[0]), np.log10(omega[-1]), GUIDE_POINTS), omega)
+    at = np.searchsorted(grid, omega)
+    per_output = linear_responses(settings, grid, drive=excitation.unit_drive(grid))
+    phases = {}
+    for p in excitation.probes:
+        guide = response_phase(_combine(per_output, p.output, grid, settings.settings[0].gravity))
+        phases[p.label] = nearest_branch(raw[p.label], guide[..., at])
+    return phases
+
+
+def _row(probe, method, omega, gain, phase, limited, low, high, geometry):
+    row = {"label": probe.label, "method": method, "omega_rad_s": float(omega), "gain": float(gain),
+           "phase_deg": float(phase)}
+    if probe.unit is not None:
+        row["gain_unit"] = probe.unit
+    row.update(rate_limited=bool(limited), actuator_min_m=float(low), actuator_max_m=float(high),
+               in_stroke=bool(geometry.min_operational_length <= low and high <= geometry.max_operational_length))
+    return row
+
+
+def time_domain(washout, excitation, k, table, geometry, stroke_limit=False):
+    """One time-domain run of an excitation at frequency index k.
+
+    Returns
+    -------
+    values : dict
+        ``{probe label: complex}`` output over reference fundamentals.
+    rate_limited : bool
+    stroke : (float, float)
+        Actuator length range reached (m).
+    """
+    omega = float(excitation.omega[k])
+    time, discard = record(omega, table)
+    inputs, references = excitation.time_signals(k, time)
+    # Stroke extremes of a smooth pose: >= 64 samples per period and >= 20 Hz suffice.
+    outputs, stroke = simulate_motion(washout, geometry, time, inputs, stroke_limit=stroke_limit,
+                                      stroke_check_interval=min(2 * math.pi / omega / 64, 0.05))
+    names = sorted({p.reference for p in excitation.probes})
+    measured = [nonlinear_signal(p.output, outputs, omega, washout.gravity) for p in excitation.probes]
+    bins = single_bin_dft(time, np.stack([references[n] for n in names] + [m[0] for m in measured]), omega,
+                          discard)
+    reference = dict(zip(names, bins[:len(names)]))
+    values = {p.label: factor * value / reference[p.reference]
+              for p, (_, factor), value in zip(excitation.probes, measured, bins[len(names):])}
+    return values, bool(outputs["rate_limited"]), (stroke["actuator_min_m"], stroke["actuator_max_m"])
+
+
+def measure(washout, excitations, method, table, geometry, stroke_limit=False, progress=None):
+    """Measure excitations with one washout setting: analytic, time domain or both.
+
+    Parameters
+    ----------
+    washout : WashoutParameters
+    excitations : list of Excitation
+    method : {"analytic", "time", "both"}
+    table : SignalTable
+        Record lengths and sample rate of the time domain.
+    geometry : HexapodGeometry
+    stroke_limit : bool
+        Time domain through the stroke-limited hexapod.
+    progress : callable, optional
+        Called with (done, total) after each time-domain run (or each excitation).
+
+    Returns
+    -------
+    list of dict
+        ``label, method, omega_rad_s, gain, phase_deg[, gain_unit], rate_limited,
+        actuator_min_m, actuator_max_m, in_stroke`` and, with both methods,
+        ``methods_disagree``; per probe: analytic rows then time rows, by frequency.
+    """
+    settings = [washout]
+    total = sum(len(e.omega) for e in excitations) if method != "analytic" else len(excitations)
+    done, rows = 0, []
+    for excitation in excitations:
+        result = analytic(settings, excitation, describing_function=method != "time")
+        phases = analytic_phases(settings, excitation, result.values)
+        analytic_rows = {p.label: [] for p in excitation.probes}
+        time_rows = {p.label: [] for p in excitation.probes}
+        if method != "time":
+            low, high = predicted_stroke(geometry, np.moveaxis(result.pose[0], 0, -1))
+        for k, omega in enumerate(excitation.omega):
+            for p in excitation.probes:
+                a = result.values[p.label][0, k]
+                analytic_rows[p.label].append(
+                    _row(p, "analytic", omega, abs(a), phases[p.label][0, k], result.rate_limited[0, k],
+                         *((low[k], high[k]) if method != "time" else (math.nan, math.nan)), geometry))
+            if method == "analytic":
+                continue
+            values, limited, (reached_low, reached_high) = time_domain(washout, excitation, k, table, geometry,
+                                                                       stroke_limit)
+            for p in excitation.probes:
+                v = values[p.label]
+                phase = nearest_branch(np.degrees(np.angle(v)), phases[p.label][0, k])
+                time_rows[p.label].append(_row(p, "time", omega, abs(v), phase, limited, reached_low, reached_high,
+                                               geometry))
+            done += 1
+            if progress:
+                progress(done, total)
+        if method == "analytic":
+            done += 1
+            if progress:
+                progress(done, total)
+        for p in excitation.probes:
+            if method == "both":
+                for a, t in zip(analytic_rows[p.label], time_rows[p.label]):
+                    disagree = (abs(t["gain"] - a["gain"]) > GAIN_TOLERANCE * max(a["gain"], 1e-12)
+                                or abs(t["phase_deg"] - a["phase_deg"]) > PHASE_TOLERANCE_DEG)
+                    a["methods_disagree"] = t["methods_disagree"] = bool(disagree)
+            if method != "time":
+                rows += analytic_rows[p.label]
+            if method != "analytic":
+                rows += time_rows[p.label]
+    return rows

@@ -125,33 +125,38 @@ def test_describing_function_regimes_against_sampled_limiter():
     assert rate_limiter_df(1.0, 1.0, 1.0) == 1.0
 
 
+def _partly_limited_reference(rho):
+    """N by brentq for the rejoin and quad for the first Fourier coefficient (unit amplitude)."""
+    from scipy.integrate import quad
+    from scipy.optimize import brentq
+    depart = -math.acos(rho)
+    rejoin = brentq(lambda p: math.sin(p) - math.sin(depart) - rho * (p - depart), 0.0, math.pi + depart,
+                    xtol=1e-15)
+
+    def y(p):  # one period from phi_d, output in units of a
+        p = (p - depart) % (2 * math.pi) + depart
+        if p < rejoin:
+            return math.sin(depart) + rho * (p - depart)
+        if p < math.pi + depart:
+            return math.sin(p)
+        if p < math.pi + rejoin:
+            return -math.sin(depart) - rho * (p - math.pi - depart)
+        return math.sin(p)
+    points = [rejoin, math.pi + depart, math.pi + rejoin]
+    b1 = quad(lambda p: y(p) * math.sin(p), depart, depart + 2 * math.pi, points=points, epsabs=1e-13)[0]
+    a1 = quad(lambda p: y(p) * math.cos(p), depart, depart + 2 * math.pi, points=points, epsabs=1e-13)[0]
+    return complex(b1, a1) / math.pi
+
+
 def test_describing_function_vectorised_against_a_root_finder():
     """The vectorised bisection for the rejoin angle against scipy's brentq on the same
     equation, sin phi_m = sin phi_d + rho (phi_m - phi_d), phi_d = -acos(rho), with the first
     Fourier coefficient integrated numerically (quad); and continuity where the two regimes
     meet (rho = 2 / sqrt(4 + pi^2), the rejoin at the half-period)."""
-    from scipy.integrate import quad
-    from scipy.optimize import brentq
     rhos = np.linspace(FULLY_LIMITED_RHO + 1e-6, 1 - 1e-6, 40)
     vector = rate_limiter_df(1.0 / rhos, 1.0, 1.0)  # a = 1 / rho, omega = R = 1
     for rho, n in zip(rhos, vector):
-        depart = -math.acos(rho)
-        rejoin = brentq(lambda p: math.sin(p) - math.sin(depart) - rho * (p - depart), 0.0, math.pi + depart,
-                        xtol=1e-15)
-
-        def y(p):  # one period from phi_d, output in units of a
-            p = (p - depart) % (2 * math.pi) + depart
-            if p < rejoin:
-                return math.sin(depart) + rho * (p - depart)
-            if p < math.pi + depart:
-                return math.sin(p)
-            if p < math.pi + rejoin:
-                return -math.sin(depart) - rho * (p - math.pi - depart)
-            return math.sin(p)
-        points = [rejoin, math.pi + depart, math.pi + rejoin]
-        b1 = quad(lambda p: y(p) * math.sin(p), depart, depart + 2 * math.pi, points=points, epsabs=1e-13)[0]
-        a1 = quad(lambda p: y(p) * math.cos(p), depart, depart + 2 * math.pi, points=points, epsabs=1e-13)[0]
-        assert n == pytest.approx(complex(b1, a1) / math.pi, abs=1e-10)
+        assert n == pytest.approx(_partly_limited_reference(rho), abs=1e-10)
         assert rate_limiter_df(1.0 / rho, 1.0, 1.0) == n
     edge = [rate_limiter_df(1.0, 1.0, FULLY_LIMITED_RHO * (1 + e)) for e in (-1e-9, 1e-9)]
     assert edge[0] == pytest.approx(edge[1], abs=1e-6)

@@ -138,7 +138,7 @@ def _evaluate_batch(params, omega, zero, drive, width):
         drive = np.asarray(drive, dtype=complex)
         drive = drive[:, None] if drive.ndim == 2 else drive
     result = np.empty((len(OUTPUTS), width, len(batch), omega.size), dtype=complex)
-    for structure, members in batch.members.items():
+    for members in batch.members.values():
         if not members:
             continue
         part = batch if len(members) == len(batch) else batch.subset(members)

@@ -44,6 +44,11 @@ def test_forward_inverts_inverse_kinematics(srs, pose):
     recovered = pose_from_lengths(srs, lengths)
     np.testing.assert_allclose(actuator_lengths(srs, recovered), lengths, atol=1e-9)
     np.testing.assert_allclose(recovered, pose, atol=1e-9)
+    # Second method: scipy.optimize.root (hybr) on the same equations.
+    from scipy.optimize import root
+    solution = root(lambda p: actuator_lengths(srs, p) - lengths, np.zeros(6), method="hybr", tol=1e-13)
+    assert solution.success
+    np.testing.assert_allclose(recovered, solution.x, atol=1e-10)
 
 
 def test_stroke_limit_clips_and_reaches_a_real_pose(srs):

@@ -101,6 +101,11 @@ def actuator_lengths(geometry, pose):
 def pose_from_lengths(geometry, lengths, guess=None, tolerance=1e-12, max_iterations=30):
     """Forward kinematics by Newton's method, vectorised over samples.
 
+    One Newton iteration solves every sample's 6x6 system at once (``numpy.linalg.solve`` on
+    a stack); ``scipy.optimize.root`` solves one sample per call and is ~160 times slower on
+    2,000 samples (``benchmarks/bench_hexapod.py``), with the same poses to 2e-15 m/rad; the
+    tests use it as the second method.
+
     Parameters
     ----------
     lengths : array_like, shape (..., 6)

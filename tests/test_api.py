@@ -57,3 +57,36 @@ def test_result_refuses_an_unknown_test():
     res = rotorcue.omct(rotorcue.load_washout(), tests=[1])
     with pytest.raises(RotorcueError, match="test = 6"):
         res.frd(6)
+
+
+def _public_callables():
+    import inspect
+    import rotorcue as rc
+    for name in rc.__all__:
+        obj = getattr(rc, name)
+        yield name, obj
+        if inspect.isclass(obj):
+            for member, value in vars(obj).items():
+                if not member.startswith("_") and inspect.isfunction(value):
+                    yield f"{name}.{member}", value
+
+
+@pytest.mark.parametrize("name, obj", list(_public_callables()), ids=lambda v: v if isinstance(v, str) else "")
+def test_every_public_name_documents_parameters_and_returns(name, obj):
+    """numpydoc's own parser reads each public docstring: a summary, every argument under
+    Parameters (self excepted), and Returns (classes: Attributes or Parameters instead)."""
+    import inspect
+    from numpydoc.docscrape import ClassDoc, FunctionDoc
+    if inspect.isclass(obj):
+        doc = ClassDoc(obj)
+        assert doc["Summary"] and (doc["Attributes"] or doc["Parameters"]), name
+        return
+    doc = FunctionDoc(obj)
+    assert doc["Summary"], name
+    documented = {p.name.split(":")[0].strip() for p in doc["Parameters"]}
+    documented = {part.strip() for entry in documented for part in entry.split(",")}
+    arguments = [a for a, p in inspect.signature(obj).parameters.items() if a != "self"
+                 and p.kind not in (p.VAR_POSITIONAL,)]
+    missing = [a for a in arguments if a not in documented and f"**{a}" not in documented]
+    assert not missing, f"{name}: undocumented parameters {missing}"
+    assert doc["Returns"], f"{name}: no Returns section"

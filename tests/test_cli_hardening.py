@@ -106,6 +106,15 @@ BAD = [
     ("derivatives --model lynx-6dof --speed 5 --compare padfield", "speed = 5"),
     ("derivatives --model lynx-6dof --hub-stiffness", "--hub-stiffness"), ("plot padfield --out p.png", "--model"),
     ("mte hover --model lynx-6dof", "--model"),
+    ("optimise --trace ok.csv --param surge.omega_n=2:1", "surge.omega_n"), ("optimise --trace ok.csv", "param"),
+    ("optimise --trace ok.csv --param nonsense=1:2", "nonsense"),
+    ("optimise --trace ok.csv --param surge.omega_n=0:1", "surge.omega_n"),
+    ("optimise --trace ok.csv --param surge.omega_n=0.1:1 --param surge.omega_n=0.2:2", "twice"),
+    ("optimise --mte hover --param surge.omega_n=0.1:1 --stroke-margin 1", "--stroke-margin"),
+    ("optimise --mte hover --param surge.omega_n=0.1:1 --maxiter 0", "--maxiter"),
+    ("optimise --mte hover --param surge.omega_n=0.1:1 --save best.txt", "--save"),
+    ("optimise --mte hover --param surge.omega_n=0.1:1 --pareto p.xyz", "--pareto"),
+    ("optimise --mte hover --param surge.omega_n=0.1:1 --resample 100", "--resample"),
     ("tailored --mte hover --resample 100", "--resample"), ("tune --mte hover --resample 50 --param surge.omega_n "
                                                              "--values 1", "--resample"),
 ]
@@ -131,7 +140,7 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, monkeypatch, capsys, argv, n
 def test_the_table_covers_every_command():
     commands = {argv.split()[0] for argv, _ in BAD}
     assert commands >= {"trim", "derivatives", "plot", "mca", "omct", "sweep", "tune", "mte", "spectrum", "tailored",
-                        "report", "criteria", "amplitude"}
+                        "report", "criteria", "amplitude", "optimise"}
     assert len(BAD) >= 60
 
 

@@ -28,11 +28,12 @@ washout = load_washout("paper")
 # omega times that amplitude, exceeds the limit:
 
 # %%
-lp = abs(4 / (3 + 4j))  # LP(j) for omega_lp = 2 rad/s, zeta = 1
+omega = 1.0  # rad/s
+lp = abs(4 / (3 + 4j))  # LP(j omega) for omega_lp = 2 rad/s, zeta = 1
 for amplitude in (0.5, 1.0, 2.0):
     tilt = washout.axes["surge"]["gain"] * lp * amplitude / washout.gravity
-    n = rate_limiter_df(tilt, 1.0, washout.rate_limit)
-    print(f"A = {amplitude} m/s^2: tilt {np.degrees(tilt):.2f} deg, rate {np.degrees(tilt):.2f} deg/s, "
+    n = rate_limiter_df(tilt, omega, washout.rate_limit)
+    print(f"A = {amplitude} m/s^2: tilt {np.degrees(tilt):.2f} deg, rate {np.degrees(omega * tilt):.2f} deg/s, "
           f"describing function |N| = {abs(n):.3f}, phase {np.degrees(np.angle(n)):.1f} deg")
 
 # %% [markdown]

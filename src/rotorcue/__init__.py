@@ -15,8 +15,8 @@ Layers (data flows one way): ``rotorcue.heli`` (helicopter models) -> ``rotorcue
 """
 
 __version__ = "0.1.0"
-__all__ = ["load_washout", "washout_system", "omct", "OmctResult", "helicopter", "trim", "linearise", "fly",
-           "Trace", "tailored_omct"]
+__all__ = ["load_washout", "washout_system", "omct", "omct_batch", "OmctResult", "helicopter", "trim", "linearise",
+           "fly", "Trace", "tailored_omct"]
 
 
 def __getattr__(name):

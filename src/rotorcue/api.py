@@ -19,8 +19,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["load_washout", "washout_system", "omct", "OmctResult", "helicopter", "trim", "linearise", "fly",
-           "Trace", "tailored_omct"]
+__all__ = ["load_washout", "washout_system", "omct", "omct_batch", "OmctResult", "helicopter", "trim", "linearise",
+           "fly", "Trace", "tailored_omct"]
 
 
 def load_washout(name="paper", overrides=None, structure=None):
@@ -93,11 +93,17 @@ class OmctResult:
 
     @property
     def tests(self):
-        """The tests (or tailored axes) present, in order."""
+        """The tests (or tailored axes) present, in order (list of int or str)."""
         return list(dict.fromkeys(r[self.key] for r in self.rows))
 
     def to_rows(self):
-        """The rows (list of dict), as the command line prints and writes them."""
+        """The rows, as the command line prints and writes them.
+
+        Returns
+        -------
+        list of dict
+            Copies of :attr:`rows`.
+        """
         return [dict(r) for r in self.rows]
 
     def frd(self, test, method="analytic"):
@@ -159,6 +165,44 @@ def omct(washout, tests=None, method="analytic", **options):
     """
     from .omct.run import run_omct
     return OmctResult(run_omct(washout, tests=tests, method=method, **options))
+
+
+def omct_batch(washouts, tests=None, stroke=False, workers=1, **options):
+    """The analytic OMCT of many washout settings at once (the millisecond path).
+
+    Vectorised over settings (about 1 ms per setting for the ten tests in one process) and
+    spread over ``workers`` processes; the same core, describing function and phase branch
+    rule as :func:`omct` with ``method="analytic"``.
+
+    Parameters
+    ----------
+    washouts : sequence of WashoutParameters
+    tests : list of int, optional
+        1-10 (default all ten).
+    stroke : bool
+        Also the predicted actuator length range of every point (about four times the cost).
+    workers : int, optional
+        Local processes (None: one per CPU).
+    **options
+        ``amplitude_scale``, ``test1_surge``, ``cross_output``.
+
+    Returns
+    -------
+    dict
+        ``tests``, ``omega_rad_s`` (F,), ``gain``, ``phase_deg`` (deg), ``rate_limited``, each
+        shape (settings, tests, F); with ``stroke`` also ``actuator_min_m``, ``actuator_max_m``.
+
+    Examples
+    --------
+    >>> w = load_washout("srs_reference")
+    >>> many = [w.with_overrides({"surge.omega_lp": x}) for x in (0.5, 1.0, 2.0)]
+    >>> omct_batch(many, tests=[6])["gain"].shape
+    (3, 1, 12)
+    """
+    from .cueing.hexapod import load_geometry
+    from .omct.sweep import analytic_sweep
+    return analytic_sweep(washouts, workers=workers, tests=tests, geometry=load_geometry() if stroke else None,
+                          **options)
 
 
 def helicopter(name="lynx"):
@@ -228,12 +272,27 @@ def linearise(model, point):
 
 
 class Trace(dict):
-    """A flown task: ``{column: ndarray}`` (SI units) with its ADS-33 ``summary``."""
+    """A flown task: ``{column: ndarray}`` (SI units) with its ADS-33 ``summary``.
+
+    Attributes
+    ----------
+    summary : dict
+        The task's scores against its ADS-33 desired and adequate standards.
+    """
 
     summary: dict
 
     def to_csv(self, path):
-        """Write the trace as CSV (whole or absent); return the path."""
+        """Write the trace as CSV (whole or absent).
+
+        Parameters
+        ----------
+        path : str or path-like
+
+        Returns
+        -------
+        pathlib.Path
+        """
         from .traces import write_trace
         return write_trace(path, {k: v for k, v in self.items() if np.ndim(v) == 1 and len(v) == len(self["t"])})
 

@@ -13,6 +13,7 @@ import sys
 import numpy as np
 
 from .cliargs import (Parser, check_outputs, check_unique, csv_file, figure_file, finite_float, nonnegative_float,
+                      fraction_below_one, output_file,
                       nonnegative_int, positive_float, positive_int, version_line)
 from .cueing.parameters import STRUCTURES
 from .errors import RotorcueError
@@ -252,6 +253,51 @@ def _tune(args):
     return format_table(summary, ["value", "in_stroke", "actuator_min_m", "actuator_max_m"])
 
 
+def _optimise(args):
+    import datetime
+    from .cueing.parameters import washout_toml
+    from .omct.optimise import optimise, parse_bounds
+    from .outputs import atomic_path
+    from .progress import ProgressBar
+    washout = _washout(args)
+    bounds = parse_bounds(washout, args.param)  # before flying: bad bounds cost nothing
+    if args.trace:
+        trace, task = _read_trace(args, args.trace, _rest(washout)), f"trace {args.trace}"
+    else:
+        from .heli.analysis import build_model
+        from .mte.tasks import fly_task
+        trace, task = fly_task(build_model(args.model), args.mte, seed=args.seed), f"task {args.mte} seed {args.seed}"
+    with ProgressBar(args.maxiter, "optimise") as bar:
+        result = optimise(washout, trace, bounds, stroke_margin=args.stroke_margin, seed=args.search_seed,
+                          maxiter=args.maxiter, popsize=args.popsize, progress=lambda done, total: bar.update())
+    if args.pareto:
+        from .plots import plot_pareto
+        plot_pareto(result, args.pareto)
+    if args.save:
+        date = datetime.date.today().isoformat()
+        line = (f"rotorcue optimise {date}: {task}, fidelity objective {result.best['objective']:.4g} "
+                f"(baseline {result.baseline['objective']:.4g}), stroke margin {args.stroke_margin:g}")
+        text = washout_toml(result.best_washout, {k: line for k in bounds},
+                            f"unchanged from --mca {args.mca} (see that file for its source)",
+                            f"Washout settings found by rotorcue optimise on {date} ({task}).\n"
+                            f"Searched: {', '.join(args.param)}.")
+        with atomic_path(args.save) as temporary:
+            temporary.write_text(text)
+    payload = {"baseline": result.baseline, "best": result.best, "evaluations": result.evaluations,
+               "seconds": result.seconds, "pareto": result.front}
+    if args.json:
+        return json.dumps(payload, indent=1)
+    from .tables import format_table
+    rows = [{"setting": name, **{k: v for k, v in result.__dict__[name].items() if not isinstance(v, dict)}}
+            for name in ("baseline", "best")]
+    columns = ["setting", "objective", "false_cue", "criteria_distance", "predicted_stroke_used", "stroke_used",
+               "in_stroke", "rate_limited"]
+    settings = [{"parameter": k, "baseline": result.baseline["settings"][k], "best": result.best["settings"][k]}
+                for k in bounds]
+    return (format_table(rows, columns) + "\n\n" + format_table(settings, ["parameter", "baseline", "best"])
+            + f"\n\n{result.evaluations} evaluations in {result.seconds:.1f} s")
+
+
 def _criteria(args):
     from .omct.criteria import criteria, load_regions
     from .plots import plot_criteria
@@ -371,7 +417,7 @@ def _report(args):
 
 
 _LIST_OPTIONS = ("speed", "tests", "values", "seed", "amplitudes", "trace", "names", "set")
-_OUTPUT_OPTIONS = ("out", "plot")
+_OUTPUT_OPTIONS = ("out", "plot", "pareto", "save")
 
 
 def _washout_options(p, default="paper"):
@@ -506,6 +552,29 @@ def build_parser():
                                                                 "(1, 2, 6, 7, 10; default: 6)")
     _washout_options(p)
     _output_options(p)
+
+    p = command("optimise", "washout settings that cue a task best inside the hexapod stroke (differential "
+                            "evolution on the analytic prediction, then checked in the time domain)", _optimise)
+    source = p.add_mutually_exclusive_group(required=True)
+    source.add_argument("--mte", choices=("hover", "takeoff-abort"), help="fly this task")
+    source.add_argument("--trace", metavar="CSV", help="trace CSV (missing signal columns are zero)")
+    _resample_option(p)
+    p.add_argument("--seed", type=nonnegative_int, default=0, help="turbulence seed for --mte (default: 0)")
+    _model_option(p)
+    p.add_argument("--param", action="append", metavar="KEY=LOW:HIGH",
+                   help="a setting to search and its bounds in the file's units, e.g. surge.omega_n=0.1:3 "
+                        "(repeat for each; required)")
+    p.add_argument("--stroke-margin", type=fraction_below_one, default=0.05, metavar="FRACTION",
+                   help="fraction of the actuator stroke kept free in the search, 0 <= m < 1 (default: 0.05)")
+    p.add_argument("--maxiter", type=positive_int, default=60, help="differential-evolution generations (default: 60)")
+    p.add_argument("--popsize", type=positive_int, default=12,
+                   help="population per searched setting (default: 12)")
+    p.add_argument("--search-seed", type=nonnegative_int, default=0, help="seed of the search (default: 0)")
+    p.add_argument("--pareto", type=figure_file, metavar="FILE", help="draw the front of fidelity against stroke used")
+    p.add_argument("--save", type=output_file(["toml"]), metavar="FILE.toml",
+                   help="write the best settings as a washout file with its provenance")
+    _washout_options(p, default="srs_reference")
+    _output_options(p, plot=False)
 
     p = command("criteria", "Sinacori-Schroeder placement of the direct tests at 1 rad/s", _criteria)
     _washout_options(p)

@@ -14,11 +14,11 @@ class Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
-def _number(kind, low=None, high=None, strict_low=False, what=None):
-    """A type function: ``kind`` (int or float), finite, within [low, high] (or (low, high])."""
+def _number(kind, low=None, high=None, strict_low=False, what=None, strict_high=False):
+    """A type function: ``kind`` (int or float), finite, within [low, high] (strict ends as asked)."""
     if what is None:
         bound = [] if low is None else [f"{'>' if strict_low else '>='} {low:g}"]
-        bound += [] if high is None else [f"<= {high:g}"]
+        bound += [] if high is None else [f"{'<' if strict_high else '<='} {high:g}"]
         what = f"{'an integer' if kind is int else 'a finite number'}{' ' + ' and '.join(bound) if bound else ''}"
 
     def convert(text):
@@ -29,7 +29,7 @@ def _number(kind, low=None, high=None, strict_low=False, what=None):
                                              f"valid: {what}") from None
         if (kind is float and not math.isfinite(value)) or (low is not None and (value < low or (strict_low and
                                                                                               value == low))) \
-                or (high is not None and value > high):
+                or (high is not None and (value > high or (strict_high and value == high))):
             raise argparse.ArgumentTypeError(f"{text!r} is out of range; valid: {what}")
         return value
     convert.__name__ = what
@@ -37,6 +37,7 @@ def _number(kind, low=None, high=None, strict_low=False, what=None):
 
 
 positive_float = _number(float, 0.0, strict_low=True)
+fraction_below_one = _number(float, 0.0, 1.0, strict_high=True)
 nonnegative_float = _number(float, 0.0)
 finite_float = _number(float)
 positive_int = _number(int, 1)

@@ -519,3 +519,21 @@ def plot_tuning(view, path, frequencies=OMCT_FREQUENCIES):
     gain_ax.legend(fontsize=7)
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return _save(fig, path)
+
+
+def plot_pareto(result, path):
+    """Fidelity objective against the predicted stroke used for every setting the search
+    evaluated, the Pareto front, the baseline and the best point (time-domain stroke)."""
+    front = result.front
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    ax.plot([p["stroke_used"] for p in front], [p["objective"] for p in front], "o-", color="C0", ms=3,
+            label="Pareto front (predicted stroke)")
+    for name, colour, marker in (("baseline", "C3", "s"), ("best", "C2", "*")):
+        point = getattr(result, name)
+        ax.plot(point["stroke_used"], point["objective"], marker, color=colour, ms=10,
+                label=f"{name} (time-domain stroke)")
+    ax.set_xlabel("stroke used (fraction of the operational stroke)")
+    ax.set_ylabel("fidelity objective (-, 0 = perfect, 1 = no cue)")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    _save(fig, path)

@@ -160,3 +160,39 @@ def parse_overrides(items):
         except ValueError:
             raise out_of_range(key.strip(), value, "a number") from None
     return overrides
+
+
+_UNITS = {"gain": "-", "omega_n": "rad/s", "zeta": "-", "omega_b": "rad/s", "omega_lp": "rad/s", "zeta_lp": "-"}
+
+
+def washout_toml(params, sources, default_source, header=""):
+    """A washout settings file (TOML) of ``params``, every value with its unit and source line.
+
+    Parameters
+    ----------
+    params : WashoutParameters
+    sources : dict
+        ``{"surge.omega_n": "source line", ...}`` for the values that need their own source.
+    default_source : str
+        The source line of every other value.
+    header : str
+        Comment lines at the top (without ``#``).
+
+    Returns
+    -------
+    str
+        Loads back with :func:`load_washout` to the same settings.
+    """
+    import json
+
+    def entry(key, value, unit):
+        return (f"{key.rpartition('.')[2]} = {{ value = {json.dumps(value)}, unit = {json.dumps(unit)}, "
+                f"source = {json.dumps(sources.get(key, default_source))} }}")
+    lines = [f"# {line}" for line in header.splitlines()] + [""]
+    lines.append(entry("structure", params.structure, "-"))
+    for axis in AXES:
+        lines += ["", f"[{axis}]"]
+        lines += [entry(f"{axis}.{key}", float(value), _UNITS[key]) for key, value in params.axes[axis].items()]
+    lines += ["", "[tilt]", entry("tilt.rate_limit", math.degrees(params.rate_limit), "deg/s"),
+              entry("tilt.gravity", params.gravity, "m/s^2")]
+    return "\n".join(lines) + "\n"

@@ -17,20 +17,20 @@ attitude each frame rotation uses) exists only here; a new structure is a change
 
 Block kinds (``u`` inputs, ``y`` outputs, per-channel settings from ``axes``):
 
-==================  =====================================================================
-``scale_force``     y = f_rest + K (u - f_rest), f_rest = (0, 0, -g) (linear: y = K u on deviations)
-``scale``           y = K u
-``highpass``        y = HP(s) u, HP of the axis (:func:`rotorcue.cueing.filters.highpass`)
-``double_integral`` y = u / s^2
-``lowpass``         y = LP(s) u (:func:`rotorcue.cueing.filters.lowpass`)
-``tilt``            y = sign asin(u / g) (linear: sign u / g)
-``rate_limit``      |dy/dt| <= R, tracking u (linear: y = u)
-``sum``             y = M u
-``to_inertial``     a_I = L_IS(beta) f + g, u = (f_x, f_y, f_z, phi, theta, psi)
-                    (linear: (f_x - g theta, f_y + g phi, f_z))
-``to_simulator``    f = L_SI(beta) (a - g), u = (a_x, a_y, a_z, phi, theta, psi)
-                    (linear: (a_x + g theta, a_y - g phi, a_z))
-==================  =====================================================================
+====================  ======================================================================================
+``scale_force``       y = f_rest + K (u - f_rest), f_rest = (0, 0, -g) (linear: y = K u on deviations)
+``scale``             y = K u
+``highpass``          y = HP(s) u, HP of the axis (:func:`rotorcue.cueing.filters.highpass`)
+``double_integral``   y = u / s^2
+``lowpass``           y = LP(s) u (:func:`rotorcue.cueing.filters.lowpass`)
+``tilt``              y = sign asin(u / g) (linear: sign u / g)
+``rate_limit``        abs(dy/dt) <= R, tracking u (linear: y = u)
+``sum``               y = M u
+``to_inertial``       a_I = L_IS(beta) f + g, u = (f_x, f_y, f_z, phi, theta, psi)
+                      (linear: (f_x - g theta, f_y + g phi, f_z))
+``to_simulator``      f = L_SI(beta) (a - g), u = (a_x, a_y, a_z, phi, theta, psi)
+                      (linear: (a_x + g theta, a_y - g phi, a_z))
+====================  ======================================================================================
 
 Sign conventions: body axes x forward, y right, z down; Euler angles 3-2-1. Tilt pitches
 nose-up for +f_x (theta = asin(f_x / g)) and rolls left-wing-down for +f_y

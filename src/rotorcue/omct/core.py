@@ -101,7 +101,7 @@ class Excitation:
 
 def tilt_amplitudes(settings, excitation):
     """Pitch and roll tilt-command amplitudes (rad) of an excitation, each shape (S, F):
-    |K LP f / g| for f_x and f_y (small angles)."""
+    abs(K LP f / g) for f_x and f_y (small angles)."""
     batch = as_batch(settings)
     axes, g = batch.axes, batch.gravity
     s = 1j * np.asarray(excitation.omega, dtype=float)[None, :]

@@ -9,6 +9,9 @@ import json
 from pathlib import Path
 
 
+INLINE_ROWS = 15  # longer tables are linked as CSV, not printed inline
+
+
 class ReportBuilder:
     """Collects one report's text, figures, tables and facts, then writes them.
 
@@ -46,21 +49,39 @@ class ReportBuilder:
         self.blocks.append(f"![{filename}]({filename})\n\n*{caption.strip()}*\n")
 
     def table(self, filename, rows, columns, caption=None, fmt="{:.4g}"):
-        """Write ``rows`` as CSV and append them as a markdown table."""
+        """Write ``rows`` as CSV and append them: inline as a markdown table up to
+        :data:`INLINE_ROWS` rows, longer ones as a link to the CSV with its size and columns."""
         with open(self.folder / filename, "w", newline="") as handle:
             writer = csv.DictWriter(handle, fieldnames=columns, extrasaction="ignore")
             writer.writeheader()
             writer.writerows(rows)
+        link = f"[{filename}]({filename})"
+        if caption:
+            self.blocks.append(f"*{caption.strip()}* (data: {link})\n")
+        if len(rows) > INLINE_ROWS:
+            self.blocks.append(f"Full table: {link}, {len(rows)} rows; columns {', '.join(columns)}.\n")
+            return
         cell = lambda v: fmt.format(v) if isinstance(v, float) else ("" if v is None else str(v))  # noqa: E731
         lines = ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
         lines += ["| " + " | ".join(cell(r.get(c)) for c in columns) + " |" for r in rows]
-        if caption:
-            self.blocks.append(f"*{caption.strip()}* (data: [{filename}]({filename}))\n")
         self.blocks.append("\n".join(lines) + "\n")
+
+    def _glance(self):
+        """The page's lead: its figures and the numbers its text quotes (from :meth:`fact`)."""
+        lines = ["## At a glance\n"]
+        if self.figures:
+            lines.append('<div class="glance">' + "".join(f'<a href="{f}"><img src="{f}" alt="{f}"></a>'
+                                                          for f in self.figures) + "</div>\n")
+        if self.facts:
+            lines += ["| quoted number | value |", "|---|---|"]
+            lines += [f"| {key} | {entry['text']} |" for key, entry in self.facts.items()]
+            lines.append("\nEvery number here is recorded in [facts.json](facts.json) and re-checked by the "
+                         "tests.\n")
+        return "\n".join(lines)
 
     def write(self):
         """Write ``index.md``, ``index.html`` and ``facts.json``; return the markdown path."""
-        markdown = "\n".join(self.blocks)
+        markdown = "\n".join(self.blocks[:1] + [self._glance()] + self.blocks[1:])
         (self.folder / "index.md").write_text(markdown)
         (self.folder / "index.html").write_text(markdown_to_html(markdown, self.title))
         (self.folder / "facts.json").write_text(json.dumps(self.facts, indent=1))
@@ -68,7 +89,8 @@ class ReportBuilder:
 
 
 _STYLE = ("body{font-family:sans-serif;max-width:70em;margin:auto}img{max-width:100%}"
-          "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px}")
+          "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px}"
+          ".glance img{width:24%;margin:0.25%;border:1px solid #ddd}")
 
 
 def markdown_to_html(markdown, title):

@@ -11,7 +11,8 @@ import rotorcue
 
 HERE = Path(__file__).parent
 ROOT = HERE.parent
-REPORTS = ("heli-trim-derivatives", "omct-verification", "omct-sensitivity", "mte", "tailored-omct", "criteria")
+REPORTS = ("heli-trim-derivatives", "omct-verification", "omct-sensitivity", "mte", "tailored-omct", "criteria",
+           "tuning")
 
 project = "rotorcue"
 author = "the rotorcue developers"

@@ -11,6 +11,7 @@ from rotorcue.errors import RotorcueError
 from rotorcue.omct.optimise import optimise, parse_bounds, predict, task_spectrum
 
 OMEGA0, OMEGA_N = 2.0, 0.5  # rad/s: the drive, and the heave high-pass (zeta 1, no first-order term)
+SCALE = 1e-3  # small-angle scaling of the take-off trace for the cross-method check
 
 
 def _heave_task(amplitude, duration=120.0, ramp=30.0, dt=0.01):
@@ -108,3 +109,40 @@ def test_repeated_or_missing_parameters_are_refused():
         parse_bounds(washout, ["surge.omega_n=0.1:1", "surge.omega_n=0.2:2"])
     with pytest.raises(RotorcueError, match="param"):
         parse_bounds(washout, [])
+
+
+def test_prediction_equals_the_time_domain_engine_at_small_amplitude():
+    """Second method: the predicted cue spectra (linear responses times the zero-padded trace's
+    FFT) against the FFT of the nonlinear engine's output for the trace scaled to 0.1 % (small
+    angles) and run through the padding too, at every bin of the OMCT band, for surge, heave
+    and pitch; and the predicted stroke of the full take-off within 2 % of the engine's."""
+    from rotorcue.cueing.engine import WashoutEngine
+    from rotorcue.cueing.linear import linear_responses
+    from rotorcue.cueing.signal_flow import OUTPUTS
+    from rotorcue.heli.analysis import build_model
+    from rotorcue.mte.tasks import fly_task
+    from rotorcue.omct.optimise import DIRECT, time_domain_check
+    washout = load_washout("srs_reference")
+    trace = fly_task(build_model("lynx"), "takeoff-abort")
+    deviation = {"specific_force_x": SCALE * trace["specific_force_x"],
+                 "specific_force_z": SCALE * (trace["specific_force_z"] + 9.81),
+                 "pitch_acceleration": SCALE * trace["pitch_acceleration"]}
+    small = {"t": trace["t"], **deviation}
+    small["specific_force_z"] = deviation["specific_force_z"] - 9.81
+    spectrum = task_spectrum(small, washout.gravity)
+    out = linear_responses([washout], spectrum.omega, drive=spectrum.drive)
+    padded = {k: np.concatenate([v, np.zeros(spectrum.n - v.size)]) for k, v in deviation.items()}
+    padded["specific_force_z"] = padded["specific_force_z"] - 9.81
+    engine = WashoutEngine(washout, spectrum.dt, rate_limiter=False).run(padded)
+    band = spectrum.bins[spectrum.band]
+    for axis in ("surge", "heave", "pitch"):
+        _, output, factor = DIRECT[axis]
+        signal = engine[f"{output}_acceleration"] if factor == "-w2" else engine[output] + (
+            9.81 if output.endswith("_z") else 0.0)
+        measured = np.fft.rfft(signal, spectrum.n)[band]
+        predicted = out[OUTPUTS.index(output)][0, spectrum.band] * (
+            -spectrum.omega[spectrum.band] ** 2 if factor == "-w2" else 1.0)
+        assert np.max(np.abs(measured - predicted)) < 5e-3 * np.max(np.abs(predicted)), axis
+    full = task_spectrum(trace, washout.gravity)
+    predicted = predict([washout], full, load_geometry()).stroke_used[0]
+    assert predicted == pytest.approx(time_domain_check(washout, full, load_geometry())["stroke_used"], rel=0.02)

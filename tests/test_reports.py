@@ -75,6 +75,17 @@ def test_quoted_numbers_are_the_library_results(built, lynx, lynx_hub):
         np.degrees(trim_sixdof(build_sixdof(), 0.0).theta), rel=1e-9)
     trace = fly_task(lynx, "takeoff-abort")
     assert _fact(built, "mte", "takeoff_peak_speed_m_s") == pytest.approx(np.max(trace["ground_speed"]), rel=1e-12)
+    # Tuning: the reference settings' objective recomputed from the flown trace (the prediction
+    # itself is held to the time-domain engine in test_optimise), and the quoted improvement.
+    from rotorcue.cueing.hexapod import load_geometry
+    from rotorcue.omct.optimise import predict, task_spectrum
+    reference = load_washout("srs_reference")
+    objective = predict([reference], task_spectrum(trace, reference.gravity), load_geometry()).fidelity[0]
+    assert _fact(built, "tuning", "takeoff_abort_baseline_objective") == pytest.approx(objective, rel=1e-12)
+    best = _fact(built, "tuning", "takeoff_abort_best_objective")
+    assert _fact(built, "tuning", "takeoff_abort_improvement_percent") == pytest.approx(100 * (1 - best / objective),
+                                                                                        rel=1e-9)
+    assert _fact(built, "tuning", "takeoff_abort_best_stroke") <= 1.0
 
 
 def test_unknown_report_exits_2(tmp_path, capsys):

@@ -13,7 +13,7 @@ import sys
 import numpy as np
 
 from .cliargs import (Parser, check_outputs, check_unique, csv_file, figure_file, finite_float, nonnegative_float,
-                      fraction_below_one, output_file,
+                      _number, fraction_below_one, output_file,
                       nonnegative_int, positive_float, positive_int, version_line)
 from .cueing.parameters import STRUCTURES
 from .errors import RotorcueError
@@ -259,7 +259,7 @@ def _optimise(args):
     from .omct.optimise import optimise, parse_bounds
     from .outputs import atomic_path
     from .progress import ProgressBar
-    washout = _washout(args)
+    washout = _washout(args, default="srs_reference")
     bounds = parse_bounds(washout, args.param)  # before flying: bad bounds cost nothing
     if args.trace:
         trace, task = _read_trace(args, args.trace, _rest(washout)), f"trace {args.trace}"
@@ -278,7 +278,7 @@ def _optimise(args):
         line = (f"rotorcue optimise {date}: {task}, fidelity objective {result.best['objective']:.4g} "
                 f"(baseline {result.baseline['objective']:.4g}), stroke margin {args.stroke_margin:g}")
         text = washout_toml(result.best_washout, {k: line for k in bounds},
-                            f"unchanged from --mca {args.mca} (see that file for its source)",
+                            f"unchanged from --mca {args.mca or 'srs_reference'} (see that file for its source)",
                             f"Washout settings found by rotorcue optimise on {date} ({task}).\n"
                             f"Searched: {', '.join(args.param)}.")
         with atomic_path(args.save) as temporary:
@@ -296,6 +296,35 @@ def _optimise(args):
                 for k in bounds]
     return (format_table(rows, columns) + "\n\n" + format_table(settings, ["parameter", "baseline", "best"])
             + f"\n\n{result.evaluations} evaluations in {result.seconds:.1f} s")
+
+
+def _explore(args):
+    from pathlib import Path
+    try:
+        from .explore.app import serve
+    except ImportError:
+        raise RotorcueError("explore needs the optional dependency: pip install 'rotorcue[explore]'") from None
+    from .explore.state import Explorer
+    save_dir = Path(args.save_dir)
+    if not save_dir.is_dir():
+        raise RotorcueError(f"--save-dir = {args.save_dir!r} is not a folder; valid: an existing folder")
+    washout = _washout(args, default="srs_reference")
+    if args.trace:
+        trace, task = _read_trace(args, args.trace, _rest(washout)), f"trace {Path(args.trace).name}"
+    elif args.mte:
+        from .heli.analysis import build_model
+        from .mte.tasks import fly_task
+        trace, task = fly_task(build_model(args.model), args.mte, seed=args.seed), f"{args.mte} task (seed {args.seed})"
+    else:
+        trace, task = None, None
+    source = f"--mca {args.mca or 'srs_reference'} (see that file for its source)"
+
+    def make():
+        return Explorer(washout, trace, task, save_dir, source)
+    make()  # fail here, not in the browser, if the setting or the trace cannot be explored
+    serve(make, host=args.host, port=args.port, show_address=lambda url: print(f"rotorcue explorer at {url}",
+                                                                             flush=True))
+    return "explorer stopped"
 
 
 def _criteria(args):
@@ -575,6 +604,21 @@ def build_parser():
                    help="write the best settings as a washout file with its provenance")
     _washout_options(p, default="srs_reference")
     _output_options(p, plot=False)
+
+    p = command("explore", "the interactive OMCT explorer in the browser (needs rotorcue[explore])", _explore)
+    source = p.add_mutually_exclusive_group()
+    source.add_argument("--mte", choices=("hover", "takeoff-abort"), help="fly this task for the task views")
+    source.add_argument("--trace", metavar="CSV", help="trace CSV for the task views (default: no task)")
+    _resample_option(p)
+    p.add_argument("--seed", type=nonnegative_int, default=0, help="turbulence seed for --mte (default: 0)")
+    _model_option(p)
+    p.add_argument("--port", type=_number(int, 0, 65535), default=0,
+                   help="port to listen on, 0-65535 (default: 0, a free port; the address is printed)")
+    p.add_argument("--host", default="127.0.0.1",
+                   help="address to listen on (default: 127.0.0.1, this machine only)")
+    p.add_argument("--save-dir", default=".", metavar="FOLDER",
+                   help="folder 'Save settings' writes into (default: the working folder)")
+    _washout_options(p, default="srs_reference")
 
     p = command("criteria", "Sinacori-Schroeder placement of the direct tests at 1 rad/s", _criteria)
     _washout_options(p)

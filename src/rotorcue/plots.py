@@ -532,8 +532,33 @@ def plot_pareto(result, path):
         point = getattr(result, name)
         ax.plot(point["stroke_used"], point["objective"], marker, color=colour, ms=10,
                 label=f"{name} (time-domain stroke)")
+    ax.axvline(1.0, color="k", lw=1, label="operational stroke")
+    ax.axvline(1.0 - result.stroke_margin, color="k", lw=1, ls="--", label="search limit (stroke margin)")
+    ax.set_xscale("log")
     ax.set_xlabel("stroke used (fraction of the operational stroke)")
     ax.set_ylabel("fidelity objective (-, 0 = perfect, 1 = no cue)")
     ax.grid(True, alpha=0.3)
     ax.legend()
+    _save(fig, path)
+
+
+def plot_frf_comparison(curves, path, frequencies=OMCT_FREQUENCIES):
+    """Bode panels per axis of several settings' FRFs (e.g. the reference's against an optimum).
+
+    Parameters
+    ----------
+    curves : dict
+        ``{label: rows}``, each rows a list of ``axis, omega_rad_s, gain, phase_deg`` dicts.
+    """
+    axes_names = list(dict.fromkeys(r["axis"] for rows in curves.values() for r in rows))
+    fig, axes = _bode_axes(len(axes_names))
+    for colour, (label, rows) in enumerate(curves.items()):
+        for j, axis in enumerate(axes_names):
+            pts = sorted((r for r in rows if r["axis"] == axis), key=lambda r: r["omega_rad_s"])
+            w = [r["omega_rad_s"] for r in pts]
+            axes[0, j].plot(w, [r["gain"] for r in pts], "o-", color=f"C{colour}", ms=3, label=label)
+            axes[1, j].plot(w, [r["phase_deg"] for r in pts], "o-", color=f"C{colour}", ms=3, label=label)
+    for j, axis in enumerate(axes_names):
+        _label_bode(axes, j, f"{axis} (tailored OMCT)", "-")
+    _mark_omct_frequencies(axes.ravel(), frequencies)
     _save(fig, path)

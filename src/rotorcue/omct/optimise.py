@@ -4,7 +4,7 @@ hexapod stays inside its stroke.
 **Fidelity objective** (task, lower is better). The tailored OMCT (reference ch. 5) measures
 each direct channel at the task's own input spectrum, with the other axes at their measured
 amplitude ratio and phase. Taken at every FFT bin of the trace instead of at 12 smoothed
-points, and weighted by each axis' own input power, its error from unity gain and zero phase is
+points, and weighted by each axis' own input power, its error from unity gain and zero phase is::
 
     J_a = sum_k |H_a(w_k) - 1|^2 |X_a(w_k)|^2 / sum_k |X_a(w_k)|^2
         = sum_k |Y_a(w_k) - X_a(w_k)|^2 / sum_k |X_a(w_k)|^2,
@@ -12,14 +12,14 @@ points, and weighted by each axis' own input power, its error from unity gain an
 where X_a is the aircraft input and Y_a the simulator's cue on axis a (pitch, roll, yaw
 acceleration; surge, sway, heave specific force) at bin w_k of the OMCT band (0.1-15.85 rad/s),
 Y from the linear washout driven by all axes together (:func:`rotorcue.cueing.linear.linear_responses`).
-H_a = Y_a / X_a is the tailored OMCT's FRF; the weight |X_a|^2 is why the form on the right
+H_a = Y_a / X_a is the tailored OMCT's FRF; the weight abs(X_a)^2 is why the form on the right
 needs no division by a vanishing input. J_a = 1 is "no cue at all", 0 a perfect cue. The
 direct axes are those the trace excites (three for the 3-DOF tasks).
 
 False cues: the tilt coordination rotates the cab, a rotation the aircraft did not make. Its
 rate through the semicircular canals (5.9 H_SCC, unit mid-band gain, :mod:`rotorcue.cueing.vestibular`)
 above the canal threshold T = 0.5 deg/s (the high estimate there) is penalised as
-P = mean_t max(0, |r_perceived(t)| - T)^2 / T^2, per tilt axis. The objective is
+P = mean_t max(0, abs(r_perceived(t)) - T)^2 / T^2, per tilt axis. The objective is
 mean_a J_a + sum P.
 
 **Constraints** (predicted analytically during the search, from the same linear responses):
@@ -35,7 +35,10 @@ linear system's response from rest, not a periodic one), through the inverse kin
 evaluated in one vectorised call (settings along an array axis; this replaces worker
 processes), constraints by Lampinen's rule. Then the best point is checked in the time
 domain: the nonlinear engine (rate limiter, Euler rotations) and the inverse kinematics on the
-whole trace.
+whole trace. Where the time domain uses more stroke than ``1 - stroke_margin`` (the linear
+prediction misses second-order terms such as the vertical acceleration f_x sin(theta) of a
+large tilt), the predicted-stroke limit is scaled by the ratio seen at that optimum and the
+search is repeated, at most :data:`MAX_ROUNDS` times; ``best["rounds"]`` records each.
 
 **Second objective**, reported for comparison: the distance of the direct OMCT tests at 1 rad/s
 from the Sinacori-Schroeder high-fidelity box (gain deficit or excess and phase distortion
@@ -58,6 +61,7 @@ from .criteria import CRITERION_FREQUENCY, DIRECT_TESTS, load_regions
 from .definitions import ROTATIONAL_INPUTS, load_signal_table
 from .run import analytic_batch
 
+MAX_ROUNDS = 3  # searches, each with the predicted-stroke limit recalibrated by the time domain
 CANAL_THRESHOLD = math.radians(0.5)  # rad/s, the high estimate of rotorcue.cueing.vestibular
 POSE = ("simulator_x", "simulator_y", "simulator_z", "simulator_roll", "simulator_pitch", "simulator_yaw")
 POSE_BAND = 30.0  # rad/s: the pose (position ~ 1/omega^2) above it is below 0.1 mm for these tasks
@@ -138,8 +142,29 @@ def _history(spectrum, values):
     return np.fft.irfft(full, spectrum.n)[..., spectrum.samples]
 
 
+def stroke_fraction(geometry, low, high):
+    """Stroke used from actuator length extremes: the larger excursion from neutral as a
+    fraction of the operational excursion on its side,
+    max((high - L0) / (L_max,op - L0), (L0 - low) / (L0 - L_min,op)); 1 is the operational limit.
+
+    Parameters
+    ----------
+    geometry : HexapodGeometry
+    low, high : float or ndarray
+        Shortest and longest actuator lengths (m).
+
+    Returns
+    -------
+    float or ndarray
+    """
+    neutral = float(actuator_lengths(geometry, np.zeros(6))[0])
+    extension = (np.asarray(high) - neutral) / (geometry.max_operational_length - neutral)
+    retraction = (neutral - np.asarray(low)) / (neutral - geometry.min_operational_length)
+    return np.maximum(extension, retraction)
+
+
 def stroke_used(geometry, lengths):
-    """Largest actuator excursion from neutral as a fraction of the operational one on its side.
+    """:func:`stroke_fraction` of actuator length histories.
 
     Parameters
     ----------
@@ -150,11 +175,8 @@ def stroke_used(geometry, lengths):
     -------
     ndarray or float, shape (...)
     """
-    neutral = float(actuator_lengths(geometry, np.zeros(6))[0])
     lengths = np.asarray(lengths, dtype=float)
-    extension = (lengths.max(axis=(-2, -1)) - neutral) / (geometry.max_operational_length - neutral)
-    retraction = (neutral - lengths.min(axis=(-2, -1))) / (neutral - geometry.min_operational_length)
-    return np.maximum(extension, retraction)
+    return stroke_fraction(geometry, lengths.min(axis=(-2, -1)), lengths.max(axis=(-2, -1)))
 
 
 def _canal(omega):
@@ -311,13 +333,16 @@ class OptimisationResult:
     baseline, best : dict
         ``settings`` ({key: value}), ``objective``, ``axis_errors``, ``false_cue``,
         ``criteria_distance``, ``predicted_stroke_used``, ``stroke_used`` and ``in_stroke``
-        (time domain), ``rate_limited`` (time domain).
+        (time domain), ``rate_limited`` (time domain); ``best`` also ``rounds`` (the
+        searches, with the predicted-stroke limit each used).
     evaluations : int
     seconds : float
     front : list of dict
-        Pareto front over every evaluated setting: ``objective``, ``stroke_used`` (predicted),
-        ``settings``; each better in one and no worse in the other than any other point.
+        Pareto front over every evaluated setting whose tilt rate stays within the limit:
+        ``objective``, ``stroke_used`` (predicted), ``settings``; each better in one and no
+        worse in the other than any other point.
     best_washout : WashoutParameters
+    stroke_margin : float
     """
 
     baseline: dict
@@ -326,6 +351,7 @@ class OptimisationResult:
     seconds: float
     front: list
     best_washout: object
+    stroke_margin: float = 0.0
 
 
 def _summary(washout, keys, spectrum, geometry):
@@ -380,7 +406,7 @@ def optimise(washout, trace, bounds, stroke_margin=0.05, seed=0, maxiter=60, pop
     geometry = geometry or load_geometry()
     spectrum = task_spectrum(trace, washout.gravity)
     keys = list(bounds)
-    seen = {"objective": [], "used": [], "x": []}
+    seen = {"objective": [], "used": [], "x": [], "tilt_ok": []}
 
     def evaluate(population):
         population = np.atleast_2d(np.asarray(population, dtype=float).T).T
@@ -388,6 +414,7 @@ def optimise(washout, trace, bounds, stroke_margin=0.05, seed=0, maxiter=60, pop
         seen["objective"] += prediction.fidelity.tolist()
         seen["used"] += prediction.stroke_used.tolist()
         seen["x"] += population.T.tolist()
+        seen["tilt_ok"] += (prediction.tilt_rate <= prediction.rate_limit).tolist()
         return prediction
 
     cache = {}
@@ -414,15 +441,30 @@ def optimise(washout, trace, bounds, stroke_margin=0.05, seed=0, maxiter=60, pop
             progress(generation[0], maxiter)
 
     start = clock.perf_counter()
-    result = differential_evolution(
-        objective, [bounds[k] for k in keys], vectorized=True, updating="deferred", seed=seed, maxiter=maxiter,
-        popsize=popsize, tol=tol, polish=False, callback=callback,
-        constraints=NonlinearConstraint(constraints, -np.inf, [1.0 - stroke_margin, 1.0]))
-    best = washout.with_overrides(dict(zip(keys, result.x)))
+    allowed = 1.0 - stroke_margin
+    rounds = []
+    for _ in range(MAX_ROUNDS):
+        result = differential_evolution(
+            objective, [bounds[k] for k in keys], vectorized=True, updating="deferred", seed=seed, maxiter=maxiter,
+            popsize=popsize, tol=tol, polish=False, callback=callback,
+            constraints=NonlinearConstraint(constraints, -np.inf, [allowed, 1.0]))
+        best = washout.with_overrides(dict(zip(keys, result.x)))
+        best_summary = _summary(best, keys, spectrum, geometry)
+        rounds.append({"allowed_predicted_stroke": allowed, "predicted_stroke_used": best_summary["predicted_stroke_used"],
+                       "stroke_used": best_summary["stroke_used"]})
+        if best_summary["stroke_used"] <= 1.0 - stroke_margin:
+            break
+        # The nonlinear washout (e.g. the heave of large tilts) used more stroke than the linear
+        # prediction: scale the predicted limit by the ratio seen at this optimum and search again.
+        allowed *= (1.0 - stroke_margin) / best_summary["stroke_used"]
+    best_summary["rounds"] = rounds
     baseline_summary = _summary(washout, keys, spectrum, geometry)
-    best_summary = _summary(best, keys, spectrum, geometry)
     seconds = clock.perf_counter() - start
-    objective_values, used = np.array(seen["objective"]), np.array(seen["used"])
+    # The front: settings whose tilt stays within the rate limit (where the prediction holds).
+    valid = np.flatnonzero(seen["tilt_ok"])
+    objective_values, used = np.array(seen["objective"])[valid], np.array(seen["used"])[valid]
     front = [{"objective": float(objective_values[k]), "stroke_used": float(used[k]),
-              "settings": dict(zip(keys, map(float, seen["x"][k])))} for k in pareto_front(objective_values, used)]
-    return OptimisationResult(baseline_summary, best_summary, len(objective_values), seconds, front, best)
+              "settings": dict(zip(keys, map(float, seen["x"][valid[k]])))}
+             for k in pareto_front(objective_values, used)]
+    return OptimisationResult(baseline_summary, best_summary, len(seen["objective"]), seconds, front, best,
+                              stroke_margin)

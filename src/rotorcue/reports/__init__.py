@@ -1,6 +1,6 @@
 """Regenerable reports: ``rotorcue report [NAME ...|all] [--out reports/] [--quick]``."""
 from ..progress import ProgressBar
-from . import heli, mte, omct, tailored
+from . import heli, mte, omct, tailored, tuning
 from .builder import ReportBuilder
 
 REPORTS = {
@@ -10,6 +10,7 @@ REPORTS = {
     "mte": ("Mission task elements: take-off & abort, hover", mte.build, 2),
     "tailored-omct": ("The tailored OMCT", tailored.build, 3),
     "criteria": ("Sinacori-Schroeder criteria", omct.build_criteria, 0),
+    "tuning": ("Washout tuning by optimisation", tuning.build, 2),
 }
 
 

@@ -47,6 +47,24 @@ def test_dryden_variance_and_spectrum():
     np.testing.assert_allclose(ratio, 1.0, rtol=0.1)
 
 
+def test_lateral_dryden_variance_and_spectrum():
+    """gust_v: standard deviation within 5 % of sigma_v over a long record, Welch PSD within 10 %
+    of sigma_v^2 (2 L_v / (pi V)) (1 + 3 x) / (1 + x)^2, x = (2 L_v omega / V)^2; another seed
+    gives another record."""
+    from rotorcue.mte.turbulence import dryden_lateral_gusts, dryden_lateral_spectrum
+    s = DrydenSettings()
+    assert 2 * s.length_v == pytest.approx(s.length_u) and s.sigma_v == s.sigma_u
+    t = np.arange(0, 40000, 0.1)
+    gust = dryden_lateral_gusts(t, s, seed=7)
+    assert gust.std() == pytest.approx(s.sigma_v, rel=0.05)
+    f, psd = welch(gust, fs=10.0, nperseg=4096)
+    omega = 2 * np.pi * f
+    band = (omega > 0.05) & (omega < 5.0)
+    ratio = np.exp(np.mean(np.log(psd[band] / (2 * np.pi) / dryden_lateral_spectrum(s, omega[band]))))
+    assert ratio == pytest.approx(1.0, rel=0.1)
+    assert not np.allclose(dryden_lateral_gusts(t[:1000], s, seed=8), gust[:1000])
+
+
 def test_same_seed_same_gusts_different_seed_different():
     t = np.arange(0, 100, 0.01)
     a, b, c = dryden_gusts(t, seed=1), dryden_gusts(t, seed=1), dryden_gusts(t, seed=2)

@@ -408,12 +408,40 @@ def _tailored_traces(args):
     return [fly_task(model, args.mte, seed=seed) for seed in args.seed]
 
 
+def _tailored_six(args, washout, traces):
+    """The six-axis tailored OMCT of one trace that moves roll, yaw or sway."""
+    from .omct.tailored_six import AXIS_INPUTS, estimate_inputs_six, run_tailored_six
+    from .plots import draw_bode_rows, save_axes
+    from .tables import format_table
+    if len(traces) != 1:
+        raise RotorcueError(f"--trace: the six-axis tailored OMCT takes one trace (got {len(traces)}); valid: one "
+                            "trace CSV that moves roll, yaw or sway")
+    if args.fit not in ("spline", "nearest"):
+        raise RotorcueError(f"--fit = {args.fit!r} for a six-axis trace; valid: spline | nearest")
+    inputs, notes = estimate_inputs_six(traces[0], fit=args.fit, sections=args.sections, gravity=washout.gravity)
+    frf = run_tailored_six(washout, inputs, method=args.method, stroke_limit=args.stroke_limit)
+    notes += args.notes + ["six-axis trace (roll, yaw or sway moves): every axis at its own spectrum"]
+    if args.plot:
+        save_axes(draw_bode_rows([r for r in frf if r["test"] is None], "axis"), args.plot)
+    if args.json:
+        return json.dumps({"inputs": inputs, "frf": frf, "notes": notes}, indent=1)
+    columns = ["omega_rad_s", "reference_axis"] + [f"{a}_{k}" for a in AXIS_INPUTS for k in ("amp", "phase_deg")]
+    parts = ["inputs:\n" + format_table(inputs, columns + ["missing_reason"]),
+             "tailored FRF (test empty: the simultaneous six-axis excitation):\n"
+             + format_table(frf, ["axis", "test", "method", "omega_rad_s", "gain", "phase_deg", "in_stroke"])]
+    return "\n\n".join(parts + [f"note: {n}" for n in notes])
+
+
 def _tailored(args):
     from .omct.tailored_analysis import tailored_omct
+    from .omct.tailored_six import is_six_axis
     from .plots import plot_tailored
     from .tables import format_table
     washout = _washout(args)
-    result = tailored_omct(washout, _tailored_traces(args), fit=args.fit, method=args.method,
+    traces = _tailored_traces(args)
+    if args.trace and any(is_six_axis(t, washout.gravity) for t in traces):
+        return _tailored_six(args, washout, traces)
+    result = tailored_omct(washout, traces, fit=args.fit, method=args.method,
                            sections=args.sections, window=args.window, stroke_limit=args.stroke_limit)
     if args.plot:
         plot_tailored(result, args.plot)

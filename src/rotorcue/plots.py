@@ -562,3 +562,8 @@ def plot_frf_comparison(curves, path, frequencies=OMCT_FREQUENCIES):
         _label_bode(axes, j, f"{axis} (tailored OMCT)", "-")
     _mark_omct_frequencies(axes.ravel(), frequencies)
     _save(fig, path)
+
+
+def save_axes(axes, path):
+    """Save the figure of axes drawn by a ``draw_*`` function (whole or absent)."""
+    _save(np.ravel(axes)[0].figure, path)

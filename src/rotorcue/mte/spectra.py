@@ -10,7 +10,9 @@ from scipy.signal import get_window
 from ..errors import RotorcueError, out_of_range
 from ..signals import sample_interval
 
-SPECTRUM_SIGNALS = ("specific_force_x", "specific_force_z", "pitch_acceleration")
+# The six washout inputs; a trace's spectra cover those it holds (the 3-DOF tasks: f_x, f_z, pitch).
+SPECTRUM_SIGNALS = ("specific_force_x", "specific_force_y", "specific_force_z", "roll_acceleration",
+                    "pitch_acceleration", "yaw_acceleration")
 
 
 def amplitude_phase(time, signal, window=None):

@@ -1,4 +1,5 @@
-"""Dryden gusts on u and w, MIL-HDBK-1797 low-altitude form (reference eq. 3-10, Table 3-1).
+"""Dryden gusts on u, w and (lateral) v, MIL-HDBK-1797 low-altitude form (reference eq. 3-10,
+Table 3-1; v: 2 L_v = L_u, sigma_v = sigma_u, the spectrum form of w).
 
 Scale lengths from altitude h in feet (the handbook's formulas), converted to metres:
 L_u = h / (0.177 + 0.000823 h)^1.2, L_w = h / 2. The 1797 spectra that belong with
@@ -39,6 +40,7 @@ class DrydenSettings:
     altitude_ft: float = 500.0
     sigma_u: float = 2.5
     sigma_w: float = 1.0
+    sigma_v: float = 2.5  # lateral: sigma_v = sigma_u at low altitude (MIL-HDBK-1797)
 
     @property
     def length_u(self):
@@ -51,6 +53,11 @@ class DrydenSettings:
         """L_w (m)."""
         return self.altitude_ft / 2 * FOOT
 
+    @property
+    def length_v(self):
+        """L_v (m): 2 L_v = L_u at low altitude (MIL-HDBK-1797), with the spectrum form of w."""
+        return self.length_u / 2
+
 
 def _check(settings):
     for name in ("airspeed", "altitude_ft"):
@@ -59,7 +66,7 @@ def _check(settings):
             raise out_of_range(name, value, "> 0")
     if not 10 <= settings.altitude_ft <= 1000:
         raise out_of_range("altitude_ft", settings.altitude_ft, "10 <= h <= 1000 ft (low-altitude Dryden)")
-    for name in ("sigma_u", "sigma_w"):
+    for name in ("sigma_u", "sigma_w", "sigma_v"):
         value = getattr(settings, name)
         if not (math.isfinite(value) and value >= 0):
             raise out_of_range(name, value, ">= 0")
@@ -125,3 +132,52 @@ def dryden_gusts(time, settings=DrydenSettings(), seed=0):
     return gusts
 
 
+
+
+def dryden_lateral_spectrum(settings, omega):
+    """One-sided Dryden PSD (m^2/s^2 per rad/s) of gust_v: the w form with L_v and sigma_v,
+    sigma_v^2 (2 L_v / (pi V)) (1 + 3 x) / (1 + x)^2, x = (2 L_v omega / V)^2."""
+    v, lv = settings.airspeed, settings.length_v
+    x = (2 * lv * np.asarray(omega, dtype=float) / v) ** 2
+    return settings.sigma_v**2 * 2 * lv / (math.pi * v) * (1 + 3 * x) / (1 + x) ** 2
+
+
+def dryden_lateral_gusts(time, settings=DrydenSettings(), seed=0):
+    """The lateral gust velocity gust_v (m/s) on the evenly spaced ``time`` grid, discretised
+    exactly as :func:`dryden_gusts` (Van Loan covariance, stationary start), from its own seed
+    stream (``numpy.random.SeedSequence([seed, 1])``) so that adding it leaves u and w unchanged.
+
+    Parameters
+    ----------
+    time : ndarray
+    settings : DrydenSettings
+    seed : int
+
+    Returns
+    -------
+    ndarray, shape (len(time),)
+    """
+    _check(settings)
+    if not (isinstance(seed, (int, np.integer)) and seed >= 0):
+        raise out_of_range("seed", seed, "an integer >= 0")
+    v = settings.airspeed
+    tv = 2 * settings.length_v / v
+    gain = settings.sigma_v * math.sqrt(2 * settings.length_v / (math.pi * v))
+    a = np.array([[0.0, 1.0], [-1 / tv**2, -2 / tv]])
+    b = np.array([[0.0], [1.0]])
+    c = np.array([gain / tv**2, gain * math.sqrt(3) * tv / tv**2])
+    dt = float(time[1] - time[0])
+    q = b @ b.T * NOISE_INTENSITY
+    block = np.zeros((4, 4))
+    block[:2, :2], block[:2, 2:], block[2:, 2:] = -a, q, a.T
+    van_loan = expm(block * dt)
+    phi = van_loan[2:, 2:].T
+    root = cholesky(phi @ van_loan[:2, 2:] + 1e-300 * np.eye(2), lower=True)
+    rng = np.random.default_rng(np.random.SeedSequence([seed, 1]))
+    state = cholesky(solve_continuous_lyapunov(a, -q), lower=True) @ rng.standard_normal(2)
+    noise = rng.standard_normal((len(time), 2))
+    gust = np.empty(len(time))
+    for k in range(len(time)):
+        gust[k] = c @ state
+        state = phi @ state + root @ noise[k]
+    return gust

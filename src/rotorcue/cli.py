@@ -500,6 +500,17 @@ def _model_option(p, purpose=""):
                         "only, for now) or a parameter file (default: lynx)")
 
 
+def _task_source(p, required=True, purpose=""):
+    """``--mte TASK`` or ``--trace CSV`` (one of them; ``required``), with ``--resample``, ``--seed``
+    and ``--model``: the options of every command that analyses a task."""
+    source = p.add_mutually_exclusive_group(required=required)
+    source.add_argument("--mte", choices=("hover", "takeoff-abort"), help=f"fly this task{purpose}")
+    source.add_argument("--trace", metavar="CSV", help=f"trace CSV, missing signal columns at rest{purpose}")
+    _resample_option(p)
+    p.add_argument("--seed", type=nonnegative_int, default=0, help="turbulence seed for --mte (default: 0)")
+    _model_option(p)
+
+
 def _resample_option(p):
     p.add_argument("--resample", type=positive_float, metavar="HZ",
                    help="first resample the trace to this rate, Hz (cubic spline), for uneven sample times "
@@ -596,12 +607,7 @@ def build_parser():
 
     p = command("tune", "tuning view: a test per setting, the task's dominant frequencies, settings that leave "
                         "the stroke dotted", _tune)
-    source = p.add_mutually_exclusive_group(required=True)
-    source.add_argument("--mte", choices=("hover", "takeoff-abort"), help="fly this task")
-    source.add_argument("--trace", metavar="CSV", help="trace CSV (missing signal columns are zero)")
-    _resample_option(p)
-    p.add_argument("--seed", type=nonnegative_int, default=0, help="turbulence seed for --mte (default: 0)")
-    _model_option(p)
+    _task_source(p)
     p.add_argument("--param", required=True, help="setting to sweep, e.g. surge.omega_n")
     p.add_argument("--values", type=finite_float, nargs="+", required=True, metavar="VALUE",
                    help="values of --param, in the settings file's units")
@@ -612,12 +618,7 @@ def build_parser():
 
     p = command("optimise", "washout settings that cue a task best inside the hexapod stroke (differential "
                             "evolution on the analytic prediction, then checked in the time domain)", _optimise)
-    source = p.add_mutually_exclusive_group(required=True)
-    source.add_argument("--mte", choices=("hover", "takeoff-abort"), help="fly this task")
-    source.add_argument("--trace", metavar="CSV", help="trace CSV (missing signal columns are zero)")
-    _resample_option(p)
-    p.add_argument("--seed", type=nonnegative_int, default=0, help="turbulence seed for --mte (default: 0)")
-    _model_option(p)
+    _task_source(p)
     p.add_argument("--param", action="append", metavar="KEY=LOW:HIGH",
                    help="a setting to search and its bounds in the file's units, e.g. surge.omega_n=0.1:3 "
                         "(repeat for each; required)")
@@ -634,12 +635,7 @@ def build_parser():
     _output_options(p, plot=False)
 
     p = command("explore", "the interactive OMCT explorer in the browser (needs rotorcue[explore])", _explore)
-    source = p.add_mutually_exclusive_group()
-    source.add_argument("--mte", choices=("hover", "takeoff-abort"), help="fly this task for the task views")
-    source.add_argument("--trace", metavar="CSV", help="trace CSV for the task views (default: no task)")
-    _resample_option(p)
-    p.add_argument("--seed", type=nonnegative_int, default=0, help="turbulence seed for --mte (default: 0)")
-    _model_option(p)
+    _task_source(p, required=False, purpose=" for the task views (default: no task)")
     p.add_argument("--port", type=_number(int, 0, 65535), default=0,
                    help="port to listen on, 0-65535 (default: 0, a free port; the address is printed)")
     p.add_argument("--host", default="127.0.0.1",

@@ -115,6 +115,8 @@ BAD = [
     ("optimise --mte hover --param surge.omega_n=0.1:1 --save best.txt", "--save"),
     ("optimise --mte hover --param surge.omega_n=0.1:1 --pareto p.xyz", "--pareto"),
     ("optimise --mte hover --param surge.omega_n=0.1:1 --resample 100", "--resample"),
+    ("explore --port 70000", "--port"), ("explore --port x", "--port"), ("explore --save-dir nowhere", "--save-dir"),
+    ("explore --mte hover --trace ok.csv", "--trace"), ("explore --structure other", "--structure"),
     ("tailored --mte hover --resample 100", "--resample"), ("tune --mte hover --resample 50 --param surge.omega_n "
                                                              "--values 1", "--resample"),
 ]
@@ -297,7 +299,11 @@ def test_outputs_module_rolls_back_a_folder(tmp_path):
 
 @pytest.mark.parametrize("argv, named", [(["mca", "show", "--mca", ""], "--mca"), (["mte", "hover", "--mca", ""], "--mca"),
                                          (["report", "criteria", "--out", ""], "--out"),
-                                         (["trim", "--model", ""], "''"), (["plot", "trim", "--out", ""], "--out")])
+                                         (["trim", "--model", ""], "''"), (["plot", "trim", "--out", ""], "--out"),
+                                         (["explore", "--host", ""], "--host"), (["explore", "--save-dir", ""], "--save-dir"),
+                                         (["optimise", "--mte", "hover", "--param", ""], "param"),
+                                         (["optimise", "--mte", "hover", "--param", "surge.omega_n=0.1:1",
+                                           "--save", ""], "--save")])
 def test_empty_values_are_refused(tmp_path, monkeypatch, capsys, argv, named):
     monkeypatch.chdir(tmp_path)
     try:

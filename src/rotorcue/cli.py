@@ -305,8 +305,10 @@ def _explore(args):
     except ImportError:
         raise RotorcueError("explore needs the optional dependency: pip install 'rotorcue[explore]'") from None
     from .explore.state import Explorer
+    if not args.host.strip():
+        raise RotorcueError("--host = '' is empty; valid: an address to listen on, e.g. 127.0.0.1")
     save_dir = Path(args.save_dir)
-    if not save_dir.is_dir():
+    if not args.save_dir.strip() or not save_dir.is_dir():
         raise RotorcueError(f"--save-dir = {args.save_dir!r} is not a folder; valid: an existing folder")
     washout = _washout(args, default="srs_reference")
     if args.trace:

@@ -170,7 +170,7 @@ def omct(washout, tests=None, method="analytic", **options):
 def omct_batch(washouts, tests=None, stroke=False, workers=1, **options):
     """The analytic OMCT of many washout settings at once (the millisecond path).
 
-    Vectorised over settings (about 1 ms per setting for the ten tests in one process) and
+    Vectorised over settings (about 0.7 ms per setting for the ten tests in one process) and
     spread over ``workers`` processes; the same core, describing function and phase branch
     rule as :func:`omct` with ``method="analytic"``.
 

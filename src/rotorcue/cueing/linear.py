@@ -47,8 +47,26 @@ class WashoutBatch:
     def __len__(self):
         return len(self.settings)
 
+    def filter_response(self, kind, axis, omega):
+        """HP or LP of ``axis`` at ``omega`` for every setting, shape (S, F), cached per frequency
+        grid (the OMCT's passes share grids: the 12 points, the dense phase guide)."""
+        cache = self.__dict__.setdefault("_filters", {})
+        key = (kind, axis, omega.tobytes())
+        if key not in cache:
+            s = 1j * omega[None, :]
+            cache[key] = (highpass_response if kind == "highpass" else lowpass_response)(self.axes[axis], s)
+        return cache[key]
+
     def subset(self, members):
-        """The arrays of the settings at indices ``members`` (no copy of the settings list's items)."""
+        """The arrays of the settings at indices ``members`` (no copy of the settings list's items);
+        the same subset is built once (its filter cache then serves every pass)."""
+        subsets = self.__dict__.setdefault("_subsets", {})
+        key = tuple(members)
+        if key not in subsets:
+            subsets[key] = self._subset(members)
+        return subsets[key]
+
+    def _subset(self, members):
         part = WashoutBatch.__new__(WashoutBatch)
         part.settings = [self.settings[k] for k in members]
         part.axes = {a: {key: v[members] for key, v in entries.items()} for a, entries in self.axes.items()}
@@ -85,15 +103,13 @@ def lowpass_response(axis, s):
     return wl2 / ((wl2 - w**2) + 1j * (2 * axis["zeta_lp"] * axis["omega_lp"]) * w)
 
 
-def _evaluate(block, u, axes, g, s):
+def _evaluate(block, u, batch, omega, s):
     """Outputs (list of arrays [input, setting, frequency]) of one block for inputs ``u``."""
-    kind = block.kind
+    kind, axes, g = block.kind, batch.axes, batch.gravity
     if kind in ("scale", "scale_force"):
         return [axes[a]["gain"] * x for a, x in zip(block.axes, u)]
-    if kind == "highpass":
-        return [highpass_response(axes[block.axes[0]], s) * u[0]]
-    if kind == "lowpass":
-        return [lowpass_response(axes[block.axes[0]], s) * u[0]]
+    if kind in ("highpass", "lowpass"):
+        return [batch.filter_response(kind, block.axes[0], omega) * u[0]]
     if kind == "double_integral":
         return [u[0] * (-1.0 / s.imag**2)]  # 1 / s^2 = -1 / omega^2
     if kind == "tilt":
@@ -111,7 +127,6 @@ def _evaluate(block, u, axes, g, s):
 def _responses(batch, omega, zero, drive, width):
     """One pass over the flow for a batch of one structure; leading axis ``width``."""
     structure = batch.settings[0].structure
-    axes, g = batch.axes, batch.gravity
     s = 1j * omega[None, :]
     shape = (width, len(batch), omega.size)
     if drive is None:  # every input's response: leading axis = input
@@ -122,7 +137,7 @@ def _responses(batch, omega, zero, drive, width):
     else:  # one drive applied, repeated along the leading axis
         signals = {name: np.broadcast_to(d, shape) for name, d in zip(INPUTS, drive)}
     for block in signal_flow(structure):
-        for name, value in zip(block.outputs, _evaluate(block, [signals[n] for n in block.inputs], axes, g, s)):
+        for name, value in zip(block.outputs, _evaluate(block, [signals[n] for n in block.inputs], batch, omega, s)):
             value = np.broadcast_to(value, shape)
             if name in zero:
                 value = value.copy()

@@ -127,6 +127,14 @@ class SixDofModel:
         return x, u, z, ca.vertcat(*convert), ca.vertcat(*derivative), ca.vertcat(*outputs)
 
     @cached_property
+    def rotor_parts(self):
+        """(derivative (x, controls, rotor unknowns) -> x_dot with psi_dot, residual (z, [x; controls])
+        -> rotor residuals): for a simulator that solves the rotor itself (e.g. warm-started)."""
+        x, u, z, residual, derivative, _ = self._functions
+        return (ca.Function("derivative_given_rotor", [x, u, z], [derivative]),
+                ca.Function("rotor_residual_given", [z, ca.vertcat(x, u)], [residual]))
+
+    @cached_property
     def rotor_solver(self):
         """Rootfinder (z guess, [x; u]) -> rotor unknowns z = (lambda0, beta0, beta1c, beta1s, lambda0T)."""
         x, u, z, residual, _, _ = self._functions

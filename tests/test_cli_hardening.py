@@ -105,7 +105,7 @@ BAD = [
     ("trim --model lynx-6dof --method analytic", "--method"),
     ("derivatives --model lynx-6dof --speed 5 --compare padfield", "speed = 5"),
     ("derivatives --model lynx-6dof --hub-stiffness", "--hub-stiffness"), ("plot padfield --out p.png", "--model"),
-    ("mte hover --model lynx-6dof", "--model"),
+    ("mte takeoff-abort --model lynx-6dof", "--model"), ("mte hover --model lynx-6dof --plot h.png", "--plot"),
     ("optimise --trace ok.csv --param surge.omega_n=2:1", "surge.omega_n"), ("optimise --trace ok.csv", "param"),
     ("optimise --trace ok.csv --param nonsense=1:2", "nonsense"),
     ("optimise --trace ok.csv --param surge.omega_n=0:1", "surge.omega_n"),

@@ -48,3 +48,50 @@ def test_nonlinear_flight_follows_the_linear_closed_loop(model):
         linear = expm((a - b @ k) * t[index]) @ offset
         np.testing.assert_allclose(states[index, 9:] - start[9:], linear[9:], atol=0.02 * 0.5)
     assert np.max(np.abs(states[-1, 9:12] - start[9:12])) < 0.05 * 0.5
+
+
+def test_a_steady_gust_is_the_air_moving_not_the_aircraft(model):
+    """Galilean check of the gust entry: with the rates zero (a trim), flying at u + d in a gust
+    of d along x (and likewise v, w) gives the same rotor solution and the same accelerations as
+    flying at u in still air, because every aerodynamic part sees u - gust and the kinematic
+    term omega x V vanishes."""
+    import casadi as ca
+    point = trim_sixdof(model, 20.0)
+    derivative, residual, _ = model.rotor_parts
+    solver = ca.rootfinder("gust_check", "newton", residual, {"abstol": 1e-13})
+    x, u = np.asarray(point.state, float), np.asarray(point.controls, float)
+    still = np.zeros(3)
+    z0 = np.asarray(solver(model.rotor_guess, np.concatenate([x, u, still]))).ravel()
+    reference = np.asarray(derivative(x, u, z0, still)).ravel()
+    for axis, index in ((0, 0), (1, 4), (2, 1)):  # gust_u -> u, gust_v -> v, gust_w -> w
+        gust = np.zeros(3)
+        gust[axis] = 1.5
+        moved = x.copy()
+        moved[index] += 1.5
+        z = np.asarray(solver(z0, np.concatenate([moved, u, gust]))).ravel()
+        np.testing.assert_allclose(z, z0, atol=1e-10)
+        np.testing.assert_allclose(np.asarray(derivative(moved, u, z, gust)).ravel(), reference, atol=1e-8)
+
+
+def test_hover_in_turbulence_on_all_axes(model, tmp_path, capsys):
+    """Still air from trim stays at trim (an equilibrium: deviations below 1e-6 ft); in Dryden
+    turbulence on u, v and w the hover is scored, the trace moves all six washout inputs, and the
+    command line writes it and runs the six-axis tailored OMCT on it."""
+    import json
+    from rotorcue.cli import main
+    from rotorcue.mte.sixdof_tasks import fly_hover_sixdof
+    from rotorcue.omct.tailored_six import present_axes
+    summary, _ = fly_hover_sixdof(model, turbulence=False, duration=10.0)
+    for name in ("longitudinal_position", "lateral_position", "altitude"):
+        assert summary["ads33"][name]["value"] < 1e-6
+    path = tmp_path / "hover6.csv"
+    assert main(["mte", "hover", "--model", "lynx-6dof", "--seed", "3", "--out", str(path), "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["turbulence"] and summary["ads33"]["level"] in ("desired", "adequate", "not adequate")
+    from rotorcue.traces import read_trace
+    trace = read_trace(path)
+    assert set(present_axes(trace)) == {"roll", "pitch", "yaw", "surge", "sway", "heave"}
+    assert np.std(trace["gust_v"]) > 1.0
+    assert main(["tailored", "--trace", str(path), "--method", "analytic", "--json"]) == 0
+    frf = json.loads(capsys.readouterr().out)["frf"]
+    assert {r["axis"] for r in frf if r["test"] is None} == {"roll", "pitch", "yaw", "surge", "sway", "heave"}

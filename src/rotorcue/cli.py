@@ -355,13 +355,44 @@ def _amplitude(args):
     return format_amplitude_report(rows, matches, REFERENCE_READING)
 
 
+def _mte_sixdof(args, washout, turbulence):
+    """The hover flown by the 6-DOF Lynx (the other tasks need its six-axis tasks, to come)."""
+    from .heli.analysis import build_any_model
+    from .pipeline import cue_trace
+    from .traces import write_trace
+    if args.task != "hover":
+        raise RotorcueError(f"--model lynx-6dof flies the hover; {args.task} is flown by the 3-DOF model for now "
+                            "(valid with lynx-6dof: hover)")
+    if args.plot:
+        raise RotorcueError("--plot draws the 3-DOF tasks; for the 6-DOF hover use --out and rotorcue spectrum")
+    from .mte.sixdof_tasks import fly_hover_sixdof
+    summary, trace = fly_hover_sixdof(build_any_model(args.model), seed=args.seed,
+                                      turbulence=True if turbulence is None else turbulence)
+    summary["simulator"] = cue_trace(washout, trace)
+    summary["trace"] = args.out
+    if args.out:
+        write_trace(args.out, trace)
+    if args.json:
+        return json.dumps(summary, indent=1)
+    lines = [f"{k}: {v}" for k, v in summary.items() if not isinstance(v, dict)]
+    score = summary["ads33"]
+    lines += [f"ADS-33 {k}: {v['value']:.2f} {v['unit']} (desired {v['desired']:g}, adequate {v['adequate']:g}): "
+              f"{v['level']}" for k, v in score.items() if isinstance(v, dict)]
+    lines.append(f"ADS-33 level: {score['level']} ({score['column']})")
+    lines += [f"{k}: {v}" for k, v in summary["simulator"].items() if k in ("actuator_min_m", "actuator_max_m",
+                                                                           "in_stroke", "rate_limited")]
+    return "\n".join(lines)
+
+
 def _mte(args):
-    from .heli.analysis import build_model
+    from .heli.analysis import build_model, model_kind
     from .pipeline import DEFAULT_MCA, run_mte
     from .plots import plot_mte
     from .traces import write_trace
     turbulence = None if args.turbulence is None else args.turbulence == "on"
     washout = _washout(args, DEFAULT_MCA)
+    if model_kind(args.model) == "6dof":
+        return _mte_sixdof(args, washout, turbulence)
     summary, trace = run_mte(build_model(args.model), args.task, seed=args.seed, turbulence=turbulence,
                              washout=washout)
     summary["trace"] = args.out
@@ -498,8 +529,8 @@ def _output_options(p, plot=True):
 
 def _model_option(p, purpose=""):
     p.add_argument("--model", metavar="NAME_OR_FILE",
-                   help=f"helicopter{purpose}: 'lynx' (the reference's 3-DOF), 'lynx-6dof' (trim and derivatives "
-                        "only, for now) or a parameter file (default: lynx)")
+                   help=f"helicopter{purpose}: 'lynx' (the reference's 3-DOF), 'lynx-6dof' (trim, derivatives and "
+                        "the mte hover, for now) or a parameter file (default: lynx)")
 
 
 def _task_source(p, required=True, purpose=""):

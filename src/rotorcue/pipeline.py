@@ -13,6 +13,35 @@ from .mte.tasks import fly_task, load_mte_settings
 DEFAULT_MCA = "srs_reference"  # the reference fed both tasks through its Table 4-2 settings (section 3-5-3)
 
 
+SIX_INPUTS = ("specific_force_x", "specific_force_y", "specific_force_z", "roll_acceleration", "pitch_acceleration",
+              "yaw_acceleration")
+
+
+def cue_trace(washout, trace):
+    """Put a trace's washout inputs through the washout and the SRS hexapod; add the simulator's
+    columns to the trace and return the stroke summary.
+
+    Parameters
+    ----------
+    washout : WashoutParameters
+    trace : dict of ndarray
+        ``t`` and any of the six washout inputs.
+
+    Returns
+    -------
+    dict
+        ``actuator_min_m, actuator_max_m, in_stroke, operational_range_m, rate_limited``.
+    """
+    inputs = {name: trace[name] for name in SIX_INPUTS if name in trace}
+    motion, stroke = simulate_motion(washout, load_geometry(), trace["t"], inputs)
+    for name in list(motion):
+        if name.startswith("simulator_") or name.startswith("actuator_"):
+            trace[name] = motion[name]
+    return {"actuator_min_m": stroke["actuator_min_m"], "actuator_max_m": stroke["actuator_max_m"],
+            "in_stroke": stroke["in_stroke"], "operational_range_m": stroke["operational_range_m"],
+            "rate_limited": bool(np.any(motion["rate_limited"]))}
+
+
 def run_mte(model, task, seed=0, turbulence=None, washout=None, settings=None):
     """Fly, score and cue one mission task element.
 

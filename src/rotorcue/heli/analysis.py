@@ -27,8 +27,8 @@ def build_model(model_file=None, hub_stiffness=False):
     if model_kind(model_file) != "3dof":
         from ..errors import RotorcueError
         raise RotorcueError(f"--model {model_file!r} is the 6-DOF Lynx; this command takes the 3-DOF model "
-                            "('lynx' or a 3-DOF file): the 6-DOF model trims and linearises (trim, derivatives) "
-                            "but flies no task yet")
+                            "('lynx' or a 3-DOF file): the 6-DOF model trims, linearises (trim, derivatives) "
+                            "and flies the hover (mte hover) only, for now")
     return HelicopterModel(load_parameters(None if model_file == "lynx" else model_file), hub_stiffness=hub_stiffness)
 
 

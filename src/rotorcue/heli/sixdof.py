@@ -16,7 +16,7 @@ import sympy as sp
 
 from ..config import load_values
 from ..errors import RotorcueError, out_of_range
-from .sixdof_equations import CONTROLS, OUTPUTS, PARAMETERS, ROTOR_UNKNOWNS, STATES, sixdof_equations
+from .sixdof_equations import CONTROLS, GUSTS, OUTPUTS, PARAMETERS, ROTOR_UNKNOWNS, STATES, sixdof_equations
 
 MODEL_FILE = "lynx_6dof.toml"
 ROTOR_TOLERANCE = 1e-12
@@ -113,26 +113,37 @@ class SixDofModel:
         return SixDofModel.from_parameters({**self.params, **changes})
 
     @cached_property
-    def _functions(self):
+    def _gusty_functions(self):
+        """(x, u, z, gust, residual, derivative, outputs) as CasADi SX, with the gust an input."""
         eqs = sixdof_equations()
         sym = eqs["symbols"]
         x, u, z = ca.SX.sym("x", len(STATES)), ca.SX.sym("u", len(CONTROLS)), ca.SX.sym("z", len(ROTOR_UNKNOWNS))
+        g = ca.SX.sym("gust", len(GUSTS))
         leaves = {**dict(zip(sym["states"], ca.vertsplit(x))), **dict(zip(sym["controls"], ca.vertsplit(u))),
-                  **dict(zip(sym["unknowns"], ca.vertsplit(z))),
+                  **dict(zip(sym["unknowns"], ca.vertsplit(z))), **dict(zip(sym["gusts"], ca.vertsplit(g))),
                   **{s: self.params[name] for s, name in zip(sym["parameters"], PARAMETERS)}}
         cache = {}
         convert = [to_casadi(e, leaves, cache) for e in eqs["rotor_residuals"]]
         derivative = [to_casadi(e, leaves, cache) for e in eqs["state_derivative"]]
         outputs = [to_casadi(e, leaves, cache) for e in eqs["outputs"]]
-        return x, u, z, ca.vertcat(*convert), ca.vertcat(*derivative), ca.vertcat(*outputs)
+        return x, u, z, g, ca.vertcat(*convert), ca.vertcat(*derivative), ca.vertcat(*outputs)
+
+    @cached_property
+    def _functions(self):
+        """(x, u, z, residual, derivative, outputs) in still air (gust 0)."""
+        x, u, z, g, residual, derivative, outputs = self._gusty_functions
+        still = ca.DM.zeros(len(GUSTS))
+        return (x, u, z, *(ca.substitute(e, g, still) for e in (residual, derivative, outputs)))
 
     @cached_property
     def rotor_parts(self):
-        """(derivative (x, controls, rotor unknowns) -> x_dot with psi_dot, residual (z, [x; controls])
-        -> rotor residuals): for a simulator that solves the rotor itself (e.g. warm-started)."""
-        x, u, z, residual, derivative, _ = self._functions
-        return (ca.Function("derivative_given_rotor", [x, u, z], [derivative]),
-                ca.Function("rotor_residual_given", [z, ca.vertcat(x, u)], [residual]))
+        """(derivative (x, controls, rotor unknowns, gust) -> x_dot with psi_dot, residual
+        (z, [x; controls; gust]) -> rotor residuals, outputs (x, controls, z, gust)): for a
+        simulator that solves the rotor itself (e.g. warm-started) in gusts (body axes, m/s)."""
+        x, u, z, g, residual, derivative, outputs = self._gusty_functions
+        return (ca.Function("derivative_given_rotor", [x, u, z, g], [derivative]),
+                ca.Function("rotor_residual_given", [z, ca.vertcat(x, u, g)], [residual]),
+                ca.Function("outputs_given_rotor", [x, u, z, g], [outputs]))
 
     @cached_property
     def rotor_solver(self):

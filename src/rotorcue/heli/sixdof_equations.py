@@ -50,6 +50,7 @@ import sympy as sp
 STATES = ("u", "w", "q", "theta", "v", "p", "phi", "r")  # Padfield's order
 CONTROLS = ("theta0", "theta1s", "theta1c", "theta0T")
 ROTOR_UNKNOWNS = ("lambda0", "beta0", "beta1c", "beta1s", "lambda0T")
+GUSTS = ("gust_u", "gust_v", "gust_w")  # body-axis gust velocities (m/s); the air moves at (u, v, w) - gust
 PARAMETERS = ("mass", "roll_inertia", "pitch_inertia", "yaw_inertia", "product_of_inertia", "rotor_radius",
               "rotor_speed", "blade_chord", "blade_count", "lift_curve_slope", "blade_twist", "lock_number",
               "flap_frequency_ratio_squared", "hub_stiffness", "shaft_forward_tilt", "hub_height",
@@ -228,12 +229,16 @@ def sixdof_equations():
     u = dict(zip(CONTROLS, sp.symbols(CONTROLS, real=True)))
     z = dict(zip(ROTOR_UNKNOWNS, sp.symbols(ROTOR_UNKNOWNS, real=True)))
     p = dict(zip(PARAMETERS, sp.symbols(PARAMETERS, real=True)))
+    gust = sp.Matrix(sp.symbols(GUSTS, real=True))
     velocity = sp.Matrix([x["u"], x["v"], x["w"]])
     rates = sp.Matrix([x["p"], x["q"], x["r"]])
-    main = _main_rotor(p, velocity, rates, (u["theta0"], u["theta1s"], u["theta1c"]),
+    # Every aerodynamic part sees the air-relative velocity (body axes): the aircraft's minus the
+    # gust's; the inertial and kinematic terms keep the aircraft's own.
+    air = velocity - gust
+    main = _main_rotor(p, air, rates, (u["theta0"], u["theta1s"], u["theta1c"]),
                        (z["lambda0"], z["beta0"], z["beta1c"], z["beta1s"]))
-    tail = _tail_rotor(p, velocity, rates, u["theta0T"], z["lambda0T"])
-    f_surf, m_surf = _surfaces(p, velocity, rates, z["lambda0"])
+    tail = _tail_rotor(p, air, rates, u["theta0T"], z["lambda0T"])
+    f_surf, m_surf = _surfaces(p, air, rates, z["lambda0"])
     force = main["force"] + tail["force"] + f_surf
     moment = main["moment"] + tail["moment"] + m_surf
     m, g = p["mass"], p["gravity"]
@@ -257,7 +262,7 @@ def sixdof_equations():
     outputs = (main["thrust"], tail["thrust"], main["torque"], main["ct"], main["mu"], z["lambda0"], z["beta0"],
                z["beta1c"], z["beta1s"], z["lambda0T"], specific[0], specific[1], specific[2])
     return {"symbols": {"states": tuple(x.values()), "controls": tuple(u.values()),
-                        "unknowns": tuple(z.values()), "parameters": tuple(p.values())},
+                        "unknowns": tuple(z.values()), "parameters": tuple(p.values()), "gusts": tuple(gust)},
             "rotor_residuals": (*main["flap"], main["inflow"], tail["inflow"]),
             "state_derivative": tuple(derivative[name] for name in STATES) + (psi_dot,),
             "outputs": outputs}

@@ -85,3 +85,23 @@ def score_hover(trace, settings, standards=None):
                     "longitudinal_position": float(np.max(np.abs(position[window]))),
                     "altitude": float(np.max(np.abs(height[window])))}
     return _score(measured, standards)
+
+
+def score_hover_sixdof(deviations, standards=None):
+    """ADS-33 hover (station-keeping) of the 6-DOF hover.
+
+    Parameters
+    ----------
+    deviations : dict
+        Largest ``longitudinal_position``, ``lateral_position``, ``altitude`` (ft) and
+        ``heading`` (deg) deviations from the hover point.
+    standards : dict, optional
+        ``models/ads33.toml``.
+
+    Returns
+    -------
+    dict
+        Per criterion ``value, desired, adequate, unit, level``; the overall ``level``.
+    """
+    standards = standards or load_standards()
+    return _score(deviations, standards["hover_6dof"])

@@ -192,7 +192,8 @@ def _outer_rows(model, point, gains):
     return np.asarray(ca.Function("outer", [xs], [ca.jacobian(commands, xs)])(x0))
 
 
-def closed_loop_flight(model, point, gains, initial_offset, duration, dt=0.01, references=None):
+def closed_loop_flight(model, point, gains, initial_offset, duration, dt=0.01, references=None, gusts=None,
+                       return_rotor=False):
     """Fly the nonlinear 6-DOF model under :func:`controller` from a trim plus an offset.
 
     The RK4 step of the closed loop (controller evaluated at every stage) is one CasADi
@@ -209,6 +210,10 @@ def closed_loop_flight(model, point, gains, initial_offset, duration, dt=0.01, r
         s.
     references : ndarray, shape (8, n), optional
         The reference at each step (default: hold the trim point, moving with the trim speed).
+    gusts : ndarray, shape (3, n), optional
+        Body-axis gust velocities (m/s) held over each step (default: still air).
+    return_rotor : bool
+        Also return the rotor unknowns at each step's end (shape (n + 1, 5)).
 
     Returns
     -------
@@ -225,22 +230,26 @@ def closed_loop_flight(model, point, gains, initial_offset, duration, dt=0.01, r
                                 np.full(n, x0[8]), np.tile(speed[:, None], (1, n)), np.zeros((1, n))])
     # The rotor's quasi-steady unknowns (inflow, flapping) are solved at every stage by Newton
     # from the previous step's solution (carried along the accumulation), not from a fixed guess.
-    with_rotor, residual = model.rotor_parts
+    with_rotor, residual, _ = model.rotor_parts
     solver = ca.rootfinder("rotor_warm", "newton", residual, {"abstol": 1e-12, "max_iter": 50, "error_on_fail": True})
-    xs, ref = ca.MX.sym("x", len(AUGMENTED)), ca.MX.sym("ref", 8)
+    xs, ref, gust = ca.MX.sym("x", len(AUGMENTED)), ca.MX.sym("ref", 8), ca.MX.sym("gust", 3)
     zs = ca.MX.sym("z", residual.size1_in(0))
     solved = []
 
     def rates(state, _stage):
         controls = controller(state, ref, trim, gains)
-        z = solver(zs, ca.vertcat(state[:8], controls))
+        z = solver(zs, ca.vertcat(state[:8], controls, gust))
         solved.append(z)
-        return ca.vertcat(with_rotor(state[:8], controls, z), _earth_velocity(state))
+        return ca.vertcat(with_rotor(state[:8], controls, z, gust), _earth_velocity(state))
 
     next_state = rk4_step(rates, xs, dt)
-    step = ca.Function("closed_loop_step", [ca.vertcat(xs, zs), ref], [ca.vertcat(next_state, solved[-1])])
+    step = ca.Function("closed_loop_step", [ca.vertcat(xs, zs), ref, gust], [ca.vertcat(next_state, solved[-1])])
     flight = step.mapaccum("closed_loop_flight", n)
     start = x0 + np.asarray(initial_offset, float)
     z0 = np.asarray(model.rotor_solver(model.rotor_guess, np.concatenate([start[:8], trim[:4]]))).ravel()
-    states = np.asarray(flight(np.concatenate([start, z0]), references)).T[:, :len(AUGMENTED)]
-    return np.arange(n + 1) * dt, np.vstack([start, states])
+    gusts = np.zeros((3, n)) if gusts is None else np.asarray(gusts, dtype=float)
+    accumulated = np.asarray(flight(np.concatenate([start, z0]), references, gusts)).T
+    states = np.vstack([start, accumulated[:, :len(AUGMENTED)]])
+    if return_rotor:
+        return np.arange(n + 1) * dt, states, np.vstack([z0, accumulated[:, len(AUGMENTED):]])
+    return np.arange(n + 1) * dt, states

@@ -103,3 +103,29 @@ def test_command_line_on_a_six_axis_trace(tmp_path, capsys):
     assert set(json.loads(capsys.readouterr().out)) == set(AXIS_INPUTS.values())
     assert main(["tailored", "--trace", str(path), "--fit", "direct"]) == 2
     assert "--fit" in capsys.readouterr().err
+
+
+def test_several_six_axis_traces_give_run_statistics(tmp_path, capsys):
+    """Two traces: rows carry run 0 and 1, and the statistics over runs have count 2. The second
+    trace is the first with every input doubled: a linear washout's FRFs do not change (the
+    limiter idle at 30 deg/s), so the mean equals the single-trace FRF and the spread is zero."""
+    import json
+    from rotorcue.cli import main
+    from rotorcue.traces import write_trace
+    trace = _synthetic()
+    doubled = {k: (2 * v if k != "t" else v) for k, v in trace.items()}
+    doubled["specific_force_z"] = 2 * (trace["specific_force_z"] + 9.81) - 9.81
+    first, second = write_trace(tmp_path / "a.csv", trace), write_trace(tmp_path / "b.csv", doubled)
+    common = ["--fit", "nearest", "--method", "analytic", "--set", "tilt.rate_limit=30", "--json"]
+    assert main(["tailored", "--trace", str(first), *common]) == 0
+    single = {(r["axis"], r["test"], r["omega_rad_s"]): r for r in json.loads(capsys.readouterr().out)["frf"]}
+    assert main(["tailored", "--trace", str(first), str(second), *common]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert {r["run"] for r in out["frf"]} == {0, 1}
+    for m, s in zip(out["mean"]["frf"], out["std"]["frf"]):
+        assert m["count"] == 2
+        reference = single[(m["axis"], m["test"], m["omega_rad_s"])]
+        assert m["gain"] == pytest.approx(reference["gain"], rel=1e-6)
+        assert s["gain"] == pytest.approx(0.0, abs=1e-6 * max(1.0, reference["gain"]))
+    assert main(["tailored", "--mte", "takeoff-abort", "--model", "lynx-6dof"]) == 2
+    assert "--model" in capsys.readouterr().err

@@ -437,31 +437,61 @@ def _tailored_traces(args):
                                     "or folders holding them")
             paths += found
         return [_read_trace(args, path, _rest(_washout(args))) for path in paths]
+    from .heli.analysis import model_kind
+    if model_kind(args.model) == "6dof":
+        from .heli.analysis import build_any_model
+        from .mte.sixdof_tasks import fly_hover_sixdof
+        if args.mte != "hover":
+            raise RotorcueError(f"--model lynx-6dof flies the hover; --mte {args.mte} is flown by the 3-DOF model "
+                                "for now (valid with lynx-6dof: hover)")
+        model = build_any_model(args.model)
+        return [fly_hover_sixdof(model, seed=seed)[1] for seed in args.seed]
     model = build_model(args.model)
     return [fly_task(model, args.mte, seed=seed) for seed in args.seed]
 
 
 def _tailored_six(args, washout, traces):
-    """The six-axis tailored OMCT of one trace that moves roll, yaw or sway."""
+    """The six-axis tailored OMCT of traces that move roll, yaw or sway; with several, each run's
+    rows carry ``run`` and the mean and standard deviation over runs follow (phases circular)."""
+    from .omct.tailored import statistics
     from .omct.tailored_six import AXIS_INPUTS, estimate_inputs_six, run_tailored_six
     from .plots import draw_bode_rows, save_axes
     from .tables import format_table
-    if len(traces) != 1:
-        raise RotorcueError(f"--trace: the six-axis tailored OMCT takes one trace (got {len(traces)}); valid: one "
-                            "trace CSV that moves roll, yaw or sway")
     if args.fit not in ("spline", "nearest"):
         raise RotorcueError(f"--fit = {args.fit!r} for a six-axis trace; valid: spline | nearest")
-    inputs, notes = estimate_inputs_six(traces[0], fit=args.fit, sections=args.sections, gravity=washout.gravity)
-    frf = run_tailored_six(washout, inputs, method=args.method, stroke_limit=args.stroke_limit)
+    all_inputs, all_frf, notes = [], [], []
+    for run, trace in enumerate(traces):
+        inputs, run_notes = estimate_inputs_six(trace, fit=args.fit, sections=args.sections, gravity=washout.gravity)
+        frf = run_tailored_six(washout, inputs, method=args.method, stroke_limit=args.stroke_limit)
+        tag = {"run": run} if len(traces) > 1 else {}
+        all_inputs += [{**tag, **r} for r in inputs]
+        all_frf.append([{**tag, **r} for r in frf])
+        notes += [n for n in run_notes if n not in notes]
     notes += args.notes + ["six-axis trace (roll, yaw or sway moves): every axis at its own spectrum"]
+    result = {"inputs": all_inputs, "frf": [r for rows in all_frf for r in rows], "notes": notes}
+    if len(traces) > 1:
+        mean, std = statistics(all_frf, ["gain", "phase_deg"], ("axis", "test", "method", "omega_rad_s"),
+                               phases={"phase_deg": "gain"})
+        result["mean"], result["std"] = {"frf": mean}, {"frf": std}
+    frf = result["frf"]
+    inputs = all_inputs
     if args.plot:
-        save_axes(draw_bode_rows([r for r in frf if r["test"] is None], "axis"), args.plot)
+        save_axes(draw_bode_rows([r for r in (result.get("mean", {}).get("frf") or frf) if r["test"] is None
+                                  and r.get("run", 0) == 0], "axis"), args.plot)
     if args.json:
-        return json.dumps({"inputs": inputs, "frf": frf, "notes": notes}, indent=1)
-    columns = ["omega_rad_s", "reference_axis"] + [f"{a}_{k}" for a in AXIS_INPUTS for k in ("amp", "phase_deg")]
+        return json.dumps(result, indent=1)
+    run = ["run"] if len(traces) > 1 else []
+    columns = run + ["omega_rad_s", "reference_axis"] + [f"{a}_{k}" for a in AXIS_INPUTS for k in ("amp", "phase_deg")]
     parts = ["inputs:\n" + format_table(inputs, columns + ["missing_reason"]),
              "tailored FRF (test empty: the simultaneous six-axis excitation):\n"
-             + format_table(frf, ["axis", "test", "method", "omega_rad_s", "gain", "phase_deg", "in_stroke"])]
+             + format_table(frf, run + ["axis", "test", "method", "omega_rad_s", "gain", "phase_deg", "in_stroke"])]
+    if "mean" in result:
+        std = {(r["axis"], r["test"], r["method"], r["omega_rad_s"]): r for r in result["std"]["frf"]}
+        rows = [{**m, "gain_std": std[(m["axis"], m["test"], m["method"], m["omega_rad_s"])]["gain"],
+                 "phase_std_deg": std[(m["axis"], m["test"], m["method"], m["omega_rad_s"])]["phase_deg"]}
+                for m in result["mean"]["frf"]]
+        parts.append(f"statistics over {len(traces)} runs (phases circular):\n" + format_table(
+            rows, ["axis", "test", "method", "omega_rad_s", "count", "gain", "gain_std", "phase_deg", "phase_std_deg"]))
     return "\n\n".join(parts + [f"note: {n}" for n in notes])
 
 
@@ -472,7 +502,7 @@ def _tailored(args):
     from .tables import format_table
     washout = _washout(args)
     traces = _tailored_traces(args)
-    if args.trace and any(is_six_axis(t, washout.gravity) for t in traces):
+    if any(is_six_axis(t, washout.gravity) for t in traces):
         return _tailored_six(args, washout, traces)
     result = tailored_omct(washout, traces, fit=args.fit, method=args.method,
                            sections=args.sections, window=args.window, stroke_limit=args.stroke_limit)

@@ -8,14 +8,14 @@ import time
 
 from rotorcue.cueing.parameters import load_washout
 from rotorcue.explore.state import Explorer
-from rotorcue.heli.analysis import build_model
+from rotorcue.heli.helicopter import helicopter
 from rotorcue.mte.tasks import fly_task
 from rotorcue.omct.run import run_omct
 
 
 def main():
     washout = load_washout("srs_reference")
-    explorer = Explorer(washout, fly_task(build_model("lynx"), "hover", seed=1), "hover", ".")
+    explorer = Explorer(washout, fly_task(helicopter("lynx"), "hover", seed=1), "hover", ".")
     explorer.views()
     values = [0.6 + 0.05 * k for k in range(20)]
     start = time.perf_counter()

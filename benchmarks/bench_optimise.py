@@ -9,7 +9,7 @@ import time
 
 from rotorcue.cueing.hexapod import load_geometry
 from rotorcue.cueing.parameters import load_washout
-from rotorcue.heli.analysis import build_model
+from rotorcue.heli.helicopter import helicopter
 from rotorcue.mte.tasks import fly_task
 from rotorcue.omct.optimise import optimise, parse_bounds, predict, task_spectrum
 
@@ -21,7 +21,7 @@ SEARCHES = {"issue's four": ["surge.omega_n=0.1:3", "surge.omega_lp=0.5:5", "pit
 
 def main():
     washout = load_washout("srs_reference")
-    trace = fly_task(build_model("lynx"), "takeoff-abort")
+    trace = fly_task(helicopter("lynx"), "takeoff-abort")
     geometry = load_geometry()
     spectrum = task_spectrum(trace, washout.gravity)
     population = [washout.with_overrides({"surge.omega_n": 0.2 + 0.05 * k}) for k in range(48)]

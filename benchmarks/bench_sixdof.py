@@ -6,7 +6,7 @@ functions from the sympy equations is printed apart. Run: python benchmarks/benc
 """
 import time
 
-from rotorcue.heli.analysis import build_model
+from rotorcue.heli.helicopter import helicopter
 from rotorcue.heli.linearise import linearise
 from rotorcue.heli.padfield import KNOT
 from rotorcue.heli.sixdof import build_sixdof, linearise_sixdof, trim_sixdof
@@ -25,7 +25,7 @@ def main():
     for kt in SPEEDS_KT:
         linearise_sixdof(six, trim_sixdof(six, kt * KNOT))
     six_s = time.perf_counter() - start
-    three = build_model()
+    three = helicopter()
     numeric_trim(three, 0.0)
     start = time.perf_counter()
     for kt in SPEEDS_KT[:-1]:

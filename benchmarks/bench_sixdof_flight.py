@@ -15,7 +15,7 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 
 from rotorcue.compiled import compiler
-from rotorcue.heli.analysis import build_model
+from rotorcue.heli.helicopter import helicopter
 from rotorcue.heli.sixdof import build_sixdof, trim_sixdof
 from rotorcue.mte.sixdof_control import closed_loop_flight, load_gains
 from rotorcue.mte.sixdof_tasks import fly_sixdof
@@ -37,7 +37,7 @@ def main():
     point = trim_sixdof(model, 0.0)
     offset = np.zeros(12)
     offset[10] = 1.0
-    lynx = build_model("lynx")
+    lynx = helicopter("lynx")
     fly_task(lynx, "takeoff-abort")
     baseline, _ = _timed(lambda: fly_task(lynx, "takeoff-abort"))
     exact, (_, reference) = _timed(lambda: closed_loop_flight(model, point, gains, offset, 60.0, rotor_iterations=None))

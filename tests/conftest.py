@@ -1,15 +1,15 @@
 import pytest
 
-from rotorcue.heli.analysis import build_model
+from rotorcue.heli.helicopter import helicopter
 
 
 @pytest.fixture(scope="session")
 def lynx():
     """The reference Lynx model (spring-less hinge)."""
-    return build_model()
+    return helicopter()
 
 
 @pytest.fixture(scope="session")
 def lynx_hub():
     """The Lynx with the hingeless-hub moment."""
-    return build_model(hub_stiffness=True)
+    return helicopter(hub_stiffness=True)

@@ -119,11 +119,11 @@ def test_prediction_equals_the_time_domain_engine_at_small_amplitude():
     from rotorcue.cueing.engine import WashoutEngine
     from rotorcue.cueing.linear import linear_responses
     from rotorcue.cueing.signal_flow import OUTPUTS
-    from rotorcue.heli.analysis import build_model
+    from rotorcue.heli.helicopter import helicopter
     from rotorcue.mte.tasks import fly_task
     from rotorcue.omct.optimise import DIRECT, time_domain_check
     washout = load_washout("srs_reference")
-    trace = fly_task(build_model("lynx"), "takeoff-abort")
+    trace = fly_task(helicopter("lynx"), "takeoff-abort")
     deviation = {"specific_force_x": SCALE * trace["specific_force_x"],
                  "specific_force_z": SCALE * (trace["specific_force_z"] + 9.81),
                  "pitch_acceleration": SCALE * trace["pitch_acceleration"]}

@@ -15,10 +15,11 @@
 # mostly from the hub moment and should not - until the hub stiffness is switched on.
 
 # %%
-from rotorcue.heli.analysis import build_model, derivative_report
+from rotorcue.heli.analysis import derivative_report
+from rotorcue.heli.helicopter import helicopter
 
 for hub in (False, True):
-    report = derivative_report(build_model(hub_stiffness=hub), 0.0, compare_padfield=True)
+    report = derivative_report(helicopter(hub_stiffness=hub), 0.0, compare_padfield=True)
     ours, theirs = {**report["stability"], **report["control"]}, {**report["padfield"]["stability"],
                                                                    **report["padfield"]["control"]}
     print(f"hub stiffness {'on ' if hub else 'off'}:",
@@ -30,7 +31,7 @@ for hub in (False, True):
 # derivative (2) and found a large gap; against -X_theta1s the two agree within 6 %:
 
 # %%
-report = derivative_report(build_model(), 0.0, compare_padfield=True)
+report = derivative_report(helicopter(), 0.0, compare_padfield=True)
 print(report["control"]["X_theta1c"], report["padfield"]["control"]["X_theta1c"])
 for note in report["notes"]:
     print("-", note)

@@ -18,7 +18,7 @@
 import numpy as np
 
 from rotorcue.cueing.parameters import load_washout
-from rotorcue.heli.analysis import build_model
+from rotorcue.heli.helicopter import helicopter
 from rotorcue.mte.tasks import fly_task
 from rotorcue.omct.analytic import analytic_curve
 from rotorcue.omct.definitions import load_signal_table
@@ -35,7 +35,7 @@ for variant in ("gravity", "zero", "inverted"):
 # The hover task's own spectra put surge in anti-phase with pitch:
 
 # %%
-trace = fly_task(build_model(), "hover", seed=1)
+trace = fly_task(helicopter(), "hover", seed=1)
 inputs, notes = estimate_inputs(trace, "spline")
 for row in inputs[3:7]:
     print(f"{row['omega_rad_s']:5} rad/s: surge/pitch amplitude {row['surge_amp'] / row['pitch_acceleration_amp']:.2f}, "

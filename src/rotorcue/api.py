@@ -19,6 +19,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .mte.flight import Trace
+
 __all__ = ["load_washout", "washout_system", "omct", "omct_batch", "OmctResult", "helicopter", "trim", "linearise",
            "fly", "Trace", "tailored_omct"]
 
@@ -76,13 +78,18 @@ def washout_system(washout, linear=False):
 class OmctResult:
     """OMCT rows (original or tailored), with python-control and matplotlib views.
 
+    Each row is labelled by a test (``test``, 1-10) or a tailored axis' direct response
+    (``axis`` with no ``test``) and a series (``method``: analytic or time; ``run`` with
+    several traces), so one label and series give one curve over frequency.
+
     Attributes
     ----------
     rows : list of dict
         As the command line prints and writes them (gain, ``phase_deg`` output minus input in
-        degrees, ``omega_rad_s``, method, stroke range...), keyed by ``test`` (original) or
-        ``axis`` (tailored).
+        degrees, ``omega_rad_s``, method, stroke range...).
     key : {"test", "axis"}
+        What the rows are keyed by: ``test`` (the original OMCT) or ``axis`` (tailored: the
+        direct rows by axis, and in the six-axis tailored OMCT per-test rows with ``test``).
     extra : dict
         The tailored OMCT's inputs, notes and IMU check; empty for the original OMCT.
     """
@@ -91,10 +98,19 @@ class OmctResult:
     key: str = "test"
     extra: dict = field(default_factory=dict)
 
+    @staticmethod
+    def _label(row):
+        return row["test"] if row.get("test") is not None else row["axis"]
+
+    @property
+    def labels(self):
+        """The curves' labels present, in order: test numbers and tailored axis names."""
+        return list(dict.fromkeys(self._label(r) for r in self.rows))
+
     @property
     def tests(self):
-        """The tests (or tailored axes) present, in order (list of int or str)."""
-        return list(dict.fromkeys(r[self.key] for r in self.rows))
+        """The tests (or tailored axes) present, in order (list of int or str); as :attr:`labels`."""
+        return self.labels
 
     def to_rows(self):
         """The rows, as the command line prints and writes them.
@@ -106,14 +122,47 @@ class OmctResult:
         """
         return [dict(r) for r in self.rows]
 
-    def frd(self, test, method="analytic"):
-        """One test's (or tailored axis') response as ``control.FrequencyResponseData``.
+    def curve(self, label, method="analytic", run=None):
+        """The rows of one curve (one label, method and run), sorted by frequency.
 
         Parameters
         ----------
-        test : int or str
-            Test number (original OMCT) or axis name (tailored).
+        label : int or str
+            A test number or a tailored axis (its direct response).
         method : {"analytic", "time"}
+        run : int, optional
+            The trace, where the rows come from several (required then).
+
+        Returns
+        -------
+        list of dict
+        """
+        from .errors import out_of_range
+        if isinstance(label, bool) or label not in self.labels:
+            raise out_of_range(self.key, label, f"one of {self.labels}")
+        rows = [r for r in self.rows if self._label(r) == label and r["method"] == method]
+        if not rows:
+            methods = sorted({r["method"] for r in self.rows if self._label(r) == label})
+            raise out_of_range("method", method, " | ".join(methods) + f" for {self.key} {label!r}")
+        runs = sorted({r["run"] for r in rows if r.get("run") is not None})
+        if runs and run is None:
+            raise out_of_range("run", run, f"one of {runs} (the rows come from {len(runs)} traces)")
+        if run is not None:
+            if run not in runs:
+                raise out_of_range("run", run, f"one of {runs}" if runs else "None (the rows come from one trace)")
+            rows = [r for r in rows if r.get("run") == run]
+        return sorted(rows, key=lambda r: r["omega_rad_s"])
+
+    def frd(self, label, method="analytic", run=None):
+        """One curve as ``control.FrequencyResponseData`` (sorted, unique frequencies).
+
+        Parameters
+        ----------
+        label : int or str
+            Test number, or a tailored axis (its direct response).
+        method : {"analytic", "time"}
+        run : int, optional
+            With rows from several traces, which one.
 
         Returns
         -------
@@ -121,13 +170,11 @@ class OmctResult:
             Gain times exp(j phase) at the OMCT frequencies (rad/s).
         """
         import control as ct
-        rows = [r for r in self.rows if r[self.key] == test and r["method"] == method]
-        if not rows:
-            from .errors import out_of_range
-            raise out_of_range(self.key, test, f"one of {self.tests} with method {method!r}")
+        rows = self.curve(label, method, run)
         omega = np.array([r["omega_rad_s"] for r in rows])
         response = np.array([r["gain"] * np.exp(1j * np.radians(r["phase_deg"])) for r in rows])
-        return ct.frd(response, omega, name=f"{self.key} {test} ({method})")
+        name = f"{'test' if isinstance(label, int) else 'axis'} {label} ({method})"
+        return ct.frd(response, omega, name=name)
 
     def plot(self, ax=None):
         """Bode figure of every test (or axis): gain on log axes, phase in degrees.
@@ -142,7 +189,10 @@ class OmctResult:
         ndarray of matplotlib Axes
         """
         from .plots import draw_bode_rows
-        return draw_bode_rows(self.rows, self.key, ax)
+        first = min((r["run"] for r in self.rows if r.get("run") is not None), default=None)
+        rows = [{**r, "curve": f"test {self._label(r)}" if r.get("test") is not None else f"axis {r['axis']}"}
+                for r in sorted(self.rows, key=lambda r: r["omega_rad_s"]) if r.get("run") == first]
+        return draw_bode_rows(rows, "curve", ax)
 
 
 def omct(washout, tests=None, method="analytic", **options):
@@ -205,58 +255,58 @@ def omct_batch(washouts, tests=None, stroke=False, workers=1, **options):
                           **options)
 
 
-def helicopter(name="lynx"):
-    """A helicopter model.
+def helicopter(name="lynx", hub_stiffness=False):
+    """A helicopter model: the one factory (:func:`rotorcue.heli.helicopter.helicopter`).
 
     Parameters
     ----------
     name : str or path-like
         ``"lynx"`` (the reference's 3-DOF longitudinal Lynx), ``"lynx-6dof"`` (six degrees of
-        freedom, Helisim level) or a parameter file of either kind.
+        freedom, Helisim level) or a model file of either kind.
+    hub_stiffness : bool
+        The 3-DOF model's hingeless-hub moment (the 6-DOF model always has it).
 
     Returns
     -------
-    HelicopterModel or SixDofModel
+    rotorcue.heli.helicopter.Helicopter
+        Named ``states``, ``controls`` and ``axes``; ``trim``, ``linearise``, ``dynamics``.
+
+    Examples
+    --------
+    >>> helicopter("lynx-6dof").controls
+    ('theta0', 'theta1s', 'theta1c', 'theta0T')
     """
-    from .heli.analysis import build_any_model
-    return build_any_model(name)
-
-
-def _is_sixdof(model):
-    from .heli.sixdof import SixDofModel
-    return isinstance(model, SixDofModel)
+    from .heli.helicopter import helicopter as _helicopter
+    return _helicopter(name, hub_stiffness=hub_stiffness)
 
 
 def trim(model, speed=0.0, **options):
-    """Straight and level trim at ``speed`` (m/s).
+    """Straight flight trim at ``speed`` (m/s): ``model.trim(speed, **options)``.
 
     Parameters
     ----------
-    model : HelicopterModel or SixDofModel
+    model : Helicopter
     speed : float
         m/s.
     **options
-        3-DOF: ``method`` ("numeric" or "analytic"); 6-DOF: ``climb_rate`` (m/s), ``sideslip`` (rad).
+        ``climb_rate`` (m/s), ``sideslip`` (rad) (non-zero for the 6-DOF model only); ``method``
+        ("numeric", or the 3-DOF model's "analytic").
 
     Returns
     -------
-    TrimPoint or SixDofTrim
+    rotorcue.heli.helicopter.Trim
     """
-    if _is_sixdof(model):
-        from .heli.sixdof import trim_sixdof
-        return trim_sixdof(model, speed, **options)
-    from .heli.trim import trim as _trim
-    return _trim(model, speed, **options)
+    return _model(model).trim(speed, **options)
 
 
 def linearise(model, point):
-    """Exact linearisation at a trim point.
+    """Exact linearisation at a trim point: ``model.linearise(point)``.
 
     Parameters
     ----------
-    model : HelicopterModel or SixDofModel
-    point : TrimPoint or SixDofTrim
-        From :func:`trim` on the same model.
+    model : Helicopter
+    point : Trim
+        From :func:`trim` on the same model (a trim of another model is refused).
 
     Returns
     -------
@@ -264,51 +314,28 @@ def linearise(model, point):
         Named states and inputs: (u, w, theta, q; theta0, theta1c) for the 3-DOF model,
         Padfield's (u, w, q, theta, v, p, phi, r; theta0, theta1s, theta1c, theta0T) for the 6-DOF.
     """
-    if _is_sixdof(model):
-        from .heli.sixdof import linearise_sixdof
-        return linearise_sixdof(model, point)
-    from .heli.linearise import linearise as _linearise
-    return _linearise(model, point)
+    return _model(model).linearise(point)
 
 
-class Trace(dict):
-    """A flown task: ``{column: ndarray}`` (SI units) with its ADS-33 ``summary``.
-
-    Attributes
-    ----------
-    summary : dict
-        The task's scores against its ADS-33 desired and adequate standards.
-    """
-
-    summary: dict
-
-    def to_csv(self, path):
-        """Write the trace as CSV (whole or absent).
-
-        Parameters
-        ----------
-        path : str or path-like
-
-        Returns
-        -------
-        pathlib.Path
-        """
-        from .traces import write_trace
-        return write_trace(path, {k: v for k, v in self.items() if np.ndim(v) == 1 and len(v) == len(self["t"])})
+def _model(model):
+    from .errors import out_of_range
+    from .heli.helicopter import Helicopter
+    if not isinstance(model, Helicopter):
+        raise out_of_range("model", type(model).__name__, "a model from rc.helicopter(NAME or FILE)")
+    return model
 
 
 def fly(task, seed=0, model=None, turbulence=None, washout=None):
-    """Fly and score a mission task element and cue it on the SRS.
+    """Fly and score a mission task element with any model and cue it on the SRS.
 
     Parameters
     ----------
     task : {"hover", "takeoff-abort", "lateral-reposition", "pirouette"}
-        The last two with the 6-DOF model only.
+        One the model flies (the last two: the 6-DOF model).
     seed : int
         Turbulence seed.
-    model : HelicopterModel or SixDofModel, optional
-        Default: the 3-DOF Lynx. A 6-DOF model flies its course
-        (:func:`rotorcue.mte.sixdof_tasks.fly_sixdof`) and is cued through all six axes.
+    model : Helicopter, optional
+        Default: the 3-DOF Lynx.
     turbulence : bool, optional
         Default: on for the hover, off for the other tasks.
     washout : WashoutParameters, optional
@@ -317,23 +344,12 @@ def fly(task, seed=0, model=None, turbulence=None, washout=None):
     Returns
     -------
     Trace
-        With ``summary`` (the task, ADS-33 score, the simulator's stroke).
+        Its ``summary`` has the same keys for every model
+        (:data:`rotorcue.mte.flight.SUMMARY_KEYS` and ``simulator``).
     """
-    from .pipeline import DEFAULT_MCA, cue_trace, run_mte
-    model = model or helicopter("lynx")
-    if _is_sixdof(model):
-        from .mte.sixdof_tasks import fly_sixdof
-        summary, columns = fly_sixdof(model, task, seed=seed, turbulence=turbulence)
-        summary["simulator"] = cue_trace(washout or load_washout(DEFAULT_MCA), columns)
-    else:
-        from .errors import out_of_range
-        from .mte.tasks import TASKS
-        if task not in TASKS:
-            raise out_of_range("task", task, " | ".join(TASKS) + " (the 3-DOF model; the others need lynx-6dof)")
-        summary, columns = run_mte(model, task, seed=seed, turbulence=turbulence, washout=washout)
-    trace = Trace(columns)
-    trace.summary = summary
-    return trace
+    from .pipeline import fly_and_cue
+    return fly_and_cue(_model(model) if model is not None else helicopter("lynx"), task, seed=seed,
+                       turbulence=turbulence, washout=washout)
 
 
 def tailored_omct(trace, washout, method="analytic", fit="spline", **options):

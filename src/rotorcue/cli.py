@@ -35,96 +35,37 @@ def _rest(washout):
     return {"specific_force_x": 0.0, "specific_force_z": -washout.gravity, "pitch_acceleration": 0.0}
 
 
+def _model(args):
+    """The model of ``--model`` (and ``--hub-stiffness`` where the command has it)."""
+    from .heli.helicopter import helicopter
+    return helicopter(args.model, hub_stiffness=getattr(args, "hub_stiffness", False))
+
+
 def _trim(args):
-    from .heli.analysis import build_model, model_kind
-    from .heli.trim import trim
     from .tables import format_table
-    if model_kind(args.model) == "6dof":
-        from .heli.sixdof import trim_sixdof
-        model = _sixdof_model(args)
-        points = [trim_sixdof(model, s, climb_rate=args.climb_rate, sideslip=np.radians(args.sideslip)).as_dict()
-                  for s in args.speed]
-    else:
-        model = build_model(args.model)
-        if args.climb_rate or args.sideslip:
-            raise RotorcueError("--climb-rate and --sideslip trim the 6-DOF model (--model lynx-6dof); the 3-DOF "
-                                "model trims in level flight")
-        points = [trim(model, s, args.method).as_dict() for s in args.speed]
+    model = _model(args)
+    points = [model.trim(s, climb_rate=args.climb_rate, sideslip=np.radians(args.sideslip), method=args.method).as_dict()
+              for s in args.speed]
     if args.json:
         return json.dumps(points, indent=1)
     return format_table(points, list(points[0]))
 
 
 def _derivatives(args):
-    from .heli.analysis import build_model, derivative_report, model_kind
-    from .tables import format_derivative_report
-    if model_kind(args.model) == "6dof":
-        return _derivatives_6dof(args)
-    model = build_model(args.model, hub_stiffness=args.hub_stiffness)
-    reports = [derivative_report(model, s, args.method, args.compare == "padfield") for s in args.speed]
+    model = _model(args)
+    reports = [model.derivative_report(s, args.compare == "padfield", method=args.method) for s in args.speed]
     if args.json:
         return json.dumps(reports, indent=1)
-    return "\n\n".join(format_derivative_report(r) for r in reports)
-
-
-def _sixdof_model(args):
-    """The 6-DOF model of ``--model``, refusing the 3-DOF-only options."""
-    from .heli.analysis import build_any_model
-    if getattr(args, "method", "numeric") != "numeric":
-        raise RotorcueError("--method analytic is the 3-DOF model's closed-form trim; the 6-DOF trim is numeric")
-    if getattr(args, "hub_stiffness", False):
-        raise RotorcueError("--hub-stiffness is the 3-DOF model's option; the 6-DOF Lynx always has its hub spring")
-    return build_any_model(args.model)
-
-
-def _derivatives_6dof(args):
-    from .heli.sixdof_analysis import sixdof_report
-    from .tables import format_sixdof_report
-    if args.compare == "padfield":  # refuse an untabulated speed before any work
-        from .heli.padfield import tabulated_speed_kt
-        for speed in args.speed:
-            tabulated_speed_kt(speed)
-    model = _sixdof_model(args)
-    reports = [sixdof_report(model, s, args.compare == "padfield") for s in args.speed]
-    if args.json:
-        return json.dumps(reports, indent=1)
-    return "\n\n".join(format_sixdof_report(r) for r in reports)
+    return "\n\n".join(model.format_derivatives(r) for r in reports)
 
 
 def _plot(args):
     from . import plots
-    from .heli.analysis import build_model, derivative_report, model_kind
-    from .heli.linearise import linearise
-    from .heli.simulate import cyclic_block_response
-    from .heli.trim import analytic_trim, numeric_trim
     if args.figure == "motion-space":
         return _plot_motion_space(args)
-    if args.figure == "padfield" or (args.figure == "eigenvalues" and model_kind(args.model) == "6dof"):
-        return _plot_sixdof(args)
-    model = build_model(args.model)
-    if args.figure == "trim":
-        speeds = np.linspace(0, 0.3 * model.params.tip_speed, 16)
-        plots.plot_trim([analytic_trim(model, s) for s in speeds], [numeric_trim(model, s) for s in speeds],
-                        args.out)
-    elif args.figure == "eigenvalues":
-        plots.plot_eigenvalues([derivative_report(model, s) for s in np.linspace(0, 60, 13)], args.out)
-    elif args.figure == "phugoid":
-        point = numeric_trim(model, 0.0)
-        plots.plot_cyclic_block(cyclic_block_response(model, point, linearise(model, point)), args.out)
-    return _wrote(args, [args.out])
-
-
-def _plot_sixdof(args):
-    from . import plots
-    from .heli.analysis import model_kind
-    from .heli.sixdof_analysis import padfield_speeds_m_s, sixdof_report
-    if model_kind(args.model) != "6dof":
-        raise RotorcueError(f"plot {args.figure}: --model {args.model or 'lynx'!r} is the 3-DOF model; "
-                            "valid: --model lynx-6dof or a 6-DOF file")
-    model = _sixdof_model(args)
-    reports = [sixdof_report(model, s, compare_padfield=True) for s in padfield_speeds_m_s()]
-    draw = plots.plot_padfield_derivatives if args.figure == "padfield" else plots.plot_eigenvalues_6dof
-    draw(reports, args.out)
+    model = _model(args)
+    model.check_figure(args.figure)
+    getattr(plots, model.figures[args.figure])(*model.figure_reports(args.figure), args.out)
     return _wrote(args, [args.out])
 
 
@@ -219,11 +160,8 @@ def _sweep(args):
     washout = _washout(args)
     options = _options(args)
     if args.tailored:
-        from .heli.analysis import build_model
-        from .mte.tasks import fly_task
-        from .omct.tailored_inputs import estimate_inputs
-        inputs, _ = estimate_inputs(fly_task(build_model(args.model), args.tailored, seed=args.seed), args.fit)
-        options = {"kind": "tailored", "inputs": inputs, "method": args.method}
+        from .omct.sweep import tailored_options
+        options = tailored_options(_fly(args, args.tailored, "--tailored"), washout.gravity, args.fit, args.method)
     rows = run_sweep(washout, args.param, args.values, dask=args.dask, workers=args.workers, **options)
     if args.plot:
         plot_sweep(rows, args.param, args.plot)
@@ -231,18 +169,26 @@ def _sweep(args):
         return json.dumps(rows, indent=1)
     if args.tailored:
         from .tables import format_table
-        return format_table(rows, ["value", "axis", "method", "omega_rad_s", "gain", "phase_deg", "in_stroke"])
+        return format_table(rows, [k for k in ("value", "axis", "test", "method", "omega_rad_s", "gain", "phase_deg",
+                                               "in_stroke") if k in rows[0]])
     return _omct_table(rows, extra=["value"])
 
 
+def _fly(args, task, argument="--mte", seed=None):
+    """The task of ``--mte`` (or ``argument``) flown by the model of ``--model``, not cued."""
+    from .mte.flight import check_task, fly
+    model = _model(args)
+    check_task(model, task, argument)
+    return fly(model, task, seed=args.seed if seed is None else seed,
+               turbulence=None if getattr(args, "turbulence", None) is None else args.turbulence == "on")
+
+
 def _tune(args):
-    from .heli.analysis import build_model
-    from .mte.tasks import fly_task
     from .omct.tuning import tuning_view
     from .plots import plot_tuning
     washout = _washout(args)
     trace = (_read_trace(args, args.trace, _rest(washout)) if args.trace
-             else fly_task(build_model(args.model), args.mte, seed=args.seed))
+             else _fly(args, args.mte))
     view = tuning_view(washout, args.param, args.values, args.test, trace)
     if args.plot:
         plot_tuning(view, args.plot)
@@ -265,9 +211,7 @@ def _optimise(args):
     if args.trace:
         trace, task = _read_trace(args, args.trace, _rest(washout)), f"trace {args.trace}"
     else:
-        from .heli.analysis import build_model
-        from .mte.tasks import fly_task
-        trace, task = fly_task(build_model(args.model), args.mte, seed=args.seed), f"task {args.mte} seed {args.seed}"
+        trace, task = _fly(args, args.mte), f"task {args.mte} seed {args.seed} ({args.model or 'lynx'})"
     with ProgressBar(args.maxiter, "optimise") as bar:
         result = optimise(washout, trace, bounds, stroke_margin=args.stroke_margin, seed=args.search_seed,
                           maxiter=args.maxiter, popsize=args.popsize, progress=lambda done, total: bar.update())
@@ -315,9 +259,7 @@ def _explore(args):
     if args.trace:
         trace, task = _read_trace(args, args.trace, _rest(washout)), f"trace {Path(args.trace).name}"
     elif args.mte:
-        from .heli.analysis import build_model
-        from .mte.tasks import fly_task
-        trace, task = fly_task(build_model(args.model), args.mte, seed=args.seed), f"{args.mte} task (seed {args.seed})"
+        trace, task = _fly(args, args.mte), f"{args.mte} task (seed {args.seed}, {args.model or 'lynx'})"
     else:
         trace, task = None, None
     source = f"--mca {args.mca or 'srs_reference'} (see that file for its source)"
@@ -356,62 +298,24 @@ def _amplitude(args):
     return format_amplitude_report(rows, matches, REFERENCE_READING)
 
 
-def _mte_sixdof(args, washout, turbulence):
-    """A task flown by the 6-DOF Lynx, scored and cued through the six-axis washout."""
-    from .heli.analysis import build_any_model
-    from .mte.sixdof_tasks import fly_sixdof
-    from .pipeline import cue_trace
-    from .traces import write_trace
-    summary, trace = fly_sixdof(build_any_model(args.model), args.task, seed=args.seed, turbulence=turbulence)
-    summary["simulator"] = cue_trace(washout, trace)
-    summary["trace"] = args.out
-    if args.out:
-        write_trace(args.out, trace)
-    if args.plot:
-        from .plots import plot_mte_sixdof
-        plot_mte_sixdof(trace, summary, args.plot)
-    if args.json:
-        return json.dumps(summary, indent=1)
-    lines = [f"{k}: {v}" for k, v in summary.items() if not isinstance(v, dict)]
-    score = summary["ads33"]
-    lines += [f"ADS-33 {k}: {v['value']:.2f} {v['unit']} (desired {v['desired']:g}, adequate {v['adequate']:g}): "
-              f"{v['level']}" for k, v in score.items() if isinstance(v, dict)]
-    lines.append(f"ADS-33 level: {score['level']} ({score['column']})")
-    if not score["verified"]:
-        lines.append(f"note: the ADS-33 standards of {args.task} are not verified (see models/ads33.toml)")
-    lines += [f"{k}: {v}" for k, v in summary["simulator"].items() if k in ("actuator_min_m", "actuator_max_m",
-                                                                           "in_stroke", "rate_limited")]
-    return "\n".join(lines)
-
-
-def _three_dof_task(task, name):
-    """Refuse a task only the 6-DOF model flies (``name``: the argument that named it)."""
-    from .mte.tasks import TASKS
-    if task not in TASKS:
-        raise RotorcueError(f"{name} = {task!r} is flown by the 6-DOF model only; valid: --model lynx-6dof (or a "
-                            f"6-DOF file), or with the 3-DOF model: {' | '.join(TASKS)}")
-
-
 def _mte(args):
-    from .heli.analysis import build_model, model_kind
-    from .pipeline import DEFAULT_MCA, run_mte
-    from .plots import plot_mte
+    from . import plots
+    from .mte.flight import flight_of
+    from .pipeline import DEFAULT_MCA, fly_and_cue
+    from .tables import format_mte_summary
     from .traces import write_trace
+    model = _model(args)
+    from .mte.flight import check_task
+    check_task(model, args.task)
     turbulence = None if args.turbulence is None else args.turbulence == "on"
-    washout = _washout(args, DEFAULT_MCA)
-    if model_kind(args.model) == "6dof":
-        return _mte_sixdof(args, washout, turbulence)
-    _three_dof_task(args.task, "task")
-    summary, trace = run_mte(build_model(args.model), args.task, seed=args.seed, turbulence=turbulence,
-                             washout=washout)
-    summary["trace"] = args.out
+    trace = fly_and_cue(model, args.task, seed=args.seed, turbulence=turbulence, washout=_washout(args, DEFAULT_MCA))
+    summary = {**trace.summary, "trace": args.out}
     if args.out:
         write_trace(args.out, trace)
     if args.plot:
-        plot_mte(trace, summary, args.plot)
+        getattr(plots, flight_of(model).plot)(trace, summary, args.plot)
     if args.json:
         return json.dumps(summary, indent=1)
-    from .tables import format_mte_summary
     return format_mte_summary(summary)
 
 
@@ -434,8 +338,6 @@ def _spectrum(args):
 
 
 def _tailored_traces(args):
-    from .heli.analysis import build_model
-    from .mte.tasks import fly_task
     if args.trace:
         from pathlib import Path
         if args.turbulence is not None:
@@ -449,19 +351,11 @@ def _tailored_traces(args):
                                     "or folders holding them")
             paths += found
         return [_read_trace(args, path, _rest(_washout(args))) for path in paths]
-    from .heli.analysis import model_kind
     turbulence = (args.mte == "hover") if args.turbulence is None else args.turbulence == "on"
     if len(args.seed) > 1 and not turbulence:
         args.notes.append(f"{args.mte} flies in still air (add --turbulence): its {len(args.seed)} seeds give "
                           "identical runs")
-    if model_kind(args.model) == "6dof":
-        from .heli.analysis import build_any_model
-        from .mte.sixdof_tasks import fly_sixdof
-        model = build_any_model(args.model)
-        return [fly_sixdof(model, args.mte, seed=seed, turbulence=turbulence)[1] for seed in args.seed]
-    _three_dof_task(args.mte, "--mte")
-    model = build_model(args.model)
-    return [fly_task(model, args.mte, seed=seed, turbulence=turbulence) for seed in args.seed]
+    return [_fly(args, args.mte, seed=seed) for seed in args.seed]
 
 
 def _tailored_six(args, washout, traces):

@@ -1,4 +1,4 @@
-"""One call per task: fly it, score it, put it through the simulator.
+"""Fly, score, cue: the one function the library, the command line and the reports call.
 
 Sits above ``mte`` and ``cueing`` (data flows heli -> mte -> cueing -> omct), which it joins.
 """
@@ -7,68 +7,68 @@ import numpy as np
 from .cueing.hexapod import load_geometry
 from .cueing.motion import simulate_motion
 from .cueing.parameters import load_washout
-from .mte.scoring import score_hover, score_takeoff_abort
-from .mte.tasks import fly_task, load_mte_settings
+from .mte.flight import fly
+from .vocabulary import AXES, AXIS_INPUTS, WASHOUT_INPUTS, rest_values
 
 DEFAULT_MCA = "srs_reference"  # the reference fed both tasks through its Table 4-2 settings (section 3-5-3)
+#: Axis -> the simulator's pose column of that axis (the cue of its input is ``simulator_<input>``).
+POSE_COLUMNS = {"roll": "simulator_roll", "pitch": "simulator_pitch", "yaw": "simulator_yaw",
+                "surge": "simulator_x", "sway": "simulator_y", "heave": "simulator_z"}
 
 
-SIX_INPUTS = ("specific_force_x", "specific_force_y", "specific_force_z", "roll_acceleration", "pitch_acceleration",
-              "yaw_acceleration")
-
-
-def cue_trace(washout, trace):
+def cue_trace(washout, trace, geometry=None):
     """Put a trace's washout inputs through the washout and the SRS hexapod; add the simulator's
-    columns to the trace and return the stroke summary.
+    columns of the axes the trace moves (the cue of each moving input in
+    :data:`~rotorcue.vocabulary.WASHOUT_INPUTS` order, the pose of each moving axis in
+    :data:`~rotorcue.vocabulary.AXES` order, then ``actuator_1..6``) and return the stroke summary.
 
     Parameters
     ----------
     washout : WashoutParameters
     trace : dict of ndarray
-        ``t`` and any of the six washout inputs.
+        ``t`` and any of the six washout inputs (a missing one is at rest).
+    geometry : HexapodGeometry, optional
+        Default: the SRS (``models/hexapod_srs.toml``).
 
     Returns
     -------
     dict
         ``actuator_min_m, actuator_max_m, in_stroke, operational_range_m, rate_limited``.
     """
-    inputs = {name: trace[name] for name in SIX_INPUTS if name in trace}
-    motion, stroke = simulate_motion(washout, load_geometry(), trace["t"], inputs)
-    for name in list(motion):
-        if name.startswith("simulator_") or name.startswith("actuator_"):
-            trace[name] = motion[name]
+    rest = rest_values(washout.gravity)
+    inputs = {name: trace[name] for name in WASHOUT_INPUTS if name in trace}
+    motion, stroke = simulate_motion(washout, geometry or load_geometry(), trace["t"], inputs)
+    moving = [name for name, values in inputs.items() if np.any(np.asarray(values) != rest[name])]
+    names = ([f"simulator_{name}" for name in moving]
+             + [POSE_COLUMNS[axis] for axis in AXES if AXIS_INPUTS[axis] in moving])
+    for name in names + [f"actuator_{i}" for i in range(1, 7)]:
+        trace[name] = motion[name]
     return {"actuator_min_m": stroke["actuator_min_m"], "actuator_max_m": stroke["actuator_max_m"],
             "in_stroke": stroke["in_stroke"], "operational_range_m": stroke["operational_range_m"],
             "rate_limited": bool(np.any(motion["rate_limited"]))}
 
 
-def run_mte(model, task, seed=0, turbulence=None, washout=None, settings=None):
-    """Fly, score and cue one mission task element.
+def fly_and_cue(model, task, seed=0, turbulence=None, washout=None):
+    """Fly and score a task with any model (:func:`rotorcue.mte.flight.fly`) and cue it on the SRS.
+
+    Parameters
+    ----------
+    model : Helicopter
+    task : str
+        One of the model's tasks.
+    seed : int
+        Turbulence seed.
+    turbulence : bool, optional
+        Default: on for the hover only.
+    washout : WashoutParameters, optional
+        Default: the SRS reference settings (:data:`DEFAULT_MCA`).
 
     Returns
     -------
-    summary : dict
-        ``task, duration_s, max_speed_m_s, turbulence, seed, ads33, simulator``.
-    trace : dict of ndarray
-        The flown trace plus ``simulator_specific_force_x/z``, ``simulator_pitch_acceleration``
-        and ``actuator_1..6``.
+    Trace
+        The flown columns plus the simulator's (:func:`cue_trace`); ``summary`` has
+        :data:`rotorcue.mte.flight.SUMMARY_KEYS` and ``simulator``.
     """
-    settings = settings or load_mte_settings()
-    washout = washout or load_washout(DEFAULT_MCA)
-    trace = fly_task(model, task, seed=seed, turbulence=turbulence, settings=settings)
-    score = score_takeoff_abort(trace, settings) if task == "takeoff-abort" else score_hover(trace, settings)
-    inputs = {name: trace[name] for name in ("specific_force_x", "specific_force_z", "pitch_acceleration")}
-    motion, stroke = simulate_motion(washout, load_geometry(), trace["t"], inputs)
-    for name in ("simulator_specific_force_x", "simulator_specific_force_z", "simulator_pitch_acceleration",
-                 "simulator_pitch", "simulator_x", "simulator_z"):
-        trace[name] = motion[name]
-    for i in range(1, 7):
-        trace[f"actuator_{i}"] = motion[f"actuator_{i}"]
-    used_turbulence = bool(np.any(trace["gust_u"]) or np.any(trace["gust_w"]))
-    summary = {"task": task, "duration_s": float(trace["t"][-1]), "max_speed_m_s": float(np.max(trace["ground_speed"])),
-               "turbulence": used_turbulence, "seed": seed if used_turbulence else None,
-               "controls_saturated_fraction": float(np.mean(trace["saturated"])), "ads33": score,
-               "simulator": {"actuator_min_m": stroke["actuator_min_m"], "actuator_max_m": stroke["actuator_max_m"],
-                             "in_stroke": stroke["in_stroke"], "operational_range_m": stroke["operational_range_m"],
-                             "rate_limited": bool(motion["rate_limited"])}}
-    return summary, trace
+    trace = fly(model, task, seed=seed, turbulence=turbulence)
+    trace.summary["simulator"] = cue_trace(washout or load_washout(DEFAULT_MCA), trace)
+    return trace

@@ -8,6 +8,7 @@ import numpy as np  # noqa: E402
 
 from .outputs import atomic_path  # noqa: E402
 from .phase import nearest_branch, response_phase  # noqa: E402
+from .vocabulary import OMCT_FREQUENCIES  # noqa: E402
 
 
 def _save(fig, path):
@@ -188,9 +189,6 @@ def plot_motion_space(geometry, path, points=161):
     return _save(fig, path)
 
 
-OMCT_FREQUENCIES = (0.1, 0.158, 0.251, 0.398, 0.631, 1.0, 1.585, 2.512, 3.981, 6.31, 10.0, 15.849)
-
-
 def _mark_omct_frequencies(axes, frequencies):
     for ax in axes:
         for w in frequencies:
@@ -230,7 +228,7 @@ def draw_bode_rows(rows, key="test", axes=None, frequencies=OMCT_FREQUENCIES):
                 axes[0, j].plot(w, [r["gain"] for r in pts], style, mfc="none", ms=4, label=method)
                 axes[1, j].plot(w, [r["phase_deg"] for r in pts], style, mfc="none", ms=4, label=method)
         unit = next((r.get("gain_unit", "-") for r in rows if r[key] == group), "-")
-        _label_bode(axes, j, f"{key} {group}", unit)
+        _label_bode(axes, j, f"{key} {group}" if key in ("test", "axis") else str(group), unit)
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return axes
 

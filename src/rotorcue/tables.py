@@ -43,14 +43,20 @@ def format_derivative_report(report):
 
 
 def format_mte_summary(summary):
-    """Readable text for a :func:`rotorcue.pipeline.run_mte` summary."""
-    lines = [f"{summary['task']}: {summary['duration_s']:.1f} s, max ground speed {summary['max_speed_m_s']:.2f} m/s, "
+    """Readable text for a flown task's summary (:data:`rotorcue.mte.flight.SUMMARY_KEYS`, any
+    model), with ``simulator`` once cued."""
+    lines = [f"{summary['task']} ({summary['model']}): {summary['duration_s']:.1f} s, max ground speed "
+             f"{summary['max_speed_m_s']:.2f} m/s, "
              f"turbulence {'on (seed %s)' % summary['seed'] if summary['turbulence'] else 'off'}",
+             "controls: " + ", ".join(f"{c} {low:.2f} to {high:.2f} deg"
+                                      for c, (low, high) in summary["controls_range_deg"].items()),
              f"ADS-33 ({summary['ads33']['column']}): {summary['ads33']['level']}"]
     for name, c in summary["ads33"].items():
         if isinstance(c, dict):
             lines.append(f"  {name:<22} {c['value']:8.2f} {c['unit']:<3} (desired {c['desired']:g}, "
                          f"adequate {c['adequate']:g}): {c['level']}")
+    if not summary["ads33"].get("verified", True):
+        lines.append(f"  note: the ADS-33 standards of {summary['task']} are not verified (see models/ads33.toml)")
     sim = summary["simulator"]
     lines.append(f"simulator: actuators {sim['actuator_min_m']:.3f}-{sim['actuator_max_m']:.3f} m, "
                  f"{'in' if sim['in_stroke'] else 'OUT OF'} stroke {sim['operational_range_m']}")

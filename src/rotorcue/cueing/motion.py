@@ -6,9 +6,9 @@ from ..signals import sample_interval
 from .engine import MIN_SAMPLE_RATE, WashoutEngine
 from .hexapod import actuator_lengths, stroke_limited_pose, stroke_report
 from .rotations import to_body, to_inertial
-from .washout import ANGULAR_ACCELERATIONS, SPECIFIC_FORCES
+from ..vocabulary import WASHOUT_INPUTS
 
-TRACE_INPUTS = SPECIFIC_FORCES + ANGULAR_ACCELERATIONS
+TRACE_INPUTS = WASHOUT_INPUTS
 _POSE = ("simulator_x", "simulator_y", "simulator_z", "simulator_roll", "simulator_pitch", "simulator_yaw")
 
 

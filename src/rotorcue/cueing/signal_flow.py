@@ -40,11 +40,10 @@ into body f_y = -g sin(phi) (:mod:`rotorcue.cueing.rotations`).
 from dataclasses import dataclass
 from functools import lru_cache
 
+from ..vocabulary import ANGULAR_ACCELERATIONS, SPECIFIC_FORCES, WASHOUT_INPUTS
 from .parameters import ROTATIONAL_AXES, STRUCTURES, TRANSLATIONAL_AXES
 
-SPECIFIC_FORCES = ("specific_force_x", "specific_force_y", "specific_force_z")
-ANGULAR_ACCELERATIONS = ("roll_acceleration", "pitch_acceleration", "yaw_acceleration")
-INPUTS = SPECIFIC_FORCES + ANGULAR_ACCELERATIONS
+INPUTS = WASHOUT_INPUTS
 ATTITUDE = ("simulator_roll", "simulator_pitch", "simulator_yaw")
 ROTATIONAL_ATTITUDE = ("highpass_roll_angle", "highpass_pitch_angle", "highpass_yaw_angle")
 OUTPUTS = ("simulator_specific_force_x", "simulator_specific_force_y", "simulator_specific_force_z",

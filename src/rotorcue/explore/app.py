@@ -15,6 +15,11 @@ from bokeh.plotting import figure
 
 from ..cueing.parameters import STRUCTURES
 from ..errors import RotorcueError
+from ..vocabulary import TEST_AXES
+
+# Axis -> (its tailored curve's colour, its original direct test's lighter colour): matplotlib's tab20 pairs.
+AXIS_COLOURS = {"pitch": ("#1f77b4", "#aec7e8"), "surge": ("#ff7f0e", "#ffbb78"), "heave": ("#2ca02c", "#98df8a"),
+                "roll": ("#d62728", "#ff9896"), "yaw": ("#9467bd", "#c5b0d5"), "sway": ("#8c564b", "#c49c94")}
 
 
 _COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22",
@@ -111,7 +116,7 @@ class ExplorerApp:
         self.rate_fig.line("t", "simulator_q", source=self.trace_source, color="#1f77b4", legend_label="simulator")
         self.tailored_source = ColumnDataSource({"omega": [], "gain": [], "label": [], "color": []}, name="tailored")
         self.tailored_fig = figure(height=260, width=520, x_axis_type="log", y_axis_type="log",
-                                   title="tailored OMCT (task) against tests 1, 6, 10", x_axis_label="frequency [rad/s]",
+                                   title="tailored OMCT (task) against the direct tests of its axes", x_axis_label="frequency [rad/s]",
                                    y_axis_label="gain [-]")
         self.tailored_fig.scatter("omega", "gain", source=self.tailored_source, color="color", legend_field="label")
         self.redraw()
@@ -218,12 +223,11 @@ class ExplorerApp:
             data = {"omega": [], "gain": [], "label": [], "color": []}
             for r in tailored["tailored"]:
                 data["omega"].append(r["omega_rad_s"]), data["gain"].append(r["gain"])
-                data["label"].append(f"tailored {r['axis']}"), data["color"].append(
-                    {"pitch": "#1f77b4", "surge": "#ff7f0e", "heave": "#2ca02c"}[r["axis"]])
+                data["label"].append(f"tailored {r['axis']}"), data["color"].append(AXIS_COLOURS[r["axis"]][0])
             for r in tailored["original"]:
                 data["omega"].append(r["omega_rad_s"]), data["gain"].append(r["gain"])
                 data["label"].append(f"test {r['test']}"), data["color"].append(
-                    {1: "#aec7e8", 6: "#ffbb78", 10: "#98df8a"}[r["test"]])
+                    AXIS_COLOURS[TEST_AXES[r["test"]]][1])
             self.tailored_source.data = data
 
     def layout(self):

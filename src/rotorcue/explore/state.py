@@ -35,8 +35,9 @@ from ..omct.criteria import CRITERION_FREQUENCY, DIRECT_TESTS, classify, load_re
 from ..omct.definitions import ROTATIONAL_INPUTS, load_signal_table
 from ..omct.optimise import predict, stroke_fraction, task_spectrum
 from ..omct.run import analytic_batch, max_amplitude_scale, run_omct
-from ..omct.tailored import run_tailored
-from ..omct.tailored_inputs import estimate_inputs
+from ..omct.sweep import TAILORED_KINDS, tailored_options
+from ..omct.tailored_six import present_axes
+from ..vocabulary import DIRECT_TEST, WASHOUT_INPUTS
 from ..outputs import atomic_path
 
 CURVE_POINTS = 100
@@ -79,7 +80,9 @@ class Explorer:
         self.table, self.geometry, self.regions = load_signal_table(), load_geometry(), load_regions()
         self.amplitude_scale, self.tests = 1.0, [1, 6, 10]
         self._spectrum = task_spectrum(trace, washout.gravity) if trace is not None else None
-        self._inputs = estimate_inputs(trace, "spline")[0] if trace is not None else None
+        self._tailored = tailored_options(trace, washout.gravity, "spline", "analytic") if trace is not None else None
+        self._direct_tests = ([DIRECT_TEST[a] for a in present_axes(trace, washout.gravity)] if trace is not None
+                              else None)
 
     # ----------------------------------------------------------------- settings
     def settings(self):
@@ -207,9 +210,7 @@ class Explorer:
             return None
         t = np.asarray(self.trace["t"], dtype=float)
         dt = float(t[1] - t[0])
-        inputs = {k: np.asarray(v, dtype=float) for k, v in self.trace.items()
-                  if k in ("specific_force_x", "specific_force_y", "specific_force_z", "roll_acceleration",
-                           "pitch_acceleration", "yaw_acceleration")}
+        inputs = {k: np.asarray(v, dtype=float) for k, v in self.trace.items() if k in WASHOUT_INPUTS}
         out = WashoutEngine(self.washout, dt).run(inputs)
         aircraft_q = np.cumsum(inputs.get("pitch_acceleration", np.zeros_like(t))) * dt
         return {"t": t, "aircraft_fx": inputs.get("specific_force_x", np.zeros_like(t)),
@@ -218,13 +219,15 @@ class Explorer:
                 "specific_force_threshold": SPECIFIC_FORCE_THRESHOLD, "rate_threshold": ANGULAR_RATE_THRESHOLD[1]}
 
     def tailored(self):
-        """The task's tailored OMCT (analytic) and the original tests 1, 6, 10 at the same
-        frequencies: ``{"tailored": rows, "original": rows}``; None without a task."""
-        if self._inputs is None:
+        """The task's tailored OMCT (analytic; each moving axis' direct response) and the original
+        direct tests of those axes (1, 6, 10 for a longitudinal task) at the same frequencies:
+        ``{"tailored": rows, "original": rows}``; None without a task."""
+        if self._tailored is None:
             return None
-        original = run_omct(self.washout, tests=[1, 6, 10], method="analytic", table=self.table)
-        return {"tailored": run_tailored(self.washout, self._inputs, method="analytic", table=self.table),
-                "original": original}
+        options = dict(self._tailored)
+        rows = TAILORED_KINDS[options.pop("kind")](self.washout, table=self.table, **options)
+        original = run_omct(self.washout, tests=self._direct_tests, method="analytic", table=self.table)
+        return {"tailored": [r for r in rows if r.get("test") is None], "original": original}
 
     def views(self):
         """Everything the page draws, recomputed for the current setting.

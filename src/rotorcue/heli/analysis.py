@@ -3,41 +3,7 @@ from .linearise import derivative_table, linearise
 from .model import HelicopterModel
 from .modes import name_modes
 from .padfield import AXIS_NOTES, padfield_derivatives
-from .parameters import load_parameters
 from .trim import analytic_trim, numeric_trim, trim
-
-
-PACKAGED_MODELS = {"lynx": "the reference's 3-DOF longitudinal Lynx (models/lynx.toml)",
-                   "lynx-6dof": "the 6-DOF Lynx at Helisim's level (models/lynx_6dof.toml)"}
-
-
-def model_kind(model=None):
-    """``"3dof"`` or ``"6dof"`` for a packaged name (``lynx``, ``lynx-6dof``) or a parameter file
-    (by its keys: a 6-DOF file has ``roll_inertia``)."""
-    if model in (None, "lynx"):
-        return "3dof"
-    if model == "lynx-6dof":
-        return "6dof"
-    from ..config import load_toml
-    return "6dof" if "roll_inertia" in load_toml(model) else "3dof"
-
-
-def build_model(model_file=None, hub_stiffness=False):
-    """The 3-DOF model from a parameter file or ``"lynx"`` (default: the packaged Lynx)."""
-    if model_kind(model_file) != "3dof":
-        from ..errors import RotorcueError
-        raise RotorcueError(f"--model {model_file!r} is the 6-DOF Lynx; this command takes the 3-DOF model "
-                            "('lynx' or a 3-DOF file): the 6-DOF model trims, linearises (trim, derivatives) "
-                            "and flies the hover (mte hover) only, for now")
-    return HelicopterModel(load_parameters(None if model_file == "lynx" else model_file), hub_stiffness=hub_stiffness)
-
-
-def build_any_model(model=None):
-    """The 3-DOF or 6-DOF model named by ``model`` (see :func:`model_kind`)."""
-    if model_kind(model) == "6dof":
-        from .sixdof import build_sixdof
-        return build_sixdof(None if model == "lynx-6dof" else model)
-    return build_model(model)
 
 
 def derivative_report(model, speed, method="numeric", compare_padfield=False):
@@ -73,7 +39,7 @@ def derivative_report(model, speed, method="numeric", compare_padfield=False):
         report["padfield"] = padfield_derivatives(speed)
         report["notes"] = list(AXIS_NOTES)
         # Both hub variants side by side: the hub moment is what closes the Mq, M_theta1c gap.
-        other = HelicopterModel(model.params, hub_stiffness=not model.hub_stiffness)
+        other = HelicopterModel(model.params, hub_stiffness=not model.hub_stiffness, name=model.name)
         other_stability, other_control = derivative_table(other, trim(other, speed, method))
         report["variants"] = {
             f"hub_stiffness_{'on' if model.hub_stiffness else 'off'}": {"stability": stability, "control": control},

@@ -5,15 +5,17 @@ Newton rootfinder solves it, and differentiates through it by the implicit funct
 theorem, so linearisation is exact (no finite perturbations).
 """
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import casadi as ca
 import numpy as np
 import sympy as sp
 
-from ..errors import RotorcueError
+from ..errors import RotorcueError, out_of_range
+from ..vocabulary import LONGITUDINAL_AXES
 from .equations import CONTROLS, OUTPUTS, PARAMETERS, STATES, longitudinal_equations
+from .helicopter import Helicopter
 
 _CASADI_MODULE = [{"sin": ca.sin, "cos": ca.cos, "sqrt": ca.sqrt, "pi": math.pi}, "math"]
 INFLOW_TOLERANCE = 1e-13  # on C_T residual; C_T is O(5e-3), so ~1e-10 relative
@@ -39,8 +41,8 @@ def _format_point(x, controls):
 
 
 @dataclass(frozen=True)
-class HelicopterModel:
-    """The nonlinear 3-DOF model for one parameter set.
+class HelicopterModel(Helicopter):
+    """The nonlinear 3-DOF model for one parameter set (a :class:`~.helicopter.Helicopter`).
 
     Parameters
     ----------
@@ -50,11 +52,66 @@ class HelicopterModel:
         as the reference's spring-less hinge).
     inflow_iterations : int
         Newton iteration limit for the inflow; not converging within it is an error.
+    name : str
+        ``"lynx"`` or the file the parameters came from (not part of equality).
     """
 
     params: object
     hub_stiffness: bool = False
     inflow_iterations: int = 60
+    name: str = field(default="lynx", compare=False)
+
+    states = STATES
+    controls = CONTROLS
+    outputs = OUTPUTS
+    flight = "longitudinal"
+    axes = LONGITUDINAL_AXES
+    figures = {"trim": "plot_trim", "eigenvalues": "plot_eigenvalues", "phugoid": "plot_cyclic_block"}
+
+    @property
+    def label(self):
+        return "3-DOF Lynx" if self.name == "lynx" else f"3-DOF model {self.name}"
+
+    def trim(self, speed, climb_rate=0.0, sideslip=0.0, method="numeric"):
+        """Level trim (:func:`rotorcue.heli.trim.trim`, ``method`` "numeric" or "analytic"); the
+        longitudinal model flies level without sideslip, so ``climb_rate`` and ``sideslip`` are 0."""
+        from .trim import trim
+        for argument, value in (("climb_rate", climb_rate), ("sideslip", sideslip)):
+            if value != 0:
+                raise out_of_range(argument, value, f"0 for {self.label}, which trims in level flight (the 6-DOF "
+                                                    "model, --model lynx-6dof, climbs and sideslips)")
+        return trim(self, speed, method)
+
+    def linearise(self, point):
+        """:func:`rotorcue.heli.linearise.linearise` at a trim of this model."""
+        from .linearise import linearise
+        self.check_trim(point)
+        return linearise(self, point)
+
+    def derivative_report(self, speed, compare_padfield=False, method="numeric"):
+        """:func:`rotorcue.heli.analysis.derivative_report` (hub variants beside Padfield's)."""
+        from .analysis import derivative_report
+        return derivative_report(self, speed, method, compare_padfield)
+
+    def format_derivatives(self, report):
+        from ..tables import format_derivative_report
+        return format_derivative_report(report)
+
+    def figure_reports(self, figure):
+        """``trim``: analytic and numeric trims to mu = 0.3 (reference Fig. 3-7); ``eigenvalues``:
+        reports 0-60 m/s; ``phugoid``: the hover's response to a cyclic block."""
+        import numpy as np
+
+        from .simulate import cyclic_block_response
+        from .trim import analytic_trim, numeric_trim
+        self.check_figure(figure)
+        if figure == "trim":
+            speeds = np.linspace(0, 0.3 * self.params.tip_speed, 16)
+            return [analytic_trim(self, s) for s in speeds], [numeric_trim(self, s) for s in speeds]
+        if figure == "eigenvalues":
+            return ([self.derivative_report(s) for s in np.linspace(0, 60, 13)],)
+        point = numeric_trim(self, 0.0)
+        return (cyclic_block_response(self, point, self.linearise(point)),)
 
     @cached_property
     def _symbolic(self):

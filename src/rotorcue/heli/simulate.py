@@ -14,7 +14,7 @@ import numpy as np
 from ..errors import RotorcueError
 from ..signals import sample_interval
 from .equations import OUTPUTS
-from .integrate import rk4_step
+from ..integrate import rk4_step
 
 
 @lru_cache(maxsize=16)

@@ -6,7 +6,7 @@ Newton rootfinder inside every evaluation, and differentiated through it by the 
 function theorem, so the Jacobians are exact.
 """
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import casadi as ca
@@ -16,6 +16,8 @@ import sympy as sp
 
 from ..config import load_values
 from ..errors import RotorcueError, out_of_range
+from ..vocabulary import AXES
+from .helicopter import Helicopter, Trim
 from .sixdof_equations import CONTROLS, GUSTS, OUTPUTS, PARAMETERS, ROTOR_UNKNOWNS, STATES, sixdof_equations
 
 MODEL_FILE = "lynx_6dof.toml"
@@ -89,18 +91,63 @@ def load_sixdof_parameters(path=None):
 
 
 @dataclass(frozen=True)
-class SixDofModel:
-    """The nonlinear 6-DOF model for one parameter set (a dict from :func:`load_sixdof_parameters`).
+class SixDofModel(Helicopter):
+    """The nonlinear 6-DOF model for one parameter set (a dict from :func:`load_sixdof_parameters`),
+    a :class:`~.helicopter.Helicopter`.
 
     Use :meth:`with_values` for variants (e.g. ``tail_on=0``); instances are hashable by
     their parameter tuple, so CasADi functions are built once per parameter set.
     """
 
     values: tuple  # ((name, value), ...) in PARAMETERS order
+    name: str = field(default="lynx-6dof", compare=False)
+
+    states = STATES
+    controls = CONTROLS
+    outputs = OUTPUTS
+    flight = "sixdof"
+    axes = AXES
+    figures = {"padfield": "plot_padfield_derivatives", "eigenvalues": "plot_eigenvalues_6dof"}
 
     @classmethod
-    def from_parameters(cls, params):
-        return cls(tuple((name, float(params[name])) for name in PARAMETERS))
+    def from_parameters(cls, params, name="lynx-6dof"):
+        return cls(tuple((name, float(params[name])) for name in PARAMETERS), name=name)
+
+    @property
+    def label(self):
+        return "6-DOF Lynx" if self.name == "lynx-6dof" else f"6-DOF model {self.name}"
+
+    def trim(self, speed, climb_rate=0.0, sideslip=0.0, method="numeric", initial=None, longitudinal=False):
+        """:func:`trim_sixdof` (``method`` is "numeric": the closed-form trim is the 3-DOF model's)."""
+        if method != "numeric":
+            raise out_of_range("method", method, f"numeric for {self.label} (the analytic trim is the 3-DOF model's)")
+        return trim_sixdof(self, speed, initial=initial, longitudinal=longitudinal, climb_rate=climb_rate,
+                           sideslip=sideslip)
+
+    def linearise(self, point, heading=False):
+        """:func:`linearise_sixdof` at a trim of this model."""
+        self.check_trim(point)
+        return linearise_sixdof(self, point, heading=heading)
+
+    def derivative_report(self, speed, compare_padfield=False, method="numeric"):
+        """:func:`rotorcue.heli.sixdof_analysis.sixdof_report` (Padfield's A and B beside ours)."""
+        from .sixdof_analysis import sixdof_report
+        if method != "numeric":
+            raise out_of_range("method", method, f"numeric for {self.label} (the analytic trim is the 3-DOF model's)")
+        if compare_padfield:  # an untabulated speed is refused before any work
+            from .padfield import tabulated_speed_kt
+            tabulated_speed_kt(speed)
+        return sixdof_report(self, speed, compare_padfield)
+
+    def format_derivatives(self, report):
+        from ..tables import format_sixdof_report
+        return format_sixdof_report(report)
+
+    def figure_reports(self, figure):
+        """Both figures: the reports at Padfield's tabulated speeds (0-140 kt), compared."""
+        from .sixdof_analysis import padfield_speeds_m_s, sixdof_report
+        self.check_figure(figure)
+        return ([sixdof_report(self, s, compare_padfield=True) for s in padfield_speeds_m_s()],)
 
     @property
     def params(self):
@@ -110,7 +157,7 @@ class SixDofModel:
         unknown = set(changes) - set(PARAMETERS)
         if unknown:
             raise RotorcueError(f"unknown 6-DOF parameter(s) {sorted(unknown)}")
-        return SixDofModel.from_parameters({**self.params, **changes})
+        return SixDofModel.from_parameters({**self.params, **changes}, name=self.name)
 
     @cached_property
     def _gusty_functions(self):
@@ -193,13 +240,14 @@ class SixDofModel:
         return np.asarray(a), np.asarray(b)
 
 
-def build_sixdof(path=None):
-    """The 6-DOF model from a parameter file (default: the packaged Lynx)."""
-    return SixDofModel.from_parameters(load_sixdof_parameters(path))
+def build_sixdof(path=None, name=None):
+    """The 6-DOF model from a parameter file (default: the packaged Lynx); ``name`` defaults to
+    ``"lynx-6dof"`` or the file."""
+    return SixDofModel.from_parameters(load_sixdof_parameters(path), name=name or str(path or "lynx-6dof"))
 
 
 @dataclass(frozen=True)
-class SixDofTrim:
+class SixDofTrim(Trim):
     """Straight and level trim: controls (rad, Padfield's convention), attitudes, state."""
 
     speed_m_s: float

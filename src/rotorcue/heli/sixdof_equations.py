@@ -47,8 +47,10 @@ from functools import lru_cache
 import numpy as np
 import sympy as sp
 
-STATES = ("u", "w", "q", "theta", "v", "p", "phi", "r")  # Padfield's order
-CONTROLS = ("theta0", "theta1s", "theta1c", "theta0T")
+from ..vocabulary import PADFIELD_CONTROLS, PADFIELD_STATES
+
+STATES = PADFIELD_STATES  # Padfield's order
+CONTROLS = PADFIELD_CONTROLS
 ROTOR_UNKNOWNS = ("lambda0", "beta0", "beta1c", "beta1s", "lambda0T")
 GUSTS = ("gust_u", "gust_v", "gust_w")  # body-axis gust velocities (m/s); the air moves at (u, v, w) - gust
 PARAMETERS = ("mass", "roll_inertia", "pitch_inertia", "yaw_inertia", "product_of_inertia", "rotor_radius",

@@ -11,6 +11,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from ..errors import RotorcueError, out_of_range
+from .helicopter import Trim
 
 MAX_ADVANCE_RATIO = 0.3  # the reference trims up to mu = 0.3 (section 3-2)
 RESIDUAL_LIMIT = 1e-9
@@ -18,7 +19,7 @@ METHODS = ("analytic", "numeric")
 
 
 @dataclass(frozen=True)
-class TrimPoint:
+class TrimPoint(Trim):
     """A level-flight trim (SI units, angles in rad)."""
 
     speed_m_s: float

@@ -30,7 +30,7 @@ import control as ct
 import numpy as np
 
 from ..config import load_values
-from ..heli.sixdof import CONTROLS, STATES
+from ..vocabulary import PADFIELD_CONTROLS as CONTROLS, PADFIELD_STATES as STATES
 
 AUGMENTED = STATES + ("psi", "north", "east", "height")
 REFERENCE = ("north", "east", "height", "psi", "north_rate", "east_rate", "height_rate", "psi_rate",
@@ -263,7 +263,7 @@ def closed_loop_step(model, dt, rotor_iterations=ROTOR_ITERATIONS):
     ``rotor_iterations`` Newton steps (an SX function, fit for :mod:`rotorcue.compiled`), or, with
     None, by CasADi's rootfinder to 1e-12 (the reference method).
     """
-    from ..heli.integrate import rk4_step
+    from ..integrate import rk4_step
     size, count = len(REFERENCE), 6 + len(fields(Gains))
     sym = ca.SX if rotor_iterations else ca.MX
     xz, refs, gust, params = sym.sym("xz", len(AUGMENTED) + 5), sym.sym("refs", 3 * size), sym.sym("gust", 3), \

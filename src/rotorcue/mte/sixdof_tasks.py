@@ -22,7 +22,6 @@ import numpy as np
 
 from ..compiled import compiled
 from ..errors import RotorcueError
-from ..heli.sixdof import OUTPUTS, trim_sixdof
 from .courses import load_course
 from .scoring import score_sixdof
 from .sixdof_control import (AUGMENTED, REFERENCE, ROTOR_ITERATIONS, Gains, closed_loop_flight, controller, earth_velocity,
@@ -66,7 +65,7 @@ def fly_sixdof(model, task, seed=0, turbulence=None, duration=None, settings=Non
     course = course or load_course(task)
     turbulence = (task == "hover") if turbulence is None else bool(turbulence)
     duration = course.duration if duration is None else duration
-    point = trim_sixdof(model, 0.0)
+    point = model.trim(0.0)
     gains = load_gains()
     n = int(round(duration / DT))
     t = np.arange(n + 1) * DT
@@ -85,7 +84,7 @@ def fly_sixdof(model, task, seed=0, turbulence=None, duration=None, settings=Non
     trace.update({"x_ref": reference[0], "y_ref": reference[1], "altitude_ref": reference[2], "psi_ref": reference[3],
                   "ground_speed": np.hypot(*_earth_rates(states)[:2])})
     trace.update(_controls_and_cues(model, point, gains, states, rotor, np.hstack([gusts, gusts[:, -1:]]), reference))
-    summary = {"task": task, "model": "lynx-6dof", "duration_s": float(duration), "turbulence": turbulence,
+    summary = {"task": task, "model": model.name, "duration_s": float(duration), "turbulence": turbulence,
                "seed": seed if turbulence else None, "ads33": score_sixdof(task, trace, course),
                "max_speed_m_s": float(np.max(trace["ground_speed"])),
                "controls_range_deg": {c: [float(np.degrees(trace[c].min())), float(np.degrees(trace[c].max()))]
@@ -130,7 +129,7 @@ def _trace_sampler(model):
     z = solve(guess, ca.vertcat(xs[:8], controls, gust))
     derivative = with_rotor(xs[:8], controls, z, gust)
     out = outputs(xs[:8], controls, z, gust)
-    names = list(OUTPUTS)
+    names = list(model.outputs)
     _, residual, _ = model.rotor_parts
     return compiled(ca.Function("trace_sample", [xs, gust, guess, ref, params],
                                 [controls, derivative, out[names.index("specific_force_x")],

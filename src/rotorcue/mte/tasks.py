@@ -17,9 +17,7 @@ import numpy as np
 
 from ..config import load_values
 from ..errors import RotorcueError, out_of_range
-from ..heli.equations import OUTPUTS
-from ..heli.integrate import rk4_step
-from ..heli.trim import numeric_trim
+from ..integrate import rk4_step
 from .turbulence import FOOT, DrydenSettings, dryden_gusts
 
 KNOT = 0.514444
@@ -138,7 +136,7 @@ def fly_task(model, task, seed=0, turbulence=None, settings=None):
     time = np.arange(0.0, duration + dt / 2, dt)
     u_ref, x_ref, h_ref = reference_trajectory(task, trajectory, time)
     gusts = dryden_gusts(time, DrydenSettings(**settings["turbulence"]), seed) if turbulence else np.zeros((len(time), 2))
-    trim = numeric_trim(model, float(u_ref[0]))
+    trim = model.trim(float(u_ref[0]))
     state = np.concatenate([trim.state, [0.0, h_ref[0]]])
     bounds = {"pitch": math.radians(limits["pitch_command_deg"]),
               "theta0": (math.radians(limits["theta0_min_deg"]), math.radians(limits["theta0_max_deg"])),
@@ -166,7 +164,7 @@ def fly_task(model, task, seed=0, turbulence=None, settings=None):
     controls, demanded = np.asarray(limited).T, np.asarray(demanded).T
     saturated = np.any(np.abs(controls - demanded) > 0, axis=1)
     _, outputs = model.gusty_dynamics.map(len(time))(states[:, :4].T, controls.T, gusts.T)
-    out = dict(zip(OUTPUTS, np.asarray(outputs)))
+    out = dict(zip(model.outputs, np.asarray(outputs)))
     theta = states[:, 2]
     return {"t": time, "u": states[:, 0], "w": states[:, 1], "theta": theta, "q": states[:, 3],
             "theta0": controls[:, 0], "theta1c": controls[:, 1], "x": states[:, 4], "altitude": states[:, 5],

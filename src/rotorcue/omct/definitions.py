@@ -15,15 +15,16 @@ import numpy as np
 from ..config import default_path, load_toml, table_values
 from ..errors import RotorcueError, out_of_range
 from ..signals import record_length
+from ..vocabulary import AXES, AXIS_INPUTS, ROTATIONAL_AXES, TEST_AXES, TRANSLATIONAL_AXES
 
-INPUT_AXES = ("pitch", "roll", "yaw", "surge", "sway", "heave")
-ROTATIONAL_INPUTS = ("pitch", "roll", "yaw")
+INPUT_AXES = AXES
+ROTATIONAL_INPUTS = ROTATIONAL_AXES
 SURGE_VARIANTS = {"gravity": 1.0, "zero": 0.0, "inverted": -1.0}
 OUTPUT_SIGNALS = ("pitch_acceleration", "roll_acceleration", "yaw_acceleration", "pitch_angle", "roll_angle",
                   "surge_acceleration", "sway_acceleration", "specific_force_x", "specific_force_y",
                   "specific_force_z")
-_ANGULAR_INPUT = {"pitch": "pitch_acceleration", "roll": "roll_acceleration", "yaw": "yaw_acceleration"}
-_FORCE_INPUT = {"surge": "specific_force_x", "sway": "specific_force_y", "heave": "specific_force_z"}
+_ANGULAR_INPUT = {axis: AXIS_INPUTS[axis] for axis in ROTATIONAL_AXES}
+_FORCE_INPUT = {axis: AXIS_INPUTS[axis] for axis in TRANSLATIONAL_AXES}
 
 
 @dataclass(frozen=True)
@@ -76,6 +77,9 @@ def load_signal_table(path=None):
         if test.input not in INPUT_AXES or test.output not in OUTPUT_SIGNALS:
             raise RotorcueError(f"{source}: test {key} has input {test.input!r} / output {test.output!r}; "
                                 f"valid inputs {INPUT_AXES}, outputs {OUTPUT_SIGNALS}")
+        if TEST_AXES.get(test.number) != test.input:
+            raise RotorcueError(f"{source}: test {key} is driven by {test.input!r}; ICAO 9625's test {key} is driven "
+                                f"by {TEST_AXES.get(test.number)!r} (rotorcue.vocabulary.TEST_AXES)")
         tests[test.number] = test
     return SignalTable(freqs, trans, rot, float(values["settle_time"]), int(values["analysed_periods"]),
                        float(values["sample_rate"]), tests)

@@ -60,6 +60,7 @@ from ..errors import RotorcueError, out_of_range
 from .criteria import CRITERION_FREQUENCY, DIRECT_TESTS, load_regions
 from .definitions import ROTATIONAL_INPUTS, load_signal_table
 from .run import analytic_batch
+from ..vocabulary import AXES, AXIS_CUES, AXIS_INPUTS, ROTATIONAL_AXES
 
 MAX_ROUNDS = 3  # searches, each with the predicted-stroke limit recalibrated by the time domain
 CANAL_THRESHOLD = math.radians(0.5)  # rad/s, the high estimate of rotorcue.cueing.vestibular
@@ -67,12 +68,8 @@ POSE = ("simulator_x", "simulator_y", "simulator_z", "simulator_roll", "simulato
 POSE_BAND = 30.0  # rad/s: the pose (position ~ 1/omega^2) above it is below 0.1 mm for these tasks
 POSE_INTERVAL = 0.05  # s between inverse-kinematics samples of the predicted pose
 # Direct axes: (aircraft input, simulator output, frequency factor of the output).
-DIRECT = {"pitch": ("pitch_acceleration", "simulator_pitch", "-w2"),
-          "roll": ("roll_acceleration", "simulator_roll", "-w2"),
-          "yaw": ("yaw_acceleration", "simulator_yaw", "-w2"),
-          "surge": ("specific_force_x", "simulator_specific_force_x", "1"),
-          "sway": ("specific_force_y", "simulator_specific_force_y", "1"),
-          "heave": ("specific_force_z", "simulator_specific_force_z", "1")}
+# The simulator's attitude is an angle: its acceleration is -w^2 times it.
+DIRECT = {axis: (AXIS_INPUTS[axis], AXIS_CUES[axis], "-w2" if axis in ROTATIONAL_AXES else "1") for axis in AXES}
 
 
 @dataclass

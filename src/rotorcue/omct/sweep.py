@@ -12,17 +12,33 @@ from ..errors import RotorcueError, out_of_range
 from ..progress import ProgressBar
 from .run import analytic_batch, run_omct
 from .tailored import run_tailored
+from .tailored_inputs import estimate_inputs
+from .tailored_six import FITS as FITS_SIX, estimate_inputs_six, is_six_axis, run_tailored_six
 
 AMPLITUDE = "amplitude"  # sweeps the input amplitude scale instead of an MCA setting
+#: Sweep kinds of the tailored OMCT: the three-axis (longitudinal) and six-axis measurement.
+TAILORED_KINDS = {"tailored": run_tailored, "tailored-six": run_tailored_six}
+
+
+def tailored_options(trace, gravity, fit="spline", method="both"):
+    """Sweep options of the tailored OMCT of one trace, its inputs estimated once: the
+    three-axis tailored OMCT for a trace that moves pitch, surge and heave only (the
+    reference's), the six-axis one for a trace that moves roll, yaw or sway."""
+    if is_six_axis(trace, gravity):
+        if fit not in FITS_SIX:
+            raise out_of_range("fit", fit, " | ".join(FITS_SIX) + " (a six-axis trace)")
+        return {"kind": "tailored-six", "inputs": estimate_inputs_six(trace, fit, gravity=gravity)[0], "method": method}
+    return {"kind": "tailored", "inputs": estimate_inputs(trace, fit)[0], "method": method}
 
 
 def _job(payload):
     """Worker: one OMCT (or tailored OMCT) for one value (top-level so it pickles)."""
     washout = from_table(payload["table"])
     options = dict(payload["options"])
-    if options.pop("kind", "omct") == "tailored":
+    kind = options.pop("kind", "omct")
+    if kind in TAILORED_KINDS:
         options.pop("amplitude_scale", None)
-        rows = run_tailored(washout, **options)
+        rows = TAILORED_KINDS[kind](washout, **options)
     else:
         rows = run_omct(washout, **options)
     for row in rows:
@@ -39,7 +55,7 @@ def sweep_payloads(washout, param, values, options):
         if not (isinstance(value, (int, float)) and math.isfinite(value)):
             raise out_of_range(param, value, "a finite number")
         opts = dict(options)
-        if param == AMPLITUDE and opts.get("kind") == "tailored":
+        if param == AMPLITUDE and opts.get("kind") in TAILORED_KINDS:
             raise RotorcueError("a tailored OMCT takes its amplitudes from the trace; sweep an MCA setting")
         if param == AMPLITUDE:
             opts["amplitude_scale"] = float(value) * opts.get("amplitude_scale", 1.0)

@@ -17,14 +17,13 @@ from ..cueing.hexapod import load_geometry
 from ..cueing.signal_flow import INPUTS
 from ..errors import out_of_range
 from ..phase import branch_curve, circular_mean, circular_std
+from ..vocabulary import AXIS_INPUTS, DIRECT_TEST, LONGITUDINAL_AXES
 from .core import METHODS, Excitation, Probe, measure
 from .definitions import load_signal_table
 from .tailored_inputs import trace_fft
 
-AXES = {"pitch": ("pitch_acceleration", "pitch_acceleration"),
-        "surge": ("specific_force_x", "specific_force_x"),
-        "heave": ("specific_force_z", "specific_force_z")}
-ORIGINAL_TEST = {"pitch": 1, "surge": 6, "heave": 10}
+AXES = {axis: (AXIS_INPUTS[axis], AXIS_INPUTS[axis]) for axis in LONGITUDINAL_AXES}  # (input, output)
+ORIGINAL_TEST = {axis: DIRECT_TEST[axis] for axis in LONGITUDINAL_AXES}
 
 
 def drive_of(row):

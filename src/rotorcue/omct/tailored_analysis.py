@@ -5,6 +5,7 @@ from .definitions import load_signal_table
 from .run import run_omct
 from .tailored import AXES, ORIGINAL_TEST, direct_frf, imu_check, run_tailored, statistics
 from .tailored_inputs import estimate_inputs
+from ..vocabulary import SPLINE_SECTIONS
 
 INPUT_KEYS = ("pitch_acceleration_amp", "surge_amp", "surge_phase_deg", "heave_amp", "heave_phase_deg")
 
@@ -15,7 +16,7 @@ def _simulator_response(washout, trace):
     return {name: outputs[f"simulator_{name}"] for name, _ in AXES.values()}
 
 
-def tailored_omct(washout, traces, fit="spline", method="both", sections=100, window=None, table=None,
+def tailored_omct(washout, traces, fit="spline", method="both", sections=SPLINE_SECTIONS, window=None, table=None,
                   stroke_limit=False):
     """Tailored inputs, FRFs and IMU check for each trace, with statistics over several.
 

@@ -21,6 +21,7 @@ from scipy.interpolate import make_lsq_spline
 
 from ..errors import out_of_range
 from ..phase import branch_curve
+from ..vocabulary import SPLINE_SECTIONS
 from .definitions import load_signal_table
 
 FITS = ("spline", "nearest", "direct")
@@ -57,7 +58,7 @@ def _sections_for(omega, low, high, requested):
     return 0
 
 
-def estimate_inputs(trace, fit="spline", sections=100, window=None, table=None):
+def estimate_inputs(trace, fit="spline", sections=SPLINE_SECTIONS, window=None, table=None):
     """Tailored amplitudes and relative phases at the OMCT frequencies.
 
     Parameters

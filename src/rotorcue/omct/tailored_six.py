@@ -25,22 +25,20 @@ import numpy as np
 from ..cueing.hexapod import load_geometry
 from ..errors import RotorcueError, out_of_range
 from ..phase import branch_curve
+from ..vocabulary import AXIS_INPUTS, INPUT_UNITS, LATERAL_AXES, SPLINE_SECTIONS, WASHOUT_INPUTS, rest_values
 from .core import METHODS, Excitation, Probe, measure
 from .definitions import load_signal_table, output_signal
 from .tailored import imu_check, statistics
 from .tailored_inputs import MIN_PERIODS, MIN_POINTS_PER_SECTION, _sections_for, _spline
 
-AXIS_INPUTS = {"roll": "roll_acceleration", "pitch": "pitch_acceleration", "yaw": "yaw_acceleration",
-               "surge": "specific_force_x", "sway": "specific_force_y", "heave": "specific_force_z"}
-_WASHOUT_INPUTS = ("specific_force_x", "specific_force_y", "specific_force_z", "roll_acceleration",
-                   "pitch_acceleration", "yaw_acceleration")
-LATERAL = ("roll", "yaw", "sway")
+_WASHOUT_INPUTS = WASHOUT_INPUTS
+LATERAL = LATERAL_AXES
 FITS = ("spline", "nearest")
 
 
 def present_axes(trace, gravity=9.81):
     """The axes whose input moves (a column present and not constant at its rest value)."""
-    rest = {"specific_force_z": -gravity}
+    rest = rest_values(gravity)
     axes = []
     for axis, name in AXIS_INPUTS.items():
         if name in trace:
@@ -65,7 +63,7 @@ def _spectrum(t, signal):
     return 2 * np.pi * np.fft.rfftfreq(n, t[1] - t[0]), spectrum
 
 
-def estimate_inputs_six(trace, fit="spline", sections=100, table=None, gravity=9.81):
+def estimate_inputs_six(trace, fit="spline", sections=SPLINE_SECTIONS, table=None, gravity=9.81):
     """Six-axis tailored amplitudes and relative phases at the OMCT frequencies.
 
     Parameters
@@ -225,11 +223,7 @@ def run_tailored_six(washout, inputs, method="both", table=None, geometry=None, 
     return result
 
 
-INPUT_UNITS = {"roll": "rad/s^2", "pitch": "rad/s^2", "yaw": "rad/s^2", "surge": "m/s^2", "sway": "m/s^2",
-               "heave": "m/s^2"}
-
-
-def tailored_six_omct(washout, traces, fit="spline", method="both", sections=100, table=None, stroke_limit=False):
+def tailored_six_omct(washout, traces, fit="spline", method="both", sections=SPLINE_SECTIONS, table=None, stroke_limit=False):
     """Six-axis tailored inputs, FRFs and IMU check for each trace, with statistics over several.
 
     Parameters

@@ -15,15 +15,14 @@ from ..mte.spectra import amplitude_phase
 from .curves import omct_curves
 from .definitions import load_signal_table
 from .sweep import sweep_payloads
+from .tailored_six import present_axes
+from ..vocabulary import AXIS_INPUTS, WASHOUT_INPUTS
 
-_SPECTRUM_SIGNAL = {"pitch": ("pitch_acceleration", "pitch"), "surge": ("specific_force_x", "surge"),
-                    "heave": ("specific_force_z", "heave")}
 
 
 def dominant_frequencies(trace, axis, gain, low, high):
     """Eq. 4-10 normalised amplitude spectrum of the axis' input signal on [low, high] rad/s."""
-    signal, _ = _SPECTRUM_SIGNAL[axis]
-    omega, amplitude, _ = amplitude_phase(trace["t"], trace[signal])
+    omega, amplitude, _ = amplitude_phase(trace["t"], trace[AXIS_INPUTS[axis]])
     band = (omega >= low) & (omega <= high)
     values = amplitude[band]
     span = values.max() - values.min()
@@ -40,11 +39,12 @@ def tuning_view(washout, param, values, test_number, trace, table=None):
         actuator_range ({value: (min, max)}), spectrum ((omega, adjusted amplitude))``.
     """
     table = table or load_signal_table()
-    if test_number not in table.tests or table.tests[test_number].input not in _SPECTRUM_SIGNAL:
-        valid = sorted(n for n, t in table.tests.items() if t.input in _SPECTRUM_SIGNAL)
-        raise out_of_range("test", test_number, f"a test driven by pitch, surge or heave (the 3-DOF task's axes): {valid}")
+    moved = present_axes(trace, washout.gravity)
+    if test_number not in table.tests or table.tests[test_number].input not in moved:
+        valid = sorted(n for n, t in table.tests.items() if t.input in moved)
+        raise out_of_range("test", test_number, f"a test driven by an axis the task moves ({', '.join(moved)}): {valid}")
     test = table.tests[test_number]
-    inputs = {name: trace[name] for name in ("specific_force_x", "specific_force_z", "pitch_acceleration")}
+    inputs = {name: trace[name] for name in WASHOUT_INPUTS if name in trace}
     geometry = load_geometry()
     curves, in_stroke, ranges = {}, {}, {}
     for payload in sweep_payloads(washout, param, values, {}):

@@ -2,7 +2,8 @@
 import numpy as np
 
 from .. import plots
-from ..heli.analysis import analytic_trim_residual, build_model, derivative_report, drag_area_for_cyclic
+from ..heli.analysis import analytic_trim_residual, derivative_report, drag_area_for_cyclic
+from ..heli.helicopter import helicopter
 from ..heli.model import HelicopterModel
 from ..heli.linearise import linearise
 from ..heli.padfield import KNOT, padfield_longitudinal_eigenvalues
@@ -36,7 +37,7 @@ def _trim_end(report, model, numeric_end, analytic_end, speeds):
 
 def build(report, quick=False, progress=None):
     """Fill ``report`` (a :class:`ReportBuilder`)."""
-    model, hub = build_model(), build_model(hub_stiffness=True)
+    model, hub = helicopter(), helicopter(hub_stiffness=True)
     tip = model.params.tip_speed
     speeds = np.linspace(0, MAX_ADVANCE_RATIO * tip, 7 if quick else 16)
     analytic = [analytic_trim(model, s) for s in speeds]
@@ -157,9 +158,9 @@ _CAUSES = {
 
 def _sixdof_section(report, progress=None):
     """The 6-DOF Lynx against Padfield's Helisim matrices, 0-140 kt."""
-    from ..heli.sixdof import build_sixdof
+    from ..heli.helicopter import helicopter
     from ..heli.sixdof_analysis import FITTED, FIT_SPEED_KT, goal_summary, mode_errors, padfield_speeds_m_s, sixdof_report
-    model = build_sixdof()
+    model = helicopter("lynx-6dof")
     reports = [sixdof_report(model, s, compare_padfield=True) for s in padfield_speeds_m_s()]
     if progress:
         progress()
@@ -220,14 +221,15 @@ def _sixdof_section(report, progress=None):
 def _reduction(report):
     """The 6-DOF model reduced to the 3-DOF physics, against the 3-DOF model in hover."""
     from ..heli.linearise import derivative_table
-    from ..heli.sixdof import build_sixdof, trim_sixdof
+    from ..heli.sixdof import trim_sixdof
+    from ..heli.helicopter import helicopter
     from ..heli.sixdof_analysis import principal, reduced_to_3dof_physics
-    reduced = reduced_to_3dof_physics(build_sixdof())
+    reduced = reduced_to_3dof_physics(helicopter("lynx-6dof"))
     point = trim_sixdof(reduced, 0.0, longitudinal=True)
     a, b = reduced.jacobians(point.state, point.controls)
     six = principal(a, b)
     xq6 = float(a[0, 2])
-    three = build_model()
+    three = helicopter()
     stability, control = derivative_table(three, numeric_trim(three, 0.0))
     report.text(
         "Reduced to the 3-DOF physics (no tail rotor, fin, tailplane, fuselage, twist, shaft tilt, hub offset, "

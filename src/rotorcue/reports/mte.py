@@ -2,19 +2,20 @@
 import numpy as np
 
 from .. import plots
-from ..heli.analysis import build_model
-from ..pipeline import run_mte
+from ..heli.helicopter import helicopter
+from ..pipeline import fly_and_cue
 from ..mte.spectra import trace_spectra
 from ..traces import write_trace
 
 
 def build(report, quick=False, progress=None):
     """Fly both tasks (hover seed 1), score, cue, and show spectra."""
-    model = build_model()
+    model = helicopter()
     report.text("Both ADS-33 tasks flown by the cascaded controller with the gains of reference Tables 3-4 and "
                 "3-5, cued by the SRS reference washout (Table 4-2). Traces are written beside this page.")
     for task, seed in (("takeoff-abort", 0), ("hover", 1)):
-        summary, trace = run_mte(model, task, seed=seed)
+        trace = fly_and_cue(model, task, seed=seed)
+        summary = trace.summary
         write_trace(report.folder / f"{task}.csv", trace)
         # The aircraft-side columns alone: the input format of `rotorcue mca simulate`.
         write_trace(report.folder / f"{task}_aircraft.csv",

@@ -6,13 +6,13 @@ import numpy as np
 
 from .. import plots
 from ..cueing.parameters import load_washout
-from ..heli.sixdof import build_sixdof, trim_sixdof
+from ..heli.sixdof import trim_sixdof
+from ..heli.helicopter import helicopter
 from ..mte import SIXDOF_TASKS
 from ..mte.courses import load_course
 from ..mte.sixdof_control import LOOPS, load_gains, loop_margins
-from ..mte.sixdof_tasks import fly_sixdof
 from ..mte.spectra import trace_spectra
-from ..pipeline import DEFAULT_MCA, cue_trace
+from ..pipeline import DEFAULT_MCA, fly_and_cue
 from ..traces import write_trace
 
 KNOT = 0.514444
@@ -22,7 +22,7 @@ HOVER_SEED = 1
 
 def build(report, quick=False, progress=None):
     """Margins at hover and 40 kt, then every task flown (the hover in turbulence, seed 1)."""
-    model, gains = build_sixdof(), load_gains()
+    model, gains = helicopter("lynx-6dof"), load_gains()
     washout = load_washout(DEFAULT_MCA)
     report.text("The 6-DOF Lynx (`lynx-6dof`) flown by rotorcue's pilot-like controller "
                 "(`rotorcue.mte.sixdof_control`: position and heading loops over attitude and rate loops on all "
@@ -59,8 +59,8 @@ def _margins(report, model, gains):
 
 
 def _task(report, model, washout, task):
-    summary, trace = fly_sixdof(model, task, seed=HOVER_SEED)
-    summary["simulator"] = cue_trace(washout, trace)
+    trace = fly_and_cue(model, task, seed=HOVER_SEED, washout=washout)
+    summary = trace.summary
     write_trace(report.folder / f"{task}.csv", trace)
     score = summary["ads33"]
     key = task.replace("-", "_")

@@ -4,8 +4,8 @@ import numpy as np
 
 from .. import plots
 from ..cueing.parameters import load_washout
-from ..heli.analysis import build_model
-from ..mte.tasks import fly_task
+from ..heli.helicopter import helicopter
+from ..mte.flight import fly
 from ..omct.sweep import run_sweep
 from ..omct.definitions import load_signal_table
 from ..omct.tailored import imu_limits, imu_noise
@@ -16,13 +16,13 @@ from ..phase import wrap
 
 def build(report, quick=False, progress=None):
     """Tailored OMCT for both tasks, the hover over several seeds."""
-    model, washout = build_model(), load_washout("paper")
+    model, washout = helicopter(), load_washout("paper")
     seeds = (1, 2) if quick else tuple(range(1, 11))
     report.text("The tailored OMCT drives pitch, surge and heave together with the amplitudes and relative "
                 "phases of the helicopter's own spectra (least-squares quadratic spline, reference §5-2), "
                 "with the paper's washout (Table 2).")
-    traces = {"takeoff-abort": [fly_task(model, "takeoff-abort")],
-              "hover": [fly_task(model, "hover", seed=s) for s in seeds]}
+    traces = {"takeoff-abort": [fly(model, "takeoff-abort")],
+              "hover": [fly(model, "hover", seed=s) for s in seeds]}
     results = {task: tailored_omct(washout, tr, method="analytic" if quick else "both") for task, tr in traces.items()}
     if progress:
         progress()
@@ -89,11 +89,10 @@ def build(report, quick=False, progress=None):
 
 def _six_axis(report, quick):
     """The six-axis tailored OMCT of the 6-DOF tasks: tailored against original for all ten tests."""
-    from ..heli.sixdof import build_sixdof
-    from ..mte.sixdof_tasks import fly_sixdof
+    from ..heli.helicopter import helicopter
     from ..omct.run import run_omct
     from ..omct.tailored_six import run_tailored_six, tailored_six_omct
-    model, washout = build_sixdof(), load_washout("paper")
+    model, washout = helicopter("lynx-6dof"), load_washout("paper")
     seeds = (1, 2) if quick else tuple(range(1, 6))
     report.text("## Six axes: the 6-DOF Lynx\n\n"
                 "The six-axis tailored OMCT (`rotorcue.omct.tailored_six`) drives all six washout inputs at "
@@ -101,9 +100,9 @@ def _six_axis(report, quick):
                 "tests the test's output over its input axis with the other five at their measured amplitude "
                 "ratio and relative phase (the paper's washout, as above).")
     original = run_omct(washout, method="analytic")
-    hover = tailored_six_omct(washout, [fly_sixdof(model, "hover", seed=s)[1] for s in seeds],
+    hover = tailored_six_omct(washout, [fly(model, "hover", seed=s) for s in seeds],
                               method="analytic")
-    reposition = tailored_six_omct(washout, [fly_sixdof(model, "lateral-reposition")[1]],
+    reposition = tailored_six_omct(washout, [fly(model, "lateral-reposition")],
                                    method="analytic" if quick else "both")
     for task, result in (("hover_6dof", hover), ("lateral_reposition", reposition)):
         rows = result.get("mean", {}).get("frf") or result["frf"]

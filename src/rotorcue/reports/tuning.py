@@ -2,8 +2,8 @@
 :func:`rotorcue.omct.optimise.optimise` for the take-off & abort and the hover."""
 from .. import plots
 from ..cueing.parameters import load_washout
-from ..heli.analysis import build_model
-from ..mte.tasks import fly_task
+from ..heli.helicopter import helicopter
+from ..mte.flight import fly
 from ..omct.criteria import criteria, load_regions
 from ..omct.optimise import optimise, parse_bounds
 from ..omct.tailored_analysis import tailored_omct
@@ -15,7 +15,7 @@ TASKS = (("takeoff-abort", 0), ("hover", 1))
 def build(report, quick=False, progress=None):
     """Optimise the four settings of the issue for both tasks; compare with the reference's."""
     washout = load_washout("srs_reference")
-    model = build_model()
+    model = helicopter()
     regions = load_regions()
     bounds = parse_bounds(washout, PARAMS)
     report.text("The SRS reference settings (Table 4-2) against the optimum of `rotorcue optimise` over "
@@ -26,7 +26,7 @@ def build(report, quick=False, progress=None):
                 "(`rotorcue.omct.optimise` states the definitions and sources)."
                 + (" Quick build: a short search (8 generations, population 6 per setting)." if quick else ""))
     for task, seed in TASKS:
-        trace = fly_task(model, task, seed=seed)
+        trace = fly(model, task, seed=seed)
         options = {"maxiter": 8, "popsize": 6} if quick else {}
         result = optimise(washout, trace, bounds, **options)
         key = task.replace("-", "_")

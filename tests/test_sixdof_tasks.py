@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from rotorcue.heli.sixdof import build_sixdof, trim_sixdof
-from rotorcue.mte import SIXDOF_TASKS
+from rotorcue.mte import TASKS
 from rotorcue.mte.courses import Course, load_course, speed_profile
 from rotorcue.mte.scoring import load_standards, score_sixdof
 from rotorcue.mte.sixdof_control import controller, load_gains, trim_point
@@ -187,7 +187,7 @@ def test_lateral_reposition_course_and_a_bad_direction(tmp_path):
         bad.write_text(text[:line] + f"{key} = {{ value = {value}" + text[end:])
         with pytest.raises(RotorcueError, match=f"courses.{task.replace('-', '_')}.{named}"):
             load_course(task, bad)
-    assert set(SIXDOF_TASKS) == {"hover", "takeoff-abort", "lateral-reposition", "pirouette"}
+    assert set(TASKS) == {"hover", "takeoff-abort", "lateral-reposition", "pirouette"}
 
 
 def test_command_line_six_dof_tasks(tmp_path, capsys):

@@ -19,6 +19,17 @@ __all__ = ["load_washout", "washout_system", "omct", "omct_batch", "OmctResult",
            "fly", "Trace", "tailored_omct"]
 
 
+# The package rotorcue.omct is loaded here, once, so that the function rc.omct below is what the
+# name means: the import system binds a subpackage to its parent only when it first loads it.
+from . import omct as _omct_package  # noqa: E402,F401
+
+
+def omct(washout, tests=None, method="analytic", **options):
+    """The Objective Motion Cueing Test (:func:`rotorcue.api.omct`)."""
+    from .api import omct as _omct
+    return _omct(washout, tests=tests, method=method, **options)
+
+
 def __getattr__(name):
     if name in __all__:
         from . import api

@@ -17,7 +17,7 @@ from .cliargs import (Parser, check_outputs, check_unique, csv_file, figure_file
                       nonnegative_int, positive_float, positive_int, version_line)
 from .cueing.parameters import STRUCTURES
 from .errors import RotorcueError
-from .mte import SIXDOF_TASKS
+from .mte import TASKS
 from .outputs import command_outputs
 
 
@@ -454,15 +454,16 @@ def _output_options(p, plot=True):
 
 def _model_option(p, purpose=""):
     p.add_argument("--model", metavar="NAME_OR_FILE",
-                   help=f"helicopter{purpose}: 'lynx' (the reference's 3-DOF), 'lynx-6dof' (trim, derivatives, the "
-                        "mte tasks and the tailored OMCT) or a parameter file (default: lynx)")
+                   help=f"helicopter{purpose}: 'lynx' (the reference's 3-DOF longitudinal Lynx), 'lynx-6dof' (six "
+                        "degrees of freedom) or a model file of either (default: lynx)")
 
 
 def _task_source(p, required=True, purpose=""):
     """``--mte TASK`` or ``--trace CSV`` (one of them; ``required``), with ``--resample``, ``--seed``
     and ``--model``: the options of every command that analyses a task."""
     source = p.add_mutually_exclusive_group(required=required)
-    source.add_argument("--mte", choices=("hover", "takeoff-abort"), help=f"fly this task{purpose}")
+    source.add_argument("--mte", choices=TASKS, help=f"fly this task{purpose} (lateral-reposition, pirouette: "
+                        "--model lynx-6dof)")
     source.add_argument("--trace", metavar="CSV", help=f"trace CSV, missing signal columns at rest{purpose}")
     _resample_option(p)
     p.add_argument("--seed", type=nonnegative_int, default=0, help="turbulence seed for --mte (default: 0)")
@@ -566,7 +567,7 @@ def build_parser():
                                                      "processes)")
     p.add_argument("--workers", type=positive_int, metavar="N", help="local worker processes, >= 1 (default: the "
                                                                      "CPU count)")
-    p.add_argument("--tailored", choices=("hover", "takeoff-abort"),
+    p.add_argument("--tailored", choices=TASKS,
                    help="sweep the tailored OMCT of this task instead (inputs from its spectra)")
     p.add_argument("--seed", type=nonnegative_int, default=0, help="turbulence seed for --tailored (default: 0)")
     p.add_argument("--fit", choices=("spline", "nearest"), default="spline",
@@ -626,7 +627,7 @@ def build_parser():
     _output_options(p, plot=False)
 
     p = command("mte", "fly a mission task element, score it (ADS-33), cue it", _mte)
-    p.add_argument("task", choices=SIXDOF_TASKS, help="the task (lateral-reposition and pirouette: --model lynx-6dof)")
+    p.add_argument("task", choices=TASKS, help="the task (lateral-reposition and pirouette: --model lynx-6dof)")
     _model_option(p)
     p.add_argument("--seed", type=nonnegative_int, default=0, help="turbulence seed, >= 0 (default: 0)")
     _turbulence_options(p)
@@ -643,7 +644,7 @@ def build_parser():
 
     p = command("tailored", "tailored OMCT from helicopter spectra (task runs or recorded traces)", _tailored)
     source = p.add_mutually_exclusive_group(required=True)
-    source.add_argument("--mte", choices=SIXDOF_TASKS, help="fly this task (one run per --seed; lateral-reposition "
+    source.add_argument("--mte", choices=TASKS, help="fly this task (one run per --seed; lateral-reposition "
                                                            "and pirouette: --model lynx-6dof)")
     source.add_argument("--trace", nargs="+", metavar="CSV", help="trace CSV file(s) or folder(s) of them "
                                                                    "(missing signal columns are zero)")

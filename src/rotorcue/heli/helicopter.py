@@ -55,6 +55,10 @@ class Helicopter(ABC):
     figures: dict
 
     @abstractmethod
+    def with_values(self, **changes):
+        """The same model with some parameters changed (the file's names, SI units)."""
+
+    @abstractmethod
     def trim(self, speed, climb_rate=0.0, sideslip=0.0, **options):
         """Straight flight at ``speed`` (m/s), climbing at ``climb_rate`` (m/s, up positive),
         ``sideslip`` (rad, velocity to the right of the heading). Returns a :class:`Trim`."""

@@ -72,6 +72,10 @@ class HelicopterModel(Helicopter):
     def label(self):
         return "3-DOF Lynx" if self.name == "lynx" else f"3-DOF model {self.name}"
 
+    def with_values(self, **changes):
+        """The same model with some parameters changed (``HelicopterParameters`` names)."""
+        return HelicopterModel(self.params.with_values(**changes), self.hub_stiffness, self.inflow_iterations, self.name)
+
     def trim(self, speed, climb_rate=0.0, sideslip=0.0, method="numeric"):
         """Level trim (:func:`rotorcue.heli.trim.trim`, ``method`` "numeric" or "analytic"); the
         longitudinal model flies level without sideslip, so ``climb_rate`` and ``sideslip`` are 0."""

@@ -27,12 +27,12 @@ import numpy as np
 
 from ..config import load_values
 from ..errors import out_of_range
-from . import SIXDOF_TASKS
+from . import TASKS
 from .sixdof_control import REFERENCE
 from .tasks import KNOT, load_mte_settings
 from .turbulence import FOOT
 
-__all__ = ["SIXDOF_TASKS", "Course", "load_course", "speed_profile"]
+__all__ = ["TASKS", "Course", "load_course", "speed_profile"]
 
 
 def speed_profile(tau, speed, ramp, cruise):
@@ -74,7 +74,7 @@ class Course:
     Attributes
     ----------
     task : str
-        One of :data:`SIXDOF_TASKS`.
+        One of :data:`TASKS`.
     duration, start : float
         s: the record, and the start of the motion.
     height : float
@@ -138,7 +138,7 @@ def load_course(task, path=None):
     Parameters
     ----------
     task : str
-        One of :data:`SIXDOF_TASKS`.
+        One of :data:`TASKS`.
     path : str or path-like, optional
         A 6-DOF task file with the packaged file's keys and units.
 
@@ -146,8 +146,8 @@ def load_course(task, path=None):
     -------
     Course
     """
-    if task not in SIXDOF_TASKS:
-        raise out_of_range("task", task, " | ".join(SIXDOF_TASKS))
+    if task not in TASKS:
+        raise out_of_range("task", task, " | ".join(TASKS))
     if task == "takeoff-abort":
         c = load_mte_settings()["takeoff_abort"]["trajectory"]
         speed = c["peak_speed_kt"] * KNOT

@@ -19,7 +19,7 @@ import numpy as np
 
 from ..errors import out_of_range
 from ..heli.helicopter import Helicopter
-from . import SIXDOF_TASKS
+from . import TASKS
 
 SUMMARY_KEYS = ("task", "model", "duration_s", "turbulence", "seed", "max_speed_m_s", "controls_range_deg",
                 "controls_saturated_fraction", "ads33")
@@ -106,13 +106,13 @@ def _ranges(columns, controls):
 
 #: The flights, by the name a model's ``flight`` gives: the 3-DOF cascaded controller along the
 #: reference's trajectories, the 6-DOF controller along its courses.
-FLIGHTS = {"longitudinal": Flight(("hover", "takeoff-abort"), _fly_longitudinal, "plot_mte"),
-           "sixdof": Flight(SIXDOF_TASKS, _fly_sixdof, "plot_mte_sixdof")}
+FLIGHTS = {"longitudinal": Flight(TASKS[:2], _fly_longitudinal, "plot_mte"),
+           "sixdof": Flight(TASKS, _fly_sixdof, "plot_mte_sixdof")}
 
 
 def all_tasks():
-    """Every task some model flies (in :data:`~rotorcue.mte.SIXDOF_TASKS` order)."""
-    return SIXDOF_TASKS
+    """Every task some model flies (in :data:`~rotorcue.mte.TASKS` order)."""
+    return TASKS
 
 
 def check_task(model, task, argument="task"):

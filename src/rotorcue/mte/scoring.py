@@ -114,7 +114,7 @@ def score_sixdof(task, trace, course, standards=None):
     Parameters
     ----------
     task : str
-        One of :data:`~rotorcue.mte.courses.SIXDOF_TASKS`.
+        One of :data:`~rotorcue.mte.TASKS`.
     trace : dict of ndarray
         :func:`~rotorcue.mte.sixdof_tasks.fly_sixdof`'s trace.
     course : Course

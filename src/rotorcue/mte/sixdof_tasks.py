@@ -1,5 +1,5 @@
 """Tasks flown by the 6-DOF Lynx (``lynx-6dof``): the hover, the take-off & abort, the lateral
-reposition and the pirouette (:data:`~rotorcue.mte.courses.SIXDOF_TASKS`), each the controller of
+reposition and the pirouette (:data:`~rotorcue.mte.TASKS`), each the controller of
 :mod:`.sixdof_control` following its course (:mod:`.courses`) from a trimmed hover.
 
 Turbulence (the hover's default; the others fly in still air unless asked, as the 3-DOF
@@ -41,7 +41,7 @@ def fly_sixdof(model, task, seed=0, turbulence=None, duration=None, settings=Non
     ----------
     model : SixDofModel
     task : str
-        One of :data:`~rotorcue.mte.courses.SIXDOF_TASKS`.
+        One of :data:`~rotorcue.mte.TASKS`.
     seed : int
         Turbulence seed (u, w and v streams).
     turbulence : bool, optional

@@ -21,7 +21,7 @@ from ..integrate import rk4_step
 from .turbulence import FOOT, DrydenSettings, dryden_gusts
 
 KNOT = 0.514444
-TASKS = ("takeoff-abort", "hover")
+LONGITUDINAL_TASKS = ("hover", "takeoff-abort")  # the reference's two, flown by the 3-DOF model
 
 
 def load_mte_settings(path=None):
@@ -124,8 +124,8 @@ def fly_task(model, task, seed=0, turbulence=None, settings=None):
         altitude_ref, thrust, drag, specific_force_x, specific_force_z, pitch_acceleration,
         gust_u, gust_w`` and ``saturated`` (bool per sample: a control at its limit).
     """
-    if task not in TASKS:
-        raise out_of_range("task", task, " | ".join(TASKS))
+    if task not in LONGITUDINAL_TASKS:
+        raise out_of_range("task", task, " | ".join(LONGITUDINAL_TASKS))
     settings = settings or load_mte_settings()
     key = task.replace("-", "_")
     trajectory, gains, limits = settings[key]["trajectory"], settings[key]["controller"], settings["limits"]

@@ -4,7 +4,6 @@ import numpy as np
 from .. import plots
 from ..heli.analysis import analytic_trim_residual, derivative_report, drag_area_for_cyclic
 from ..heli.helicopter import helicopter
-from ..heli.model import HelicopterModel
 from ..heli.linearise import linearise
 from ..heli.padfield import KNOT, padfield_longitudinal_eigenvalues
 from ..heli.simulate import cyclic_block_response
@@ -20,7 +19,7 @@ def _valid_mu(residual, threshold=0.05):
 def _trim_end(report, model, numeric_end, analytic_end, speeds):
     """The mu = 0.3 end of reference Fig. 3-7 against its text's "up to 4 deg"."""
     area = drag_area_for_cyclic(model, numeric_end.speed_m_s, np.radians(4.0))
-    small = HelicopterModel(model.params.with_values(drag_area=area))
+    small = model.with_values(drag_area=area)
     report.text(
         f"At the mu = {numeric_end.mu:.1f} end of the curve the exact trim needs theta1c = "
         f"{report.fact('theta1c_numeric_mu03', np.degrees(numeric_end.theta1c_rad), '{:.2f}')} deg (analytic "

@@ -8,7 +8,7 @@ from .. import plots
 from ..cueing.parameters import load_washout
 from ..heli.sixdof import trim_sixdof
 from ..heli.helicopter import helicopter
-from ..mte import SIXDOF_TASKS
+from ..mte import TASKS
 from ..mte.courses import load_course
 from ..mte.sixdof_control import LOOPS, load_gains, loop_margins
 from ..mte.spectra import trace_spectra
@@ -33,7 +33,7 @@ def build(report, quick=False, progress=None):
     _margins(report, model, gains)
     if progress:
         progress()
-    for task in SIXDOF_TASKS:
+    for task in TASKS:
         _task(report, model, washout, task)
         if progress:
             progress()

@@ -10,7 +10,8 @@ from rotorcue.cueing.parameters import load_washout
 from rotorcue.errors import RotorcueError
 from rotorcue.mte.tasks import fly_task
 from rotorcue.omct.definitions import load_signal_table
-from rotorcue.omct.tailored import imu_check, imu_noise, load_imu, run_tailored, statistics
+from rotorcue.omct.tailored import imu_check, imu_noise, load_imu, statistics
+from rotorcue.omct.tailored_six import run_tailored
 from rotorcue.omct.tailored_analysis import tailored_omct
 from rotorcue.omct.tailored_inputs import estimate_inputs
 

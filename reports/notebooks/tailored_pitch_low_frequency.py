@@ -22,7 +22,7 @@ from rotorcue.heli.helicopter import helicopter
 from rotorcue.mte.tasks import fly_task
 from rotorcue.omct.analytic import analytic_curve
 from rotorcue.omct.definitions import load_signal_table
-from rotorcue.omct.tailored import run_tailored
+from rotorcue.omct.tailored_six import run_tailored
 from rotorcue.omct.tailored_inputs import estimate_inputs
 
 washout, table = load_washout("paper"), load_signal_table()

@@ -22,12 +22,7 @@ __all__ = ["load_washout", "washout_system", "omct", "omct_batch", "OmctResult",
 # The package rotorcue.omct is loaded here, once, so that the function rc.omct below is what the
 # name means: the import system binds a subpackage to its parent only when it first loads it.
 from . import omct as _omct_package  # noqa: E402,F401
-
-
-def omct(washout, tests=None, method="analytic", **options):
-    """The Objective Motion Cueing Test (:func:`rotorcue.api.omct`)."""
-    from .api import omct as _omct
-    return _omct(washout, tests=tests, method=method, **options)
+from .api import omct  # noqa: E402
 
 
 def __getattr__(name):

@@ -36,7 +36,7 @@ from ..omct.definitions import ROTATIONAL_INPUTS, load_signal_table
 from ..omct.optimise import predict, stroke_fraction, task_spectrum
 from ..omct.run import analytic_batch, max_amplitude_scale, run_omct
 from ..omct.sweep import TAILORED_KINDS, tailored_options
-from ..omct.tailored_six import present_axes
+from ..omct.tailored_inputs import present_axes
 from ..vocabulary import DIRECT_TEST, WASHOUT_INPUTS
 from ..outputs import atomic_path
 

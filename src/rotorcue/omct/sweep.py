@@ -11,9 +11,8 @@ from ..cueing.parameters import from_table, valid_keys
 from ..errors import RotorcueError, out_of_range
 from ..progress import ProgressBar
 from .run import analytic_batch, run_omct
-from .tailored import run_tailored
 from .tailored_inputs import estimate_inputs
-from .tailored_six import FITS as FITS_SIX, estimate_inputs_six, is_six_axis, run_tailored_six
+from .tailored_six import FITS as FITS_SIX, estimate_inputs_six, is_six_axis, run_tailored, run_tailored_six
 
 AMPLITUDE = "amplitude"  # sweeps the input amplitude scale instead of an MCA setting
 #: Sweep kinds of the tailored OMCT: the three-axis (longitudinal) and six-axis measurement.
@@ -103,7 +102,7 @@ def run_sweep(washout, param, values, dask=None, workers=None, progress=None, **
         Progress bar on stderr (None: only on a terminal).
     **options
         Passed to :func:`rotorcue.omct.run.run_omct` (tests, method, ...), or with
-        ``kind="tailored"`` and ``inputs=...`` to :func:`rotorcue.omct.tailored.run_tailored`.
+        ``kind="tailored"`` and ``inputs=...`` to :func:`rotorcue.omct.tailored_six.run_tailored`.
 
     Returns
     -------

@@ -13,82 +13,14 @@ import math
 import numpy as np
 
 from ..config import load_values
-from ..cueing.hexapod import load_geometry
-from ..cueing.signal_flow import INPUTS
 from ..errors import out_of_range
 from ..phase import branch_curve, circular_mean, circular_std
 from ..vocabulary import AXIS_INPUTS, DIRECT_TEST, LONGITUDINAL_AXES
-from .core import METHODS, Excitation, Probe, measure
 from .definitions import load_signal_table
 from .tailored_inputs import trace_fft
 
 AXES = {axis: (AXIS_INPUTS[axis], AXIS_INPUTS[axis]) for axis in LONGITUDINAL_AXES}  # (input, output)
 ORIGINAL_TEST = {axis: DIRECT_TEST[axis] for axis in LONGITUDINAL_AXES}
-
-
-def drive_of(row):
-    """Complex input amplitudes ``{washout input: A e^{j phi}}`` of one tailored input row."""
-    return {"pitch_acceleration": row["pitch_acceleration_amp"],
-            "specific_force_x": row["surge_amp"] * np.exp(1j * math.radians(row["surge_phase_deg"])),
-            "specific_force_z": row["heave_amp"] * np.exp(1j * math.radians(row["heave_phase_deg"]))}
-
-
-def tailored_excitation(rows, gravity):
-    """The tailored drive (all axes together, one run per frequency) as a core
-    :class:`~.core.Excitation`, one probe per axis referred to that axis' own input."""
-    omega = np.array([r["omega_rad_s"] for r in rows], dtype=float)
-    drives = [drive_of(r) for r in rows]
-    drive = np.zeros((len(INPUTS), omega.size), dtype=complex)
-    for k, d in enumerate(drives):
-        for name, value in d.items():
-            drive[INPUTS.index(name), k] = value
-    references = {name: drive[INPUTS.index(name)] for name, _ in AXES.values()}
-
-    def time_signals(k, time):
-        signals = {name: np.imag(value * np.exp(1j * omega[k] * time)) for name, value in drives[k].items()}
-        references_k = dict(signals)
-        signals["specific_force_z"] = signals["specific_force_z"] - gravity  # at rest f_z = -g
-        return signals, references_k
-
-    probes = tuple(Probe(axis, output, name) for axis, (name, output) in AXES.items())
-    return Excitation(omega, drive, references, probes, time_signals, None, "tailored")
-
-
-def run_tailored(washout, inputs, method="both", table=None, geometry=None, stroke_limit=False):
-    """Tailored OMCT at the frequencies the inputs resolve.
-
-    Parameters
-    ----------
-    washout : WashoutParameters
-    inputs : list of dict
-        From :func:`rotorcue.omct.tailored_inputs.estimate_inputs`; missing rows are skipped.
-    method : {"analytic", "time", "both"}
-    table : SignalTable, optional
-        Record lengths and sample rate of the time domain.
-    geometry : HexapodGeometry, optional
-    stroke_limit : bool
-        Time domain through the stroke-limited hexapod (the "cliff" of reference Fig. 5-11a).
-
-    Returns
-    -------
-    list of dict
-        ``axis, method, omega_rad_s, gain, phase_deg, rate_limited, actuator_min_m,
-        actuator_max_m, in_stroke`` (and ``methods_disagree`` with both methods), by axis,
-        method, frequency.
-    """
-    if method not in METHODS:
-        raise out_of_range("method", method, " | ".join(METHODS))
-    table = table or load_signal_table()
-    geometry = geometry or load_geometry()
-    rows = [r for r in inputs if r["missing_reason"] is None]
-    if not rows:
-        return []
-    result = [{"axis": row.pop("label"), **row}
-              for row in measure(washout, [tailored_excitation(rows, washout.gravity)], method, table, geometry,
-                                 stroke_limit)]
-    order = {"analytic": 0, "time": 1}
-    result.sort(key=lambda r: (list(AXES).index(r["axis"]), order[r["method"]], r["omega_rad_s"]))
-    return result
 
 
 def direct_frf(trace, simulator, table=None, window=None):

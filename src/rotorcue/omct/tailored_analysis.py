@@ -3,7 +3,8 @@ from ..cueing.hexapod import load_geometry
 from ..cueing.motion import simulate_motion
 from .definitions import load_signal_table
 from .run import run_omct
-from .tailored import AXES, ORIGINAL_TEST, direct_frf, imu_check, run_tailored, statistics
+from .tailored import AXES, ORIGINAL_TEST, direct_frf, imu_check, statistics
+from .tailored_six import run_tailored
 from .tailored_inputs import estimate_inputs
 from ..vocabulary import SPLINE_SECTIONS
 

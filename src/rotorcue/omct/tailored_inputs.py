@@ -19,9 +19,10 @@ import math
 import numpy as np
 from scipy.interpolate import make_lsq_spline
 
-from ..errors import out_of_range
+from ..errors import RotorcueError, out_of_range
+from ..mte.spectra import amplitude_phase
 from ..phase import branch_curve
-from ..vocabulary import SPLINE_SECTIONS
+from ..vocabulary import AXES, AXIS_INPUTS, LONGITUDINAL_AXES, SPLINE_SECTIONS, rest_values
 from .definitions import load_signal_table
 
 FITS = ("spline", "nearest", "direct")
@@ -58,8 +59,140 @@ def _sections_for(omega, low, high, requested):
     return 0
 
 
+def present_axes(trace, gravity=9.81):
+    """The axes whose input moves (a column present and not constant at its rest value), in
+    :data:`~rotorcue.vocabulary.AXES` order."""
+    rest = rest_values(gravity)
+    axes = []
+    for axis, name in AXIS_INPUTS.items():
+        if name in trace:
+            values = np.asarray(trace[name], dtype=float)
+            if not np.all(np.isfinite(values)):
+                raise RotorcueError(f"trace column {name} contains non-finite values")
+            if np.any(values != rest[name]):
+                axes.append(axis)
+    return [axis for axis in AXES if axis in axes]
+
+
+def estimate_axis_inputs(trace, fit="spline", sections=SPLINE_SECTIONS, table=None, gravity=9.81, window=None,
+                         axes=None, reference_axis=None):
+    """Tailored amplitudes and relative phases of any axes at the OMCT frequencies: the one
+    estimator behind the three-axis (:func:`estimate_inputs`) and the six-axis
+    (:func:`rotorcue.omct.tailored_six.estimate_inputs_six`) tailored OMCT.
+
+    Parameters
+    ----------
+    trace : dict of ndarray
+        ``t`` and washout inputs.
+    fit : {"spline", "nearest"}
+    sections : int
+        Spline sections on the OMCT band (reference: 100).
+    table : SignalTable, optional
+    gravity : float
+        m/s^2 (the rest value of ``specific_force_z``).
+    window : str, optional
+        A ``scipy.signal.get_window`` name applied before the FFT (None: none, as the reference).
+    axes : sequence of str, optional
+        The axes to estimate, each of whose column the trace must have (default: the axes the
+        trace moves, :func:`present_axes`); the other axes are at rest (amplitude 0).
+    reference_axis : str, optional
+        The axis the phases are relative to (default: the axis of most input power in the band).
+
+    Returns
+    -------
+    rows : list of dict
+        Per frequency: ``omega_rad_s, reference_axis, <axis>_amp, <axis>_phase_deg`` for the six
+        axes (0 and 0 for an axis at rest; None where the frequency is missing) and
+        ``missing_reason``: too few periods in the record, or a fitted amplitude that is not
+        positive on an estimated axis (an amplitude cannot be negative; the spline of one can).
+    notes : list of str
+        How the estimate degraded, if it did.
+    """
+    if fit not in FITS[:2]:
+        raise out_of_range("fit", fit, " | ".join(FITS[:2]))
+    if isinstance(sections, bool) or not (isinstance(sections, int) and sections >= 1):
+        raise out_of_range("sections", sections, "an integer >= 1")
+    table = table or load_signal_table()
+    t = np.asarray(trace["t"], dtype=float)
+    if t.size < 4:
+        raise out_of_range("trace", f"{t.size} samples", "at least 4 samples")
+    if axes is None:
+        axes = present_axes(trace, gravity)
+    else:
+        missing = [AXIS_INPUTS[a] for a in axes if AXIS_INPUTS[a] not in trace]
+        if missing:
+            raise RotorcueError(f"trace has no column {', '.join(missing)}; valid: t and {', '.join(AXIS_INPUTS[a] for a in axes)}")
+    if not axes:
+        raise RotorcueError("the trace moves no washout input; valid: any of " + ", ".join(AXIS_INPUTS.values()))
+    spectra = {}
+    for axis in axes:
+        omega, amplitude, phase = amplitude_phase(t, np.asarray(trace[AXIS_INPUTS[axis]], dtype=float), window)
+        spectra[axis] = amplitude * np.exp(1j * np.radians(phase))
+    duration = t[-1] - t[0] + (t[1] - t[0])
+    resolved = MIN_PERIODS * 2 * math.pi / duration
+    low, high = max(table.frequencies[0], resolved), table.frequencies[-1]
+    band = (omega >= low) & (omega <= high)
+    if reference_axis is None:
+        reference_axis = max(axes, key=lambda a: float(np.sum(np.abs(spectra[a][band]) ** 2)))
+    elif reference_axis not in axes:
+        raise out_of_range("reference_axis", reference_axis, " | ".join(axes))
+    magnitude = np.abs(spectra[reference_axis])
+    unit = np.divide(spectra[reference_axis], magnitude, out=np.ones_like(spectra[reference_axis]),
+                     where=magnitude > 0)  # 1 where the reference is 0
+    relative = {axis: spectra[axis] / unit for axis in axes}
+    notes = []
+    if fit == "spline":
+        count = _sections_for(omega[band], low, high, sections)
+        if count < sections:
+            notes.append(f"spline: the {duration:.1f} s record resolves {omega[1]:.3f} rad/s; {sections} sections "
+                         f"would hold fewer than {MIN_POINTS_PER_SECTION} FFT points each, so {count} were used")
+        if count == 0:
+            notes.append("spline: too few FFT points for any spline; falling back to nearest points")
+            fit = "nearest"
+        else:
+            fitted = {axis: (_spline(omega, np.abs(rel), low, high, count),
+                             _spline(omega, np.cos(np.angle(rel)), low, high, count),
+                             _spline(omega, np.sin(np.angle(rel)), low, high, count))
+                      for axis, rel in relative.items()}
+    rows = []
+    for w in table.frequencies:
+        row = {"omega_rad_s": float(w), "reference_axis": reference_axis, "missing_reason": None}
+        for axis in AXES:
+            row[f"{axis}_amp"] = row[f"{axis}_phase_deg"] = None if w < resolved else 0.0
+        if w < resolved:
+            row["missing_reason"] = (f"the {duration:.1f} s record holds fewer than {MIN_PERIODS} periods of "
+                                     f"{w:g} rad/s (needs {MIN_PERIODS * 2 * math.pi / w:.0f} s)")
+            rows.append(row)
+            continue
+        for axis, rel in relative.items():
+            if fit == "spline":
+                amp, c, s_ = (float(f(w)) for f in fitted[axis])
+                phase = math.degrees(math.atan2(s_, c))
+            else:
+                k = int(np.argmin(np.abs(omega - w)))
+                amp, phase = float(abs(rel[k])), math.degrees(np.angle(rel[k]))
+            row[f"{axis}_amp"], row[f"{axis}_phase_deg"] = amp, phase
+        if min(row[f"{axis}_amp"] for axis in axes) <= 0:
+            row["missing_reason"] = f"the {fit} fit gives a non-positive amplitude at {w:g} rad/s"
+            for axis in AXES:
+                row[f"{axis}_amp"] = row[f"{axis}_phase_deg"] = None
+        rows.append(row)
+    present = [r for r in rows if r["missing_reason"] is None]
+    for axis in axes:  # the branch rule of rotorcue.phase along frequency
+        phases = branch_curve([r[f"{axis}_phase_deg"] for r in present], [r[f"{axis}_amp"] for r in present])
+        for r, p in zip(present, phases):
+            r[f"{axis}_phase_deg"] = float(p)
+    return rows, notes
+
+
+#: The three-axis rows' keys (the reference's pitch, surge and heave, phases relative to pitch).
+THREE_AXIS_KEYS = {"pitch_acceleration_amp": "pitch_amp", "surge_amp": "surge_amp", "surge_phase_deg": "surge_phase_deg",
+                   "heave_amp": "heave_amp", "heave_phase_deg": "heave_phase_deg"}
+
+
 def estimate_inputs(trace, fit="spline", sections=SPLINE_SECTIONS, window=None, table=None):
-    """Tailored amplitudes and relative phases at the OMCT frequencies.
+    """The reference's tailored inputs: :func:`estimate_axis_inputs` restricted to pitch, surge
+    and heave with phases relative to pitch.
 
     Parameters
     ----------
@@ -80,64 +213,20 @@ def estimate_inputs(trace, fit="spline", sections=SPLINE_SECTIONS, window=None, 
     """
     if fit not in FITS:
         raise out_of_range("fit", fit, " | ".join(FITS))
-    if not (isinstance(sections, int) and sections >= 1):
-        raise out_of_range("sections", sections, "an integer >= 1")
-    table = table or load_signal_table()
-    omega, spectra = trace_fft(trace, window)
-    duration = trace["t"][-1] - trace["t"][0] + (trace["t"][1] - trace["t"][0])
-    resolved = MIN_PERIODS * 2 * math.pi / duration
-    pitch = spectra["pitch_acceleration"]
-    magnitude = np.abs(pitch)
-    pitch_phase = np.divide(pitch, magnitude, out=np.ones_like(pitch), where=magnitude > 0)  # 1 where pitch is 0
-    relative = {name: spectra[name] / pitch_phase
-                for name in ("specific_force_x", "specific_force_z")}
-    notes = []
-    low, high = max(table.frequencies[0], resolved), table.frequencies[-1]
-    estimators = {}
-    if fit == "spline":
-        usable = omega[(omega >= low) & (omega <= high)]
-        count = _sections_for(usable, low, high, sections)
-        if count < sections:
-            notes.append(f"spline: the {duration:.1f} s record resolves {omega[1]:.3f} rad/s; {sections} sections "
-                         f"would hold fewer than {MIN_POINTS_PER_SECTION} FFT points each, so {count} were used")
-        if count == 0:
-            notes.append("spline: too few FFT points for any spline; falling back to nearest points")
-            fit = "nearest"
-        else:
-            def fitted(values):
-                return _spline(omega, values, low, high, count)
-            amp = {"pitch_acceleration": fitted(np.abs(pitch))}
-            for name, rel in relative.items():
-                amp[name] = fitted(np.abs(rel))
-                estimators[name] = (fitted(np.cos(np.angle(rel))), fitted(np.sin(np.angle(rel))))
-            estimators["amplitude"] = amp
-    rows = []
-    for w in table.frequencies:
-        row = {"omega_rad_s": float(w), "pitch_acceleration_amp": None, "surge_amp": None, "surge_phase_deg": None,
-               "heave_amp": None, "heave_phase_deg": None, "missing_reason": None}
-        if w < resolved:
-            row["missing_reason"] = (f"the {duration:.1f} s record holds fewer than {MIN_PERIODS} periods of "
-                                     f"{w:g} rad/s (needs {MIN_PERIODS * 2 * math.pi / w:.0f} s)")
-            rows.append(row)
-            continue
-        if fit == "spline":
-            amp = {name: float(f(w)) for name, f in estimators["amplitude"].items()}
-            phase = {name: math.degrees(math.atan2(float(s_(w)), float(c(w))))
-                     for name, (c, s_) in ((n, estimators[n]) for n in relative)}
-        else:
-            k = int(np.argmin(np.abs(omega - w)))
-            amp = {"pitch_acceleration": float(abs(pitch[k])),
-                   **{name: float(abs(rel[k])) for name, rel in relative.items()}}
-            phase = {name: math.degrees(np.angle(rel[k])) for name, rel in relative.items()}
-        if min(amp.values()) <= 0:
-            row["missing_reason"] = f"the {fit} fit gives a non-positive amplitude at {w:g} rad/s"
-        else:
-            row.update(pitch_acceleration_amp=amp["pitch_acceleration"], surge_amp=amp["specific_force_x"],
-                       surge_phase_deg=phase["specific_force_x"], heave_amp=amp["specific_force_z"],
-                       heave_phase_deg=phase["specific_force_z"])
-        rows.append(row)
-    for phase_key, amp_key in (("surge_phase_deg", "surge_amp"), ("heave_phase_deg", "heave_amp")):
-        present = [r for r in rows if r[phase_key] is not None]  # the branch rule of rotorcue.phase
-        for r, p in zip(present, branch_curve([r[phase_key] for r in present], [r[amp_key] for r in present])):
-            r[phase_key] = float(p)
-    return rows, notes
+    rows, notes = estimate_axis_inputs(trace, "nearest" if fit == "direct" else fit, sections, table, window=window,
+                                       axes=LONGITUDINAL_AXES, reference_axis="pitch")
+    return [{"omega_rad_s": r["omega_rad_s"], **{key: r[six] for key, six in THREE_AXIS_KEYS.items()},
+             "missing_reason": r["missing_reason"]} for r in rows], notes
+
+
+def six_axis_rows(rows):
+    """Three-axis input rows (:func:`estimate_inputs`) in the six-axis form (the others at rest)."""
+    out = []
+    for r in rows:
+        six = {"omega_rad_s": r["omega_rad_s"], "reference_axis": "pitch", "missing_reason": r["missing_reason"]}
+        for axis in AXES:
+            six[f"{axis}_amp"] = six[f"{axis}_phase_deg"] = 0.0 if r["missing_reason"] is None else None
+        for key, name in THREE_AXIS_KEYS.items():
+            six[name] = r[key]
+        out.append(six)
+    return out

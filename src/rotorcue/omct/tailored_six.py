@@ -18,36 +18,20 @@ OMCT core (:mod:`.core`), analytic and time domain. Its probes are
   with the other five axes at their measured amplitude ratio and relative phase: rows with
   ``test`` (1-10) and ``axis`` its input axis.
 """
-import math
 
 import numpy as np
 
 from ..cueing.hexapod import load_geometry
-from ..errors import RotorcueError, out_of_range
-from ..phase import branch_curve
-from ..vocabulary import AXIS_INPUTS, INPUT_UNITS, LATERAL_AXES, SPLINE_SECTIONS, WASHOUT_INPUTS, rest_values
+from ..errors import out_of_range
+from ..vocabulary import AXIS_INPUTS, INPUT_UNITS, LATERAL_AXES, SPLINE_SECTIONS, WASHOUT_INPUTS
 from .core import METHODS, Excitation, Probe, measure
 from .definitions import load_signal_table, output_signal
 from .tailored import imu_check, statistics
-from .tailored_inputs import MIN_PERIODS, MIN_POINTS_PER_SECTION, _sections_for, _spline
+from .tailored_inputs import estimate_axis_inputs, present_axes, six_axis_rows
 
 _WASHOUT_INPUTS = WASHOUT_INPUTS
 LATERAL = LATERAL_AXES
 FITS = ("spline", "nearest")
-
-
-def present_axes(trace, gravity=9.81):
-    """The axes whose input moves (a column present and not constant at its rest value)."""
-    rest = rest_values(gravity)
-    axes = []
-    for axis, name in AXIS_INPUTS.items():
-        if name in trace:
-            values = np.asarray(trace[name], dtype=float)
-            if not np.all(np.isfinite(values)):
-                raise RotorcueError(f"trace column {name} contains non-finite values")
-            if np.any(values != rest.get(name, 0.0)):
-                axes.append(axis)
-    return axes
 
 
 def is_six_axis(trace, gravity=9.81):
@@ -55,16 +39,10 @@ def is_six_axis(trace, gravity=9.81):
     return any(axis in LATERAL for axis in present_axes(trace, gravity))
 
 
-def _spectrum(t, signal):
-    """Amplitude-scaled one-sided spectrum (a sinusoid of amplitude A on a bin reads A)."""
-    n = len(signal)
-    spectrum = np.fft.rfft(signal) * 2.0 / n
-    spectrum[0] /= 2.0
-    return 2 * np.pi * np.fft.rfftfreq(n, t[1] - t[0]), spectrum
-
-
-def estimate_inputs_six(trace, fit="spline", sections=SPLINE_SECTIONS, table=None, gravity=9.81):
-    """Six-axis tailored amplitudes and relative phases at the OMCT frequencies.
+def estimate_inputs_six(trace, fit="spline", sections=SPLINE_SECTIONS, table=None, gravity=9.81, window=None):
+    """Six-axis tailored amplitudes and relative phases at the OMCT frequencies: every axis the
+    trace moves, phases relative to the axis of most input power
+    (:func:`~.tailored_inputs.estimate_axis_inputs`, which documents the rows).
 
     Parameters
     ----------
@@ -76,83 +54,22 @@ def estimate_inputs_six(trace, fit="spline", sections=SPLINE_SECTIONS, table=Non
     table : SignalTable, optional
     gravity : float
         m/s^2 (the rest value of ``specific_force_z``).
+    window : str, optional
+        A ``scipy.signal.get_window`` name (None: none).
 
     Returns
     -------
     rows : list of dict
-        Per frequency: ``omega_rad_s, reference_axis, <axis>_amp, <axis>_phase_deg`` for the six
-        axes (0 and 0 for an axis at rest; None where the frequency is missing) and
-        ``missing_reason``.
     notes : list of str
     """
     if fit not in FITS:
         raise out_of_range("fit", fit, " | ".join(FITS))
-    if not (isinstance(sections, int) and sections >= 1):
-        raise out_of_range("sections", sections, "an integer >= 1")
-    table = table or load_signal_table()
-    t = np.asarray(trace["t"], dtype=float)
-    if t.size < 4:
-        raise out_of_range("trace", f"{t.size} samples", "at least 4 samples")
-    axes = present_axes(trace, gravity)
-    if not axes:
-        raise RotorcueError("the trace moves no washout input; valid: any of " + ", ".join(AXIS_INPUTS.values()))
-    spectra = {}
-    for axis in axes:
-        omega, spectra[axis] = _spectrum(t, np.asarray(trace[AXIS_INPUTS[axis]], dtype=float))
-    duration = t[-1] - t[0] + (t[1] - t[0])
-    resolved = MIN_PERIODS * 2 * math.pi / duration
-    low, high = max(table.frequencies[0], resolved), table.frequencies[-1]
-    band = (omega >= low) & (omega <= high)
-    reference = max(axes, key=lambda a: float(np.sum(np.abs(spectra[a][band]) ** 2)))
-    magnitude = np.abs(spectra[reference])
-    unit = np.divide(spectra[reference], magnitude, out=np.ones_like(spectra[reference]), where=magnitude > 0)
-    relative = {axis: spectra[axis] / unit for axis in axes}
-    notes = []
-    fitted = None
-    if fit == "spline":
-        count = _sections_for(omega[band], low, high, sections)
-        if count < sections:
-            notes.append(f"spline: the {duration:.1f} s record holds fewer than {MIN_POINTS_PER_SECTION} FFT points "
-                         f"per section for {sections} sections; {count} were used")
-        if count == 0:
-            notes.append("spline: too few FFT points for any spline; nearest points used")
-            fit = "nearest"
-        else:
-            fitted = {axis: (_spline(omega, np.abs(rel), low, high, count),
-                             _spline(omega, np.cos(np.angle(rel)), low, high, count),
-                             _spline(omega, np.sin(np.angle(rel)), low, high, count))
-                      for axis, rel in relative.items()}
-    rows = []
-    for w in table.frequencies:
-        row = {"omega_rad_s": float(w), "reference_axis": reference, "missing_reason": None}
-        for axis in AXIS_INPUTS:
-            row[f"{axis}_amp"] = row[f"{axis}_phase_deg"] = None if w < resolved else 0.0
-        if w < resolved:
-            row["missing_reason"] = (f"the {duration:.1f} s record holds fewer than {MIN_PERIODS} periods of "
-                                     f"{w:g} rad/s (needs {MIN_PERIODS * 2 * math.pi / w:.0f} s)")
-            rows.append(row)
-            continue
-        for axis, rel in relative.items():
-            if fit == "spline":
-                amp, c, s = (float(f(w)) for f in fitted[axis])
-                phase = math.degrees(math.atan2(s, c))
-            else:
-                k = int(np.argmin(np.abs(omega - w)))
-                amp, phase = float(abs(rel[k])), math.degrees(np.angle(rel[k]))
-            row[f"{axis}_amp"], row[f"{axis}_phase_deg"] = amp, phase
-        if row[f"{reference}_amp"] <= 0:
-            row["missing_reason"] = f"the {fit} fit gives no {reference} amplitude at {w:g} rad/s"
-        rows.append(row)
-    for axis in axes:  # the branch rule of rotorcue.phase along frequency
-        present = [r for r in rows if r["missing_reason"] is None]
-        phases = branch_curve([r[f"{axis}_phase_deg"] for r in present], [r[f"{axis}_amp"] for r in present])
-        for r, p in zip(present, phases):
-            r[f"{axis}_phase_deg"] = float(p)
-    return rows, notes
+    return estimate_axis_inputs(trace, fit, sections, table, gravity, window)
 
 
-def six_axis_excitation(rows, gravity, table=None, cross_output="angle"):
-    """The simultaneous six-axis drive of the resolved rows, with the direct and per-test probes."""
+def six_axis_excitation(rows, gravity, table=None, cross_output="angle", tests=True):
+    """The simultaneous six-axis drive of the resolved rows, with the direct probes and (``tests``)
+    the per-test probes."""
     table = table or load_signal_table()
     omega = np.array([r["omega_rad_s"] for r in rows], dtype=float)
     drive = np.zeros((len(_WASHOUT_INPUTS), omega.size), dtype=complex)
@@ -163,7 +80,7 @@ def six_axis_excitation(rows, gravity, table=None, cross_output="angle"):
     moving = [axis for axis, name in AXIS_INPUTS.items() if np.all(np.abs(drive[_WASHOUT_INPUTS.index(name)]) > 0)]
     references = {AXIS_INPUTS[a]: drive[_WASHOUT_INPUTS.index(AXIS_INPUTS[a])] for a in moving}
     probes = [Probe(axis, AXIS_INPUTS[axis], AXIS_INPUTS[axis]) for axis in moving]
-    for number, test in sorted(table.tests.items()):
+    for number, test in sorted(table.tests.items()) if tests else ():
         if test.input in moving:
             output, unit = output_signal(test, cross_output)
             probes.append(Probe(number, output, AXIS_INPUTS[test.input], unit))
@@ -180,7 +97,7 @@ def six_axis_excitation(rows, gravity, table=None, cross_output="angle"):
 
 
 def run_tailored_six(washout, inputs, method="both", table=None, geometry=None, stroke_limit=False,
-                     cross_output="angle"):
+                     cross_output="angle", tests=True):
     """Six-axis tailored OMCT at the frequencies the inputs resolve.
 
     Parameters
@@ -195,6 +112,8 @@ def run_tailored_six(washout, inputs, method="both", table=None, geometry=None, 
         Time domain through the stroke-limited hexapod.
     cross_output : {"angle", "acceleration"}
         Output of tests 7/9.
+    tests : bool
+        Also the per-test rows (False: the direct rows only).
 
     Returns
     -------
@@ -209,7 +128,7 @@ def run_tailored_six(washout, inputs, method="both", table=None, geometry=None, 
     rows = [r for r in inputs if r["missing_reason"] is None]
     if not rows:
         return []
-    excitation = six_axis_excitation(rows, washout.gravity, table, cross_output)
+    excitation = six_axis_excitation(rows, washout.gravity, table, cross_output, tests)
     result = []
     for row in measure(washout, [excitation], method, table, geometry or load_geometry(), stroke_limit):
         label = row.pop("label")
@@ -221,6 +140,33 @@ def run_tailored_six(washout, inputs, method="both", table=None, geometry=None, 
     result.sort(key=lambda r: (r["test"] is not None, r["test"] or 0, order.index(r["axis"]),
                                r["method"] != "analytic", r["omega_rad_s"]))
     return result
+
+
+def run_tailored(washout, inputs, method="both", table=None, geometry=None, stroke_limit=False):
+    """The reference's (three-axis) tailored OMCT: :func:`run_tailored_six` of pitch, surge and
+    heave with phases relative to pitch, direct rows only.
+
+    Parameters
+    ----------
+    washout : WashoutParameters
+    inputs : list of dict
+        From :func:`rotorcue.omct.tailored_inputs.estimate_inputs`; missing rows are skipped.
+    method : {"analytic", "time", "both"}
+    table : SignalTable, optional
+        Record lengths and sample rate of the time domain.
+    geometry : HexapodGeometry, optional
+    stroke_limit : bool
+        Time domain through the stroke-limited hexapod (the "cliff" of reference Fig. 5-11a).
+
+    Returns
+    -------
+    list of dict
+        ``axis, method, omega_rad_s, gain, phase_deg, rate_limited, actuator_min_m,
+        actuator_max_m, in_stroke`` (and ``methods_disagree`` with both methods), by axis,
+        method, frequency.
+    """
+    rows = run_tailored_six(washout, six_axis_rows(inputs), method, table, geometry, stroke_limit, tests=False)
+    return [{k: v for k, v in r.items() if k != "test"} for r in rows]
 
 
 def tailored_six_omct(washout, traces, fit="spline", method="both", sections=SPLINE_SECTIONS, table=None, stroke_limit=False):

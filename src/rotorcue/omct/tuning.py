@@ -15,7 +15,7 @@ from ..mte.spectra import amplitude_phase
 from .curves import omct_curves
 from .definitions import load_signal_table
 from .sweep import sweep_payloads
-from .tailored_six import present_axes
+from .tailored_inputs import present_axes
 from ..vocabulary import AXIS_INPUTS, WASHOUT_INPUTS
 
 

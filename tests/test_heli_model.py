@@ -18,7 +18,8 @@ def hover_closed_forms(p):
     Z_w = dC_T/dlambda_c * rho pi R^2 Omega R / m (w down reduces lambda_c by w / Omega R, force is -T).
     Z_theta0: dC_T/dtheta0 = (a sigma / 6) * 8 lambda_i / (8 lambda_i + a sigma)... written out below.
     M_q = -T h_R (16 / gamma) / (Omega I_yy), from a1's -16/gamma q/Omega term.
-    M_theta1c = -T h_R / I_yy (thrust tilts with the disc).
+    M_theta1s = +T h_R / I_yy (thrust tilts with the disc; Padfield's theta1s is aft cyclic, the
+    reference's forward theta1c = -theta1s has M_theta1c = -T h_R / I_yy).
     """
     weight = p.mass * p.gravity
     ct = weight / (p.air_density * p.tip_speed**2 * p.disk_area)
@@ -32,7 +33,7 @@ def hover_closed_forms(p):
         "Zw": -2 * a_sigma * lam / (16 * lam + a_sigma) * scale / p.tip_speed,
         "Z_theta0": -dct_dtheta0 * scale,
         "Mq": -weight * p.hub_height * (16 / p.lock_number) / (p.rotor_speed * p.pitch_inertia),
-        "M_theta1c": -weight * p.hub_height / p.pitch_inertia,
+        "M_theta1s": weight * p.hub_height / p.pitch_inertia,
     }
 
 
@@ -40,8 +41,9 @@ def test_hover_closed_forms(lynx):
     stability, control = derivative_table(lynx, numeric_trim(lynx, 0.0))
     expected = hover_closed_forms(lynx.params)
     ours = {**stability, **control}
-    # The issue quotes -0.309, -93.9, -0.245, -3.88: the closed forms above reproduce them.
-    for name, quoted in (("Zw", -0.309), ("Z_theta0", -93.9), ("Mq", -0.245), ("M_theta1c", -3.88)):
+    # The issue quotes -0.309, -93.9, -0.245 and M_theta1c = -3.88 (the reference's forward cyclic,
+    # so M_theta1s = +3.88): the closed forms above reproduce them.
+    for name, quoted in (("Zw", -0.309), ("Z_theta0", -93.9), ("Mq", -0.245), ("M_theta1s", 3.88)):
         assert ours[name] == pytest.approx(expected[name], rel=5e-3), name
         assert expected[name] == pytest.approx(quoted, rel=5e-3), name
 
@@ -101,10 +103,13 @@ def test_hover_thrust_equals_weight(lynx):
 
 
 def test_forward_cyclic_pitches_nose_down_and_accelerates_forward(lynx):
-    """Sign check by hand: positive theta1c tilts the disc forward -> +X force, nose-down moment."""
+    """Sign check by hand: forward cyclic (the reference's theta1c > 0, Padfield's theta1s < 0)
+    tilts the disc forward -> +X force, nose-down moment; aft cyclic the opposite."""
     point = numeric_trim(lynx, 0.0)
-    x_dot, _ = lynx.evaluate(point.state, point.controls + [0.0, math.radians(1)])
+    x_dot, _ = lynx.evaluate(point.state, point.controls + [0.0, -math.radians(1)])
     assert x_dot[0] > 0 and x_dot[3] < 0
+    x_dot, _ = lynx.evaluate(point.state, point.controls + [0.0, math.radians(1)])
+    assert x_dot[0] < 0 and x_dot[3] > 0
 
 
 @pytest.mark.parametrize("speed", np.arange(0.0, 61.0, 10.0))

@@ -8,12 +8,13 @@ from rotorcue.heli.trim import numeric_trim
 
 
 def test_cyclic_sign_mapping_hover(lynx):
-    """Our X_theta1c (forward cyclic) against Padfield's -X_theta1s, read from the raw B matrix."""
+    """Both in Padfield's theta1s (aft cyclic): our X_theta1s against his, read from the raw B
+    matrix (both negative: aft cyclic tilts the thrust back)."""
     raw = load_padfield()
     x_theta1s = raw["B"]["0"][0][raw["control_order"].index("theta1s")]
     _, control = derivative_table(lynx, numeric_trim(lynx, 0.0))
-    assert control["X_theta1c"] == pytest.approx(-x_theta1s, rel=0.10)
-    assert padfield_derivatives(0.0)["control"]["X_theta1c"] == -x_theta1s
+    assert x_theta1s < 0 and control["X_theta1s"] == pytest.approx(x_theta1s, rel=0.10)
+    assert padfield_derivatives(0.0)["control"]["X_theta1s"] == x_theta1s
 
 
 @pytest.mark.parametrize("speed_kt", [0, 40, 80])
@@ -29,7 +30,7 @@ def test_hub_stiffness_moves_pitch_derivatives_toward_padfield(lynx, lynx_hub):
     ref = padfield_derivatives(0.0)
     plain = {**dict(zip(("s", "c"), derivative_table(lynx, numeric_trim(lynx, 0.0))))}
     hub = {**dict(zip(("s", "c"), derivative_table(lynx_hub, numeric_trim(lynx_hub, 0.0))))}
-    for group, name in (("s", "Mq"), ("c", "M_theta1c")):
+    for group, name in (("s", "Mq"), ("c", "M_theta1s")):
         target = ref["stability" if group == "s" else "control"][name]
         assert abs(hub[group][name] - target) < 0.3 * abs(plain[group][name] - target)
 

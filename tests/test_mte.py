@@ -145,7 +145,7 @@ def test_cli_mte_json_and_csv(tmp_path, capsys):
     assert {"value", "desired", "adequate", "unit"} <= set(summary["ads33"]["time_to_complete"])
     assert {"actuator_min_m", "actuator_max_m", "in_stroke"} <= set(summary["simulator"])
     header = out.read_text().splitlines()[0].split(",")
-    for column in ("t", "u", "w", "theta", "q", "theta0", "theta1c", "x", "altitude", "specific_force_x",
+    for column in ("t", "u", "w", "theta", "q", "theta0", "theta1s", "x", "altitude", "specific_force_x",
                    "specific_force_z", "pitch_acceleration"):
         assert column in header
     assert plot.read_bytes()[:4] == b"\x89PNG"

@@ -88,7 +88,7 @@ def test_fly_returns_one_type_with_one_summary_schema():
     six = rc.fly("takeoff-abort", model=rc.helicopter("lynx-6dof"))
     assert type(three) is type(six) is rc.Trace
     assert list(three.summary) == list(six.summary) == list(SUMMARY_KEYS) + ["simulator"]
-    assert set(three.summary["controls_range_deg"]) == {"theta0", "theta1c"}
+    assert set(three.summary["controls_range_deg"]) == {"theta0", "theta1s"}
     assert set(six.summary["controls_range_deg"]) == {"theta0", "theta1s", "theta1c", "theta0T"}
     assert three.summary["controls_saturated_fraction"] == 0.0 and six.summary["controls_saturated_fraction"] is None
     # ranges are the trace's own extremes, in degrees

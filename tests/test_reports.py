@@ -54,7 +54,7 @@ def test_quoted_numbers_are_the_library_results(built, lynx, lynx_hub):
     """Recompute a fact from each numeric report directly with the library."""
     stability, control = derivative_table(lynx, numeric_trim(lynx, 0.0))
     assert _fact(built, "heli-trim-derivatives", "Zw_hover") == pytest.approx(stability["Zw"], rel=1e-12)
-    assert _fact(built, "heli-trim-derivatives", "Mtheta1c_hover") == pytest.approx(control["M_theta1c"], rel=1e-12)
+    assert _fact(built, "heli-trim-derivatives", "Mtheta1c_hover") == pytest.approx(-control["M_theta1s"], rel=1e-12)  # the reference quoted: theta1c = -theta1s
     hub_stability, _ = derivative_table(lynx_hub, numeric_trim(lynx_hub, 0.0))
     assert _fact(built, "heli-trim-derivatives", "Mq_hub") == pytest.approx(hub_stability["Mq"], rel=1e-12)
     rows = run_omct(load_washout("paper"), tests=[6], method="analytic", amplitude_scale=2.0)

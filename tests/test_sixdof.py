@@ -186,8 +186,8 @@ def test_reduced_to_the_3dof_physics_it_agrees_in_hover(lynx):
     assert point.controls[0] == pytest.approx(trim3.theta0_rad, rel=1e-9)
     assert ours["Zw"] == pytest.approx(stability["Zw"], rel=1e-6)
     assert ours["Z_theta0"] == pytest.approx(control["Z_theta0"], rel=1e-6)
-    assert ours["M_theta1s"] == pytest.approx(-control["M_theta1c"], rel=1e-6)  # theta1c (3-DOF) = -theta1s
-    assert ours["X_theta1s"] == pytest.approx(-control["X_theta1c"], rel=1e-6)
+    assert ours["M_theta1s"] == pytest.approx(control["M_theta1s"], rel=1e-6)  # both models: Padfield's theta1s
+    assert ours["X_theta1s"] == pytest.approx(control["X_theta1s"], rel=1e-6)
 
 
 def test_nine_state_form_adds_the_heading(lynx6):

@@ -23,15 +23,16 @@ for hub in (False, True):
     ours, theirs = {**report["stability"], **report["control"]}, {**report["padfield"]["stability"],
                                                                    **report["padfield"]["control"]}
     print(f"hub stiffness {'on ' if hub else 'off'}:",
-          ", ".join(f"{k} {ours[k]:.3g} (Padfield {theirs[k]:.3g})" for k in ("Zw", "Z_theta0", "Mq", "M_theta1c")))
+          ", ".join(f"{k} {ours[k]:.3g} (Padfield {theirs[k]:.3g})" for k in ("Zw", "Z_theta0", "Mq", "M_theta1s")))
 
 # %% [markdown]
-# The cyclic sign matters: Padfield's theta1s is aft-positive, ours forward-positive, and
-# Padfield's theta1c is *lateral*. The reference's Table 3-3 compared X_theta1c with the lateral
-# derivative (2) and found a large gap; against -X_theta1s the two agree within 6 %:
+# The cyclic naming matters: rotorcue's models take Padfield's theta1s (aft-positive); the
+# reference's theta1c is forward-positive (= -theta1s), and Padfield's theta1c is *lateral*. The
+# reference's Table 3-3 compared its X_theta1c with the lateral derivative (2) and found a large
+# gap; compared with X_theta1s, as here, the two agree within 6 %:
 
 # %%
 report = derivative_report(helicopter(), 0.0, compare_padfield=True)
-print(report["control"]["X_theta1c"], report["padfield"]["control"]["X_theta1c"])
+print(report["control"]["X_theta1s"], report["padfield"]["control"]["X_theta1s"])
 for note in report["notes"]:
     print("-", note)

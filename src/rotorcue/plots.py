@@ -340,7 +340,7 @@ def plot_mte(trace, summary, path):
     axes[1, 0].plot(t, trace["altitude"] - trace["altitude_ref"], label="altitude - reference")
     axes[1, 0].set_ylabel("altitude error [m]")
     axes[1, 1].plot(t, np.degrees(trace["theta0"]), label="theta0")
-    axes[1, 1].plot(t, np.degrees(trace["theta1c"]), label="theta1c")
+    axes[1, 1].plot(t, np.degrees(trace["theta1s"]), label="theta1s")
     axes[1, 1].plot(t, np.degrees(trace["theta"]), label="pitch")
     axes[1, 1].set_ylabel("angle [deg]")
     for ax, name, label in ((axes[2, 0], "specific_force_x", "f_x [m/s^2]"),

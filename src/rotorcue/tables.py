@@ -19,7 +19,7 @@ def format_derivative_report(report):
     trim = report["trim"]
     lines = [f"speed {report['speed_m_s']:g} m/s  (mu {trim['mu']:.3f}, {trim['method']} trim, "
              f"hub stiffness {'on' if report['hub_stiffness'] else 'off'})",
-             f"  theta0 {trim['theta0_rad']:.5f} rad, theta1c {trim['theta1c_rad']:.5f} rad, "
+             f"  theta0 {trim['theta0_rad']:.5f} rad, theta1s {trim['theta1s_rad']:.5f} rad, "
              f"pitch {trim['pitch_rad']:.5f} rad, residual {trim['residual']:.2g}"]
     padfield = report.get("padfield")
     variants = report.get("variants", {"rotorcue": report})

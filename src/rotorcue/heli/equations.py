@@ -8,7 +8,9 @@ Conventions (DESIGN section 3):
 
 * body axes x forward, z down; pitch ``theta`` positive nose-up; ``q`` its rate.
 * ``theta1c`` longitudinal cyclic, positive forward: it tilts the control plane
-  forward, so a positive step gives a nose-down moment (M_theta1c < 0).
+  forward, so a positive step gives a nose-down moment. This is the reference's symbol, kept in
+  the equations that transcribe it; the model's control outside them is Padfield's
+  ``theta1s = -theta1c`` (:mod:`rotorcue.heli.model`), so M_theta1s > 0.
 * ``a1`` longitudinal flapping relative to the control plane, positive backward;
   the disc (and the thrust) is tilted forward from the shaft by ``theta1c - a1``.
 * ``lambda_i`` induced inflow, positive down through the disc; ``lambda_c`` the

@@ -11,11 +11,12 @@ import casadi as ca
 import control as ct
 import numpy as np
 
-from .equations import CONTROLS, OUTPUTS, STATES
+from .equations import OUTPUTS, STATES
+from .model import CONTROLS
 
 LINEAR_OUTPUTS = STATES + ("specific_force_x", "specific_force_z", "pitch_acceleration")
 STABILITY_NAMES = ("Xu", "Xw", "Xq", "Zu", "Zw", "Zq", "Mu", "Mw", "Mq")
-CONTROL_NAMES = ("X_theta0", "X_theta1c", "Z_theta0", "Z_theta1c", "M_theta0", "M_theta1c")
+CONTROL_NAMES = ("X_theta0", "X_theta1s", "Z_theta0", "Z_theta1s", "M_theta0", "M_theta1s")
 _FORCE_ROWS = {"X": OUTPUTS.index("specific_force_x"), "Z": OUTPUTS.index("specific_force_z"),
                "M": OUTPUTS.index("pitch_acceleration")}
 
@@ -44,7 +45,7 @@ def linearise(model, trim_point):
     Returns
     -------
     control.StateSpace
-        States ``u, w, theta, q``; inputs ``theta0, theta1c``; outputs the states
+        States ``u, w, theta, q``; inputs ``theta0, theta1s``; outputs the states
         plus ``specific_force_x, specific_force_z, pitch_acceleration``
         (perturbations from trim, SI units, rad).
     """
@@ -62,8 +63,8 @@ def derivative_table(model, trim_point):
     Returns
     -------
     stability, control : dict
-        ``{"Xu": ..., "Mq": ...}`` (1/s, m/s/rad ...) and ``{"X_theta0": ..., "M_theta1c": ...}``
-        (per rad of control, positive theta1c forward).
+        ``{"Xu": ..., "Mq": ...}`` (1/s, m/s/rad ...) and ``{"X_theta0": ..., "M_theta1s": ...}``
+        (per rad of control, Padfield's theta1s: positive aft, so M_theta1s > 0).
     """
     _, _, dy_dx, dy_du = jacobians(model, trim_point.state, trim_point.controls)
     column = {"u": 0, "w": 1, "q": 3}

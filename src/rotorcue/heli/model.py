@@ -10,14 +10,13 @@ from functools import cached_property
 
 import casadi as ca
 import numpy as np
-import sympy as sp
 
 from ..errors import RotorcueError, out_of_range
 from ..vocabulary import LONGITUDINAL_AXES
-from .equations import CONTROLS, OUTPUTS, PARAMETERS, STATES, longitudinal_equations
+from .equations import OUTPUTS, PARAMETERS, STATES, longitudinal_equations
 from .helicopter import Helicopter
+from .symbolic import to_casadi
 
-_CASADI_MODULE = [{"sin": ca.sin, "cos": ca.cos, "sqrt": ca.sqrt, "pi": math.pi}, "math"]
 INFLOW_TOLERANCE = 1e-13  # on C_T residual; C_T is O(5e-3), so ~1e-10 relative
 
 
@@ -33,6 +32,11 @@ def _parameter_values(params, hub_stiffness):
         "hub_stiffness_on": 1.0 if hub_stiffness else 0.0,
     }
     return [float(values[name]) for name in PARAMETERS]
+
+
+#: The model's controls: Padfield's collective and longitudinal cyclic. theta1s is positive aft
+#: (nose-up moment); the reference's equations use theta1c = -theta1s, positive forward.
+CONTROLS = ("theta0", "theta1s")
 
 
 def _format_point(x, controls):
@@ -121,16 +125,14 @@ class HelicopterModel(Helicopter):
     def _symbolic(self):
         eqs = longitudinal_equations()
         sym = eqs["symbols"]
-        args = (list(sym["states"]) + list(sym["controls"]) + [sym["lambda_i"]] + list(sym["gusts"])
-                + list(sym["parameters"]))
-        to_casadi = sp.lambdify(args, [eqs["inflow_residual"], *eqs["state_derivative"], *eqs["outputs"]],
-                                modules=_CASADI_MODULE)
-        x = ca.SX.sym("x", 4)
-        u = ca.SX.sym("u", 2)
-        lam = ca.SX.sym("lambda_i")
-        gust = ca.SX.sym("gust", 2)
-        exprs = to_casadi(*[x[i] for i in range(4)], u[0], u[1], lam, gust[0], gust[1],
-                          *_parameter_values(self.params, self.hub_stiffness))
+        x, u = ca.SX.sym("x", 4), ca.SX.sym("u", 2)
+        lam, gust = ca.SX.sym("lambda_i"), ca.SX.sym("gust", 2)
+        theta0, theta1c = sym["controls"]  # the reference's symbols; the model's control is theta1s = -theta1c
+        leaves = {**dict(zip(sym["states"], ca.vertsplit(x))), theta0: u[0], theta1c: -u[1],
+                  sym["lambda_i"]: lam, **dict(zip(sym["gusts"], ca.vertsplit(gust))),
+                  **dict(zip(sym["parameters"], _parameter_values(self.params, self.hub_stiffness)))}
+        cache = {}
+        exprs = [to_casadi(e, leaves, cache) for e in [eqs["inflow_residual"], *eqs["state_derivative"], *eqs["outputs"]]]
         residual, derivative, outputs = exprs[0], ca.vertcat(*exprs[1:5]), ca.vertcat(*exprs[5:])
         return x, u, lam, gust, residual, derivative, outputs
 
@@ -169,7 +171,7 @@ class HelicopterModel(Helicopter):
     def dynamics(self):
         """CasADi function (x, controls) -> (x_dot, outputs) in still air.
 
-        ``x = (u, w, theta, q)``, ``controls = (theta0, theta1c)``; outputs are
+        ``x = (u, w, theta, q)``, ``controls = (theta0, theta1s)`` (:data:`CONTROLS`); outputs are
         :data:`rotorcue.heli.equations.OUTPUTS` in order.
         """
         xm, um = ca.MX.sym("x", 4), ca.MX.sym("controls", 2)
@@ -185,7 +187,7 @@ class HelicopterModel(Helicopter):
         x : array_like, shape (4,)
             State (u [m/s], w [m/s], theta [rad], q [rad/s]).
         controls : array_like, shape (2,)
-            (theta0 [rad], theta1c [rad]).
+            (theta0 [rad], theta1s [rad], Padfield's longitudinal cyclic).
 
         Returns
         -------

@@ -2,9 +2,9 @@
 
 Mapping (DESIGN sections 3 and 11):
 
-* Padfield's longitudinal cyclic is theta1s, positive aft (nose-up); rotorcue's
-  theta1c is positive forward, so  d/d(theta1c) = -d/d(theta1s). Padfield's own
-  theta1c is LATERAL cyclic and has no partner here.
+* Both models take Padfield's controls: theta1s is longitudinal cyclic, positive aft
+  (nose-up), so his B columns compare one to one. (The reference's theta1c, positive forward,
+  is -theta1s; Padfield's own theta1c is LATERAL cyclic and has no partner in the 3-DOF model.)
 * Padfield's A matrix holds (Xq - We) and (Zq + Ue) in the q column; we add back
   the kinematic terms with Ue = V cos(Theta_e), We = V sin(Theta_e), level flight,
   Theta_e read from the theta column (X_theta = -g cos Theta_e, Z_theta = -g sin Theta_e).
@@ -22,7 +22,7 @@ AXIS_NOTES = (
     "offset from the c.g., a flapping rotor with hub stiffness, tail plane and fuselage aerodynamics; "
     "rotorcue's axes are shaft-aligned with the hub above the c.g. Trim attitude differs, so X and Z "
     "derivatives mix by the attitude difference.",
-    "Cyclic mapped as rotorcue theta1c = -Padfield theta1s (longitudinal); Padfield theta1c is lateral.",
+    "Cyclic: Padfield's theta1s (longitudinal, positive aft) in both; the reference's theta1c = -theta1s.",
     "Kinematic terms removed from Padfield's q column: Xq = A[X,q] + We, Zq = A[Z,q] - Ue.",
 )
 
@@ -84,7 +84,7 @@ def padfield_derivatives(speed_m_s, data=None):
     control = {}
     for axis in ("X", "Z", "M"):
         control[f"{axis}_theta0"] = float(b[row[axis], i_theta0])
-        control[f"{axis}_theta1c"] = float(-b[row[axis], i_theta1s])
+        control[f"{axis}_theta1s"] = float(b[row[axis], i_theta1s])
     return {"speed_kt": speed_kt, "speed_m_s": v, "pitch_rad": pitch,
             "stability": stability, "control": control}
 

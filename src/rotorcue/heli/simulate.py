@@ -34,7 +34,7 @@ def simulate(model, x0, time, controls):
     time : array_like, shape (n,)
         Evenly spaced sample times (s).
     controls : array_like, shape (n, 2)
-        (theta0, theta1c) at each sample, held over the following step (rad).
+        (theta0, theta1s) at each sample, held over the following step (rad).
 
     Returns
     -------
@@ -61,23 +61,24 @@ BLOCK_AMPLITUDE = np.radians(0.5)  # rad: small enough to stay linear for ~15 s 
 
 def cyclic_block_response(model, trim_point, linear_system, amplitude_rad=BLOCK_AMPLITUDE,
                           start_s=1.0, width_s=1.0, duration_s=30.0, dt=0.01):
-    """Linear and nonlinear response to a block input on theta1c (reference Fig. 3-11).
+    """Linear and nonlinear response to a block input on the reference's theta1c (forward
+    cyclic, = -theta1s; reference Fig. 3-11).
 
     Returns
     -------
     dict
-        ``time``, ``theta1c`` (absolute, rad), and for ``nonlinear`` and ``linear``
+        ``time``, ``theta1c`` (the reference's, absolute, rad), and for ``nonlinear`` and ``linear``
         the absolute ``u`` (m/s) and ``theta`` (rad).
     """
     time = np.arange(0.0, duration_s + dt / 2, dt)
     block = np.where((time >= start_s) & (time < start_s + width_s), amplitude_rad, 0.0)
-    controls = np.column_stack([np.full_like(time, trim_point.theta0_rad), trim_point.theta1c_rad + block])
+    controls = np.column_stack([np.full_like(time, trim_point.theta0_rad), trim_point.theta1s_rad - block])
     states, _ = simulate(model, trim_point.state, time, controls)
     # The nonlinear run holds each sample's control over the next step; so does the
     # discrete linear simulation below, which keeps the comparison like for like.
     discrete = ct.c2d(linear_system, dt, method="zoh")
-    perturbation = ct.forced_response(discrete, T=time, U=np.vstack([np.zeros_like(time), block]))
+    perturbation = ct.forced_response(discrete, T=time, U=np.vstack([np.zeros_like(time), -block]))
     y = dict(zip(linear_system.output_labels, perturbation.outputs))
-    return {"time": time, "theta1c": controls[:, 1],
+    return {"time": time, "theta1c": -controls[:, 1],
             "nonlinear": {"u": states[:, 0], "theta": states[:, 2]},
             "linear": {"u": trim_point.state[0] + y["u"], "theta": trim_point.state[2] + y["theta"]}}

@@ -25,7 +25,7 @@ class TrimPoint(Trim):
     speed_m_s: float
     mu: float
     theta0_rad: float
-    theta1c_rad: float
+    theta1s_rad: float
     pitch_rad: float
     lambda_i: float
     a1_rad: float
@@ -41,8 +41,13 @@ class TrimPoint(Trim):
 
     @property
     def controls(self):
-        """Trim controls (theta0, theta1c)."""
-        return np.array([self.theta0_rad, self.theta1c_rad])
+        """Trim controls (theta0, theta1s), the model's :data:`~rotorcue.heli.model.CONTROLS`."""
+        return np.array([self.theta0_rad, self.theta1s_rad])
+
+    @property
+    def theta1c_rad(self):
+        """The reference's longitudinal cyclic, positive forward: -theta1s (for its figures)."""
+        return -self.theta1s_rad
 
     def as_dict(self):
         """Plain-float dict for JSON."""
@@ -98,7 +103,7 @@ def analytic_trim(model, speed):
     rhs = np.array([-2 * mu**2 * d_w - 2 * mu * lambda_i,
                     4 / p.solidity * ct / p.lift_curve_slope + mu * d_w + lambda_i])
     theta1c, theta0 = np.linalg.solve(matrix, rhs)                           # eq. 3-17
-    point = TrimPoint(speed, mu, theta0, theta1c, pitch, lambda_i, theta1c, thrust, math.nan, "analytic")
+    point = TrimPoint(speed, mu, theta0, -theta1c, pitch, lambda_i, theta1c, thrust, math.nan, "analytic")
     residual, _ = _residual(model, point.state, point.controls)
     return TrimPoint(**{**asdict(point), "residual": residual})
 
@@ -125,12 +130,12 @@ def numeric_trim(model, speed, initial=None):
     """
     _check_speed(model, speed)
     start = initial or analytic_trim(model, speed)
-    z = ca.MX.sym("z", 3)  # theta0, theta1c, pitch
+    z = ca.MX.sym("z", 3)  # theta0, theta1s, pitch
     x = ca.vertcat(speed * ca.cos(z[2]), speed * ca.sin(z[2]), z[2], 0)
     x_dot, _ = model.dynamics(x, z[:2])
     equations = ca.Function("trim_equations", [z], [x_dot[[0, 1, 3]]])
     solver = ca.rootfinder("trim", "newton", equations, {"abstol": 1e-12, "max_iter": 50, "error_on_fail": False})
-    z_sol = np.asarray(solver([start.theta0_rad, start.theta1c_rad, start.pitch_rad])).ravel()
+    z_sol = np.asarray(solver([start.theta0_rad, start.theta1s_rad, start.pitch_rad])).ravel()
     point = TrimPoint(speed, speed / model.params.tip_speed, z_sol[0], z_sol[1], z_sol[2],
                       math.nan, math.nan, math.nan, math.nan, "numeric")
     residual, outputs = _residual(model, point.state, point.controls)

@@ -63,10 +63,13 @@ def reference_trajectory(task, settings, time):
 def _controller(state, reference, trim, gains, limits):
     """Cascaded controller (sign convention in ``models/mte.toml``), CasADi or numeric.
 
+    The law is the reference's, in its forward cyclic theta1c = -theta1s (``models/mte.toml``);
+    the controls it returns are the model's (theta0, theta1s).
+
     Returns
     -------
-    controls : (theta0, theta1c) after the control limits
-    demanded : (theta0, theta1c) before them
+    controls : (theta0, theta1s) after the control limits
+    demanded : (theta0, theta1s) before them
     """
     u, w, theta, q, x, h = (state[i] for i in range(6))
     u_ref, x_ref, h_ref = (reference[i] for i in range(3))
@@ -75,10 +78,10 @@ def _controller(state, reference, trim, gains, limits):
     theta0 = trim[0] + gains["altitude_gain"] * (h_ref - h) + gains["climb_rate_gain"] * (0.0 - climb)
     command = gains["speed_gain"] * (u_ref - ground) + gains["position_gain"] * (x_ref - x)
     command = ca.fmin(ca.fmax(command, -limits["pitch"]), limits["pitch"])
-    theta1c = trim[1] + gains["pitch_gain"] * (command - theta) + gains["pitch_rate_gain"] * (0.0 - q)
+    theta1c = -trim[1] + gains["pitch_gain"] * (command - theta) + gains["pitch_rate_gain"] * (0.0 - q)
     limited = ca.vertcat(ca.fmin(ca.fmax(theta0, limits["theta0"][0]), limits["theta0"][1]),
-                         ca.fmin(ca.fmax(theta1c, -limits["theta1c"]), limits["theta1c"]))
-    return limited, ca.vertcat(theta0, theta1c)
+                         -ca.fmin(ca.fmax(theta1c, -limits["theta1c"]), limits["theta1c"]))
+    return limited, ca.vertcat(theta0, -theta1c)
 
 
 def _closed_loop(model, dt, gains, limits):
@@ -120,7 +123,7 @@ def fly_task(model, task, seed=0, turbulence=None, settings=None):
     Returns
     -------
     dict of ndarray
-        ``t, u, w, theta, q, theta0, theta1c, x, altitude, ground_speed, u_ref, x_ref,
+        ``t, u, w, theta, q, theta0, theta1s, x, altitude, ground_speed, u_ref, x_ref,
         altitude_ref, thrust, drag, specific_force_x, specific_force_z, pitch_acceleration,
         gust_u, gust_w`` and ``saturated`` (bool per sample: a control at its limit).
     """
@@ -167,7 +170,7 @@ def fly_task(model, task, seed=0, turbulence=None, settings=None):
     out = dict(zip(model.outputs, np.asarray(outputs)))
     theta = states[:, 2]
     return {"t": time, "u": states[:, 0], "w": states[:, 1], "theta": theta, "q": states[:, 3],
-            "theta0": controls[:, 0], "theta1c": controls[:, 1], "x": states[:, 4], "altitude": states[:, 5],
+            "theta0": controls[:, 0], "theta1s": controls[:, 1], "x": states[:, 4], "altitude": states[:, 5],
             "ground_speed": states[:, 0] * np.cos(theta) + states[:, 1] * np.sin(theta),
             "u_ref": u_ref, "x_ref": x_ref, "altitude_ref": h_ref, "thrust": out["thrust"], "drag": out["drag"],
             "specific_force_x": out["specific_force_x"], "specific_force_z": out["specific_force_z"],

@@ -16,6 +16,13 @@ def _valid_mu(residual, threshold=0.05):
     return max(r["mu"] for r in residual if abs(r["u_dot"]) < threshold and abs(r["w_dot"]) < threshold)
 
 
+def _reference_cyclic(control):
+    """Control derivatives in the reference's forward cyclic theta1c = -theta1s, as its Tables
+    3-2 and 3-3 quote them (the models' control is Padfield's theta1s)."""
+    return {name.replace("theta1s", "theta1c"): -value if name.endswith("theta1s") else value
+            for name, value in control.items()}
+
+
 def _trim_end(report, model, numeric_end, analytic_end, speeds):
     """The mu = 0.3 end of reference Fig. 3-7 against its text's "up to 4 deg"."""
     area = drag_area_for_cyclic(model, numeric_end.speed_m_s, np.radians(4.0))
@@ -51,7 +58,7 @@ def build(report, quick=False, progress=None):
                   f"0.2, as the reference notes: at mu = 0.2 theta1c is {report.fact('theta1c_numeric_mu02', np.degrees(at_02[0].theta1c_rad), '{:.2f}')} deg exact and "
                   f"{report.fact('theta1c_analytic_mu02', np.degrees(at_02[1].theta1c_rad), '{:.2f}')} deg analytic. "
                   "The reference's figure is not in its text, so its curves cannot be overlaid.")
-    report.table("trim.csv", [p.as_dict() for p in analytic + numeric],
+    report.table("trim.csv", [{**p.as_dict(), "theta1c_rad": p.theta1c_rad} for p in analytic + numeric],
                  ["method", "speed_m_s", "mu", "theta0_rad", "theta1c_rad", "pitch_rad", "a1_rad", "residual"],
                  "Trim points behind the figure; residual is max |du, dw, dq| of the nonlinear model.")
     residual = analytic_trim_residual(model, speeds)
@@ -65,10 +72,10 @@ def build(report, quick=False, progress=None):
     for kt in PADFIELD_SPEEDS_KT:
         for variant, m in (("reference", model), ("hub stiffness", hub)):
             r = derivative_report(m, kt * KNOT, compare_padfield=True)
-            rows.append({"speed_kt": kt, "model": variant, **r["stability"], **r["control"]})
+            rows.append({"speed_kt": kt, "model": variant, **r["stability"], **_reference_cyclic(r["control"])})
             if variant == "reference":
                 rows.append({"speed_kt": kt, "model": "Padfield", **r["padfield"]["stability"],
-                             **r["padfield"]["control"]})
+                             **_reference_cyclic(r["padfield"]["control"])})
         if progress:
             progress()
     hover = {row["model"]: row for row in rows if row["speed_kt"] == 0}
@@ -77,6 +84,7 @@ def build(report, quick=False, progress=None):
     report.text("## Derivatives against Padfield (reference Tables 3-2, 3-3)")
     report.table("derivatives.csv", rows, ["speed_kt", "model"] + names,
                  "Stability and control derivatives at Padfield's speeds (140 kt lies beyond mu = 0.3). The "
+                 "Cyclic in the reference's theta1c (forward, = -theta1s, as its tables). The "
                  "reference's Table 3-3 compares its cyclic with Padfield's lateral theta1c; here the partner is "
                  "-theta1s (DESIGN section 11).", fmt="{:.4g}")
     report.text(

@@ -13,11 +13,40 @@ from rotorcue.mte.courses import Course, load_course, speed_profile
 from rotorcue.mte.scoring import load_standards, score_sixdof
 from rotorcue.mte.sixdof_control import controller, load_gains, trim_point
 from rotorcue.mte.sixdof_tasks import fly_sixdof
-from rotorcue.mte.tasks import load_mte_settings, reference_trajectory
+from rotorcue.mte.tasks import load_mte_settings
 from rotorcue.mte.turbulence import FOOT
 
 LATERAL_COLUMNS = ("v", "p", "r", "phi", "psi", "y", "theta1s", "theta0T", "specific_force_y", "roll_acceleration",
                    "yaw_acceleration")
+
+
+KNOT = 0.514444
+
+
+def reference_trajectory(task, settings, time):
+    """The reference's trajectories written out on their own (the 3-DOF tasks as flown before
+    they became courses): ground speed u_ref (m/s), distance x_ref (m), height h_ref (m).
+
+    Take-off & abort: u_ref = V sin^2(pi tau / T), T = 2 D / V (so it covers D), tau = t - start.
+    Hover: u_ref = V0 until the start, then V0 (1 + cos(pi tau / T)) / 2 over T, then 0;
+    x is measured from the initial position, the target being where x_ref ends.
+    """
+    tau = np.asarray(time) - settings["start_s"]
+    if task == "takeoff-abort":
+        speed, distance = settings["peak_speed_kt"] * KNOT, settings["distance_ft"] * FOOT
+        period = 2 * distance / speed
+        phase = np.clip(tau / period, 0.0, 1.0)
+        u_ref = speed * np.sin(math.pi * phase) ** 2
+        x_ref = speed / 2 * period * (phase - np.sin(2 * math.pi * phase) / (2 * math.pi))
+    else:
+        speed, period = settings["start_speed_kt"] * KNOT, settings["deceleration_s"]
+        phase = np.clip(tau / period, 0.0, 1.0)
+        u_ref = speed * (1 + np.cos(math.pi * phase)) / 2
+        before = np.minimum(tau, 0.0) + settings["start_s"]
+        x_ref = speed * before + speed * period / 2 * (phase + np.sin(math.pi * phase) / math.pi)
+    h_ref = np.full_like(u_ref, settings["altitude_ft"] * FOOT)
+    return u_ref, x_ref, h_ref
+
 
 
 @pytest.fixture(scope="module")
@@ -47,7 +76,7 @@ def test_speed_profile_closed_forms():
 
 def test_takeoff_abort_course_is_the_3dof_reference():
     """With T_c = 0 and T_r = D / V the profile is the 3-DOF task's u_ref = V sin^2(pi tau / T),
-    T = 2 D / V (rotorcue.mte.tasks.reference_trajectory, a separate implementation)."""
+    T = 2 D / V (reference_trajectory above, the reference's formulas written out separately)."""
     course = load_course("takeoff-abort")
     t = np.linspace(0.0, course.duration, 4501)
     reference = course.reference(t)
@@ -56,6 +85,27 @@ def test_takeoff_abort_course_is_the_3dof_reference():
     np.testing.assert_allclose(reference[0], x_ref, atol=1e-9)
     np.testing.assert_allclose(reference[2], h_ref, atol=1e-12)
     assert np.all(reference[[1, 3, 5, 7, 9]] == 0.0)
+
+
+def test_3dof_hover_course_is_the_reference_approach():
+    """The 3-DOF hover's course (an arriving course: cruise at V0, then cos^2 into the hover,
+    ``load_longitudinal_course``) is the reference's u_ref = V0 (1 + cos(pi tau / T)) / 2 and its
+    x_ref from the initial position (reference_trajectory above); the acceleration is the
+    derivative of the speed, -V0 pi sin(pi tau / T) / (2 T) by hand."""
+    from rotorcue.mte.courses import load_longitudinal_course
+    course = load_longitudinal_course("hover")
+    settings = load_mte_settings()["hover"]["trajectory"]
+    t = np.linspace(0.0, course.duration, 4001)
+    reference = course.reference(t)
+    u_ref, x_ref, h_ref = reference_trajectory("hover", settings, t)
+    np.testing.assert_allclose(reference[4], u_ref, atol=1e-12)
+    np.testing.assert_allclose(reference[0], x_ref, atol=1e-9)
+    np.testing.assert_allclose(reference[2], h_ref, atol=1e-12)
+    tau, period, v0 = t - settings["start_s"], settings["deceleration_s"], settings["start_speed_kt"] * KNOT
+    inside = (tau > 0) & (tau < period)
+    np.testing.assert_allclose(reference[8][inside], -v0 * math.pi * np.sin(math.pi * tau[inside] / period)
+                               / (2 * period), atol=1e-12)
+    assert np.all(reference[8][~inside] == 0.0)
 
 
 def test_pirouette_course_geometry():

@@ -11,7 +11,7 @@ point and moves along its path with the arc length s(tau) of :func:`speed_profil
           = V cos^2(pi (tau - T_r - T_c) / (2 T_r))  for the next T_r  (decelerate), then 0,
 
 so the distance flown is V (T_r + T_c). With T_c = 0 and T_r = D / V it is the take-off &
-abort's u_ref = V sin^2(pi tau / T), T = 2 D / V, of :func:`rotorcue.mte.tasks.reference_trajectory`.
+abort's u_ref = V sin^2(pi tau / T), T = 2 D / V, as the reference flies it.
 
 * hover: the start point held (V = 0).
 * take-off & abort: s north (track 0), nose north.
@@ -35,7 +35,7 @@ from .turbulence import FOOT
 __all__ = ["TASKS", "Course", "load_course", "speed_profile"]
 
 
-def speed_profile(tau, speed, ramp, cruise):
+def speed_profile(tau, speed, ramp, cruise, arriving=False):
     """Arc length, speed and acceleration of the smooth profile (module docstring).
 
     Parameters
@@ -46,6 +46,9 @@ def speed_profile(tau, speed, ramp, cruise):
         Peak speed V, m/s.
     ramp, cruise : float
         T_r > 0 and T_c >= 0, s.
+    arriving : bool
+        The aircraft arrives at V (no acceleration ramp): s = V tau before the start and through
+        the cruise, then the cos^2 deceleration (the 3-DOF hover's approach).
 
     Returns
     -------
@@ -53,6 +56,11 @@ def speed_profile(tau, speed, ramp, cruise):
         m, m/s, m/s^2.
     """
     tau = np.asarray(tau, dtype=float)
+    if arriving:  # the cruise from tau = -inf, then the deceleration ramp of the general profile
+        s, s_dot, s_ddot = speed_profile(tau - cruise + ramp, speed, ramp, 0.0)
+        before = tau < cruise
+        return (np.where(before, speed * (tau - cruise), s - speed * ramp / 2) + speed * cruise,
+                np.where(before, speed, s_dot), np.where(before, 0.0, s_ddot))
     w = math.pi / (2 * ramp)
     a = np.clip(tau, 0.0, ramp)  # time in the acceleration
     c = np.clip(tau - ramp, 0.0, cruise)  # in the cruise
@@ -87,6 +95,9 @@ class Course:
         m: a circle's radius (0: a straight course).
     direction : float
         +1 or -1: a circle flown translating to the right or the left.
+    arriving : bool
+        The course starts in cruise at ``speed`` over the start point and decelerates from
+        ``start`` (:func:`speed_profile`), the 3-DOF hover's approach.
     """
 
     task: str
@@ -99,6 +110,7 @@ class Course:
     track: float = 0.0
     radius: float = 0.0
     direction: float = 1.0
+    arriving: bool = False
 
     @property
     def distance(self):
@@ -113,7 +125,9 @@ class Course:
     def reference(self, t):
         """The reference at times ``t`` (s): array (10, len(t)) of :data:`REFERENCE`."""
         t = np.atleast_1d(np.asarray(t, dtype=float))
-        s, s_dot, s_ddot = speed_profile(t - self.start, self.speed, self.ramp, self.cruise)
+        s, s_dot, s_ddot = speed_profile(t - self.start, self.speed, self.ramp, self.cruise, self.arriving)
+        if self.arriving:
+            s = s + self.speed * self.start  # over the start point at t = 0
         values = np.zeros((len(REFERENCE), t.size))
         values[2] = self.height
         if self.radius == 0.0:
@@ -166,6 +180,30 @@ def load_course(task, path=None):
     speed = 2 * math.pi * radius / (c["lap_s"] - c["ramp_s"])  # V (T_r + T_c) = 2 pi R, 2 T_r + T_c = lap
     return Course(task, c["start_s"] + c["lap_s"] + c["hold_s"], c["start_s"], c["height_ft"] * FOOT, speed,
                   c["ramp_s"], c["lap_s"] - 2 * c["ramp_s"], radius=radius, direction=c["direction"])
+
+
+def load_longitudinal_course(task):
+    """The course of a task the 3-DOF Lynx flies, from ``models/mte.toml`` (the reference's
+    tasks): the take-off & abort as the 6-DOF model flies it; the hover an approach at
+    ``start_speed_kt`` decelerating (cos^2 over ``deceleration_s``) into a hover held
+    ``hold_s`` (and ``margin_s``), as the reference flies it.
+
+    Parameters
+    ----------
+    task : {"hover", "takeoff-abort"}
+
+    Returns
+    -------
+    Course
+    """
+    if task == "takeoff-abort":
+        return load_course(task)
+    if task != "hover":
+        raise out_of_range("task", task, "hover | takeoff-abort")
+    c = load_mte_settings()["hover"]["trajectory"]
+    duration = c["start_s"] + c["deceleration_s"] + c["hold_s"] + c["margin_s"]
+    return Course(task, duration, c["start_s"], c["altitude_ft"] * FOOT, c["start_speed_kt"] * KNOT,
+                  c["deceleration_s"], 0.0, arriving=True)
 
 
 def _check(c, key):

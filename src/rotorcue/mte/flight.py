@@ -20,6 +20,7 @@ import numpy as np
 from ..errors import out_of_range
 from ..heli.helicopter import Helicopter
 from . import TASKS
+from .courses import load_course, load_longitudinal_course
 
 SUMMARY_KEYS = ("task", "model", "duration_s", "turbulence", "seed", "max_speed_m_s", "controls_range_deg",
                 "controls_saturated_fraction", "ads33")
@@ -62,12 +63,15 @@ class Trace(dict):
 @dataclass(frozen=True)
 class Flight:
     """How one kind of model flies: the tasks it flies, ``run(model, task, seed, turbulence)
-    -> (summary, columns)`` (summary without ``model``, which :func:`fly` adds) and the name of
-    the :mod:`rotorcue.plots` function that draws its cued trace."""
+    -> (summary, columns)`` (summary without ``model``, which :func:`fly` adds), the name of
+    the :mod:`rotorcue.plots` function that draws its cued trace, and ``course(task)``, the
+    :class:`~rotorcue.mte.courses.Course` each task follows. Both flights are a controller on the
+    one engine (:mod:`rotorcue.mte.engine`)."""
 
     tasks: tuple
     run: object
     plot: str
+    course: object
 
 
 def flight_of(model):
@@ -105,9 +109,9 @@ def _ranges(columns, controls):
 
 
 #: The flights, by the name a model's ``flight`` gives: the 3-DOF cascaded controller along the
-#: reference's trajectories, the 6-DOF controller along its courses.
-FLIGHTS = {"longitudinal": Flight(TASKS[:2], _fly_longitudinal, "plot_mte"),
-           "sixdof": Flight(TASKS, _fly_sixdof, "plot_mte_sixdof")}
+#: reference's courses (``models/mte.toml``), the 6-DOF controller along its courses.
+FLIGHTS = {"longitudinal": Flight(TASKS[:2], _fly_longitudinal, "plot_mte", load_longitudinal_course),
+           "sixdof": Flight(TASKS, _fly_sixdof, "plot_mte_sixdof", load_course)}
 
 
 def all_tasks():

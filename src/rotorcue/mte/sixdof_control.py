@@ -31,6 +31,7 @@ import numpy as np
 
 from ..config import load_values
 from ..vocabulary import PADFIELD_CONTROLS as CONTROLS, PADFIELD_STATES as STATES
+from .engine import stage_references
 
 AUGMENTED = STATES + ("psi", "north", "east", "height")
 REFERENCE = ("north", "east", "height", "psi", "north_rate", "east_rate", "height_rate", "psi_rate",
@@ -289,13 +290,11 @@ def closed_loop_step(model, dt, rotor_iterations=ROTOR_ITERATIONS):
 
 @functools.lru_cache(maxsize=16)
 def _flight_function(model, dt, rotor_iterations, compile, n):
-    """mapaccum of :func:`closed_loop_step` over n steps, built (and compiled) once per model,
-    step, method and length in a process."""
-    from ..compiled import compiled
-    step = closed_loop_step(model, dt, rotor_iterations)
-    if compile and rotor_iterations:
-        step = compiled(step)
-    return step.mapaccum("closed_loop_flight", n)
+    """:func:`closed_loop_step` chained over n steps by the one engine (:func:`.engine.chained`:
+    compiled for the SX Newton step, the VM for the rootfinder), once per model, step, method and
+    length in a process."""
+    from .engine import chained
+    return chained(closed_loop_step(model, dt, rotor_iterations), n, compile)
 
 
 def closed_loop_flight(model, point, gains, initial_offset, duration, dt=0.01, reference=None, gusts=None,
@@ -336,8 +335,7 @@ def closed_loop_flight(model, point, gains, initial_offset, duration, dt=0.01, r
     x0, trim = trim_point(point)
     n = int(round(duration / dt))
     reference = reference or hold_trim(point)
-    half_steps = reference(np.arange(2 * n + 1) * dt / 2)
-    stages = np.vstack([half_steps[:, 0:-1:2], half_steps[:, 1::2], half_steps[:, 2::2]])  # (3 * 10, n)
+    stages = stage_references(reference, n, dt)  # (3 * 10, n)
     flight = _flight_function(model, dt, rotor_iterations, bool(compile), n)
     start = x0 + np.asarray(initial_offset, float)
     z0 = np.asarray(model.rotor_solver(model.rotor_guess, np.concatenate([start[:8], trim[:4]]))).ravel()

@@ -10,6 +10,7 @@ State (u, w, theta, q, x, h): body velocities (m/s), pitch (rad), pitch rate (ra
 ground distance x (m, forward) and height h (m, up):
 x_dot = u cos(theta) + w sin(theta), h_dot = u sin(theta) - w cos(theta).
 """
+import functools
 import math
 
 import casadi as ca
@@ -18,7 +19,8 @@ import numpy as np
 from ..config import load_values
 from ..errors import RotorcueError, out_of_range
 from ..integrate import rk4_step
-from .turbulence import FOOT, DrydenSettings, dryden_gusts
+from .engine import chained, fly_chain, stage_references
+from .turbulence import DrydenSettings, dryden_gusts
 
 KNOT = 0.514444
 LONGITUDINAL_TASKS = ("hover", "takeoff-abort")  # the reference's two, flown by the 3-DOF model
@@ -34,30 +36,6 @@ def _describe(state):
     u, w, theta, q = state[:4]
     return (f"state u = {u:.3g} m/s, w = {w:.3g} m/s, theta = {np.degrees(theta):.3g} deg, "
             f"q = {np.degrees(q):.3g} deg/s (speed {np.hypot(u, w):.3g} m/s)")
-
-
-def reference_trajectory(task, settings, time):
-    """Reference ground speed u_ref (m/s), distance x_ref (m) and height h_ref (m).
-
-    Take-off & abort: u_ref = V sin^2(pi tau / T), T = 2 D / V (so it covers D), tau = t - start.
-    Hover: u_ref = V0 until the start, then V0 (1 + cos(pi tau / T)) / 2 over T, then 0;
-    x is measured from the initial position, the target being where x_ref ends.
-    """
-    tau = np.asarray(time) - settings["start_s"]
-    if task == "takeoff-abort":
-        speed, distance = settings["peak_speed_kt"] * KNOT, settings["distance_ft"] * FOOT
-        period = 2 * distance / speed
-        phase = np.clip(tau / period, 0.0, 1.0)
-        u_ref = speed * np.sin(math.pi * phase) ** 2
-        x_ref = speed / 2 * period * (phase - np.sin(2 * math.pi * phase) / (2 * math.pi))
-    else:
-        speed, period = settings["start_speed_kt"] * KNOT, settings["deceleration_s"]
-        phase = np.clip(tau / period, 0.0, 1.0)
-        u_ref = speed * (1 + np.cos(math.pi * phase)) / 2
-        before = np.minimum(tau, 0.0) + settings["start_s"]
-        x_ref = speed * before + speed * period / 2 * (phase + np.sin(math.pi * phase) / math.pi)
-    h_ref = np.full_like(u_ref, settings["altitude_ft"] * FOOT)
-    return u_ref, x_ref, h_ref
 
 
 def _controller(state, reference, trim, gains, limits):
@@ -84,13 +62,16 @@ def _controller(state, reference, trim, gains, limits):
     return limited, ca.vertcat(theta0, -theta1c)
 
 
-def _closed_loop(model, dt, gains, limits):
-    """CasADi RK4 step of the closed loop and the controller, for one gain set.
+@functools.lru_cache(maxsize=8)
+def _closed_loop(model, dt, gains, limits, n):
+    """The closed loop for one gain set, built once per model, gains and record length.
 
-    step(state, references at t, t + dt/2, t + dt (3 x 3), gust, trim) -> next state
-    control(state, reference, trim) -> (controls, demanded controls)
+    step(state, stages (the reference at t, t + dt/2, t + dt: 3 x 3, stage-major), gust, trim)
+    -> next state; flight: the step chained over n steps (:mod:`.engine`); control(state,
+    reference, trim) -> (controls, demanded controls).
     """
-    s, refs, gust, trim = ca.MX.sym("s", 6), ca.MX.sym("refs", 3, 3), ca.MX.sym("gust", 2), ca.MX.sym("trim", 2)
+    gains, limits = dict(gains), dict(limits)
+    s, refs, gust, trim = ca.MX.sym("s", 6), ca.MX.sym("refs", 9), ca.MX.sym("gust", 2), ca.MX.sym("trim", 2)
 
     def f(state, reference):
         controls, _ = _controller(state, reference, trim, gains, limits)
@@ -100,18 +81,25 @@ def _closed_loop(model, dt, gains, limits):
         climb = state[0] * ca.sin(theta) - state[1] * ca.cos(theta)
         return ca.vertcat(x_dot, ground, climb)
 
-    step = ca.Function("mte_step", [s, refs, gust, trim], [rk4_step(lambda state, k: f(state, refs[:, k]), s, dt)])
+    step = ca.Function("mte_step", [s, refs, gust, trim],
+                       [rk4_step(lambda state, k: f(state, refs[3 * k:3 * k + 3]), s, dt)])
     ref = ca.MX.sym("ref", 3)
     control = ca.Function("mte_controller", [s, ref, trim], list(_controller(s, ref, trim, gains, limits)))
-    return step, control
+    return step, chained(step, n), control
 
 
-def fly_task(model, task, seed=0, turbulence=None, settings=None):
-    """Fly a mission task element with the cascaded controller.
+def _longitudinal_reference(course):
+    """(ground speed u_ref, distance x_ref, height h_ref) of a straight course north, at times t."""
+    return lambda t: course.reference(t)[[4, 0, 2]]
+
+
+def fly_task(model, task, seed=0, turbulence=None, settings=None, course=None):
+    """Fly a mission task element with the cascaded controller along its course.
 
     Parameters
     ----------
-    model : HelicopterModel
+    model : Helicopter
+        The 3-DOF model (its states u, w, theta, q and controls theta0, theta1s).
     task : {"takeoff-abort", "hover"}
     seed : int
         Turbulence seed.
@@ -119,6 +107,8 @@ def fly_task(model, task, seed=0, turbulence=None, settings=None):
         Dryden gusts on u and w (default: on for hover, off for take-off & abort, as the reference).
     settings : dict, optional
         Loaded ``models/mte.toml``.
+    course : Course, optional
+        Default :func:`rotorcue.mte.courses.load_longitudinal_course` of the task.
 
     Returns
     -------
@@ -127,42 +117,36 @@ def fly_task(model, task, seed=0, turbulence=None, settings=None):
         altitude_ref, thrust, drag, specific_force_x, specific_force_z, pitch_acceleration,
         gust_u, gust_w`` and ``saturated`` (bool per sample: a control at its limit).
     """
+    from .courses import load_longitudinal_course
     if task not in LONGITUDINAL_TASKS:
         raise out_of_range("task", task, " | ".join(LONGITUDINAL_TASKS))
     settings = settings or load_mte_settings()
+    course = course or load_longitudinal_course(task)
     key = task.replace("-", "_")
-    trajectory, gains, limits = settings[key]["trajectory"], settings[key]["controller"], settings["limits"]
+    gains, limits = settings[key]["controller"], settings["limits"]
     turbulence = (task == "hover") if turbulence is None else turbulence
     dt = settings["simulation"]["dt"]
-    duration = (trajectory["duration_s"] if task == "takeoff-abort" else
-                trajectory["start_s"] + trajectory["deceleration_s"] + trajectory["hold_s"] + trajectory["margin_s"])
-    time = np.arange(0.0, duration + dt / 2, dt)
-    u_ref, x_ref, h_ref = reference_trajectory(task, trajectory, time)
+    n = int(round(course.duration / dt))
+    time = np.arange(n + 1) * dt
+    reference = _longitudinal_reference(course)
+    u_ref, x_ref, h_ref = reference(time)
     gusts = dryden_gusts(time, DrydenSettings(**settings["turbulence"]), seed) if turbulence else np.zeros((len(time), 2))
     trim = model.trim(float(u_ref[0]))
     state = np.concatenate([trim.state, [0.0, h_ref[0]]])
-    bounds = {"pitch": math.radians(limits["pitch_command_deg"]),
-              "theta0": (math.radians(limits["theta0_min_deg"]), math.radians(limits["theta0_max_deg"])),
-              "theta1c": math.radians(limits["theta1c_max_deg"])}
-    step, control = _closed_loop(model, dt, gains, bounds)
+    bounds = (("pitch", math.radians(limits["pitch_command_deg"])),
+              ("theta0", (math.radians(limits["theta0_min_deg"]), math.radians(limits["theta0_max_deg"]))),
+              ("theta1c", math.radians(limits["theta1c_max_deg"])))
+    step, flight, control = _closed_loop(model, dt, tuple(sorted(gains.items())), bounds, n)
     trim_controls = trim.controls
-    half = reference_trajectory(task, trajectory, time + dt / 2)
+    stages = stage_references(reference, n, dt)
+    try:
+        states = fly_chain(step, state, stages, gusts[:-1].T, np.tile(trim_controls[:, None], (1, n)), flight=flight)
+    except RuntimeError:
+        states = None
+    bad = None if states is None else np.flatnonzero(~np.all(np.isfinite(states), axis=1))
+    if states is None or bad.size:
+        _locate_failure(task, step, state, stages, gusts, trim_controls, time)
     references = np.stack([u_ref, x_ref, h_ref])
-    halfway = np.stack(half)
-    states = np.empty((len(time), 6))
-    for k in range(len(time)):
-        states[k] = state
-        if k + 1 == len(time):
-            break
-        stages = np.column_stack([references[:, k], halfway[:, k], references[:, k + 1]])
-        try:
-            state = np.asarray(step(state, stages, gusts[k], trim_controls)).ravel()
-        except RuntimeError:
-            raise RotorcueError(f"{task}: inflow did not converge at t = {time[k]:.2f} s, "
-                                f"{_describe(states[k])}") from None
-        if not np.all(np.isfinite(state)):
-            raise RotorcueError(f"{task}: the simulation diverged at t = {time[k]:.2f} s, last finite "
-                                f"{_describe(states[k])}")
     limited, demanded = control.map(len(time))(states.T, references, trim_controls)
     controls, demanded = np.asarray(limited).T, np.asarray(demanded).T
     saturated = np.any(np.abs(controls - demanded) > 0, axis=1)
@@ -176,3 +160,17 @@ def fly_task(model, task, seed=0, turbulence=None, settings=None):
             "specific_force_x": out["specific_force_x"], "specific_force_z": out["specific_force_z"],
             "pitch_acceleration": out["pitch_acceleration"], "gust_u": gusts[:, 0], "gust_w": gusts[:, 1],
             "saturated": saturated}
+
+
+def _locate_failure(task, step, state, stages, gusts, trim_controls, time):
+    """The chained flight failed: step again one sample at a time to name where (an error)."""
+    for k in range(stages.shape[1]):
+        try:
+            following = np.asarray(step(state, stages[:, k], gusts[k], trim_controls)).ravel()
+        except RuntimeError:
+            raise RotorcueError(f"{task}: inflow did not converge at t = {time[k]:.2f} s, {_describe(state)}") from None
+        if not np.all(np.isfinite(following)):
+            raise RotorcueError(f"{task}: the simulation diverged at t = {time[k]:.2f} s, last finite "
+                                f"{_describe(state)}")
+        state = following
+    raise RotorcueError(f"{task}: the flight failed, but no single step does")  # not reached: the chain is the steps

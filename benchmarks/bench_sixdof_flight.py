@@ -4,7 +4,8 @@ at most 10 s on two cores, the same trace to 1e-9 as the exact-rotor loop). In o
 * the reference method: CasADi's rootfinder to 1e-12 at every RK4 stage, mapaccum (MX);
 * the fast step: three warm-started Newton steps per stage in one SX function, in CasADi's
   virtual machine and compiled to C (rotorcue.compiled, cached on disk: the first run compiles);
-* the 3-DOF take-off & abort (45 s, a Python loop over CasADi steps), the baseline of the ratios;
+* the 3-DOF take-off & abort (45 s, its closed-loop step chained by the one engine, mte.engine,
+  on the virtual machine: it holds the inflow rootfinder), the baseline of the ratios;
 * ten turbulent 6-DOF hovers (fly_sixdof: flight, trace sampling, scoring) on two processes.
 
 Run: python benchmarks/bench_sixdof_flight.py

@@ -358,72 +358,36 @@ def _tailored_traces(args):
     return [_fly(args, args.mte, seed=seed) for seed in args.seed]
 
 
-def _tailored_six(args, washout, traces):
-    """The six-axis tailored OMCT of traces that move roll, yaw or sway; with several, each run's
-    rows carry ``run`` and the mean and standard deviation over runs follow (phases circular)."""
-    from .omct.tailored_six import AXIS_INPUTS, tailored_six_omct
-    from .plots import draw_bode_rows, save_axes
-    from .tables import format_table
-    if args.fit not in ("spline", "nearest"):
-        raise RotorcueError(f"--fit = {args.fit!r} for a six-axis trace; valid: spline | nearest")
-    result = tailored_six_omct(washout, traces, fit=args.fit, method=args.method, sections=args.sections,
-                               stroke_limit=args.stroke_limit)
-    result["notes"] += args.notes + ["six-axis trace (roll, yaw or sway moves): every axis at its own spectrum"]
-    frf, inputs, notes = result["frf"], result["inputs"], result["notes"]
-    if args.plot:
-        save_axes(draw_bode_rows([r for r in (result.get("mean", {}).get("frf") or frf) if r["test"] is None
-                                  and r.get("run", 0) == 0], "axis"), args.plot)
-    if args.json:
-        return json.dumps(result, indent=1)
-    run = ["run"] if len(traces) > 1 else []
-    columns = run + ["omega_rad_s", "reference_axis"] + [f"{a}_{k}" for a in AXIS_INPUTS for k in ("amp", "phase_deg")]
-    parts = ["inputs:\n" + format_table(inputs, columns + ["missing_reason"]),
-             "tailored FRF (test empty: the simultaneous six-axis excitation):\n"
-             + format_table(frf, run + ["axis", "test", "method", "omega_rad_s", "gain", "phase_deg", "in_stroke"])]
-    if "mean" in result:
-        std = {(r["axis"], r["test"], r["method"], r["omega_rad_s"]): r for r in result["std"]["frf"]}
-        rows = [{**m, "gain_std": std[(m["axis"], m["test"], m["method"], m["omega_rad_s"])]["gain"],
-                 "phase_std_deg": std[(m["axis"], m["test"], m["method"], m["omega_rad_s"])]["phase_deg"]}
-                for m in result["mean"]["frf"]]
-        parts.append(f"statistics over {len(traces)} runs (phases circular):\n" + format_table(
-            rows, ["axis", "test", "method", "omega_rad_s", "count", "gain", "gain_std", "phase_deg", "phase_std_deg"]))
-    return "\n\n".join(parts + [f"note: {n}" for n in notes])
-
-
 def _tailored(args):
+    """The tailored OMCT of the traces: three-axis for the reference's longitudinal traces, the
+    six-axis one for a trace that moves roll, yaw or sway (the same estimator and measurement,
+    restricted); every table is built from the result's own fields."""
+    from . import plots
     from .omct.tailored_analysis import tailored_omct
-    from .omct.tailored_six import is_six_axis
-    from .plots import plot_tailored
-    from .tables import format_table
+    from .omct.tailored_six import FITS, is_six_axis, tailored_six_omct
+    from .tables import format_tailored
     washout = _washout(args)
     traces = _tailored_traces(args)
     if any(is_six_axis(t, washout.gravity) for t in traces):
-        return _tailored_six(args, washout, traces)
-    result = tailored_omct(washout, traces, fit=args.fit, method=args.method,
-                           sections=args.sections, window=args.window, stroke_limit=args.stroke_limit)
-    if args.plot:
-        plot_tailored(result, args.plot)
-    result.pop("direct_curves", None)
+        if args.fit not in FITS:
+            raise RotorcueError(f"--fit = {args.fit!r} for a six-axis trace; valid: {' | '.join(FITS)}")
+        result = tailored_six_omct(washout, traces, fit=args.fit, method=args.method, sections=args.sections,
+                                   window=args.window, stroke_limit=args.stroke_limit)
+        result["notes"] += ["six-axis trace (roll, yaw or sway moves): every axis at its own spectrum"]
+        if args.plot:
+            rows = result.get("mean", {}).get("frf") or result["frf"]
+            plots.save_axes(plots.draw_bode_rows([r for r in rows if r["test"] is None and r.get("run", 0) == 0],
+                                                 "axis"), args.plot)
+    else:
+        result = tailored_omct(washout, traces, fit=args.fit, method=args.method, sections=args.sections,
+                               window=args.window, stroke_limit=args.stroke_limit)
+        if args.plot:
+            plots.plot_tailored(result, args.plot)
+        result.pop("direct_curves", None)
     result["notes"] += args.notes
     if args.json:
         return json.dumps(result, indent=1)
-    run = ["run"] if "mean" in result else []
-    parts = ["inputs:\n" + format_table(result["inputs"], run + [
-                 "omega_rad_s", "pitch_acceleration_amp", "surge_amp", "surge_phase_deg", "heave_amp",
-                 "heave_phase_deg", "missing_reason"]),
-             "tailored FRF:\n" + format_table(result["frf"], run + ["axis", "method", "omega_rad_s", "gain", "phase_deg",
-                                                                    "in_stroke"])]
-    if "mean" in result:
-        std = {(r["axis"], r["method"], r["omega_rad_s"]): r for r in result["std"]["frf"]}
-        rows = [{**m, "gain_std": std[(m["axis"], m["method"], m["omega_rad_s"])]["gain"],
-                 "phase_std_deg": std[(m["axis"], m["method"], m["omega_rad_s"])]["phase_deg"]}
-                for m in result["mean"]["frf"]]
-        parts.append(f"statistics over {len({r['run'] for r in result['frf']})} runs (phases circular):\n"
-                     + format_table(rows, ["axis", "method", "omega_rad_s", "count", "gain", "gain_std", "phase_deg",
-                                           "phase_std_deg"]))
-    parts += [f"note: {n}" for n in result["notes"]]
-    parts.append(f"{len(result['imu'])} input point(s) below twice the reference IMU noise")
-    return "\n\n".join(parts)
+    return format_tailored(result)
 
 
 def _report(args):

@@ -14,6 +14,34 @@ def format_table(rows, columns, float_format="{:.4g}"):
     return "\n".join(lines)
 
 
+def columns_of(rows, omit=()):
+    """The columns of ``rows`` in first-seen order, ``run`` first (a table built from the result's
+    own fields)."""
+    columns = [c for c in dict.fromkeys(k for r in rows for k in r) if c not in omit]
+    return sorted(columns, key=lambda c: c != "run")
+
+
+def format_tailored(result):
+    """Readable text for a tailored OMCT result (three- or six-axis): its inputs, FRF rows and,
+    with several runs, the mean and spread over runs, each table over the rows' own fields; then
+    the notes."""
+    frf = result["frf"]
+    title = ("tailored FRF (test empty: the simultaneous excitation of every axis):"
+             if any("test" in r for r in frf) else "tailored FRF:")
+    parts = ["inputs:\n" + format_table(result["inputs"], columns_of(result["inputs"])),
+             title + "\n" + format_table(frf, columns_of(frf, omit=("rate_limited", "actuator_min_m", "actuator_max_m",
+                                                                   "methods_disagree", "gain_unit")))]
+    if "mean" in result:
+        labels = [k for k in ("axis", "test", "method", "omega_rad_s") if k in result["mean"]["frf"][0]]
+        std = {tuple(r[k] for k in labels): r for r in result["std"]["frf"]}
+        rows = [{**m, "gain_std": std[tuple(m[k] for k in labels)]["gain"],
+                 "phase_std_deg": std[tuple(m[k] for k in labels)]["phase_deg"]} for m in result["mean"]["frf"]]
+        runs = len({r["run"] for r in frf})
+        parts.append(f"statistics over {runs} runs (phases circular):\n" + format_table(
+            rows, labels + ["count", "gain", "gain_std", "phase_deg", "phase_std_deg"]))
+    return "\n\n".join(parts + [f"note: {n}" for n in result["notes"]])
+
+
 def format_derivative_report(report):
     """Readable text for one :func:`rotorcue.heli.analysis.derivative_report` result."""
     trim = report["trim"]

@@ -169,7 +169,8 @@ def run_tailored(washout, inputs, method="both", table=None, geometry=None, stro
     return [{k: v for k, v in r.items() if k != "test"} for r in rows]
 
 
-def tailored_six_omct(washout, traces, fit="spline", method="both", sections=SPLINE_SECTIONS, table=None, stroke_limit=False):
+def tailored_six_omct(washout, traces, fit="spline", method="both", sections=SPLINE_SECTIONS, table=None,
+                      stroke_limit=False, window=None):
     """Six-axis tailored inputs, FRFs and IMU check for each trace, with statistics over several.
 
     Parameters
@@ -184,6 +185,8 @@ def tailored_six_omct(washout, traces, fit="spline", method="both", sections=SPL
     table : SignalTable, optional
     stroke_limit : bool
         Time domain through the stroke-limited hexapod.
+    window : str, optional
+        A ``scipy.signal.get_window`` name applied before the FFT (None: none, as the reference).
 
     Returns
     -------
@@ -198,7 +201,8 @@ def tailored_six_omct(washout, traces, fit="spline", method="both", sections=SPL
     table = table or load_signal_table()
     all_inputs, all_frf, imu, notes = [], [], [], []
     for run, trace in enumerate(traces):
-        inputs, run_notes = estimate_inputs_six(trace, fit=fit, sections=sections, table=table, gravity=washout.gravity)
+        inputs, run_notes = estimate_inputs_six(trace, fit=fit, sections=sections, table=table, gravity=washout.gravity,
+                                                window=window)
         frf = run_tailored_six(washout, inputs, method=method, table=table, stroke_limit=stroke_limit)
         keys = {axis: (f"{axis}_amp", INPUT_UNITS[axis]) for axis in present_axes(trace, washout.gravity)}
         flagged = imu_check(inputs, table=table, keys=keys)  # an axis at rest is not measured

@@ -50,8 +50,9 @@ def build(report, quick=False, progress=None):
     numeric = [numeric_trim(model, s) for s in speeds]
     at_02 = numeric_trim(model, 0.2 * tip), analytic_trim(model, 0.2 * tip)
     report.text("Trim, linearisation and eigenmotions of the 3-DOF Lynx, against Padfield's Helisim Lynx. "
-                "Derivatives are per unit mass or inertia (Padfield's normalisation), longitudinal cyclic "
-                "positive forward (Padfield's theta1s with the sign flipped).")
+                "Derivatives are per unit mass or inertia (Padfield's normalisation); the tables quote "
+                "longitudinal cyclic as the reference does, positive forward (theta1c = -theta1s, Padfield's "
+                "theta1s being the models' control).")
     report.figure("trim.png", lambda p: plots.plot_trim(analytic, numeric, p),
                   "Reference Fig. 3-7: trimmed controls, flapping and pitch against mu, the reference's analytic "
                   "trim (dashed) and rotorcue's exact trim (solid). They agree below mu = 0.1 and part beyond "
@@ -83,10 +84,10 @@ def build(report, quick=False, progress=None):
              "Z_theta1c", "M_theta0", "M_theta1c"]
     report.text("## Derivatives against Padfield (reference Tables 3-2, 3-3)")
     report.table("derivatives.csv", rows, ["speed_kt", "model"] + names,
-                 "Stability and control derivatives at Padfield's speeds (140 kt lies beyond mu = 0.3). The "
-                 "Cyclic in the reference's theta1c (forward, = -theta1s, as its tables). The "
-                 "reference's Table 3-3 compares its cyclic with Padfield's lateral theta1c; here the partner is "
-                 "-theta1s (DESIGN section 11).", fmt="{:.4g}")
+                 "Stability and control derivatives at Padfield's speeds (140 kt lies beyond mu = 0.3), the "
+                 "cyclic in the reference's theta1c (forward, = -theta1s, as its tables quote it; the models "
+                 "take Padfield's theta1s). The reference's Table 3-3 compares its cyclic with Padfield's "
+                 "lateral theta1c; here the partner is -theta1s (DESIGN section 11).", fmt="{:.4g}")
     report.text(
         f"In hover Zw is {report.fact('Zw_hover', hover['reference']['Zw'])} against Padfield's "
         f"{report.fact('Zw_padfield', hover['Padfield']['Zw'])} (reference Table 3-2: -0.27) and Z_theta0 "

@@ -90,3 +90,27 @@ def test_every_public_name_documents_parameters_and_returns(name, obj):
     missing = [a for a in arguments if a not in documented and f"**{a}" not in documented]
     assert not missing, f"{name}: undocumented parameters {missing}"
     assert doc["Returns"], f"{name}: no Returns section"
+
+
+def test_plotting_leaves_the_users_backend_alone(tmp_path):
+    """A user's backend survives importing rotorcue, its plots and a result's .plot() (plots.py
+    used to switch every importer to Agg); run in a fresh interpreter that chose 'svg' first."""
+    import subprocess
+    import sys
+    code = ("import matplotlib; matplotlib.use('svg')\n"
+            "import rotorcue as rc, rotorcue.plots\n"
+            "rc.omct(rc.load_washout(), tests=[6], method='analytic').plot()\n"
+            "print(matplotlib.get_backend())\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path, check=True)
+    assert out.stdout.strip() == "svg"
+
+
+def test_the_command_line_draws_without_a_display(tmp_path):
+    """The CLI picks Agg for its own process: a figure is written with no display at hand."""
+    import os
+    import subprocess
+    import sys
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "MPLBACKEND")}
+    subprocess.run([sys.executable, "-m", "rotorcue.cli", "omct", "--tests", "6", "--method", "analytic", "--plot",
+                    str(tmp_path / "o.png")], capture_output=True, text=True, env=env, check=True)
+    assert (tmp_path / "o.png").stat().st_size > 10_000

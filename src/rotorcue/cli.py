@@ -8,6 +8,7 @@ for machines. Bad input: one line naming the option, its value and the valid ran
 """
 import argparse
 import json
+import os
 import sys
 
 import numpy as np
@@ -656,6 +657,8 @@ def build_parser():
 def main(argv=None):
     """Entry point; returns the exit status: 0, 2 for bad input (one message line, no traceback),
     130 when interrupted (Ctrl-C). A command that fails removes the files it wrote."""
+    if "matplotlib" not in sys.modules:  # the command line only writes figures: Agg, for this process
+        os.environ["MPLBACKEND"] = "Agg"
     parser = build_parser()
     args = parser.parse_args(argv)
     args.notes = []

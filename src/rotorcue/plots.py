@@ -1,14 +1,15 @@
 """Figures. Field conventions: Bode gain linear on log axes, phase in degrees,
-frequency in rad/s with the 12 OMCT frequencies marked; angles in degrees."""
-import matplotlib
+frequency in rad/s with the 12 OMCT frequencies marked; angles in degrees.
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+No backend is chosen here: in a notebook or a script the figures use the user's backend; the
+command line, which only writes files, selects the non-interactive Agg for its own process
+(:func:`rotorcue.cli.main`)."""
+import matplotlib.pyplot as plt
+import numpy as np
 
-from .outputs import atomic_path  # noqa: E402
-from .phase import nearest_branch, response_phase  # noqa: E402
-from .vocabulary import OMCT_FREQUENCIES  # noqa: E402
+from .outputs import atomic_path
+from .phase import nearest_branch, response_phase
+from .vocabulary import OMCT_FREQUENCIES
 
 
 def _save(fig, path):

@@ -15,7 +15,8 @@ import numpy as np
 
 from rotorcue.cueing.parameters import load_washout
 from rotorcue.cueing.washout import INPUTS, build_washout
-from rotorcue.omct.definitions import INPUT_AXES, load_signal_table, record, time_inputs
+from rotorcue.omct.definitions import load_signal_table, record, time_inputs
+from rotorcue.vocabulary import AXES
 from rotorcue.omct.run import run_omct
 
 
@@ -25,7 +26,7 @@ def main():
     start = time.perf_counter()
     run_omct(washout, method="time", table=table)
     fast = time.perf_counter() - start
-    simulated = sum(record(w, table)[0][-1] for w in table.frequencies) * len(INPUT_AXES)
+    simulated = sum(record(w, table)[0][-1] for w in table.frequencies) * len(AXES)
 
     system = build_washout(washout)
     elapsed, covered = 0.0, 0.0

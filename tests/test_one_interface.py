@@ -262,3 +262,16 @@ def test_the_3dof_refusal_names_the_fix(capsys):
     assert main(["optimise", "--mte", "pirouette", "--param", "surge.omega_n=0.1:3"]) == 2
     err = capsys.readouterr().err
     assert "hover | takeoff-abort" in err and "--model lynx-6dof" in err and "only, for now" not in err
+
+
+def test_the_vocabulary_is_the_packaged_tables():
+    """The OMCT grid and the test-to-axis map written once (rotorcue.vocabulary) are the packaged
+    signal table's (models/omct_icao.toml, ICAO 9625 Table 4-1 as the reference gives it)."""
+    from rotorcue.omct.definitions import load_signal_table
+    from rotorcue.vocabulary import AXIS_INPUTS, DIRECT_TEST, WASHOUT_INPUTS, rest_values
+    table = load_signal_table()
+    assert tuple(table.frequencies) == OMCT_FREQUENCIES
+    assert {n: t.input for n, t in table.tests.items()} == dict(TEST_AXES)
+    for axis, test in DIRECT_TEST.items():  # the direct test measures the axis' own signal
+        assert table.tests[test].input == axis and table.tests[test].output == AXIS_INPUTS[axis]
+    assert rest_values(9.81) == {name: (-9.81 if name == "specific_force_z" else 0.0) for name in WASHOUT_INPUTS}

@@ -55,7 +55,7 @@ def test_hover_roll_and_pitch_damping_of_the_spring_hub(lynx6, hover):
     M_q = -(T h_R + N_b K_beta / 2)(16/gamma + S) / (Omega I_yy (1 + S^2)); L_p the same with the
     roll inertia coupled through I_xz (L' = (I_zz L + I_xz N) / (I_xx I_zz - I_xz^2)). Within 5 %
     (the closed form leaves out the in-plane forces, the hub offset and the shaft tilt).
-    DESIGN 11b's -(16/gamma)/(1 + S^2) omits the S term: -1.67 against this -1.84."""
+    docs/design.md §11b's -(16/gamma)/(1 + S^2) omits the S term: -1.67 against this -1.84."""
     point, d = hover
     p = lynx6.params
     s_beta = 8 * (p["flap_frequency_ratio_squared"] - 1) / p["lock_number"]
@@ -106,7 +106,7 @@ def test_ad_equals_central_differences(lynx6, kt):
 
 
 def test_modes_of_padfields_hover_matrix_are_named():
-    """DESIGN 11b: Padfield's hover roots -10.87 (roll subsidence), -2.22, -0.31, -0.245,
+    """docs/design.md §11b: Padfield's hover roots -10.87 (roll subsidence), -2.22, -0.31, -0.245,
     -0.17 +/- 0.60j, +0.24 +/- 0.53j."""
     modes = {m["mode"]: m["eigenvalue"] for m in name_modes_6dof(np.array(load_padfield()["A"]["0"]))}
     assert modes["roll subsidence"][0] == pytest.approx(-10.87, abs=0.01)

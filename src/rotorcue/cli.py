@@ -98,10 +98,11 @@ def _read_trace(args, path, defaults=None, **options):
 
 def _mca_simulate(args):
     from .cueing.hexapod import load_geometry
-    from .cueing.motion import TRACE_INPUTS, simulate_motion
+    from .cueing.motion import simulate_motion
+    from .vocabulary import WASHOUT_INPUTS
     from .tables import format_table
     from .traces import write_trace
-    trace = _read_trace(args, args.input, allowed=("t",) + TRACE_INPUTS)
+    trace = _read_trace(args, args.input, allowed=("t",) + WASHOUT_INPUTS)
     time = trace.pop("t")
     outputs, stroke = simulate_motion(_washout(args), load_geometry(),
                                       time, trace, stroke_limit=args.stroke_limit, pilot_offset=args.pilot_offset)
@@ -233,11 +234,10 @@ def _optimise(args):
                "seconds": result.seconds, "pareto": result.front}
     if args.json:
         return json.dumps(payload, indent=1)
-    from .tables import format_table
-    rows = [{"setting": name, **{k: v for k, v in result.__dict__[name].items() if not isinstance(v, dict)}}
+    from .tables import columns_of, format_table
+    rows = [{"setting": name, **{k: v for k, v in getattr(result, name).items() if not isinstance(v, (dict, list))}}
             for name in ("baseline", "best")]
-    columns = ["setting", "objective", "false_cue", "criteria_distance", "predicted_stroke_used", "stroke_used",
-               "in_stroke", "rate_limited"]
+    columns = columns_of(rows)
     settings = [{"parameter": k, "baseline": result.baseline["settings"][k], "best": result.best["settings"][k]}
                 for k in bounds]
     return (format_table(rows, columns) + "\n\n" + format_table(settings, ["parameter", "baseline", "best"])

@@ -6,9 +6,7 @@ from ..signals import sample_interval
 from .engine import MIN_SAMPLE_RATE, WashoutEngine
 from .hexapod import actuator_lengths, stroke_limited_pose, stroke_report
 from .rotations import to_body, to_inertial
-from ..vocabulary import WASHOUT_INPUTS
 
-TRACE_INPUTS = WASHOUT_INPUTS
 _POSE = ("simulator_x", "simulator_y", "simulator_z", "simulator_roll", "simulator_pitch", "simulator_yaw")
 
 
@@ -22,7 +20,7 @@ def simulate_motion(washout, geometry, time, inputs, stroke_limit=False, rate_li
     geometry : HexapodGeometry
     time : ndarray, shape (n,)
     inputs : dict of ndarray
-        Any of :data:`TRACE_INPUTS` (see :meth:`WashoutEngine.run`).
+        Any of :data:`rotorcue.vocabulary.WASHOUT_INPUTS` (see :meth:`WashoutEngine.run`).
     stroke_limit : bool
         Clip actuator lengths to the operational range and report the motion of the
         pose they reach (what the pilot would feel) instead of the commanded one.

@@ -8,9 +8,7 @@ from dataclasses import dataclass
 
 from ..config import default_path, load_toml, load_values, table_values
 from ..errors import RotorcueError, out_of_range
-from ..vocabulary import ROTATIONAL_AXES, TRANSLATIONAL_AXES
-
-AXES = ROTATIONAL_AXES + TRANSLATIONAL_AXES  # the washout's channels (rotorcue.vocabulary's order)
+from ..vocabulary import AXES, ROTATIONAL_AXES, TRANSLATIONAL_AXES  # noqa: F401 (the washout's channels)
 TILT_AXES = ("surge", "sway")  # axes with a tilt-coordination low-pass
 _AXIS_KEYS = {"gain": ">= 0", "omega_n": "> 0", "zeta": "> 0", "omega_b": ">= 0 (0: no first-order term)"}
 _TILT_KEYS = {"omega_lp": "> 0", "zeta_lp": "> 0"}

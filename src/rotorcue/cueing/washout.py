@@ -3,7 +3,7 @@
 Each block of :func:`rotorcue.cueing.signal_flow.signal_flow` (the wiring, written once)
 becomes a named python-control system; ``ct.interconnect`` joins them by signal name.
 
-Block diagram (DESIGN section 5), every arrow a named signal:
+Block diagram (docs/design.md §5), every arrow a named signal:
 
     specific_force_* --scale--> scaled_specific_force_* --+--> to_inertial --> inertial_acceleration_*
           |                                                |        ^                  |

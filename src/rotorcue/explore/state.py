@@ -32,7 +32,8 @@ from ..cueing.vestibular import ANGULAR_RATE_THRESHOLD, SPECIFIC_FORCE_THRESHOLD
 from ..errors import RotorcueError, out_of_range
 from ..omct.analytic import analytic_curve
 from ..omct.criteria import CRITERION_FREQUENCY, DIRECT_TESTS, classify, load_regions
-from ..omct.definitions import ROTATIONAL_INPUTS, load_signal_table
+from ..omct.definitions import load_signal_table
+from ..vocabulary import ROTATIONAL_AXES
 from ..omct.optimise import predict, stroke_fraction, task_spectrum
 from ..omct.run import analytic_batch, max_amplitude_scale, run_omct
 from ..omct.sweep import TAILORED_KINDS, tailored_options
@@ -186,7 +187,7 @@ class Explorer:
         k = int(np.argmin(np.abs(batch["omega_rad_s"] - CRITERION_FREQUENCY)))
         rows = []
         for j, number in enumerate(batch["tests"]):
-            kind = "rotational" if self.table.tests[number].input in ROTATIONAL_INPUTS else "translational"
+            kind = "rotational" if self.table.tests[number].input in ROTATIONAL_AXES else "translational"
             gain, phase = float(batch["gain"][0, j, k]), float(batch["phase_deg"][0, j, k])
             rows.append({"test": number, "kind": kind, "gain": gain, "phase_deg": phase,
                          "fidelity": classify(gain, phase, self.regions[kind])})

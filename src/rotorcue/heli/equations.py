@@ -1,10 +1,10 @@
 """The 3-DOF longitudinal helicopter equations, written once in sympy.
 
 Reference: thesis Part I App. A eq. 5a-5d, 6, 7, 8 and ch. 3 eq. 3-5, 3-19, with the
-corrections of DESIGN section 11. Everything else (CasADi functions, trim,
+corrections of docs/design.md §11. Everything else (CasADi functions, trim,
 linearisation, simulation) is generated from :func:`longitudinal_equations`.
 
-Conventions (DESIGN section 3):
+Conventions (docs/design.md §3):
 
 * body axes x forward, z down; pitch ``theta`` positive nose-up; ``q`` its rate.
 * ``theta1c`` longitudinal cyclic, positive forward: it tilts the control plane
@@ -18,7 +18,7 @@ Conventions (DESIGN section 3):
 * Specific force f = a - g_vec in body axes: at rest f = (0, -g).
 * Gusts ``gust_u``, ``gust_w``: wind velocity components along body x and z (m/s). The
   rotor and drag see the air-relative velocity (u - gust_u, w - gust_w); the drag opposes
-  it (-D u_air / V, -D w_air / V; not the reference's -D cos theta, DESIGN section 11); the kinematic
+  it (-D u_air / V, -D w_air / V; not the reference's -D cos theta, docs/design.md §11); the kinematic
   terms (-qw, +qu, gravity) use the inertial u, w. Zero in trim and linearisation.
 """
 from functools import lru_cache
@@ -79,12 +79,12 @@ def longitudinal_equations():
     lambda_disc = lambda_c * sp.cos(a1) - mu * sp.sin(a1)
     ct_glauert = 2 * lambda_i * sp.sqrt(mu_disc**2 + (lambda_disc + lambda_i)**2)
 
-    # eq. 3-12a (DESIGN section 11: not C_T 1/2 rho V^2 S).
+    # eq. 3-12a (docs/design.md §11: not C_T 1/2 rho V^2 S).
     thrust = ct_blade * p["air_density"] * tip_speed**2 * sp.pi * p["rotor_radius"]**2
     # eq. 3-2b. The drag opposes the air-relative velocity: (-D u_air / V, -D w_air / V), written
     # as -(1/2) C_D rho S V (u_air, w_air), smooth at V = 0. The reference's eq. 5a/5b
     # (-D cos theta, -D sin theta) equals it only for forward airflow along the earth horizontal
-    # (u_air, w_air) = V (cos theta, sin theta), i.e. in level trim; DESIGN section 11.
+    # (u_air, w_air) = V (cos theta, sin theta), i.e. in level trim; docs/design.md §11.
     # V is regularised by AIRSPEED_FLOOR so that AD stays finite in hover (d sqrt / dx at 0).
     airspeed = sp.sqrt(u_air**2 + w_air**2 + AIRSPEED_FLOOR**2)
     drag_factor = p["drag_coefficient"] * p["air_density"] * p["drag_area"] / 2
@@ -93,7 +93,7 @@ def longitudinal_equations():
 
     specific_force_x = (thrust * sp.sin(disc_tilt) - drag_factor * airspeed * u_air) / p["mass"]
     specific_force_z = (-thrust * sp.cos(disc_tilt) - drag_factor * airspeed * w_air) / p["mass"]
-    # eq. 5c (h_R restored, DESIGN section 11); optional hingeless-hub moment.
+    # eq. 5c (h_R restored, docs/design.md §11); optional hingeless-hub moment.
     pitch_moment = (-thrust * p["hub_height"] * sp.sin(disc_tilt)
                     - p["hub_stiffness_on"] * p["blade_count"] / 2 * p["hub_stiffness"] * disc_tilt)
     pitch_acceleration = pitch_moment / p["pitch_inertia"]

@@ -1,6 +1,6 @@
 """Exact linearisation at a trim by automatic differentiation (CasADi).
 
-Derivatives are quoted as Padfield does (DESIGN section 3): aerodynamic force per
+Derivatives are quoted as Padfield does (docs/design.md §3): aerodynamic force per
 unit mass and moment per unit inertia, without gravity and without the kinematic
 -qw, +qu terms. With eq. 3-19 that is simply X_* = d f_x / d*, Z_* = d f_z / d*,
 M_* = d qdot / d*.

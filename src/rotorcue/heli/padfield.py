@@ -1,6 +1,6 @@
 """Padfield's Helisim Lynx derivatives, mapped to rotorcue's conventions.
 
-Mapping (DESIGN sections 3 and 11):
+Mapping (docs/design.md §3 and §11):
 
 * Both models take Padfield's controls: theta1s is longitudinal cyclic, positive aft
   (nose-up), so his B columns compare one to one. (The reference's theta1c, positive forward,

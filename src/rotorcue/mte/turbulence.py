@@ -3,7 +3,7 @@ Table 3-1; v: 2 L_v = L_u, sigma_v = sigma_u, the spectrum form of w).
 
 Scale lengths from altitude h in feet (the handbook's formulas), converted to metres:
 L_u = h / (0.177 + 0.000823 h)^1.2, L_w = h / 2. The 1797 spectra that belong with
-L_w = h / 2 (DESIGN section 11; the reference prints the 8785C form with the 1797 length):
+L_w = h / 2 (docs/design.md §11; the reference prints the 8785C form with the 1797 length):
 
     H_u(s) = sigma_u sqrt(2 L_u / (pi V)) / (1 + (L_u / V) s)
     H_w(s) = sigma_w sqrt(2 L_w / (pi V)) (1 + 2 sqrt(3) (L_w / V) s) / (1 + 2 (L_w / V) s)^2

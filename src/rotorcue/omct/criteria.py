@@ -2,7 +2,8 @@
 import math
 
 from ..config import default_path, load_toml
-from .definitions import ROTATIONAL_INPUTS, load_signal_table
+from ..vocabulary import ROTATIONAL_AXES
+from .definitions import load_signal_table
 from .run import run_omct
 
 DIRECT_TESTS = (1, 3, 5, 6, 8, 10)
@@ -39,7 +40,7 @@ def criteria(washout, method="analytic", regions=None, table=None):
     for row in rows:
         if not math.isclose(row["omega_rad_s"], CRITERION_FREQUENCY):
             continue
-        kind = "rotational" if table.tests[row["test"]].input in ROTATIONAL_INPUTS else "translational"
+        kind = "rotational" if table.tests[row["test"]].input in ROTATIONAL_AXES else "translational"
         result.append({"test": row["test"], "method": row["method"], "axis_kind": kind, "gain": row["gain"],
                        "phase_deg": row["phase_deg"],
                        "phase_distortion_deg": abs((row["phase_deg"] + 180.0) % 360.0 - 180.0),

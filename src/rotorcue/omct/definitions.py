@@ -17,8 +17,6 @@ from ..errors import RotorcueError, out_of_range
 from ..signals import record_length
 from ..vocabulary import AXES, AXIS_INPUTS, ROTATIONAL_AXES, TEST_AXES, TRANSLATIONAL_AXES
 
-INPUT_AXES = AXES
-ROTATIONAL_INPUTS = ROTATIONAL_AXES
 SURGE_VARIANTS = {"gravity": 1.0, "zero": 0.0, "inverted": -1.0}
 OUTPUT_SIGNALS = ("pitch_acceleration", "roll_acceleration", "yaw_acceleration", "pitch_angle", "roll_angle",
                   "surge_acceleration", "sway_acceleration", "specific_force_x", "specific_force_y",
@@ -52,12 +50,12 @@ class SignalTable:
 
     def amplitude(self, axis, index, scale=1.0):
         """Base amplitude of ``axis`` at frequency ``index`` (SI), times ``scale``."""
-        table = self.rotational_amplitude if axis in ROTATIONAL_INPUTS else self.translational_amplitude
+        table = self.rotational_amplitude if axis in ROTATIONAL_AXES else self.translational_amplitude
         return scale * float(table[index])
 
     def amplitude_curve(self, axis, omega, scale=1.0):
         """Amplitudes between the tabulated frequencies (log-log interpolation, held at the ends)."""
-        table = self.rotational_amplitude if axis in ROTATIONAL_INPUTS else self.translational_amplitude
+        table = self.rotational_amplitude if axis in ROTATIONAL_AXES else self.translational_amplitude
         return scale * np.exp(np.interp(np.log(omega), np.log(self.frequencies), np.log(table)))
 
 
@@ -74,9 +72,9 @@ def load_signal_table(path=None):
     tests = {}
     for key, entry in raw.get("tests", {}).items():
         test = OmctTest(int(key), entry["input"], entry["output"], entry["gain_unit"], entry["name"])
-        if test.input not in INPUT_AXES or test.output not in OUTPUT_SIGNALS:
+        if test.input not in AXES or test.output not in OUTPUT_SIGNALS:
             raise RotorcueError(f"{source}: test {key} has input {test.input!r} / output {test.output!r}; "
-                                f"valid inputs {INPUT_AXES}, outputs {OUTPUT_SIGNALS}")
+                                f"valid inputs {AXES}, outputs {OUTPUT_SIGNALS}")
         if TEST_AXES.get(test.number) != test.input:
             raise RotorcueError(f"{source}: test {key} is driven by {test.input!r}; ICAO 9625's test {key} is driven "
                                 f"by {TEST_AXES.get(test.number)!r} (rotorcue.vocabulary.TEST_AXES)")

@@ -58,7 +58,7 @@ from ..cueing.parameters import valid_keys
 from ..cueing.signal_flow import INPUTS, OUTPUTS
 from ..errors import RotorcueError, out_of_range
 from .criteria import CRITERION_FREQUENCY, DIRECT_TESTS, load_regions
-from .definitions import ROTATIONAL_INPUTS, load_signal_table
+from .definitions import load_signal_table
 from .run import analytic_batch
 from ..vocabulary import AXES, AXIS_CUES, AXIS_INPUTS, ROTATIONAL_AXES
 
@@ -272,7 +272,7 @@ def criteria_distance(settings, regions=None, table=None):
     k = int(np.argmin(np.abs(result["omega_rad_s"] - CRITERION_FREQUENCY)))
     total = np.zeros(len(settings))
     for j, number in enumerate(result["tests"]):
-        box = regions["rotational" if table.tests[number].input in ROTATIONAL_INPUTS else "translational"]["high"]
+        box = regions["rotational" if table.tests[number].input in ROTATIONAL_AXES else "translational"]["high"]
         gain, phase = result["gain"][:, j, k], result["phase_deg"][:, j, k]
         distortion = np.abs((phase + 180.0) % 360.0 - 180.0)
         gain_gap = np.maximum(box["gain_min"] - gain, 0) + np.maximum(gain - box["gain_max"], 0)

@@ -1,7 +1,7 @@
 """Tailored OMCT input signals from a recorded trace (reference Part I "A better OMCT?", §5-1, 5-2).
 
 From the FFT of f_x, f_z and pitch acceleration: amplitudes (scaled so a sinusoid of amplitude
-A reads A) and phases relative to pitch, Delta phi = angle(f) - angle(q_dot) (DESIGN section 11:
+A reads A) and phases relative to pitch, Delta phi = angle(f) - angle(q_dot) (docs/design.md §11:
 the reference prints the difference the other way round), estimated at the 12 OMCT frequencies by
 
 * ``spline``: least-squares quadratic B-splines with simple knots (C1), 100 equal sections on

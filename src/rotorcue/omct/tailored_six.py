@@ -29,7 +29,6 @@ from .definitions import load_signal_table, output_signal
 from .tailored import imu_check, statistics
 from .tailored_inputs import estimate_axis_inputs, present_axes, six_axis_rows
 
-_WASHOUT_INPUTS = WASHOUT_INPUTS
 LATERAL = LATERAL_AXES
 FITS = ("spline", "nearest")
 
@@ -72,13 +71,13 @@ def six_axis_excitation(rows, gravity, table=None, cross_output="angle", tests=T
     the per-test probes."""
     table = table or load_signal_table()
     omega = np.array([r["omega_rad_s"] for r in rows], dtype=float)
-    drive = np.zeros((len(_WASHOUT_INPUTS), omega.size), dtype=complex)
+    drive = np.zeros((len(WASHOUT_INPUTS), omega.size), dtype=complex)
     for axis, name in AXIS_INPUTS.items():
         amplitude = np.array([r[f"{axis}_amp"] for r in rows], dtype=float)
         phase = np.radians([r[f"{axis}_phase_deg"] for r in rows])
-        drive[_WASHOUT_INPUTS.index(name)] = amplitude * np.exp(1j * phase)
-    moving = [axis for axis, name in AXIS_INPUTS.items() if np.all(np.abs(drive[_WASHOUT_INPUTS.index(name)]) > 0)]
-    references = {AXIS_INPUTS[a]: drive[_WASHOUT_INPUTS.index(AXIS_INPUTS[a])] for a in moving}
+        drive[WASHOUT_INPUTS.index(name)] = amplitude * np.exp(1j * phase)
+    moving = [axis for axis, name in AXIS_INPUTS.items() if np.all(np.abs(drive[WASHOUT_INPUTS.index(name)]) > 0)]
+    references = {AXIS_INPUTS[a]: drive[WASHOUT_INPUTS.index(AXIS_INPUTS[a])] for a in moving}
     probes = [Probe(axis, AXIS_INPUTS[axis], AXIS_INPUTS[axis]) for axis in moving]
     for number, test in sorted(table.tests.items()) if tests else ():
         if test.input in moving:
@@ -87,7 +86,7 @@ def six_axis_excitation(rows, gravity, table=None, cross_output="angle", tests=T
 
     def time_signals(k, time):
         signals = {name: np.imag(drive[i, k] * np.exp(1j * omega[k] * time))
-                   for i, name in enumerate(_WASHOUT_INPUTS) if drive[i, k] != 0}
+                   for i, name in enumerate(WASHOUT_INPUTS) if drive[i, k] != 0}
         references_k = dict(signals)
         if "specific_force_z" in signals:
             signals["specific_force_z"] = signals["specific_force_z"] - gravity

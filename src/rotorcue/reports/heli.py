@@ -36,7 +36,7 @@ def _trim_end(report, model, numeric_end, analytic_end, speeds):
         f"of {report.fact('drag_area_for_4deg_m2', area, '{:.2f}')} m^2, and with that the analytic trim stays below "
         f"the otolith threshold up to mu = {report.fact('analytic_trim_valid_mu_4deg', _valid_mu(analytic_trim_residual(small, speeds)), '{:.2f}')}, "
         "not the reference's 0.2: no single drag area gives both its \"up to 4 deg\" and its \"valid up to "
-        "mu = 0.2\" (DESIGN section 11). Drag acts against the air-relative velocity (-D u/V, -D w/V); in "
+        "mu = 0.2\" (docs/design.md §11). Drag acts against the air-relative velocity (-D u/V, -D w/V); in "
         "level trim that is the reference's -D (cos theta, sin theta), so these trims are the reference's "
         "equations.")
 
@@ -87,7 +87,7 @@ def build(report, quick=False, progress=None):
                  "Stability and control derivatives at Padfield's speeds (140 kt lies beyond mu = 0.3), the "
                  "cyclic in the reference's theta1c (forward, = -theta1s, as its tables quote it; the models "
                  "take Padfield's theta1s). The reference's Table 3-3 compares its cyclic with Padfield's "
-                 "lateral theta1c; here the partner is -theta1s (DESIGN section 11).", fmt="{:.4g}")
+                 "lateral theta1c; here the partner is -theta1s (docs/design.md §11).", fmt="{:.4g}")
     report.text(
         f"In hover Zw is {report.fact('Zw_hover', hover['reference']['Zw'])} against Padfield's "
         f"{report.fact('Zw_padfield', hover['Padfield']['Zw'])} (reference Table 3-2: -0.27) and Z_theta0 "

@@ -16,7 +16,7 @@ from ..pipeline import DEFAULT_MCA, fly_and_cue
 from ..traces import write_trace
 
 KNOT = 0.514444
-MARGIN_SPEEDS_KT = (0.0, 40.0)  # the design points
+MARGIN_SPEEDS_KT = (0.0, 40.0)  # the controller's design points: hover and 40 kt
 HOVER_SEED = 1
 
 

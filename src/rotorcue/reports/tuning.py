@@ -13,7 +13,7 @@ TASKS = (("takeoff-abort", 0), ("hover", 1))
 
 
 def build(report, quick=False, progress=None):
-    """Optimise the four settings of the issue for both tasks; compare with the reference's."""
+    """Optimise the four settings of :data:`PARAMS` for both tasks; compare with the reference's."""
     washout = load_washout("srs_reference")
     model = helicopter()
     regions = load_regions()

@@ -5,6 +5,7 @@ input_output_response is stiffness-bound by the limiter's 1 ms tracking constant
 per simulated second is nearly constant: it runs the shortest records in full and the total is
 extrapolated by simulated time (printed as such). Run: python benchmarks/bench_engine.py [--full]
 """
+
 import sys
 import time
 
@@ -55,17 +56,29 @@ def main(full=False):
     how = "measured" if full else "extrapolated by simulated time from the 3 shortest records"
     print(f"engine, 12 frequencies ({simulated:.0f} s simulated at {1 / DT:.0f} Hz): {fast:.4f} s")
     # Same nonlinear interconnection, tight tolerances (the reference the tests use).
-    elapsed, covered = _slow_run(build_washout(params), records, sampled, params.gravity,
-                                 solve_ivp_method="RK45", solve_ivp_kwargs={"rtol": 1e-6, "atol": 1e-9})
+    elapsed, covered = _slow_run(
+        build_washout(params),
+        records,
+        sampled,
+        params.gravity,
+        solve_ivp_method="RK45",
+        solve_ivp_kwargs={"rtol": 1e-6, "atol": 1e-9},
+    )
     slow = elapsed * simulated / covered
     print(f"python-control input_output_response, tight tolerances: {slow:.1f} s ({how})")
     print(f"ratio {slow / fast:.0f}")
     # A conservative baseline: the limiter replaced by a pass-through (no stiffness) and
     # python-control's default solver tolerances; this is the cheapest python-control can be.
-    passthrough = ct.nlsys(None, lambda t, x, u, p: u, inputs=["tilt_pitch_command", "tilt_roll_command"],
-                           outputs=["tilt_pitch", "tilt_roll"], name="tilt_rate_limiter")
-    cheap, _ = _slow_run(build_washout(params, blocks={"tilt_rate_limiter": passthrough}), records,
-                         OMEGA, params.gravity)
+    passthrough = ct.nlsys(
+        None,
+        lambda t, x, u, p: u,
+        inputs=["tilt_pitch_command", "tilt_roll_command"],
+        outputs=["tilt_pitch", "tilt_roll"],
+        name="tilt_rate_limiter",
+    )
+    cheap, _ = _slow_run(
+        build_washout(params, blocks={"tilt_rate_limiter": passthrough}), records, OMEGA, params.gravity
+    )
     print(f"python-control, limiter bypassed, default tolerances: {cheap:.1f} s (measured, all 12)")
     print(f"conservative ratio {cheap / fast:.0f}")
 

@@ -4,6 +4,7 @@ tailored OMCT) for the hover task (issue goal: at most 100 ms). The baseline, in
 process, is the same tests by the row-building run_omct path.
 Run: python benchmarks/bench_explore.py
 """
+
 import time
 
 from rotorcue.cueing.parameters import load_washout
@@ -27,8 +28,10 @@ def main():
     for value in values:
         run_omct(washout.with_overrides({"surge.omega_lp": value}), tests=explorer.tests, method="analytic")
     rows = (time.perf_counter() - start) / len(values)
-    print(f"slider move (set + all analytic views): {move * 1e3:.0f} ms (goal 100 ms); run_omct rows of the "
-          f"same tests alone {rows * 1e3:.0f} ms (ratio {move / rows:.1f})")
+    print(
+        f"slider move (set + all analytic views): {move * 1e3:.0f} ms (goal 100 ms); run_omct rows of the "
+        f"same tests alone {rows * 1e3:.0f} ms (ratio {move / rows:.1f})"
+    )
 
 
 if __name__ == "__main__":

@@ -2,6 +2,7 @@
 scipy.optimize.root (hybr, one call per sample, the well-kept library's way), on the same
 2,000 poses in this process; the ratio is printed. Run: python benchmarks/bench_hexapod.py
 """
+
 import time
 
 import numpy as np
@@ -19,12 +20,20 @@ def main():
     newton = pose_from_lengths(geometry, lengths)
     vectorised = time.perf_counter() - start
     start = time.perf_counter()
-    scipy_poses = np.array([root(lambda p, target=target: actuator_lengths(geometry, p) - target, np.zeros(6),
-                                 method="hybr", tol=1e-13).x for target in lengths])
+    scipy_poses = np.array(
+        [
+            root(
+                lambda p, target=target: actuator_lengths(geometry, p) - target, np.zeros(6), method="hybr", tol=1e-13
+            ).x
+            for target in lengths
+        ]
+    )
     per_sample = time.perf_counter() - start
-    print(f"2,000 poses: vectorised Newton {vectorised * 1e3:.1f} ms, scipy.optimize.root per sample "
-          f"{per_sample * 1e3:.0f} ms (ratio {per_sample / vectorised:.0f}); largest difference "
-          f"{np.max(np.abs(newton - scipy_poses)):.1e}")
+    print(
+        f"2,000 poses: vectorised Newton {vectorised * 1e3:.1f} ms, scipy.optimize.root per sample "
+        f"{per_sample * 1e3:.0f} ms (ratio {per_sample / vectorised:.0f}); largest difference "
+        f"{np.max(np.abs(newton - scipy_poses)):.1e}"
+    )
 
 
 if __name__ == "__main__":

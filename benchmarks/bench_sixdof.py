@@ -4,6 +4,7 @@ The baseline, in the same process, is the 3-DOF model's trim plus linearisation 
 speeds (0-120 kt; 140 kt is beyond its mu = 0.3). The one-time cost of generating the CasADi
 functions from the sympy equations is printed apart. Run: python benchmarks/bench_sixdof.py
 """
+
 import time
 
 from rotorcue.heli.helicopter import helicopter
@@ -31,8 +32,10 @@ def main():
     for kt in SPEEDS_KT[:-1]:
         linearise(three, numeric_trim(three, kt * KNOT))
     three_s = (time.perf_counter() - start) * len(SPEEDS_KT) / (len(SPEEDS_KT) - 1)
-    print(f"6-DOF: sympy -> CasADi once {build:.1f} s; trim + linearisation at {len(SPEEDS_KT)} speeds "
-          f"{six_s:.2f} s ({six_s / len(SPEEDS_KT) * 1e3:.0f} ms a speed)")
+    print(
+        f"6-DOF: sympy -> CasADi once {build:.1f} s; trim + linearisation at {len(SPEEDS_KT)} speeds "
+        f"{six_s:.2f} s ({six_s / len(SPEEDS_KT) * 1e3:.0f} ms a speed)"
+    )
     print(f"3-DOF baseline, same speeds: {three_s:.2f} s; ratio 6-DOF / 3-DOF {six_s / three_s:.1f}")
 
 

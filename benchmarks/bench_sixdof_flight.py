@@ -10,6 +10,7 @@ at most 10 s on two cores, the same trace to 1e-9 as the exact-rotor loop). In o
 
 Run: python benchmarks/bench_sixdof_flight.py
 """
+
 import time
 from concurrent.futures import ProcessPoolExecutor
 
@@ -51,13 +52,21 @@ def main():
         ten, levels = _timed(lambda: list(pool.map(_hover, range(1, 11))))
     print(f"C compiler: {compiler() or 'none (the virtual machine is used)'}")
     print(f"3-DOF take-off & abort, 45 s (baseline): {baseline:.2f} s")
-    for label, seconds in (("exact rotor (rootfinder)", exact), ("fast step, virtual machine", vm),
-                           ("fast step, compiled (first run, may compile)", first), ("fast step, compiled", cached)):
+    for label, seconds in (
+        ("exact rotor (rootfinder)", exact),
+        ("fast step, virtual machine", vm),
+        ("fast step, compiled (first run, may compile)", first),
+        ("fast step, compiled", cached),
+    ):
         print(f"6-DOF closed loop, 60 s at 100 Hz, {label}: {seconds:.2f} s, {seconds / baseline:.2f} x baseline")
-    print(f"fast against exact: largest state difference {np.max(np.abs(fast - reference)):.2e}; "
-          f"compiled against virtual machine {np.max(np.abs(native - fast)):.2e}")
-    print(f"pirouette (55 s, flight + trace + score): {task:.2f} s; ten turbulent hovers on 2 processes: "
-          f"{ten:.2f} s ({', '.join(sorted(set(levels)))}) (goals: 1 s and 10 s)")
+    print(
+        f"fast against exact: largest state difference {np.max(np.abs(fast - reference)):.2e}; "
+        f"compiled against virtual machine {np.max(np.abs(native - fast)):.2e}"
+    )
+    print(
+        f"pirouette (55 s, flight + trace + score): {task:.2f} s; ten turbulent hovers on 2 processes: "
+        f"{ten:.2f} s ({', '.join(sorted(set(levels)))}) (goals: 1 s and 10 s)"
+    )
 
 
 if __name__ == "__main__":

@@ -4,6 +4,7 @@ Peak memory is measured with tracemalloc (numpy reports its buffers to it) and g
 multiple of the file size; time is given against numpy's own np.loadtxt / np.savetxt of the
 same file in the same process (the baseline). Run: python benchmarks/bench_traces.py [MB]
 """
+
 import os
 import sys
 import tempfile
@@ -14,8 +15,15 @@ import numpy as np
 
 from rotorcue.traces import read_trace, write_trace
 
-COLUMNS = ("t", "specific_force_x", "specific_force_y", "specific_force_z", "roll_acceleration",
-           "pitch_acceleration", "yaw_acceleration")
+COLUMNS = (
+    "t",
+    "specific_force_x",
+    "specific_force_y",
+    "specific_force_z",
+    "roll_acceleration",
+    "pitch_acceleration",
+    "yaw_acceleration",
+)
 
 
 def measure(call):
@@ -44,10 +52,14 @@ def main(megabytes=200.0):
     trace, read_s, read_peak = measure(lambda: read_trace(path, progress=False))
     _, base_read_s, base_read_peak = measure(lambda: np.loadtxt(baseline, delimiter=","))
     print(f"file {size / 1e6:.0f} MB, {rows} rows x {len(COLUMNS)} columns ({data_bytes / 1e6:.0f} MB of float64)")
-    print(f"write: {write_s:.1f} s (np.savetxt {base_write_s:.1f} s, ratio {write_s / base_write_s:.2f}); "
-          f"peak {write_peak / 1e6:.0f} MB = {write_peak / size:.2f} x file (beyond the arrays written)")
-    print(f"read:  {read_s:.1f} s (np.loadtxt {base_read_s:.1f} s, ratio {read_s / base_read_s:.2f}); "
-          f"peak {read_peak / 1e6:.0f} MB = {read_peak / size:.2f} x file (np.loadtxt {base_read_peak / size:.2f} x)")
+    print(
+        f"write: {write_s:.1f} s (np.savetxt {base_write_s:.1f} s, ratio {write_s / base_write_s:.2f}); "
+        f"peak {write_peak / 1e6:.0f} MB = {write_peak / size:.2f} x file (beyond the arrays written)"
+    )
+    print(
+        f"read:  {read_s:.1f} s (np.loadtxt {base_read_s:.1f} s, ratio {read_s / base_read_s:.2f}); "
+        f"peak {read_peak / 1e6:.0f} MB = {read_peak / size:.2f} x file (np.loadtxt {base_read_peak / size:.2f} x)"
+    )
     assert len(trace["t"]) == rows
 
 

@@ -1,4 +1,5 @@
 """The library interface: the README example, result objects against python-control, docstrings."""
+
 import doctest
 import inspect
 import re
@@ -54,6 +55,7 @@ def test_every_public_name_is_documented():
 
 def test_result_refuses_an_unknown_test():
     from rotorcue.errors import RotorcueError
+
     res = rotorcue.omct(rotorcue.load_washout(), tests=[1])
     with pytest.raises(RotorcueError, match="test = 6"):
         res.frd(6)
@@ -61,7 +63,9 @@ def test_result_refuses_an_unknown_test():
 
 def _public_callables():
     import inspect
+
     import rotorcue as rc
+
     for name in rc.__all__:
         obj = getattr(rc, name)
         yield name, obj
@@ -76,7 +80,9 @@ def test_every_public_name_documents_parameters_and_returns(name, obj):
     """numpydoc's own parser reads each public docstring: a summary, every argument under
     Parameters (self excepted), and Returns (classes: Attributes or Parameters instead)."""
     import inspect
+
     from numpydoc.docscrape import ClassDoc, FunctionDoc
+
     if inspect.isclass(obj):
         doc = ClassDoc(obj)
         assert doc["Summary"] and (doc["Attributes"] or doc["Parameters"]), name
@@ -85,8 +91,9 @@ def test_every_public_name_documents_parameters_and_returns(name, obj):
     assert doc["Summary"], name
     documented = {p.name.split(":")[0].strip() for p in doc["Parameters"]}
     documented = {part.strip() for entry in documented for part in entry.split(",")}
-    arguments = [a for a, p in inspect.signature(obj).parameters.items() if a != "self"
-                 and p.kind not in (p.VAR_POSITIONAL,)]
+    arguments = [
+        a for a, p in inspect.signature(obj).parameters.items() if a != "self" and p.kind not in (p.VAR_POSITIONAL,)
+    ]
     missing = [a for a in arguments if a not in documented and f"**{a}" not in documented]
     assert not missing, f"{name}: undocumented parameters {missing}"
     assert doc["Returns"], f"{name}: no Returns section"
@@ -97,10 +104,13 @@ def test_plotting_leaves_the_users_backend_alone(tmp_path):
     used to switch every importer to Agg); run in a fresh interpreter that chose 'svg' first."""
     import subprocess
     import sys
-    code = ("import matplotlib; matplotlib.use('svg')\n"
-            "import rotorcue as rc, rotorcue.plots\n"
-            "rc.omct(rc.load_washout(), tests=[6], method='analytic').plot()\n"
-            "print(matplotlib.get_backend())\n")
+
+    code = (
+        "import matplotlib; matplotlib.use('svg')\n"
+        "import rotorcue as rc, rotorcue.plots\n"
+        "rc.omct(rc.load_washout(), tests=[6], method='analytic').plot()\n"
+        "print(matplotlib.get_backend())\n"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path, check=True)
     assert out.stdout.strip() == "svg"
 
@@ -110,7 +120,24 @@ def test_the_command_line_draws_without_a_display(tmp_path):
     import os
     import subprocess
     import sys
+
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "MPLBACKEND")}
-    subprocess.run([sys.executable, "-m", "rotorcue.cli", "omct", "--tests", "6", "--method", "analytic", "--plot",
-                    str(tmp_path / "o.png")], capture_output=True, text=True, env=env, check=True)
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "rotorcue.cli",
+            "omct",
+            "--tests",
+            "6",
+            "--method",
+            "analytic",
+            "--plot",
+            str(tmp_path / "o.png"),
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        check=True,
+    )
     assert (tmp_path / "o.png").stat().st_size > 10_000

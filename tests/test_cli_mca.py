@@ -1,4 +1,5 @@
 """CLI contract for the washout: show, simulate (CSV in/out), stroke limit, motion space."""
+
 import json
 
 import numpy as np
@@ -44,8 +45,9 @@ def test_mca_simulate_unknown_column_exits_2(tmp_path, capsys):
 
 def test_mca_simulate_bad_setting_exits_2(tmp_path, capsys):
     path = _trace(tmp_path, specific_force_x=lambda t: 0 * t)
-    assert main(["mca", "simulate", "--input", str(path), "--out", str(tmp_path / "o.csv"),
-                 "--set", "heave.zeta=0"]) == 2
+    assert (
+        main(["mca", "simulate", "--input", str(path), "--out", str(tmp_path / "o.csv"), "--set", "heave.zeta=0"]) == 2
+    )
     assert "heave.zeta = 0.0" in capsys.readouterr().err
 
 

@@ -1,5 +1,6 @@
 """rotorcue.compiled: a CasADi function compiled to C, cached by its source's hash, equals the
 virtual machine's evaluation; without a compiler the function comes back as it is."""
+
 import casadi as ca
 import numpy as np
 import pytest

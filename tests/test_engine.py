@@ -1,4 +1,5 @@
 """The fast engine against python-control's input_output_response and the analytic response."""
+
 import control as ct
 import numpy as np
 import pytest
@@ -31,25 +32,37 @@ def test_engine_matches_input_output_response_with_rate_limiter_active(paper, st
     dt = 0.01
     t = np.arange(0, 20 + dt / 2, dt)
     ramp = np.minimum(t / 2, 1.0) ** 2  # start from rest, as both assume
-    inputs = {"specific_force_x": 2.0 * np.sin(0.5 * t) * ramp, "specific_force_y": 1.0 * np.sin(0.7 * t) * ramp,
-              "specific_force_z": -paper.gravity + np.sin(2 * t) * ramp,
-              "roll_acceleration": 0.1 * np.sin(1.3 * t) * ramp, "pitch_acceleration": 0.1 * np.sin(1.7 * t) * ramp,
-              "yaw_acceleration": 0.05 * np.sin(t) * ramp}
+    inputs = {
+        "specific_force_x": 2.0 * np.sin(0.5 * t) * ramp,
+        "specific_force_y": 1.0 * np.sin(0.7 * t) * ramp,
+        "specific_force_z": -paper.gravity + np.sin(2 * t) * ramp,
+        "roll_acceleration": 0.1 * np.sin(1.3 * t) * ramp,
+        "pitch_acceleration": 0.1 * np.sin(1.7 * t) * ramp,
+        "yaw_acceleration": 0.05 * np.sin(t) * ramp,
+    }
     fast = WashoutEngine(paper, dt).run(inputs)
     assert bool(fast["rate_limited"])
-    reference = ct.input_output_response(build_washout(paper), t, np.array([inputs[n] for n in INPUTS]),
-                                         solve_ivp_method="RK45", solve_ivp_kwargs={"rtol": 1e-7, "atol": 1e-9})
+    reference = ct.input_output_response(
+        build_washout(paper),
+        t,
+        np.array([inputs[n] for n in INPUTS]),
+        solve_ivp_method="RK45",
+        solve_ivp_kwargs={"rtol": 1e-7, "atol": 1e-9},
+    )
     for i, name in enumerate(OUTPUTS):
         ref = reference.outputs[i]
         amplitude = np.max(np.abs(ref - ref[0]))
         assert np.max(np.abs(fast[name] - ref)) < 1e-3 * amplitude, name
 
 
-@pytest.mark.parametrize("test, input_, output", [
-    ("surge", "specific_force_x", "simulator_specific_force_x"),
-    ("pitch", "pitch_acceleration", "simulator_pitch"),
-    ("heave", "specific_force_z", "simulator_specific_force_z"),
-])
+@pytest.mark.parametrize(
+    "test, input_, output",
+    [
+        ("surge", "specific_force_x", "simulator_specific_force_x"),
+        ("pitch", "pitch_acceleration", "simulator_pitch"),
+        ("heave", "specific_force_z", "simulator_specific_force_z"),
+    ],
+)
 def test_engine_single_frequency_equals_analytic(paper, test, input_, output):
     """Rate limiter bypassed: gain within 0.2 % and phase within 0.2 deg at all 12 OMCT frequencies
     (200 Hz, single DFT bin of output over input).
@@ -86,6 +99,7 @@ def test_batch_equals_single_runs(paper):
 def test_parameter_sets_change_only_their_channel(paper):
     """Two surge break frequencies: surge output differs, the pitch-only response does not."""
     from rotorcue.cueing.engine import run_parameter_sets
+
     t = np.arange(0, 20, 0.01)
     inputs = {"specific_force_x": 0.5 * np.sin(0.7 * t), "pitch_acceleration": 0.05 * np.sin(2 * t)}
     low, high = run_parameter_sets([paper.with_overrides({"surge.omega_n": w}) for w in (0.5, 2.0)], 0.01, inputs)
@@ -109,10 +123,16 @@ def test_pilot_offset_by_hand(paper):
     q, alpha = np.imag(1j * omega * phasor), np.imag(-(omega**2) * phasor)
     steady = (t > 15) & (t < 29.9)
     scale = np.max(np.abs(alpha))
-    np.testing.assert_allclose((eye["simulator_specific_force_x"] - centre["simulator_specific_force_x"])[steady],
-                               -alpha[steady], atol=1e-3 * scale)
-    np.testing.assert_allclose((eye["simulator_specific_force_z"] - centre["simulator_specific_force_z"])[steady],
-                               q[steady] ** 2, atol=1e-3 * np.max(q**2))
+    np.testing.assert_allclose(
+        (eye["simulator_specific_force_x"] - centre["simulator_specific_force_x"])[steady],
+        -alpha[steady],
+        atol=1e-3 * scale,
+    )
+    np.testing.assert_allclose(
+        (eye["simulator_specific_force_z"] - centre["simulator_specific_force_z"])[steady],
+        q[steady] ** 2,
+        atol=1e-3 * np.max(q**2),
+    )
 
 
 def test_rate_limiter_by_hand():

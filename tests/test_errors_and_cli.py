@@ -1,4 +1,5 @@
 """Bad input gets a clear error; the CLI contract (exit 2, JSON keys)."""
+
 import json
 import math
 import subprocess
@@ -50,14 +51,16 @@ def test_bad_speed(lynx, speed, match):
 def test_inflow_failure_names_the_point(lynx):
     """One Newton step from the hover guess cannot reach 1e-13 at 40 m/s: an error, not a value."""
     from rotorcue.heli.model import HelicopterModel
+
     starved = HelicopterModel(lynx.params, inflow_iterations=1)
     with pytest.raises(RotorcueError, match=r"inflow .*did not converge at u=40.*theta0=0.2.*theta1s="):
         starved.evaluate([40.0, 0.0, 0.0, 0.0], [0.2, 0.05])
 
 
 def test_cli_bad_speed_exits_2_without_traceback():
-    proc = subprocess.run([sys.executable, "-m", "rotorcue.cli", "trim", "--speed", "nan"],
-                          capture_output=True, text=True)
+    proc = subprocess.run(
+        [sys.executable, "-m", "rotorcue.cli", "trim", "--speed", "nan"], capture_output=True, text=True
+    )
     assert proc.returncode == 2
     assert "--speed: 'nan' is out of range" in proc.stderr and "Traceback" not in proc.stderr
 
@@ -71,8 +74,18 @@ def test_cli_trim_json_keys(capsys):
     assert main(["trim", "--speed", "0", "10", "--json"]) == 0
     points = json.loads(capsys.readouterr().out)
     assert [p["speed_m_s"] for p in points] == [0.0, 10.0]
-    assert set(points[0]) == {"speed_m_s", "mu", "theta0_rad", "theta1s_rad", "pitch_rad", "lambda_i",
-                              "a1_rad", "thrust_n", "residual", "method"}
+    assert set(points[0]) == {
+        "speed_m_s",
+        "mu",
+        "theta0_rad",
+        "theta1s_rad",
+        "pitch_rad",
+        "lambda_i",
+        "a1_rad",
+        "thrust_n",
+        "residual",
+        "method",
+    }
 
 
 def test_cli_derivatives_json_with_padfield(capsys):

@@ -1,4 +1,5 @@
 """The OMCT explorer: its logic without a browser, and the page in a real headless browser."""
+
 import html
 import os
 import re
@@ -19,8 +20,12 @@ from rotorcue.omct.run import run_omct
 
 def _flat_trace(duration=20.0, dt=0.01):
     t = np.arange(0.0, duration, dt)
-    return {"t": t, "specific_force_x": 0.5 * np.sin(0.7 * t), "specific_force_z": -9.81 + 0.3 * np.sin(1.3 * t),
-            "pitch_acceleration": 0.05 * np.sin(0.9 * t)}
+    return {
+        "t": t,
+        "specific_force_x": 0.5 * np.sin(0.7 * t),
+        "specific_force_z": -9.81 + 0.3 * np.sin(1.3 * t),
+        "pitch_acceleration": 0.05 * np.sin(0.9 * t),
+    }
 
 
 def test_a_setting_change_gives_the_library_answer(tmp_path):
@@ -36,12 +41,20 @@ def test_a_setting_change_gives_the_library_answer(tmp_path):
     assert np.max(np.abs(on_curve - view["points_phase_deg"])) < 5.0
 
 
-@pytest.mark.parametrize("key, value, named", [("surge.omega_lp", 50, "0.05 <= value <= 10"),
-                                               ("surge.omega_lp", "abc", "a number"),
-                                               ("surge.omega_lp", float("nan"), "finite"),
-                                               ("surge.gain", -0.1, "0 <= value"), ("bogus.key", 1, "setting"),
-                                               ("structure", "other", "reid-nahon"), ("tests", [6, 6], "distinct"),
-                                               ("tests", [], "at least one"), ("amplitude_scale", 10, "scale <=")])
+@pytest.mark.parametrize(
+    "key, value, named",
+    [
+        ("surge.omega_lp", 50, "0.05 <= value <= 10"),
+        ("surge.omega_lp", "abc", "a number"),
+        ("surge.omega_lp", float("nan"), "finite"),
+        ("surge.gain", -0.1, "0 <= value"),
+        ("bogus.key", 1, "setting"),
+        ("structure", "other", "reid-nahon"),
+        ("tests", [6, 6], "distinct"),
+        ("tests", [], "at least one"),
+        ("amplitude_scale", 10, "scale <="),
+    ],
+)
 def test_out_of_range_values_never_reach_the_setting(tmp_path, key, value, named):
     explorer = Explorer(load_washout("srs_reference"), save_dir=tmp_path)
     before = explorer.washout
@@ -99,10 +112,14 @@ const host = walk(document);
 if (!host) return null;
 return inner ? (host.shadowRoot || host).querySelector(inner) : host;
 """
-_MODEL = "const d = window.Bokeh && Bokeh.documents[0]; if (!d) return null; const m = d.get_model_by_name(arguments[0]);" \
-         " return m ? m.data[arguments[1]] : null;"
-_MESSAGE = ("const d = Bokeh.documents[0]; for (const m of d._all_models.values()) { if (m.css_classes && "
-            "m.css_classes.includes('message')) return m.text; } return null;")
+_MODEL = (
+    "const d = window.Bokeh && Bokeh.documents[0]; if (!d) return null; const m = d.get_model_by_name(arguments[0]);"
+    " return m ? m.data[arguments[1]] : null;"
+)
+_MESSAGE = (
+    "const d = Bokeh.documents[0]; for (const m of d._all_models.values()) { if (m.css_classes && "
+    "m.css_classes.includes('message')) return m.text; } return null;"
+)
 
 
 def _wait(condition, timeout=30.0):
@@ -124,16 +141,23 @@ def page(tmp_path):
     except ImportError as exc:
         missing.append(exc.name)
     if missing:
-        pytest.skip(f"browser test needs {', '.join(missing)} (Debian: apt install chromium chromium-driver; "
-                    "pip install 'rotorcue[explore]' selenium)")
+        pytest.skip(
+            f"browser test needs {', '.join(missing)} (Debian: apt install chromium chromium-driver; "
+            "pip install 'rotorcue[explore]' selenium)"
+        )
     from selenium.webdriver.chrome.options import Options
     from selenium.webdriver.chrome.service import Service
+
     with socket.socket() as probe:
         probe.bind(("127.0.0.1", 0))
         port = probe.getsockname()[1]
-    server = subprocess.Popen([sys.executable, "-m", "rotorcue.cli", "explore", "--port", str(port), "--save-dir",
-                               str(tmp_path)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                              env={**os.environ, "PYTHONUNBUFFERED": "1"})
+    server = subprocess.Popen(
+        [sys.executable, "-m", "rotorcue.cli", "explore", "--port", str(port), "--save-dir", str(tmp_path)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        env={**os.environ, "PYTHONUNBUFFERED": "1"},
+    )
     try:
         line = ""
         while "rotorcue explorer at" not in line:
@@ -161,7 +185,9 @@ def test_page_in_a_real_browser(page):
     library's value; an out-of-range value is refused with its range and changes nothing; a
     setting beyond the stroke turns the stroke bar red; saving writes a file the CLI loads."""
     from selenium.webdriver.common.keys import Keys
+
     from rotorcue.cli import main
+
     driver, folder = page
     one = 5  # 1 rad/s is the sixth OMCT frequency
     initial = _wait(lambda: (driver.execute_script(_MODEL, "points_6", "gain") or [None] * 6)[one])
@@ -174,14 +200,21 @@ def test_page_in_a_real_browser(page):
         field.send_keys(text, Keys.ENTER)
 
     type_into("surge.omega_lp", "0.8")
-    expected = run_omct(load_washout("srs_reference", {"surge.omega_lp": 0.8}), tests=[6],
-                        method="analytic")[one]["gain"]
-    moved = _wait(lambda: (lambda g: g if g and abs(g[one] - initial) > 1e-6 else None)(
-        driver.execute_script(_MODEL, "points_6", "gain")))
+    expected = run_omct(load_washout("srs_reference", {"surge.omega_lp": 0.8}), tests=[6], method="analytic")[one][
+        "gain"
+    ]
+    moved = _wait(
+        lambda: (lambda g: g if g and abs(g[one] - initial) > 1e-6 else None)(
+            driver.execute_script(_MODEL, "points_6", "gain")
+        )
+    )
     assert moved[one] == pytest.approx(expected, rel=1e-9)
     type_into("surge.omega_lp", "50")
-    message = _wait(lambda: (lambda m: m if m and "Refused" in m else None)(
-        html.unescape(html.unescape(driver.execute_script(_MESSAGE) or ""))))
+    message = _wait(
+        lambda: (lambda m: m if m and "Refused" in m else None)(
+            html.unescape(html.unescape(driver.execute_script(_MESSAGE) or ""))
+        )
+    )
     assert "0.05 <= value <= 10" in message
     assert driver.execute_script(_MODEL, "points_6", "gain")[one] == pytest.approx(expected, rel=1e-9)
     assert driver.execute_script(_MODEL, "stroke", "color")[0] == "green"

@@ -1,4 +1,5 @@
 """Helicopter model: hover closed forms, AD vs finite differences, trim, modes."""
+
 import math
 
 import numpy as np
@@ -55,16 +56,20 @@ def test_ad_equals_central_differences(lynx, lynx_hub, speed, hub):
     point = numeric_trim(model, speed)
     a, b, dy_dx, dy_du = jacobians(model, point.state, point.controls)
     step = 1e-6
+
     def fd(of_controls):
         cols_xdot, cols_y = [], []
         for k in range(2 if of_controls else 4):
             dx = np.zeros(2 if of_controls else 4)
             dx[k] = step
             plus = model.evaluate(point.state + (0 if of_controls else dx), point.controls + (dx if of_controls else 0))
-            minus = model.evaluate(point.state - (0 if of_controls else dx), point.controls - (dx if of_controls else 0))
+            minus = model.evaluate(
+                point.state - (0 if of_controls else dx), point.controls - (dx if of_controls else 0)
+            )
             cols_xdot.append((plus[0] - minus[0]) / (2 * step))
             cols_y.append((np.array(list(plus[1].values())) - np.array(list(minus[1].values()))) / (2 * step))
         return np.array(cols_xdot).T, np.array(cols_y).T
+
     for exact_xdot, exact_y, of_controls in ((a, dy_dx, False), (b, dy_du, True)):
         fd_xdot, fd_y = fd(of_controls)
         for exact, approx in ((exact_xdot, fd_xdot), (exact_y, fd_y)):
@@ -132,6 +137,7 @@ def test_hover_heave_subsidence_is_zw(lynx):
 @pytest.fixture(scope="module")
 def lynx_no_drag(lynx):
     from rotorcue.heli.model import HelicopterModel
+
     return HelicopterModel(lynx.params.with_values(drag_coefficient=0.0))
 
 
@@ -163,6 +169,7 @@ def test_drag_derivatives_in_trim_by_hand(lynx, lynx_no_drag, speed):
     p = lynx.params
     k = 0.5 * p.drag_coefficient * p.air_density * p.drag_area / p.mass
     from rotorcue.heli.equations import OUTPUTS
+
     x_rows = [OUTPUTS.index("specific_force_x"), OUTPUTS.index("specific_force_z")]
     jac = jacobians(lynx, point.state, point.controls)[2] - jacobians(lynx_no_drag, point.state, point.controls)[2]
     expected = -k * np.array([[v + u**2 / v, u * w / v], [u * w / v, v + w**2 / v]])

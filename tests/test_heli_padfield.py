@@ -1,4 +1,5 @@
 """Comparison with Padfield's Helisim Lynx (the independent source here)."""
+
 import numpy as np
 import pytest
 
@@ -46,6 +47,7 @@ def test_kinematic_terms_removed_from_q_column():
 def test_padfield_hover_heave_root_is_its_zw():
     """Padfield's hover heave nearly decouples too: its longitudinal heave root is close to its Zw."""
     from rotorcue.heli.padfield import padfield_longitudinal_eigenvalues
+
     roots = padfield_longitudinal_eigenvalues(0)
     zw = padfield_derivatives(0.0)["stability"]["Zw"]
     heave = min(roots, key=lambda z: abs(z - zw))

@@ -1,4 +1,5 @@
 """Linear vs nonlinear response to a cyclic block from hover (reference Fig. 3-11)."""
+
 import numpy as np
 
 from rotorcue.heli.linearise import linearise

@@ -1,11 +1,17 @@
 """Hexapod kinematics and stroke; vestibular models."""
+
 import math
 
 import numpy as np
 import pytest
 
-from rotorcue.cueing.hexapod import (actuator_lengths, load_geometry, pose_from_lengths, stroke_limited_pose,
-                                     stroke_report)
+from rotorcue.cueing.hexapod import (
+    actuator_lengths,
+    load_geometry,
+    pose_from_lengths,
+    stroke_limited_pose,
+    stroke_report,
+)
 from rotorcue.cueing.vestibular import exceeds_threshold, otolith, semicircular_canal
 
 
@@ -37,8 +43,9 @@ def test_pure_heave_changes_all_lengths_equally(srs):
     assert lowered[0] == pytest.approx(math.sqrt(chord2 + 2.346**2), rel=1e-12)
 
 
-@pytest.mark.parametrize("pose", [[0.3, -0.2, 0.1, 0.05, -0.1, 0.2], [-0.5, 0.0, -0.3, 0.0, 0.15, 0.0],
-                                  [0, 0, 0, 0.2, 0.2, -0.3]])
+@pytest.mark.parametrize(
+    "pose", [[0.3, -0.2, 0.1, 0.05, -0.1, 0.2], [-0.5, 0.0, -0.3, 0.0, 0.15, 0.0], [0, 0, 0, 0.2, 0.2, -0.3]]
+)
 def test_forward_inverts_inverse_kinematics(srs, pose):
     lengths = actuator_lengths(srs, pose)
     recovered = pose_from_lengths(srs, lengths)
@@ -46,6 +53,7 @@ def test_forward_inverts_inverse_kinematics(srs, pose):
     np.testing.assert_allclose(recovered, pose, atol=1e-9)
     # Second method: scipy.optimize.root (hybr) on the same equations.
     from scipy.optimize import root
+
     solution = root(lambda p: actuator_lengths(srs, p) - lengths, np.zeros(6), method="hybr", tol=1e-13)
     assert solution.success
     np.testing.assert_allclose(recovered, solution.x, atol=1e-10)

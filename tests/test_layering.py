@@ -5,6 +5,7 @@ import counts (relative, absolute ``rotorcue.x``, ``import rotorcue.x``, ``impor
 and ``__import__`` with a constant name). The model package is entered only through its one
 interface: ``mte/`` and ``omct/`` import nothing from ``heli`` but ``heli.helicopter``, and no
 module outside ``heli`` names a model class or asks which kind of model it has."""
+
 import ast
 from pathlib import Path
 
@@ -13,10 +14,31 @@ import pytest
 import rotorcue
 
 PACKAGE = Path(rotorcue.__file__).parent
-LAYERS = {"config": 0, "errors": 0, "signals": 0, "traces": 0, "progress": 0, "phase": 0, "tables": 0, "models": 0,
-          "vocabulary": 0, "integrate": 0, "outputs": 0, "compiled": 0,
-          "heli": 1, "mte": 2, "cueing": 3, "omct": 4, "pipeline": 5, "plots": 5, "reports": 6, "api": 6, "explore": 6,
-          "cliargs": 7, "cli": 7}
+LAYERS = {
+    "config": 0,
+    "errors": 0,
+    "signals": 0,
+    "traces": 0,
+    "progress": 0,
+    "phase": 0,
+    "tables": 0,
+    "models": 0,
+    "vocabulary": 0,
+    "integrate": 0,
+    "outputs": 0,
+    "compiled": 0,
+    "heli": 1,
+    "mte": 2,
+    "cueing": 3,
+    "omct": 4,
+    "pipeline": 5,
+    "plots": 5,
+    "reports": 6,
+    "api": 6,
+    "explore": 6,
+    "cliargs": 7,
+    "cli": 7,
+}
 INTERFACE = ["heli", "helicopter"]  # the one module of the model package that mte/ and omct/ may import
 MODEL_CLASSES = {"HelicopterModel", "SixDofModel"}
 KIND_WORDS = {"3dof", "6dof", "model_kind", "is_sixdof", "_is_sixdof"}
@@ -59,8 +81,11 @@ def imports(tree, rel):
 def violations(package=PACKAGE, sources=None):
     """(upward imports, model-package crossings other than the interface, kind checks)."""
     upward, crossings, kinds = [], [], []
-    items = sources if sources is not None else [
-        (path.relative_to(package).with_suffix("").parts, path.read_text()) for path in package.rglob("*.py")]
+    items = (
+        sources
+        if sources is not None
+        else [(path.relative_to(package).with_suffix("").parts, path.read_text()) for path in package.rglob("*.py")]
+    )
     for rel, text in items:
         own = _layer(rel) if rel[0] != "__init__" else 8  # the package root is the public facade over all
         tree = ast.parse(text)
@@ -72,8 +97,15 @@ def violations(package=PACKAGE, sources=None):
                 crossings.append(f"{'/'.join(rel)} imports {'.'.join(target)}")
         if rel[0] != "heli":
             for node in ast.walk(tree):
-                word = (node.id if isinstance(node, ast.Name) else node.attr if isinstance(node, ast.Attribute)
-                        else node.value if isinstance(node, ast.Constant) and isinstance(node.value, str) else None)
+                word = (
+                    node.id
+                    if isinstance(node, ast.Name)
+                    else node.attr
+                    if isinstance(node, ast.Attribute)
+                    else node.value
+                    if isinstance(node, ast.Constant) and isinstance(node.value, str)
+                    else None
+                )
                 if word in MODEL_CLASSES or word in KIND_WORDS:
                     kinds.append(f"{'/'.join(rel)}:{node.lineno} {word}")
                 if isinstance(node, ast.alias) and node.name in MODEL_CLASSES:
@@ -93,16 +125,19 @@ def test_no_kind_checks_outside_the_model_package():
     assert violations()[2] == []
 
 
-@pytest.mark.parametrize("planted, kind", [
-    ("from rotorcue.api import omct\n", 0),
-    ("import rotorcue.cli\n", 0),
-    ("import importlib\nimportlib.import_module('rotorcue.reports.mte')\n", 0),
-    ("__import__('rotorcue.pipeline')\n", 0),
-    ("from ..heli.sixdof import trim_sixdof\n", 1),
-    ("from rotorcue.heli.model import HelicopterModel\n", 1),
-    ("def f(model):\n    return isinstance(model, SixDofModel)\n", 2),
-    ("def f(args):\n    return model_kind(args.model) == '6dof'\n", 2),
-])
+@pytest.mark.parametrize(
+    "planted, kind",
+    [
+        ("from rotorcue.api import omct\n", 0),
+        ("import rotorcue.cli\n", 0),
+        ("import importlib\nimportlib.import_module('rotorcue.reports.mte')\n", 0),
+        ("__import__('rotorcue.pipeline')\n", 0),
+        ("from ..heli.sixdof import trim_sixdof\n", 1),
+        ("from rotorcue.heli.model import HelicopterModel\n", 1),
+        ("def f(model):\n    return isinstance(model, SixDofModel)\n", 2),
+        ("def f(args):\n    return model_kind(args.model) == '6dof'\n", 2),
+    ],
+)
 def test_each_check_catches_a_planted_violation(planted, kind):
     """Each rule fails on a planted line in mte/tasks.py (an upward import in every form, a
     crossing past the interface, a kind check)."""

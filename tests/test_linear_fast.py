@@ -1,5 +1,6 @@
 """The closed-form linear washout equals python-control's interconnection, for random settings
 of both structures (the interconnection is the reference)."""
+
 import numpy as np
 import pytest
 
@@ -33,8 +34,11 @@ def test_closed_form_equals_the_interconnection(structure):
     for _ in range(100):
         setting = _random_setting(rng, structure)
         reference = interconnection_responses(setting, OMEGA)
-        for variant, options in (("full", {}), ("no_pitch_tilt", {"pitch_tilt": False}),
-                                 ("no_roll_tilt", {"roll_tilt": False})):
+        for variant, options in (
+            ("full", {}),
+            ("no_pitch_tilt", {"pitch_tilt": False}),
+            ("no_roll_tilt", {"roll_tilt": False}),
+        ):
             fast = linear_responses(setting, OMEGA, **options)
             scale = np.max(np.abs(reference[variant]), axis=(1, 2), keepdims=True)
             assert np.max(np.abs(fast - reference[variant]) / scale) < 1e-9, variant
@@ -57,10 +61,11 @@ def test_vectorised_omct_equals_the_rows_and_the_interconnection():
     gains (no limiting: rate limit 1e4 deg/s) against the python-control interconnection's
     frequency response of each test to 1e-9."""
     from rotorcue.cueing.hexapod import load_geometry
+    from rotorcue.cueing.washout import INPUTS, OUTPUTS
     from rotorcue.omct.definitions import linear_input_coefficients, load_signal_table
     from rotorcue.omct.outputs import linear_combination
     from rotorcue.omct.run import analytic_batch, run_omct
-    from rotorcue.cueing.washout import INPUTS, OUTPUTS
+
     rng = np.random.default_rng(12)
     table = load_signal_table()
     settings = [_random_setting(rng, STRUCTURES[k % 2]) for k in range(6)]
@@ -68,10 +73,10 @@ def test_vectorised_omct_equals_the_rows_and_the_interconnection():
     for k, setting in enumerate(settings):
         rows = run_omct(setting, method="analytic")
         for key in ("gain", "phase_deg", "actuator_min_m", "actuator_max_m"):
-            np.testing.assert_allclose(np.reshape([r[key] for r in rows], (10, 12)), batch[key][k],
-                                       rtol=1e-12, atol=1e-12)
-        np.testing.assert_array_equal(np.reshape([r["rate_limited"] for r in rows], (10, 12)),
-                                      batch["rate_limited"][k])
+            np.testing.assert_allclose(
+                np.reshape([r[key] for r in rows], (10, 12)), batch[key][k], rtol=1e-12, atol=1e-12
+            )
+        np.testing.assert_array_equal(np.reshape([r["rate_limited"] for r in rows], (10, 12)), batch["rate_limited"][k])
     unlimited = [s.with_overrides({"tilt.rate_limit": 1e4}) for s in settings]
     linear = analytic_batch(unlimited, tests=[1, 3, 6, 8, 10])
     w = table.frequencies
@@ -79,8 +84,12 @@ def test_vectorised_omct_equals_the_rows_and_the_interconnection():
         h = interconnection_responses(setting, w, describing_function=False)["full"]
         for j, number in enumerate(linear["tests"]):
             test = table.tests[number]
-            drive = sum(np.asarray(c) * h[:, INPUTS.index(name)]
-                        for name, c in linear_input_coefficients(test.input, w, setting.gravity).items())
-            expected = sum(np.asarray(c) * drive[OUTPUTS.index(name)]
-                           for name, c in linear_combination(test.output, w, setting.gravity).items())
+            drive = sum(
+                np.asarray(c) * h[:, INPUTS.index(name)]
+                for name, c in linear_input_coefficients(test.input, w, setting.gravity).items()
+            )
+            expected = sum(
+                np.asarray(c) * drive[OUTPUTS.index(name)]
+                for name, c in linear_combination(test.output, w, setting.gravity).items()
+            )
             np.testing.assert_allclose(linear["gain"][k, j], np.abs(expected), rtol=1e-9)

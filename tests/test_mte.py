@@ -1,4 +1,5 @@
 """Mission task elements: turbulence statistics, task performance, eq. 3-19, spectra, CLI."""
+
 import json
 import math
 
@@ -52,6 +53,7 @@ def test_lateral_dryden_variance_and_spectrum():
     of sigma_v^2 (2 L_v / (pi V)) (1 + 3 x) / (1 + x)^2, x = (2 L_v omega / V)^2; another seed
     gives another record."""
     from rotorcue.mte.turbulence import dryden_lateral_gusts, dryden_lateral_spectrum
+
     s = DrydenSettings()
     assert 2 * s.length_v == pytest.approx(s.length_u) and s.sigma_v == s.sigma_u
     t = np.arange(0, 40000, 0.1)
@@ -145,8 +147,20 @@ def test_cli_mte_json_and_csv(tmp_path, capsys):
     assert {"value", "desired", "adequate", "unit"} <= set(summary["ads33"]["time_to_complete"])
     assert {"actuator_min_m", "actuator_max_m", "in_stroke"} <= set(summary["simulator"])
     header = out.read_text().splitlines()[0].split(",")
-    for column in ("t", "u", "w", "theta", "q", "theta0", "theta1s", "x", "altitude", "specific_force_x",
-                   "specific_force_z", "pitch_acceleration"):
+    for column in (
+        "t",
+        "u",
+        "w",
+        "theta",
+        "q",
+        "theta0",
+        "theta1s",
+        "x",
+        "altitude",
+        "specific_force_x",
+        "specific_force_z",
+        "pitch_acceleration",
+    ):
         assert column in header
     assert plot.read_bytes()[:4] == b"\x89PNG"
     assert main(["spectrum", str(out), "--json"]) == 0

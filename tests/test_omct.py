@@ -1,4 +1,5 @@
 """OMCT against closed forms, variants, describing function vs time domain, sweeps, criteria."""
+
 import json
 import math
 from dataclasses import replace
@@ -129,9 +130,9 @@ def _partly_limited_reference(rho):
     """N by brentq for the rejoin and quad for the first Fourier coefficient (unit amplitude)."""
     from scipy.integrate import quad
     from scipy.optimize import brentq
+
     depart = -math.acos(rho)
-    rejoin = brentq(lambda p: math.sin(p) - math.sin(depart) - rho * (p - depart), 0.0, math.pi + depart,
-                    xtol=1e-15)
+    rejoin = brentq(lambda p: math.sin(p) - math.sin(depart) - rho * (p - depart), 0.0, math.pi + depart, xtol=1e-15)
 
     def y(p):  # one period from phi_d, output in units of a
         p = (p - depart) % (2 * math.pi) + depart
@@ -142,6 +143,7 @@ def _partly_limited_reference(rho):
         if p < math.pi + rejoin:
             return -math.sin(depart) - rho * (p - math.pi - depart)
         return math.sin(p)
+
     points = [rejoin, math.pi + depart, math.pi + rejoin]
     b1 = quad(lambda p: y(p) * math.sin(p), depart, depart + 2 * math.pi, points=points, epsabs=1e-13)[0]
     a1 = quad(lambda p: y(p) * math.cos(p), depart, depart + 2 * math.pi, points=points, epsabs=1e-13)[0]
@@ -165,8 +167,9 @@ def test_describing_function_vectorised_against_a_root_finder():
 @pytest.mark.parametrize("structure", ["reid-nahon", "uncompensated"])
 @pytest.mark.parametrize("amplitude", [0.5, 1.0, 1.5, 2.0])
 def test_describing_function_predicts_test6_with_limiter(paper, table, amplitude, structure):
-    rows = run_omct(paper.with_overrides({"structure": structure}), tests=[6], method="both",
-                    amplitude_scale=amplitude, table=table)
+    rows = run_omct(
+        paper.with_overrides({"structure": structure}), tests=[6], method="both", amplitude_scale=amplitude, table=table
+    )
     a = [r for r in _rows(rows, 6, "analytic") if r["omega_rad_s"] == 1.0][0]
     t = [r for r in _rows(rows, 6, "time") if r["omega_rad_s"] == 1.0][0]
     assert t["gain"] == pytest.approx(a["gain"], rel=0.02)
@@ -203,8 +206,19 @@ def test_predicted_stroke_matches_time_domain_steady_state(paper, table):
 
 def test_result_format_and_disagreement_flag(paper, table):
     rows = run_omct(paper, tests=[2, 7], method="both", table=table)
-    keys = {"test", "method", "omega_rad_s", "gain", "phase_deg", "gain_unit", "rate_limited",
-            "actuator_min_m", "actuator_max_m", "in_stroke", "methods_disagree"}
+    keys = {
+        "test",
+        "method",
+        "omega_rad_s",
+        "gain",
+        "phase_deg",
+        "gain_unit",
+        "rate_limited",
+        "actuator_min_m",
+        "actuator_max_m",
+        "in_stroke",
+        "methods_disagree",
+    }
     assert all(keys <= set(r) for r in rows)
     assert {r["gain_unit"] for r in rows if r["test"] == 7} == {"rad/(m/s^2)"}
     # Test 2 at 15.8 rad/s is a 0.003 gain where the g sin(theta) terms matter: flagged, both rows.
@@ -248,8 +262,10 @@ def test_sweep_rows_carry_each_value(paper, table):
 def test_dask_local_cluster_sweep_equals_local(paper):
     distributed = pytest.importorskip("dask.distributed")
     local = run_sweep(paper, "amplitude", [0.5, 2.0], tests=[6, 7], method="both", workers=2)
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False) as cluster, \
-            distributed.Client(cluster) as client:
+    with (
+        distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False) as cluster,
+        distributed.Client(cluster) as client,
+    ):
         remote = run_sweep(paper, "amplitude", [0.5, 2.0], tests=[6, 7], method="both", dask=client)
     assert remote == local
 
@@ -262,8 +278,26 @@ def test_cli_omct_json_and_plot(tmp_path, capsys):
 
 
 def test_cli_sweep_json_has_value(capsys):
-    assert main(["sweep", "--param", "pitch.omega_n", "--values", "0.5", "1.5", "--tests", "1",
-                 "--method", "analytic", "--workers", "1", "--json"]) == 0
+    assert (
+        main(
+            [
+                "sweep",
+                "--param",
+                "pitch.omega_n",
+                "--values",
+                "0.5",
+                "1.5",
+                "--tests",
+                "1",
+                "--method",
+                "analytic",
+                "--workers",
+                "1",
+                "--json",
+            ]
+        )
+        == 0
+    )
     rows = json.loads(capsys.readouterr().out)
     assert sorted({r["value"] for r in rows}) == [0.5, 1.5]
 
@@ -276,6 +310,7 @@ def test_cli_bad_test_exits_2(capsys):
 def test_criteria_by_hand(paper, capsys):
     """Test 5 (yaw, K 0.6, wn 1, zeta 1) at 1 rad/s: HP = -1 / (2j) -> gain 0.3, phase +90 deg: low."""
     from rotorcue.omct.criteria import criteria
+
     points = {p["test"]: p for p in criteria(paper)}
     assert points[5]["gain"] == pytest.approx(0.3, rel=1e-9)
     assert points[5]["phase_deg"] == pytest.approx(90.0, abs=1e-9)
@@ -294,6 +329,7 @@ def test_settle_time_removes_the_test2_start_transient(table):
         rows = run_omct(washout, tests=[2], method="both", settle_time=settle, table=table)
         a, t = (next(r for r in rows if r["method"] == m and r["omega_rad_s"] == 10.0) for m in ("analytic", "time"))
         return abs(t["gain"] / a["gain"] - 1)
+
     assert gap(None) > 3e-3
     assert gap(30.0) < 5e-4
     with pytest.raises(RotorcueError, match="settle_time = -1.0"):
@@ -301,8 +337,25 @@ def test_settle_time_removes_the_test2_start_transient(table):
 
 
 def test_cli_settle_time_and_structure(capsys):
-    assert main(["omct", "--tests", "6", "--method", "time", "--settle-time", "20", "--structure",
-                 "uncompensated", "--amplitude-scale", "0.1", "--json"]) == 0
+    assert (
+        main(
+            [
+                "omct",
+                "--tests",
+                "6",
+                "--method",
+                "time",
+                "--settle-time",
+                "20",
+                "--structure",
+                "uncompensated",
+                "--amplitude-scale",
+                "0.1",
+                "--json",
+            ]
+        )
+        == 0
+    )
     rows = json.loads(capsys.readouterr().out)
     at_one = next(r for r in rows if r["omega_rad_s"] == 1.0)
     assert at_one["gain"] == pytest.approx(abs(closed_form(6, 1.0, "uncompensated")), rel=5e-3)  # 0.350

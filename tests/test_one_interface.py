@@ -4,6 +4,7 @@ the 6-DOF Lynx, a model file of either), one flight result type, one tailored OM
 Each command is checked against a second path to the same number (the library call the command
 wraps, a model file against the packaged model it copies, the direct OMCT against the tuning
 view), and the merged tailored OMCT against the three-axis results pinned before the merge."""
+
 import json
 import shutil
 from pathlib import Path
@@ -52,6 +53,7 @@ def test_every_model_is_a_helicopter(name, dof, axes):
     """The interface's names: Padfield's 8 states for the 6-DOF model, the reference's 4; the
     washout axes each model's motion moves; trim returns a Trim that linearise takes."""
     from rotorcue.heli.helicopter import Helicopter, Trim
+
     model = rc.helicopter(name)
     assert isinstance(model, Helicopter) and model.name == name
     assert len(model.states) == dof and model.axes == axes
@@ -95,10 +97,17 @@ def test_fly_returns_one_type_with_one_summary_schema():
     assert three.summary["controls_range_deg"]["theta0"][1] == pytest.approx(np.degrees(three["theta0"].max()))
 
 
-@pytest.mark.parametrize("call, argument", [
-    (lambda: rc.fly("hover", turbulence="no"), "turbulence"), (lambda: rc.fly("hover", seed=-1), "seed"),
-    (lambda: rc.fly("hover", seed=True), "seed"), (lambda: rc.fly("pirouette"), "task"),
-    (lambda: rc.fly("loop"), "task"), (lambda: rc.fly("hover", model="lynx"), "model")])
+@pytest.mark.parametrize(
+    "call, argument",
+    [
+        (lambda: rc.fly("hover", turbulence="no"), "turbulence"),
+        (lambda: rc.fly("hover", seed=-1), "seed"),
+        (lambda: rc.fly("hover", seed=True), "seed"),
+        (lambda: rc.fly("pirouette"), "task"),
+        (lambda: rc.fly("loop"), "task"),
+        (lambda: rc.fly("hover", model="lynx"), "model"),
+    ],
+)
 def test_fly_refuses_plain_mistakes_by_name(call, argument):
     with pytest.raises(RotorcueError, match=argument):
         call()
@@ -127,6 +136,7 @@ def test_three_axis_tailored_omct_is_the_six_axis_one_restricted(case):
     (analytic and time domain) equal the results of the separate three-axis code, pinned from
     b3a8ded before the merge (12 significant digits), on the take-off and the hover."""
     from rotorcue.omct.tailored_analysis import tailored_omct
+
     task, _, seed, fit = case.split()
     trace = fly(rc.helicopter("lynx"), task, seed=int(seed))
     result = tailored_omct(rc.load_washout("paper"), [trace], fit=fit, method="both")
@@ -161,8 +171,10 @@ def test_trim_and_derivatives_take_any_model(capsys, files, model):
     np.testing.assert_allclose(sorted(got, key=key), sorted(expected, key=key), rtol=1e-9, atol=1e-12)
 
 
-@pytest.mark.parametrize("model, task", [("lynx", "takeoff-abort"), ("lynx-6dof", "lateral-reposition"),
-                                         ("6dof", "pirouette"), ("3dof", "hover")])
+@pytest.mark.parametrize(
+    "model, task",
+    [("lynx", "takeoff-abort"), ("lynx-6dof", "lateral-reposition"), ("6dof", "pirouette"), ("3dof", "hover")],
+)
 def test_mte_takes_any_model(capsys, files, model, task):
     """mte prints the summary rc.fly gives (one schema), for the packaged models and files."""
     name = files.get(model, model)
@@ -173,16 +185,38 @@ def test_mte_takes_any_model(capsys, files, model, task):
     assert summary["simulator"]["actuator_max_m"] == pytest.approx(expected["simulator"]["actuator_max_m"], rel=1e-12)
 
 
-@pytest.mark.parametrize("model, task, param, test", [("lynx", "hover", "pitch.omega_n", 1),
-                                                      ("lynx-6dof", "pirouette", "yaw.omega_n", 5),
-                                                      ("6dof", "lateral-reposition", "sway.omega_n", 8)])
+@pytest.mark.parametrize(
+    "model, task, param, test",
+    [
+        ("lynx", "hover", "pitch.omega_n", 1),
+        ("lynx-6dof", "pirouette", "yaw.omega_n", 5),
+        ("6dof", "lateral-reposition", "sway.omega_n", 8),
+    ],
+)
 def test_tune_takes_any_model(capsys, files, model, task, param, test):
     """tune: the stroke range of each setting is the task's trace through that washout
     (cue_trace, the path mte takes), for a lateral test of a lateral task too."""
     from rotorcue.pipeline import cue_trace
+
     name = files.get(model, model)
-    view = _json(capsys, ["tune", "--mte", task, "--model", name, "--param", param, "--values", "0.5", "2",
-                          "--test", str(test), "--json"])
+    view = _json(
+        capsys,
+        [
+            "tune",
+            "--mte",
+            task,
+            "--model",
+            name,
+            "--param",
+            param,
+            "--values",
+            "0.5",
+            "2",
+            "--test",
+            str(test),
+            "--json",
+        ],
+    )
     assert view["test"] == test
     trace = fly(rc.helicopter(name), task)
     for setting in view["settings"]:
@@ -203,21 +237,42 @@ def test_sweep_tailored_takes_any_model(capsys, files, model):
     """sweep --tailored: each value's rows are rc.tailored_omct of that setting (six-axis rows
     with their test for the 6-DOF hover, three-axis rows for the 3-DOF)."""
     name = files.get(model, model)
-    rows = _json(capsys, ["sweep", "--tailored", "hover", "--model", name, "--param", "pitch.omega_n",
-                          "--values", "0.5", "1", "--method", "analytic", "--json"])
+    rows = _json(
+        capsys,
+        [
+            "sweep",
+            "--tailored",
+            "hover",
+            "--model",
+            name,
+            "--param",
+            "pitch.omega_n",
+            "--values",
+            "0.5",
+            "1",
+            "--method",
+            "analytic",
+            "--json",
+        ],
+    )
     trace = fly(rc.helicopter(name), "hover")
     for value in (0.5, 1.0):
-        expected = rc.tailored_omct(trace, rc.load_washout("paper", overrides={"pitch.omega_n": value}),
-                                    method="analytic").rows
+        expected = rc.tailored_omct(
+            trace, rc.load_washout("paper", overrides={"pitch.omega_n": value}), method="analytic"
+        ).rows
         got = [r for r in rows if r["value"] == value]
         assert [r["gain"] for r in got] == pytest.approx([r["gain"] for r in expected], rel=1e-12)
         assert {r["axis"] for r in got} == set(rc.helicopter(name).axes)
 
 
-@pytest.mark.parametrize("model, task, params", [
-    ("lynx", "takeoff-abort", ["surge.omega_n=0.1:3"]),
-    ("lynx-6dof", "lateral-reposition", ["sway.omega_n=0.1:3", "roll.omega_n=0.1:3"]),
-    ("6dof", "hover", ["roll.omega_n=0.1:3"])])
+@pytest.mark.parametrize(
+    "model, task, params",
+    [
+        ("lynx", "takeoff-abort", ["surge.omega_n=0.1:3"]),
+        ("lynx-6dof", "lateral-reposition", ["sway.omega_n=0.1:3", "roll.omega_n=0.1:3"]),
+        ("6dof", "hover", ["roll.omega_n=0.1:3"]),
+    ],
+)
 def test_optimise_takes_any_model(capsys, files, model, task, params):
     """optimise: the six-axis objective for a six-axis task (axis errors of all six axes), the
     three for the 3-DOF; the search never reports a best worse than the baseline it started from."""
@@ -236,6 +291,7 @@ def test_explore_takes_any_model(files, monkeypatch, model, task):
     stand-in that builds one page's explorer); a 6-DOF task's tailored view has every axis and
     the original direct tests of each (3 roll, 5 yaw, 8 sway among them)."""
     import rotorcue.explore.app as app
+
     built = []
     monkeypatch.setattr(app, "serve", lambda make, **kw: built.append(make()))
     assert main(["explore", "--mte", task, "--model", files.get(model, model), "--port", "0"]) == 0
@@ -243,7 +299,8 @@ def test_explore_takes_any_model(files, monkeypatch, model, task):
     axes = {r["axis"] for r in views["tailored"]["tailored"]}
     assert axes == set(rc.helicopter(files.get(model, model)).axes)
     assert {r["test"] for r in views["tailored"]["original"]} == {
-        {"roll": 3, "pitch": 1, "yaw": 5, "surge": 6, "sway": 8, "heave": 10}[a] for a in axes}
+        {"roll": 3, "pitch": 1, "yaw": 5, "surge": 6, "sway": 8, "heave": 10}[a] for a in axes
+    }
 
 
 @pytest.mark.parametrize("model, figure", [("lynx", "eigenvalues"), ("lynx-6dof", "eigenvalues"), ("6dof", "padfield")])
@@ -252,8 +309,19 @@ def test_plot_takes_any_model_and_refuses_a_figure_it_lacks(capsys, files, tmp_p
     assert main(["plot", figure, "--model", files.get(model, model), "--out", str(out)]) == 0
     assert out.stat().st_size > 10_000
     capsys.readouterr()
-    assert main(["plot", "padfield" if model == "lynx" else "phugoid", "--model", files.get(model, model),
-                 "--out", str(tmp_path / "x.png")]) == 2
+    assert (
+        main(
+            [
+                "plot",
+                "padfield" if model == "lynx" else "phugoid",
+                "--model",
+                files.get(model, model),
+                "--out",
+                str(tmp_path / "x.png"),
+            ]
+        )
+        == 2
+    )
     assert "figure" in capsys.readouterr().err and not (tmp_path / "x.png").exists()
 
 
@@ -269,6 +337,7 @@ def test_the_vocabulary_is_the_packaged_tables():
     signal table's (models/omct_icao.toml, ICAO 9625 Table 4-1 as the reference gives it)."""
     from rotorcue.omct.definitions import load_signal_table
     from rotorcue.vocabulary import AXIS_INPUTS, DIRECT_TEST, WASHOUT_INPUTS, rest_values
+
     table = load_signal_table()
     assert tuple(table.frequencies) == OMCT_FREQUENCIES
     assert {n: t.input for n, t in table.tests.items()} == dict(TEST_AXES)

@@ -1,4 +1,5 @@
 """Washout tuning by optimisation (rotorcue.omct.optimise, ``rotorcue optimise``)."""
+
 import math
 
 import numpy as np
@@ -24,8 +25,9 @@ def _heave_task(amplitude, duration=120.0, ramp=30.0, dt=0.01):
 
 
 def _heave_washout():
-    return load_washout("srs_reference").with_overrides({"heave.omega_n": OMEGA_N, "heave.zeta": 1.0,
-                                                         "heave.omega_b": 0.0})
+    return load_washout("srs_reference").with_overrides(
+        {"heave.omega_n": OMEGA_N, "heave.zeta": 1.0, "heave.omega_b": 0.0}
+    )
 
 
 def test_search_finds_the_stroke_bound_gain_of_a_single_frequency_heave_task():
@@ -47,8 +49,15 @@ def test_search_finds_the_stroke_bound_gain_of_a_single_frequency_heave_task():
     expected = z_max * (OMEGA0**2 + OMEGA_N**2) / amplitude
     hp = (1j * OMEGA0) ** 2 / ((1j * OMEGA0 + OMEGA_N) ** 2)
     assert expected < hp.real / abs(hp) ** 2  # the stroke binds before the fidelity optimum
-    result = optimise(_heave_washout(), _heave_task(amplitude), {"heave.gain": (0.05, 1.0)},
-                      stroke_margin=margin, maxiter=80, popsize=10, tol=1e-10)
+    result = optimise(
+        _heave_washout(),
+        _heave_task(amplitude),
+        {"heave.gain": (0.05, 1.0)},
+        stroke_margin=margin,
+        maxiter=80,
+        popsize=10,
+        tol=1e-10,
+    )
     assert result.best["settings"]["heave.gain"] == pytest.approx(expected, rel=0.01)
     assert result.best["predicted_stroke_used"] == pytest.approx(1 - margin, rel=0.01)
     assert result.best["in_stroke"] and result.best["stroke_used"] <= 1.0  # time domain
@@ -71,13 +80,35 @@ def test_saved_file_loads_and_reproduces_the_objective(tmp_path, capsys):
     """The CLI on a trace CSV: --save writes a washout file that loads and gives the best
     objective again; the JSON carries baseline and best with the documented fields."""
     import json
+
     from rotorcue.traces import write_trace
+
     trace = _heave_task(4.0)
     path = write_trace(tmp_path / "heave.csv", trace)
     saved = tmp_path / "best.toml"
-    assert main(["optimise", "--trace", str(path), "--param", "heave.gain=0.05:1", "--param", "heave.omega_n=0.3:1",
-                 "--maxiter", "15", "--popsize", "6", "--save", str(saved), "--pareto", str(tmp_path / "f.png"),
-                 "--json"]) == 0
+    assert (
+        main(
+            [
+                "optimise",
+                "--trace",
+                str(path),
+                "--param",
+                "heave.gain=0.05:1",
+                "--param",
+                "heave.omega_n=0.3:1",
+                "--maxiter",
+                "15",
+                "--popsize",
+                "6",
+                "--save",
+                str(saved),
+                "--pareto",
+                str(tmp_path / "f.png"),
+                "--json",
+            ]
+        )
+        == 0
+    )
     out = json.loads(capsys.readouterr().out)
     for name in ("baseline", "best"):
         assert {"settings", "objective", "stroke_used", "in_stroke"} <= set(out[name])
@@ -91,12 +122,21 @@ def test_saved_file_loads_and_reproduces_the_objective(tmp_path, capsys):
     assert main(["mca", "show", "--mca", str(saved)]) == 0
 
 
-@pytest.mark.parametrize("spec, named", [("surge.omega_n=1:1", "surge.omega_n"), ("surge.omega_n=2:1", "surge.omega_n"),
-                                         ("surge.omega_n=-1:2", "surge.omega_n"), ("surge.omegan=0.1:2", "surge.omegan"),
-                                         ("surge.omega_n=0.1", "surge.omega_n"), ("surge.omega_n=a:2", "surge.omega_n"),
-                                         ("surge.omega_n=0.1:inf", "surge.omega_n")])
+@pytest.mark.parametrize(
+    "spec, named",
+    [
+        ("surge.omega_n=1:1", "surge.omega_n"),
+        ("surge.omega_n=2:1", "surge.omega_n"),
+        ("surge.omega_n=-1:2", "surge.omega_n"),
+        ("surge.omegan=0.1:2", "surge.omegan"),
+        ("surge.omega_n=0.1", "surge.omega_n"),
+        ("surge.omega_n=a:2", "surge.omega_n"),
+        ("surge.omega_n=0.1:inf", "surge.omega_n"),
+    ],
+)
 def test_bad_bounds_exit_2_naming_the_parameter(tmp_path, capsys, spec, named):
     from rotorcue.traces import write_trace
+
     path = write_trace(tmp_path / "heave.csv", _heave_task(1.0, duration=20.0, ramp=5.0))
     assert main(["optimise", "--trace", str(path), "--param", spec]) == 2
     err = capsys.readouterr().err
@@ -122,11 +162,14 @@ def test_prediction_equals_the_time_domain_engine_at_small_amplitude():
     from rotorcue.heli.helicopter import helicopter
     from rotorcue.mte.tasks import fly_task
     from rotorcue.omct.optimise import DIRECT, time_domain_check
+
     washout = load_washout("srs_reference")
     trace = fly_task(helicopter("lynx"), "takeoff-abort")
-    deviation = {"specific_force_x": SCALE * trace["specific_force_x"],
-                 "specific_force_z": SCALE * (trace["specific_force_z"] + 9.81),
-                 "pitch_acceleration": SCALE * trace["pitch_acceleration"]}
+    deviation = {
+        "specific_force_x": SCALE * trace["specific_force_x"],
+        "specific_force_z": SCALE * (trace["specific_force_z"] + 9.81),
+        "pitch_acceleration": SCALE * trace["pitch_acceleration"],
+    }
     small = {"t": trace["t"], **deviation}
     small["specific_force_z"] = deviation["specific_force_z"] - 9.81
     spectrum = task_spectrum(small, washout.gravity)
@@ -137,11 +180,15 @@ def test_prediction_equals_the_time_domain_engine_at_small_amplitude():
     band = spectrum.bins[spectrum.band]
     for axis in ("surge", "heave", "pitch"):
         _, output, factor = DIRECT[axis]
-        signal = engine[f"{output}_acceleration"] if factor == "-w2" else engine[output] + (
-            9.81 if output.endswith("_z") else 0.0)
+        signal = (
+            engine[f"{output}_acceleration"]
+            if factor == "-w2"
+            else engine[output] + (9.81 if output.endswith("_z") else 0.0)
+        )
         measured = np.fft.rfft(signal, spectrum.n)[band]
         predicted = out[OUTPUTS.index(output)][0, spectrum.band] * (
-            -spectrum.omega[spectrum.band] ** 2 if factor == "-w2" else 1.0)
+            -(spectrum.omega[spectrum.band] ** 2) if factor == "-w2" else 1.0
+        )
         assert np.max(np.abs(measured - predicted)) < 5e-3 * np.max(np.abs(predicted)), axis
     full = task_spectrum(trace, washout.gravity)
     predicted = predict([washout], full, load_geometry()).stroke_used[0]

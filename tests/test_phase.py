@@ -1,4 +1,5 @@
 """The phase-branch rule and circular statistics (rotorcue.phase), on synthetic phases."""
+
 import numpy as np
 import pytest
 
@@ -32,17 +33,24 @@ def test_statistics_over_runs_are_circular_and_follow_the_branch_rule():
     """Two runs of one curve, the second given 360 deg away at 2 rad/s and straddling +/-180 at 3:
     the means are the circular ones, put on the branch rule's curve (continuous over frequency,
     phase at the largest gain in (-180, 180])."""
-    run_a = [{"omega_rad_s": 1.0, "gain": 1.0, "phase_deg": -100.0},
-             {"omega_rad_s": 2.0, "gain": 0.5, "phase_deg": -150.0},
-             {"omega_rad_s": 3.0, "gain": 0.2, "phase_deg": -178.0}]
-    run_b = [{"omega_rad_s": 1.0, "gain": 1.0, "phase_deg": -104.0},
-             {"omega_rad_s": 2.0, "gain": 0.5, "phase_deg": -154.0 + 360.0},
-             {"omega_rad_s": 3.0, "gain": 0.2, "phase_deg": 178.0}]
+    run_a = [
+        {"omega_rad_s": 1.0, "gain": 1.0, "phase_deg": -100.0},
+        {"omega_rad_s": 2.0, "gain": 0.5, "phase_deg": -150.0},
+        {"omega_rad_s": 3.0, "gain": 0.2, "phase_deg": -178.0},
+    ]
+    run_b = [
+        {"omega_rad_s": 1.0, "gain": 1.0, "phase_deg": -104.0},
+        {"omega_rad_s": 2.0, "gain": 0.5, "phase_deg": -154.0 + 360.0},
+        {"omega_rad_s": 3.0, "gain": 0.2, "phase_deg": 178.0},
+    ]
     mean, std = statistics([run_a, run_b], ["gain", "phase_deg"], ("omega_rad_s",), phases={"phase_deg": "gain"})
     np.testing.assert_allclose([m["phase_deg"] for m in mean], [-102.0, -152.0, -180.0], atol=1e-9)
-    np.testing.assert_allclose([s["phase_deg"] for s in std],
-                               [np.degrees(np.sqrt(-2 * np.log(np.cos(np.radians(2)))))] * 2
-                               + [np.degrees(np.sqrt(-2 * np.log(np.cos(np.radians(2)))))], rtol=1e-9)
+    np.testing.assert_allclose(
+        [s["phase_deg"] for s in std],
+        [np.degrees(np.sqrt(-2 * np.log(np.cos(np.radians(2)))))] * 2
+        + [np.degrees(np.sqrt(-2 * np.log(np.cos(np.radians(2)))))],
+        rtol=1e-9,
+    )
 
 
 def test_branch_rule_unwraps_and_anchors_at_the_largest_gain():

@@ -1,5 +1,6 @@
 """Every command the README shows runs, in the README's order (later ones read what earlier ones
 wrote), and again with ``--json`` added or removed."""
+
 import re
 import shlex
 from pathlib import Path
@@ -37,4 +38,5 @@ def test_readme_command_runs_with_and_without_json(workdir, monkeypatch, capsys,
         assert out.strip(), variant
         if "--json" in variant:
             import json
+
             json.loads(out)

@@ -1,4 +1,5 @@
 """Every report builds under --quick, its figures exist, its quoted numbers are the library's."""
+
 import json
 import re
 import subprocess
@@ -54,7 +55,9 @@ def test_quoted_numbers_are_the_library_results(built, lynx, lynx_hub):
     """Recompute a fact from each numeric report directly with the library."""
     stability, control = derivative_table(lynx, numeric_trim(lynx, 0.0))
     assert _fact(built, "heli-trim-derivatives", "Zw_hover") == pytest.approx(stability["Zw"], rel=1e-12)
-    assert _fact(built, "heli-trim-derivatives", "Mtheta1c_hover") == pytest.approx(-control["M_theta1s"], rel=1e-12)  # the reference quoted: theta1c = -theta1s
+    assert _fact(built, "heli-trim-derivatives", "Mtheta1c_hover") == pytest.approx(
+        -control["M_theta1s"], rel=1e-12
+    )  # the reference quoted: theta1c = -theta1s
     hub_stability, _ = derivative_table(lynx_hub, numeric_trim(lynx_hub, 0.0))
     assert _fact(built, "heli-trim-derivatives", "Mq_hub") == pytest.approx(hub_stability["Mq"], rel=1e-12)
     rows = run_omct(load_washout("paper"), tests=[6], method="analytic", amplitude_scale=2.0)
@@ -68,23 +71,28 @@ def test_quoted_numbers_are_the_library_results(built, lynx, lynx_hub):
     assert _fact(built, "omct-sensitivity", "test6_low_amplitude_uncompensated") == pytest.approx(0.35, rel=1e-9)
     tip = lynx.params.tip_speed
     assert _fact(built, "heli-trim-derivatives", "theta1c_numeric_mu03") == pytest.approx(
-        np.degrees(numeric_trim(lynx, 0.3 * tip).theta1c_rad), rel=1e-9)
+        np.degrees(numeric_trim(lynx, 0.3 * tip).theta1c_rad), rel=1e-9
+    )
     assert _fact(built, "tailored-omct", "imu_sigma_rate_deg_s") == pytest.approx(0.03 * np.sqrt(5), rel=1e-12)
     from rotorcue.heli.sixdof import build_sixdof, trim_sixdof
+
     assert _fact(built, "heli-trim-derivatives", "sixdof_hover_theta_deg") == pytest.approx(
-        np.degrees(trim_sixdof(build_sixdof(), 0.0).theta), rel=1e-9)
+        np.degrees(trim_sixdof(build_sixdof(), 0.0).theta), rel=1e-9
+    )
     trace = fly_task(lynx, "takeoff-abort")
     assert _fact(built, "mte", "takeoff_peak_speed_m_s") == pytest.approx(np.max(trace["ground_speed"]), rel=1e-12)
     # Tuning: the reference settings' objective recomputed from the flown trace (the prediction
     # itself is held to the time-domain engine in test_optimise), and the quoted improvement.
     from rotorcue.cueing.hexapod import load_geometry
     from rotorcue.omct.optimise import predict, task_spectrum
+
     reference = load_washout("srs_reference")
     objective = predict([reference], task_spectrum(trace, reference.gravity), load_geometry()).fidelity[0]
     assert _fact(built, "tuning", "takeoff_abort_baseline_objective") == pytest.approx(objective, rel=1e-12)
     best = _fact(built, "tuning", "takeoff_abort_best_objective")
-    assert _fact(built, "tuning", "takeoff_abort_improvement_percent") == pytest.approx(100 * (1 - best / objective),
-                                                                                        rel=1e-9)
+    assert _fact(built, "tuning", "takeoff_abort_improvement_percent") == pytest.approx(
+        100 * (1 - best / objective), rel=1e-9
+    )
     assert _fact(built, "tuning", "takeoff_abort_best_stroke") <= 1.0
 
 
@@ -94,16 +102,22 @@ def test_sixdof_task_facts_are_the_library_results(built):
     from rotorcue.heli.sixdof import build_sixdof, trim_sixdof
     from rotorcue.mte.sixdof_control import load_gains, loop_margins
     from rotorcue.mte.sixdof_tasks import fly_sixdof
+
     model, gains = build_sixdof(), load_gains()
-    least = min(m["phase_margin_deg"] for kt in (0.0, 40.0)
-                for m in loop_margins(model, trim_sixdof(model, kt * 0.514444), gains).values())
+    least = min(
+        m["phase_margin_deg"]
+        for kt in (0.0, 40.0)
+        for m in loop_margins(model, trim_sixdof(model, kt * 0.514444), gains).values()
+    )
     assert _fact(built, "mte-6dof", "least_phase_margin_deg") == pytest.approx(least, rel=1e-9)
     summary, _ = fly_sixdof(model, "pirouette")
-    assert _fact(built, "mte-6dof", "pirouette_circle_ft") == pytest.approx(summary["ads33"]["circle"]["value"],
-                                                                           rel=1e-9)
+    assert _fact(built, "mte-6dof", "pirouette_circle_ft") == pytest.approx(
+        summary["ads33"]["circle"]["value"], rel=1e-9
+    )
     assert _fact(built, "mte-6dof", "pirouette_level") == summary["ads33"]["level"]
     # tailored-omct, six axes: the lateral reposition's direct sway peak from a fresh flight.
     from rotorcue.omct.tailored_six import tailored_six_omct
+
     _, trace = fly_sixdof(model, "lateral-reposition")
     rows = tailored_six_omct(load_washout("paper"), [trace], method="analytic")["frf"]
     peak = max(r["gain"] for r in rows if r["axis"] == "sway" and r["test"] is None)
@@ -129,6 +143,7 @@ def test_figures_have_legends_units_and_uncut_curves(tmp_path, monkeypatch):
     no line or band beyond its axis limits."""
     import rotorcue.plots as plots
     from rotorcue.reports import build_reports
+
     problems, save = [], plots._save
 
     def check(fig, path):
@@ -137,8 +152,11 @@ def test_figures_have_legends_units_and_uncut_curves(tmp_path, monkeypatch):
             lines = [line for line in ax.get_lines() if len(line.get_xdata()) > 2]
             if not lines:
                 continue
-            partner = [a for a in fig.axes if a is not ax and a.get_legend() is not None
-                       and abs(a.get_position().x0 - ax.get_position().x0) < 1e-6]
+            partner = [
+                a
+                for a in fig.axes
+                if a is not ax and a.get_legend() is not None and abs(a.get_position().x0 - ax.get_position().x0) < 1e-6
+            ]
             if ax.get_legend() is None and not partner:
                 problems.append((path.name, ax.get_ylabel(), "no legend"))
             if "[" not in ax.get_ylabel():
@@ -150,6 +168,7 @@ def test_figures_have_legends_units_and_uncut_curves(tmp_path, monkeypatch):
                 if y.size and (y.min() < low or y.max() > high):
                     problems.append((path.name, ax.get_ylabel(), "cut"))
         return save(fig, path)
+
     monkeypatch.setattr(plots, "_save", check)
     build_reports(["tailored-omct", "mte", "mte-6dof"], tmp_path, quick=True)
     assert problems == []

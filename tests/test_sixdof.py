@@ -1,4 +1,5 @@
 """The 6-DOF Lynx: hover closed forms, AD against finite differences, trim, Padfield's matrices."""
+
 import math
 
 import numpy as np
@@ -96,10 +97,16 @@ def test_ad_equals_central_differences(lynx6, kt):
         for k in range(len(base)):
             dx = np.zeros(len(base))
             dx[k] = step
-            plus = lynx6.evaluate(point.state + dx, point.controls) if is_state else \
-                lynx6.evaluate(point.state, point.controls + dx)
-            minus = lynx6.evaluate(point.state - dx, point.controls) if is_state else \
-                lynx6.evaluate(point.state, point.controls - dx)
+            plus = (
+                lynx6.evaluate(point.state + dx, point.controls)
+                if is_state
+                else lynx6.evaluate(point.state, point.controls + dx)
+            )
+            minus = (
+                lynx6.evaluate(point.state - dx, point.controls)
+                if is_state
+                else lynx6.evaluate(point.state, point.controls - dx)
+            )
             column = (plus[0] - minus[0])[: len(STATES)] / (2 * step)
             scale = np.maximum(np.abs(matrix[:, k]), 1e-3 * np.abs(matrix).max())
             assert np.max(np.abs(column - matrix[:, k]) / scale) < 1e-6, (is_state, k)
@@ -122,7 +129,8 @@ def test_report_compares_one_to_one_and_refuses_untabulated_speeds(lynx6):
     assert pa.shape == (8, 8) and np.array(report["B"]).shape == (8, 4)
     k = STATES.index("w"), STATES.index("w")
     assert report["relative_error_A"][k[0]][k[1]] == pytest.approx(
-        abs(report["A"][k[0]][k[1]] - pa[k]) / abs(pa[k]), rel=1e-12)
+        abs(report["A"][k[0]][k[1]] - pa[k]) / abs(pa[k]), rel=1e-12
+    )
     with pytest.raises(RotorcueError, match=r"speed = 30 m/s is not a speed Padfield tabulates"):
         sixdof_report(lynx6, 30.0, compare_padfield=True)
 
@@ -136,9 +144,14 @@ def _model_file(tmp_path, key, value):
     return path
 
 
-@pytest.mark.parametrize("key, value, named", [("roll_inertia", "-1.0", "roll_inertia"),
-                                               ("rotor_speed", "0.0", "rotor_speed"),
-                                               ("product_of_inertia", "9000.0", "product_of_inertia")])
+@pytest.mark.parametrize(
+    "key, value, named",
+    [
+        ("roll_inertia", "-1.0", "roll_inertia"),
+        ("rotor_speed", "0.0", "rotor_speed"),
+        ("product_of_inertia", "9000.0", "product_of_inertia"),
+    ],
+)
 def test_bad_model_files_are_named(tmp_path, capsys, key, value, named):
     path = _model_file(tmp_path, key, value)
     with pytest.raises(RotorcueError, match=named):
@@ -158,14 +171,38 @@ def test_missing_and_unknown_keys_are_named(tmp_path):
 def test_cli_trim_and_derivatives_json(capsys):
     assert main(["trim", "--model", "lynx-6dof", "--speed", "0", "20", "--json"]) == 0
     import json
+
     points = json.loads(capsys.readouterr().out)
     assert [p["speed_m_s"] for p in points] == [0.0, 20.0] and all(p["residual"] < 1e-9 for p in points)
-    assert {"theta0_rad", "theta1s_rad", "theta1c_rad", "theta0T_rad", "theta_rad", "phi_rad", "beta1c",
-            "lambda0", "thrust", "tail_rotor_thrust"} <= set(points[0])
+    assert {
+        "theta0_rad",
+        "theta1s_rad",
+        "theta1c_rad",
+        "theta0T_rad",
+        "theta_rad",
+        "phi_rad",
+        "beta1c",
+        "lambda0",
+        "thrust",
+        "tail_rotor_thrust",
+    } <= set(points[0])
     assert main(["derivatives", "--model", "lynx-6dof", "--speed", "20.578", "--compare", "padfield", "--json"]) == 0
     report = json.loads(capsys.readouterr().out)[0]
-    assert {"speed_m_s", "states", "controls", "A", "B", "padfield_A", "padfield_B", "relative_error_A",
-            "relative_error_B", "eigenvalues", "padfield_eigenvalues", "modes", "padfield_modes"} <= set(report)
+    assert {
+        "speed_m_s",
+        "states",
+        "controls",
+        "A",
+        "B",
+        "padfield_A",
+        "padfield_B",
+        "relative_error_A",
+        "relative_error_B",
+        "eigenvalues",
+        "padfield_eigenvalues",
+        "modes",
+        "padfield_modes",
+    } <= set(report)
 
 
 def test_reduced_to_the_3dof_physics_it_agrees_in_hover(lynx):
@@ -177,6 +214,7 @@ def test_reduced_to_the_3dof_physics_it_agrees_in_hover(lynx):
     0.62, and through h_R, M_q -0.11 against -0.24; X_u, M_u by 3 %)."""
     from rotorcue.heli.linearise import derivative_table
     from rotorcue.heli.trim import numeric_trim
+
     reduced = reduced_to_3dof_physics(build_sixdof())
     point = trim_sixdof(reduced, 0.0, longitudinal=True)
     a, b = reduced.jacobians(point.state, point.controls)
@@ -208,6 +246,7 @@ def test_fit_is_reproducible_and_hits_its_one_speed(lynx6):
     """The file's fitted unknowns are what fit_unknowns finds (to the 4 decimals written), and
     they make Y_v, M_w, N_theta0T and N_v Padfield's at the fit speed, 100 kt, to 1e-3 relative."""
     from rotorcue.heli.sixdof_analysis import FIT_SPEED_KT, FITTED, fit_unknowns, padfield_matrices
+
     found = fit_unknowns(lynx6)
     for name in FITTED:
         assert found[name] == pytest.approx(lynx6.params[name], abs=1e-4), name
@@ -228,8 +267,9 @@ def test_climb_and_sideslip_trim_by_hand(lynx6):
     c_t, s_t, c_p, s_p = math.cos(theta), math.sin(theta), math.cos(phi), math.sin(phi)
     earth = np.array([[c_t, s_p * s_t, c_p * s_t], [0, c_p, -s_p], [-s_t, s_p * c_t, c_p * c_t]]) @ [u, v, w]
     horizontal = math.sqrt(30.0**2 - 5.0**2)
-    np.testing.assert_allclose(earth, [horizontal * math.cos(math.radians(5)), horizontal * math.sin(math.radians(5)),
-                                       -5.0], atol=1e-9)
+    np.testing.assert_allclose(
+        earth, [horizontal * math.cos(math.radians(5)), horizontal * math.sin(math.radians(5)), -5.0], atol=1e-9
+    )
     assert climb.residual < 1e-9 and climb.controls[0] > level.controls[0]
     with pytest.raises(RotorcueError, match="climb_rate"):
         trim_sixdof(lynx6, 3.0, climb_rate=5.0)

@@ -1,5 +1,6 @@
 """The 6-DOF Lynx controller (rotorcue.mte.sixdof_control): margins from the linearised closed
 loop, and the nonlinear flight against the linear closed loop."""
+
 import numpy as np
 import pytest
 from scipy.linalg import expm
@@ -56,6 +57,7 @@ def test_a_steady_gust_is_the_air_moving_not_the_aircraft(model):
     flying at u in still air, because every aerodynamic part sees u - gust and the kinematic
     term omega x V vanishes."""
     import casadi as ca
+
     point = trim_sixdof(model, 20.0)
     derivative, residual, _ = model.rotor_parts
     solver = ca.rootfinder("gust_check", "newton", residual, {"abstol": 1e-13})
@@ -78,9 +80,11 @@ def test_hover_in_turbulence_on_all_axes(model, tmp_path, capsys):
     turbulence on u, v and w the hover is scored, the trace moves all six washout inputs, and the
     command line writes it and runs the six-axis tailored OMCT on it."""
     import json
+
     from rotorcue.cli import main
     from rotorcue.mte.sixdof_tasks import fly_sixdof
     from rotorcue.omct.tailored_six import present_axes
+
     summary, _ = fly_sixdof(model, "hover", turbulence=False, duration=10.0)
     for name in ("longitudinal_position", "lateral_position", "altitude"):
         assert summary["ads33"][name]["value"] < 1e-6
@@ -89,6 +93,7 @@ def test_hover_in_turbulence_on_all_axes(model, tmp_path, capsys):
     summary = json.loads(capsys.readouterr().out)
     assert summary["turbulence"] and summary["ads33"]["level"] in ("desired", "adequate", "not adequate")
     from rotorcue.traces import read_trace
+
     trace = read_trace(path)
     assert set(present_axes(trace)) == {"roll", "pitch", "yaw", "surge", "sway", "heave"}
     assert np.std(trace["gust_v"]) > 1.0
@@ -104,6 +109,7 @@ def test_fast_flight_is_the_exact_rotor_flight(model):
     compiled step against CasADi's virtual machine on the same expression to 1e-12."""
     from rotorcue.mte.tasks import load_mte_settings
     from rotorcue.mte.turbulence import DrydenSettings, dryden_gusts, dryden_lateral_gusts
+
     point, gains = trim_sixdof(model, 0.0), load_gains()
     n = 6000
     t = np.arange(n) * 0.01

@@ -1,6 +1,7 @@
 """Tasks of the 6-DOF Lynx (rotorcue.mte.courses, .sixdof_tasks, .scoring.score_sixdof): the
 courses against closed forms, the controller's anticipation signs by hand, every task flown and
 scored, the pirouette's heading rate and circle."""
+
 import json
 import math
 
@@ -16,8 +17,19 @@ from rotorcue.mte.sixdof_tasks import fly_sixdof
 from rotorcue.mte.tasks import load_mte_settings
 from rotorcue.mte.turbulence import FOOT
 
-LATERAL_COLUMNS = ("v", "p", "r", "phi", "psi", "y", "theta1s", "theta0T", "specific_force_y", "roll_acceleration",
-                   "yaw_acceleration")
+LATERAL_COLUMNS = (
+    "v",
+    "p",
+    "r",
+    "phi",
+    "psi",
+    "y",
+    "theta1s",
+    "theta0T",
+    "specific_force_y",
+    "roll_acceleration",
+    "yaw_acceleration",
+)
 
 
 KNOT = 0.514444
@@ -48,7 +60,6 @@ def reference_trajectory(task, settings, time):
     return u_ref, x_ref, h_ref
 
 
-
 @pytest.fixture(scope="module")
 def model():
     return build_sixdof()
@@ -71,7 +82,10 @@ def test_speed_profile_closed_forms():
     np.testing.assert_allclose(np.gradient(s, h)[1:-1], s_dot[1:-1], atol=1e-5 * v)
     np.testing.assert_allclose(np.gradient(s_dot, h)[2:-2], s_ddot[2:-2], atol=2e-3 * v)
     assert speed_profile(ramp / 2, v, ramp, cruise)[2] == pytest.approx(v * math.pi / (2 * ramp), rel=1e-12)
-    assert speed_profile(-0.5, v, ramp, cruise)[1] == 0.0 and speed_profile(2 * ramp + cruise + 0.5, v, ramp, cruise)[1] == 0.0
+    assert (
+        speed_profile(-0.5, v, ramp, cruise)[1] == 0.0
+        and speed_profile(2 * ramp + cruise + 0.5, v, ramp, cruise)[1] == 0.0
+    )
 
 
 def test_takeoff_abort_course_is_the_3dof_reference():
@@ -93,6 +107,7 @@ def test_3dof_hover_course_is_the_reference_approach():
     x_ref from the initial position (reference_trajectory above); the acceleration is the
     derivative of the speed, -V0 pi sin(pi tau / T) / (2 T) by hand."""
     from rotorcue.mte.courses import load_longitudinal_course
+
     course = load_longitudinal_course("hover")
     settings = load_mte_settings()["hover"]["trajectory"]
     t = np.linspace(0.0, course.duration, 4001)
@@ -103,8 +118,9 @@ def test_3dof_hover_course_is_the_reference_approach():
     np.testing.assert_allclose(reference[2], h_ref, atol=1e-12)
     tau, period, v0 = t - settings["start_s"], settings["deceleration_s"], settings["start_speed_kt"] * KNOT
     inside = (tau > 0) & (tau < period)
-    np.testing.assert_allclose(reference[8][inside], -v0 * math.pi * np.sin(math.pi * tau[inside] / period)
-                               / (2 * period), atol=1e-12)
+    np.testing.assert_allclose(
+        reference[8][inside], -v0 * math.pi * np.sin(math.pi * tau[inside] / period) / (2 * period), atol=1e-12
+    )
     assert np.all(reference[8][~inside] == 0.0)
 
 
@@ -129,9 +145,9 @@ def test_pirouette_course_geometry():
     v = 2 * math.pi * r / (40.0 - 5.0)
     np.testing.assert_allclose(np.hypot(ref[4], ref[5])[cruise], v, rtol=1e-12)
     np.testing.assert_allclose(ref[7][cruise], -v / r, rtol=1e-12)
-    np.testing.assert_allclose(np.hypot(ref[8], ref[9])[cruise], v ** 2 / r, rtol=1e-9)
+    np.testing.assert_allclose(np.hypot(ref[8], ref[9])[cruise], v**2 / r, rtol=1e-9)
     inward = (ref[8] * (cn - ref[0]) + ref[9] * (ce - ref[1])) / r
-    np.testing.assert_allclose(inward[cruise], v ** 2 / r, rtol=1e-9)
+    np.testing.assert_allclose(inward[cruise], v**2 / r, rtol=1e-9)
     assert ref[0][-1] == pytest.approx(0.0, abs=1e-9) and ref[1][-1] == pytest.approx(0.0, abs=1e-9)
     assert ref[3][-1] == pytest.approx(-2 * math.pi)
 
@@ -161,8 +177,11 @@ def test_every_task_flies_and_is_scored(flights):
     its peak speed of 45 kt within 5 % and ends within 20 ft of the end point; the lateral
     reposition ends within 10 ft of 400 ft to the right; the unverified standards say so."""
     standards = load_standards()
-    sections = {"takeoff-abort": "takeoff_abort_6dof", "lateral-reposition": "lateral_reposition",
-                "pirouette": "pirouette"}
+    sections = {
+        "takeoff-abort": "takeoff_abort_6dof",
+        "lateral-reposition": "lateral_reposition",
+        "pirouette": "pirouette",
+    }
     for task, (summary, trace) in flights.items():
         score = summary["ads33"]
         criteria = {k for k, v in standards[sections[task]].items() if isinstance(v, dict)}
@@ -204,9 +223,17 @@ def test_pirouette_score_of_a_known_path():
     ref = course.reference(t)
     cn, ce = course.centre
     scale = (course.radius + 2.0) / course.radius
-    trace = {"t": t, "x": cn + (ref[0] - cn) * scale, "y": ce + (ref[1] - ce) * scale, "psi": ref[3],
-             "altitude": ref[2] + FOOT, "x_ref": ref[0], "y_ref": ref[1], "altitude_ref": ref[2],
-             "ground_speed": np.hypot(ref[4], ref[5]) * scale}
+    trace = {
+        "t": t,
+        "x": cn + (ref[0] - cn) * scale,
+        "y": ce + (ref[1] - ce) * scale,
+        "psi": ref[3],
+        "altitude": ref[2] + FOOT,
+        "x_ref": ref[0],
+        "y_ref": ref[1],
+        "altitude_ref": ref[2],
+        "ground_speed": np.hypot(ref[4], ref[5]) * scale,
+    }
     score = score_sixdof("pirouette", trace, course)
     assert score["circle"]["value"] == pytest.approx(2.0 / FOOT, rel=1e-9)
     assert score["heading"]["value"] == pytest.approx(0.0, abs=1e-9)
@@ -217,20 +244,25 @@ def test_lateral_reposition_course_and_a_bad_direction(tmp_path):
     """The reposition course goes 400 ft east (to the right of the nose) at 35 kt peak; a course
     file whose direction is not +1 or -1 is refused, naming it."""
     from rotorcue.errors import RotorcueError
+
     course = load_course("lateral-reposition")
     ref = course.reference(np.array([course.duration]))
     assert ref[1, 0] == pytest.approx(400 * FOOT) and ref[0, 0] == pytest.approx(0.0, abs=1e-9)
     assert isinstance(course, Course) and course.speed == pytest.approx(35 * 0.514444)
     from rotorcue.config import default_path
+
     text = default_path("mte_6dof.toml").read_text()
     bad = tmp_path / "bad.toml"
     start = text.index("[courses.lateral_reposition]")
-    bad.write_text(text[:start] + text[start:].replace('direction = { value = 1.0', 'direction = { value = 0.5', 1))
+    bad.write_text(text[:start] + text[start:].replace("direction = { value = 1.0", "direction = { value = 0.5", 1))
     with pytest.raises(RotorcueError, match="direction"):
         load_course("lateral-reposition", bad)
-    for task, key, value, named in (("lateral-reposition", "peak_speed_kt", "0.0", "peak_speed_kt"),
-                                    ("lateral-reposition", "duration_s", "10.0", "duration_s"),
-                                    ("pirouette", "lap_s", "9.0", "lap_s"), ("pirouette", "hold_s", "-1.0", "hold_s")):
+    for task, key, value, named in (
+        ("lateral-reposition", "peak_speed_kt", "0.0", "peak_speed_kt"),
+        ("lateral-reposition", "duration_s", "10.0", "duration_s"),
+        ("pirouette", "lap_s", "9.0", "lap_s"),
+        ("pirouette", "hold_s", "-1.0", "hold_s"),
+    ):
         section = text.index(f"[courses.{task.replace('-', '_')}]")
         line = text.index(f"{key} = {{ value = ", section)
         end = text.index(",", line)
@@ -245,6 +277,7 @@ def test_command_line_six_dof_tasks(tmp_path, capsys):
     3-DOF model refuses the two lateral tasks with exit 2, naming --model."""
     from rotorcue.cli import main
     from rotorcue.traces import read_trace
+
     path = tmp_path / "pirouette.csv"
     assert main(["mte", "pirouette", "--model", "lynx-6dof", "--out", str(path), "--json"]) == 0
     summary = json.loads(capsys.readouterr().out)
@@ -259,8 +292,20 @@ def test_tailored_seeds_of_a_still_air_task(capsys):
     """Seeds change nothing in still air (the pirouette's default): the two runs' statistics
     have zero spread, and the output says why; with --turbulence the runs differ."""
     from rotorcue.cli import main
-    common = ["tailored", "--mte", "pirouette", "--model", "lynx-6dof", "--seed", "1", "2", "--method", "analytic",
-              "--json"]
+
+    common = [
+        "tailored",
+        "--mte",
+        "pirouette",
+        "--model",
+        "lynx-6dof",
+        "--seed",
+        "1",
+        "2",
+        "--method",
+        "analytic",
+        "--json",
+    ]
     assert main(common) == 0
     out = json.loads(capsys.readouterr().out)
     assert any("identical runs" in n for n in out["notes"])
@@ -275,7 +320,9 @@ def test_a_course_beyond_the_aircraft_is_a_clear_error(model):
     rotor (the fixed Newton steps stop converging) and says so with the time, instead of
     returning a trace of numbers that solve nothing."""
     import dataclasses
+
     from rotorcue.errors import RotorcueError
+
     course = dataclasses.replace(load_course("lateral-reposition"), speed=120.0, ramp=2.0)
     with pytest.raises(RotorcueError, match=r"did not converge at t = \d"):
         fly_sixdof(model, "lateral-reposition", course=course)

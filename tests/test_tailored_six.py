@@ -1,4 +1,5 @@
 """The six-axis tailored OMCT from a trace (rotorcue.omct.tailored_six)."""
+
 import numpy as np
 import pytest
 
@@ -20,8 +21,10 @@ def _synthetic():
     omegas = [bins[int(np.argmin(np.abs(bins - w)))] for w in table.frequencies]
     trace = {"t": t}
     for axis, name in AXIS_INPUTS.items():
-        signal = sum(AMPLITUDES[axis] * (0.5 + 0.5 * k / 11) * np.sin(w * t + np.radians(PHASES_DEG[axis]))
-                     for k, w in enumerate(omegas))
+        signal = sum(
+            AMPLITUDES[axis] * (0.5 + 0.5 * k / 11) * np.sin(w * t + np.radians(PHASES_DEG[axis]))
+            for k, w in enumerate(omegas)
+        )
         trace[name] = signal - (9.81 if axis == "heave" else 0.0)
     return trace
 
@@ -52,6 +55,7 @@ def test_analytic_and_time_domain_agree_where_the_limiter_is_idle():
     engine's second-order cross terms (f_x sin(theta) of the tilts, the cos of roll and pitch
     on f_z), which the linear analysis omits, are as large as the cue itself."""
     from dataclasses import replace
+
     trace = _synthetic()
     assert is_six_axis(trace)
     rows, _ = estimate_inputs_six(trace, fit="nearest")
@@ -72,13 +76,19 @@ def test_analytic_and_time_domain_agree_where_the_limiter_is_idle():
 
 def test_a_longitudinal_trace_is_not_six_axis():
     t = np.arange(0.0, 10.0, 0.01)
-    trace = {"t": t, "specific_force_x": np.sin(t), "specific_force_z": -9.81 + 0 * t, "pitch_acceleration": np.sin(t),
-             "roll_acceleration": 0 * t}
+    trace = {
+        "t": t,
+        "specific_force_x": np.sin(t),
+        "specific_force_z": -9.81 + 0 * t,
+        "pitch_acceleration": np.sin(t),
+        "roll_acceleration": 0 * t,
+    }
     assert not is_six_axis(trace)
 
 
 def test_non_finite_values_are_refused():
     from rotorcue.errors import RotorcueError
+
     trace = _synthetic()
     trace["roll_acceleration"] = trace["roll_acceleration"].copy()
     trace["roll_acceleration"][10] = np.nan
@@ -91,8 +101,10 @@ def test_command_line_on_a_six_axis_trace(tmp_path, capsys):
     carry axis and test, inputs every axis; `rotorcue spectrum` covers the six inputs; a
     longitudinal-only fit (`--fit direct`) is refused with exit 2."""
     import json
+
     from rotorcue.cli import main
     from rotorcue.traces import write_trace
+
     path = write_trace(tmp_path / "six.csv", _synthetic())
     assert main(["tailored", "--trace", str(path), "--fit", "nearest", "--method", "analytic", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
@@ -110,8 +122,10 @@ def test_several_six_axis_traces_give_run_statistics(tmp_path, capsys):
     trace is the first with every input doubled: a linear washout's FRFs do not change (the
     limiter idle at 30 deg/s), so the mean equals the single-trace FRF and the spread is zero."""
     import json
+
     from rotorcue.cli import main
     from rotorcue.traces import write_trace
+
     trace = _synthetic()
     doubled = {k: (2 * v if k != "t" else v) for k, v in trace.items()}
     doubled["specific_force_z"] = 2 * (trace["specific_force_z"] + 9.81) - 9.81
@@ -139,10 +153,19 @@ def test_six_axis_imu_check_by_hand():
     sway 0.003 fall below."""
     from rotorcue.omct.tailored import imu_check, imu_limits
     from rotorcue.omct.tailored_six import INPUT_UNITS
+
     limits = imu_limits()
     assert float(limits["roll"](10.0)) == pytest.approx(2 * np.radians(0.03) * np.sqrt(5) * 10, rel=1e-12)
     assert float(limits["sway"](10.0)) == pytest.approx(2 * 80e-6 * 9.80665 * np.sqrt(5), rel=1e-12)
-    row = {"omega_rad_s": 10.0, "missing_reason": None, "roll_amp": 0.03, "pitch_amp": 0.05, "yaw_amp": 0.02,
-           "surge_amp": 0.01, "sway_amp": 0.003, "heave_amp": 0.004}
+    row = {
+        "omega_rad_s": 10.0,
+        "missing_reason": None,
+        "roll_amp": 0.03,
+        "pitch_amp": 0.05,
+        "yaw_amp": 0.02,
+        "surge_amp": 0.01,
+        "sway_amp": 0.003,
+        "heave_amp": 0.004,
+    }
     keys = {axis: (f"{axis}_amp", unit) for axis, unit in INPUT_UNITS.items()}
     assert {f["axis"] for f in imu_check([row], keys=keys)} == {"yaw", "sway"}

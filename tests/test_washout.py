@@ -1,4 +1,5 @@
 """Classical washout: filters against closed forms, test 6 by hand, steady tilt, settings errors."""
+
 import math
 
 import numpy as np
@@ -50,8 +51,9 @@ def test_tilt_lowpass_closed_form(paper):
     s = paper.axes["surge"]
     w0, z = s["omega_lp"], s["zeta_lp"]
     h = block_response(washout_blocks(paper)["tilt_lowpass_surge"], OMEGA)
-    np.testing.assert_allclose(np.abs(h), w0**2 / np.sqrt((w0**2 - OMEGA**2) ** 2 + (2 * z * w0 * OMEGA) ** 2),
-                               rtol=1e-12)
+    np.testing.assert_allclose(
+        np.abs(h), w0**2 / np.sqrt((w0**2 - OMEGA**2) ** 2 + (2 * z * w0 * OMEGA) ** 2), rtol=1e-12
+    )
     np.testing.assert_allclose(np.angle(h), -np.arctan2(2 * z * w0 * OMEGA, w0**2 - OMEGA**2), atol=1e-12)
 
 
@@ -126,13 +128,16 @@ def test_rate_limiter_sign_for_braking(paper):
     assert up["simulator_pitch"][-1] > 0 > down["simulator_pitch"][-1]
 
 
-@pytest.mark.parametrize("key, value, match", [
-    ("surge.omega_n", 0.0, r"surge.omega_n = 0.0 .*> 0"),
-    ("pitch.zeta", -1.0, r"pitch.zeta = -1.0 .*> 0"),
-    ("heave.gain", -0.5, r"heave.gain = -0.5 .*>= 0"),
-    ("tilt.rate_limit", 0.0, r"tilt.rate_limit = 0.0 .*> 0"),
-    ("surge.omega_xx", 1.0, r"unknown washout parameter 'surge.omega_xx'"),
-])
+@pytest.mark.parametrize(
+    "key, value, match",
+    [
+        ("surge.omega_n", 0.0, r"surge.omega_n = 0.0 .*> 0"),
+        ("pitch.zeta", -1.0, r"pitch.zeta = -1.0 .*> 0"),
+        ("heave.gain", -0.5, r"heave.gain = -0.5 .*>= 0"),
+        ("tilt.rate_limit", 0.0, r"tilt.rate_limit = 0.0 .*> 0"),
+        ("surge.omega_xx", 1.0, r"unknown washout parameter 'surge.omega_xx'"),
+    ],
+)
 def test_invalid_settings_are_named(paper, key, value, match):
     with pytest.raises(RotorcueError, match=match):
         paper.with_overrides({key: value})
@@ -140,8 +145,9 @@ def test_invalid_settings_are_named(paper, key, value, match):
 
 def test_unknown_key_in_file(tmp_path):
     path = tmp_path / "mca.toml"
-    path.write_text(default_path("washout/paper.toml").read_text()
-                    + '\n[extra]\nfoo = { value = 1, unit = "-", source = "test" }\n')
+    path.write_text(
+        default_path("washout/paper.toml").read_text() + '\n[extra]\nfoo = { value = 1, unit = "-", source = "test" }\n'
+    )
     with pytest.raises(RotorcueError, match=r"unknown parameter\(s\) \['extra'\]"):
         load_washout(path)
 
@@ -149,8 +155,16 @@ def test_unknown_key_in_file(tmp_path):
 def test_swap_a_channel_for_a_user_system(paper):
     """Replace the pitch high-pass by a pass-through: pitch-to-pitch then equals K / s^2."""
     import control as ct
-    through = ct.ss([], [], [], [[1.0]], inputs=["scaled_pitch_acceleration"],
-                    outputs=["highpass_pitch_acceleration"], name="highpass_pitch")
+
+    through = ct.ss(
+        [],
+        [],
+        [],
+        [[1.0]],
+        inputs=["scaled_pitch_acceleration"],
+        outputs=["highpass_pitch_acceleration"],
+        name="highpass_pitch",
+    )
     system = build_washout(paper, linear=True, blocks={"highpass_pitch": through})
     i, j = system.output_labels.index("simulator_pitch"), system.input_labels.index("pitch_acceleration")
     h = np.asarray(system.frequency_response([2.0]).complex)[i, j][0]
@@ -165,6 +179,7 @@ def test_both_packaged_sets_load():
 def test_structure_is_a_file_setting_and_an_override(tmp_path, capsys):
     """The packaged sets carry reid-nahon; a file may say uncompensated; a bad value is named."""
     from rotorcue.cli import main
+
     assert load_washout("paper").structure == load_washout("srs_reference").structure == "reid-nahon"
     text = default_path("washout/paper.toml").read_text()
     path = tmp_path / "mca.toml"
@@ -181,19 +196,22 @@ def test_structure_is_a_file_setting_and_an_override(tmp_path, capsys):
     assert exit_.value.code == 2 and "--structure" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("structure, rotating", [("reid-nahon", "simulator_pitch"),
-                                                  ("uncompensated", "highpass_pitch_angle")])
+@pytest.mark.parametrize(
+    "structure, rotating", [("reid-nahon", "simulator_pitch"), ("uncompensated", "highpass_pitch_angle")]
+)
 def test_structure_is_one_switch_of_the_interconnection(paper, structure, rotating):
     """The only block that changes is to_inertial, and only the attitude it rotates with."""
     blocks = washout_blocks(paper.with_overrides({"structure": structure}))
     other = washout_blocks(paper)
     assert rotating in blocks["to_inertial"].input_labels
     assert [n for n in blocks if blocks[n].input_labels != other[n].input_labels] == (
-        [] if structure == "reid-nahon" else ["to_inertial"])
+        [] if structure == "reid-nahon" else ["to_inertial"]
+    )
 
 
 def test_sweep_payload_keeps_the_structure(paper):
     """Sweeps ship the settings table to workers: the structure travels with it."""
     from rotorcue.cueing.parameters import from_table
+
     setting = paper.with_overrides({"structure": "uncompensated"})
     assert from_table(setting.with_overrides({"surge.omega_n": 0.5}).as_table()).structure == "uncompensated"

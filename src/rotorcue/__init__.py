@@ -15,8 +15,19 @@ Layers (data flows one way): ``rotorcue.heli`` (helicopter models) -> ``rotorcue
 """
 
 __version__ = "0.1.0"
-__all__ = ["load_washout", "washout_system", "omct", "omct_batch", "OmctResult", "helicopter", "trim", "linearise",
-           "fly", "Trace", "tailored_omct"]
+__all__ = [
+    "load_washout",
+    "washout_system",
+    "omct",
+    "omct_batch",
+    "OmctResult",
+    "helicopter",
+    "trim",
+    "linearise",
+    "fly",
+    "Trace",
+    "tailored_omct",
+]
 
 
 # The package rotorcue.omct is loaded here, once, so that the function rc.omct below is what the
@@ -28,6 +39,7 @@ from .api import omct  # noqa: E402
 def __getattr__(name):
     if name in __all__:
         from . import api
+
         return getattr(api, name)
     raise AttributeError(f"module 'rotorcue' has no attribute {name!r}")
 

@@ -15,14 +15,26 @@ Names follow python-control: factory functions returning python-control objects 
 exists (``washout_system`` an interconnection, ``linearise`` a ``StateSpace``,
 ``OmctResult.frd`` a ``FrequencyResponseData``), plain rows for tables and files.
 """
+
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from .mte.flight import Trace
 
-__all__ = ["load_washout", "washout_system", "omct", "omct_batch", "OmctResult", "helicopter", "trim", "linearise",
-           "fly", "Trace", "tailored_omct"]
+__all__ = [
+    "load_washout",
+    "washout_system",
+    "omct",
+    "omct_batch",
+    "OmctResult",
+    "helicopter",
+    "trim",
+    "linearise",
+    "fly",
+    "Trace",
+    "tailored_omct",
+]
 
 
 def load_washout(name="paper", overrides=None, structure=None):
@@ -47,6 +59,7 @@ def load_washout(name="paper", overrides=None, structure=None):
     2.0
     """
     from .cueing.parameters import load_washout as _load
+
     return _load(name, overrides, structure=structure)
 
 
@@ -71,6 +84,7 @@ def washout_system(washout, linear=False):
     (6, 9)
     """
     from .cueing.washout import build_washout
+
     return build_washout(washout, linear=linear)
 
 
@@ -138,6 +152,7 @@ class OmctResult:
         list of dict
         """
         from .errors import out_of_range
+
         if isinstance(label, bool) or label not in self.labels:
             raise out_of_range(self.key, label, f"one of {self.labels}")
         rows = [r for r in self.rows if self._label(r) == label and r["method"] == method]
@@ -170,6 +185,7 @@ class OmctResult:
             Gain times exp(j phase) at the OMCT frequencies (rad/s).
         """
         import control as ct
+
         rows = self.curve(label, method, run)
         omega = np.array([r["omega_rad_s"] for r in rows])
         response = np.array([r["gain"] * np.exp(1j * np.radians(r["phase_deg"])) for r in rows])
@@ -189,9 +205,13 @@ class OmctResult:
         ndarray of matplotlib Axes
         """
         from .plots import draw_bode_rows
+
         first = min((r["run"] for r in self.rows if r.get("run") is not None), default=None)
-        rows = [{**r, "curve": f"test {self._label(r)}" if r.get("test") is not None else f"axis {r['axis']}"}
-                for r in sorted(self.rows, key=lambda r: r["omega_rad_s"]) if r.get("run") == first]
+        rows = [
+            {**r, "curve": f"test {self._label(r)}" if r.get("test") is not None else f"axis {r['axis']}"}
+            for r in sorted(self.rows, key=lambda r: r["omega_rad_s"])
+            if r.get("run") == first
+        ]
         return draw_bode_rows(rows, "curve", ax)
 
 
@@ -214,6 +234,7 @@ def omct(washout, tests=None, method="analytic", **options):
     OmctResult
     """
     from .omct.run import run_omct
+
     return OmctResult(run_omct(washout, tests=tests, method=method, **options))
 
 
@@ -251,8 +272,10 @@ def omct_batch(washouts, tests=None, stroke=False, workers=1, **options):
     """
     from .cueing.hexapod import load_geometry
     from .omct.sweep import analytic_sweep
-    return analytic_sweep(washouts, workers=workers, tests=tests, geometry=load_geometry() if stroke else None,
-                          **options)
+
+    return analytic_sweep(
+        washouts, workers=workers, tests=tests, geometry=load_geometry() if stroke else None, **options
+    )
 
 
 def helicopter(name="lynx", hub_stiffness=False):
@@ -277,6 +300,7 @@ def helicopter(name="lynx", hub_stiffness=False):
     ('theta0', 'theta1s', 'theta1c', 'theta0T')
     """
     from .heli.helicopter import helicopter as _helicopter
+
     return _helicopter(name, hub_stiffness=hub_stiffness)
 
 
@@ -320,6 +344,7 @@ def linearise(model, point):
 def _model(model):
     from .errors import out_of_range
     from .heli.helicopter import Helicopter
+
     if not isinstance(model, Helicopter):
         raise out_of_range("model", type(model).__name__, "a model from rc.helicopter(NAME or FILE)")
     return model
@@ -348,8 +373,14 @@ def fly(task, seed=0, model=None, turbulence=None, washout=None):
         (:data:`rotorcue.mte.flight.SUMMARY_KEYS` and ``simulator``).
     """
     from .pipeline import fly_and_cue
-    return fly_and_cue(_model(model) if model is not None else helicopter("lynx"), task, seed=seed,
-                       turbulence=turbulence, washout=washout)
+
+    return fly_and_cue(
+        _model(model) if model is not None else helicopter("lynx"),
+        task,
+        seed=seed,
+        turbulence=turbulence,
+        washout=washout,
+    )
 
 
 def tailored_omct(trace, washout, method="analytic", fit="spline", **options):
@@ -375,10 +406,12 @@ def tailored_omct(trace, washout, method="analytic", fit="spline", **options):
         axes, with ``test`` (1-10) on the per-test rows.
     """
     from .omct.tailored_six import is_six_axis, tailored_six_omct
+
     if is_six_axis(trace, washout.gravity):
         rows_and_more = tailored_six_omct(washout, [trace], fit=fit, method=method, **options)
         return OmctResult(rows_and_more.pop("frf"), key="axis", extra=rows_and_more)
     from .omct.tailored_analysis import tailored_omct as _tailored
+
     result = _tailored(washout, [trace], fit=fit, method=method, **options)
     result.pop("direct_curves", None)
     rows = result.pop("frf")

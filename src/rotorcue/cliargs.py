@@ -1,5 +1,6 @@
 """Argument types and checks for the command line: every bad value is refused at parse time
 with one line naming the option, the value and the valid range, and exit status 2."""
+
 import argparse
 import math
 import sys
@@ -25,13 +26,17 @@ def _number(kind, low=None, high=None, strict_low=False, what=None, strict_high=
         try:
             value = kind(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"{text!r} is not {'an integer' if kind is int else 'a number'}; "
-                                             f"valid: {what}") from None
-        if (kind is float and not math.isfinite(value)) or (low is not None and (value < low or (strict_low and
-                                                                                              value == low))) \
-                or (high is not None and (value > high or (strict_high and value == high))):
+            raise argparse.ArgumentTypeError(
+                f"{text!r} is not {'an integer' if kind is int else 'a number'}; valid: {what}"
+            ) from None
+        if (
+            (kind is float and not math.isfinite(value))
+            or (low is not None and (value < low or (strict_low and value == low)))
+            or (high is not None and (value > high or (strict_high and value == high)))
+        ):
             raise argparse.ArgumentTypeError(f"{text!r} is out of range; valid: {what}")
         return value
+
     convert.__name__ = what
     return convert
 
@@ -46,15 +51,19 @@ nonnegative_int = _number(int, 0)
 
 def output_file(extensions=None):
     """A type function for an output file name with one of ``extensions`` (None: any)."""
+
     def convert(text):
         if not text.strip():
             raise argparse.ArgumentTypeError("'' is empty; valid: a file name")
         suffix = text.rsplit(".", 1)[-1].lower() if "." in text.rsplit("/", 1)[-1] else ""
         valid = extensions() if callable(extensions) else extensions
         if valid is not None and suffix not in valid:
-            raise argparse.ArgumentTypeError(f"{text!r} has extension {('.' + suffix) if suffix else '(none)'}; "
-                                             f"valid: {', '.join('.' + e for e in valid)}")
+            raise argparse.ArgumentTypeError(
+                f"{text!r} has extension {('.' + suffix) if suffix else '(none)'}; "
+                f"valid: {', '.join('.' + e for e in valid)}"
+            )
         return text
+
     convert.__name__ = "file name"
     return convert
 
@@ -71,13 +80,16 @@ def check_unique(parser, args, names):
             seen = set()
             for value in values:
                 if value in seen:
-                    parser.error(f"argument --{name.replace('_', '-')}: {value!r} is given twice; valid: distinct values")
+                    parser.error(
+                        f"argument --{name.replace('_', '-')}: {value!r} is given twice; valid: distinct values"
+                    )
                 seen.add(value)
 
 
 def check_outputs(parser, args, names):
     """Refuse an output file whose folder is missing or not writable, before any work."""
     from .errors import RotorcueError
+
     for name in names:
         value = getattr(args, name, None)
         if value:
@@ -89,4 +101,5 @@ def check_outputs(parser, args, names):
 
 def version_line():
     from . import __version__
+
     return f"rotorcue {__version__} (Python {sys.version.split()[0]})"

@@ -10,6 +10,7 @@ virtual machine (results agree to round-off, tested). ``ROTORCUE_COMPILE=0`` tur
 off; without a compiler (``cc``, ``gcc`` or ``clang`` on the PATH) or a writable cache the
 function is returned as it is.
 """
+
 import hashlib
 import os
 import shutil
@@ -74,6 +75,10 @@ def _build(cc, source, library, flags):
     with tempfile.TemporaryDirectory(dir=library.parent) as work:
         c_file, out = Path(work) / "source.c", Path(work) / library.name
         c_file.write_text(source)
-        subprocess.run([cc, *flags, "-fPIC", "-shared", str(c_file), "-o", str(out), "-lm"], check=True,
-                       capture_output=True, timeout=600)
+        subprocess.run(
+            [cc, *flags, "-fPIC", "-shared", str(c_file), "-o", str(out), "-lm"],
+            check=True,
+            capture_output=True,
+            timeout=600,
+        )
         os.replace(out, library)

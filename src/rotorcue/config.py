@@ -3,6 +3,7 @@
 Defaults ship inside the package as ``rotorcue.models`` (the top-level ``models/``
 folder), so they load from any working directory; a user's file is given by path.
 """
+
 import json
 import math
 from importlib import resources
@@ -19,12 +20,20 @@ from .errors import RotorcueError
 
 # Exact unit conversions a user's file may use in place of the packaged file's unit
 # (value_in_expected = value * factor); anything else is refused.
-CONVERSIONS = {("deg", "rad"): constants.degree, ("rad", "deg"): 1 / constants.degree,
-               ("deg/s", "rad/s"): constants.degree, ("rad/s", "deg/s"): 1 / constants.degree,
-               ("ft", "m"): constants.foot, ("m", "ft"): 1 / constants.foot,
-               ("kt", "m/s"): constants.knot, ("m/s", "kt"): 1 / constants.knot,
-               ("mm", "m"): constants.milli, ("km", "m"): constants.kilo,
-               ("t", "kg"): 1000.0, ("g", "kg"): constants.gram}
+CONVERSIONS = {
+    ("deg", "rad"): constants.degree,
+    ("rad", "deg"): 1 / constants.degree,
+    ("deg/s", "rad/s"): constants.degree,
+    ("rad/s", "deg/s"): 1 / constants.degree,
+    ("ft", "m"): constants.foot,
+    ("m", "ft"): 1 / constants.foot,
+    ("kt", "m/s"): constants.knot,
+    ("m/s", "kt"): 1 / constants.knot,
+    ("mm", "m"): constants.milli,
+    ("km", "m"): constants.kilo,
+    ("t", "kg"): 1000.0,
+    ("g", "kg"): constants.gram,
+}
 
 
 def default_path(name):
@@ -99,8 +108,10 @@ def _convert(values, units, expected, path, prefix=""):
         factor = CONVERSIONS.get((have, want))
         if factor is None or not isinstance(value, (int, float, list)) or isinstance(value, bool):
             alternatives = sorted(a for a, b in CONVERSIONS if b == want)
-            raise RotorcueError(f"{path}: {name} has unit {have!r}; valid: {want!r}"
-                                + (f" or {', '.join(map(repr, alternatives))}" if alternatives else ""))
+            raise RotorcueError(
+                f"{path}: {name} has unit {have!r}; valid: {want!r}"
+                + (f" or {', '.join(map(repr, alternatives))}" if alternatives else "")
+            )
         values[key] = [v * factor for v in value] if isinstance(value, list) else value * factor
 
 
@@ -137,8 +148,10 @@ def _check_keys(values, reference, path, default_name, prefix=""):
     unknown = sorted(f"{prefix}{k}" for k in set(values) - set(reference))
     missing = sorted(f"{prefix}{k}" for k in set(reference) - set(values))
     if unknown:
-        raise RotorcueError(f"{path}: unknown parameter(s) {unknown}; valid: the keys of models/{default_name} "
-                            f"({', '.join(sorted(map(str, reference)))}): is this the right kind of file?")
+        raise RotorcueError(
+            f"{path}: unknown parameter(s) {unknown}; valid: the keys of models/{default_name} "
+            f"({', '.join(sorted(map(str, reference)))}): is this the right kind of file?"
+        )
     if missing:
         raise RotorcueError(f"{path}: missing parameter(s) {missing} (see models/{default_name})")
     for key, value in values.items():

@@ -9,6 +9,7 @@ renamed onto its target when complete; a command that fails removes what it wrot
         ...                                 # on an exception every file renamed into place
                                             # inside the block is removed again
 """
+
 import os
 import shutil
 import tempfile
@@ -23,6 +24,7 @@ _sessions = []  # stack of lists of paths written by the running command(s)
 def figure_formats():
     """File extensions matplotlib can write (without the dot)."""
     from matplotlib.figure import Figure
+
     return sorted(Figure().canvas.get_supported_filetypes())
 
 
@@ -42,8 +44,10 @@ def check_output_path(path, option, extensions=None):
     if extensions is not None:
         suffix = path.suffix.lower().lstrip(".")
         if suffix not in extensions:
-            raise RotorcueError(f"{option} = {str(path)!r} has extension {suffix or '(none)'!r}; "
-                                f"valid: {', '.join('.' + e for e in extensions)}")
+            raise RotorcueError(
+                f"{option} = {str(path)!r} has extension {suffix or '(none)'!r}; "
+                f"valid: {', '.join('.' + e for e in extensions)}"
+            )
     folder = path.parent if str(path.parent) else Path(".")
     if not folder.is_dir():
         raise RotorcueError(f"{option} = {str(path)!r}: folder {str(folder)!r} does not exist")

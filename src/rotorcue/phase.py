@@ -14,6 +14,7 @@ phase rotorcue shows follows one rule (:func:`branch_curve`):
 Statistics over runs treat phases as angles (:func:`circular_mean`, :func:`circular_std`,
 scipy's ``circmean``/``circstd``): the mean of 179 deg and -179 deg is 180 deg, not 0.
 """
+
 import numpy as np
 from scipy.stats import circmean, circstd
 

@@ -2,6 +2,7 @@
 
 Sits above ``mte`` and ``cueing`` (data flows heli -> mte -> cueing -> omct), which it joins.
 """
+
 import numpy as np
 
 from .cueing.hexapod import load_geometry
@@ -12,8 +13,14 @@ from .vocabulary import AXES, AXIS_INPUTS, WASHOUT_INPUTS, rest_values
 
 DEFAULT_MCA = "srs_reference"  # the reference fed both tasks through its Table 4-2 settings (section 3-5-3)
 #: Axis -> the simulator's pose column of that axis (the cue of its input is ``simulator_<input>``).
-POSE_COLUMNS = {"roll": "simulator_roll", "pitch": "simulator_pitch", "yaw": "simulator_yaw",
-                "surge": "simulator_x", "sway": "simulator_y", "heave": "simulator_z"}
+POSE_COLUMNS = {
+    "roll": "simulator_roll",
+    "pitch": "simulator_pitch",
+    "yaw": "simulator_yaw",
+    "surge": "simulator_x",
+    "sway": "simulator_y",
+    "heave": "simulator_z",
+}
 
 
 def cue_trace(washout, trace, geometry=None):
@@ -39,13 +46,18 @@ def cue_trace(washout, trace, geometry=None):
     inputs = {name: trace[name] for name in WASHOUT_INPUTS if name in trace}
     motion, stroke = simulate_motion(washout, geometry or load_geometry(), trace["t"], inputs)
     moving = [name for name, values in inputs.items() if np.any(np.asarray(values) != rest[name])]
-    names = ([f"simulator_{name}" for name in moving]
-             + [POSE_COLUMNS[axis] for axis in AXES if AXIS_INPUTS[axis] in moving])
+    names = [f"simulator_{name}" for name in moving] + [
+        POSE_COLUMNS[axis] for axis in AXES if AXIS_INPUTS[axis] in moving
+    ]
     for name in names + [f"actuator_{i}" for i in range(1, 7)]:
         trace[name] = motion[name]
-    return {"actuator_min_m": stroke["actuator_min_m"], "actuator_max_m": stroke["actuator_max_m"],
-            "in_stroke": stroke["in_stroke"], "operational_range_m": stroke["operational_range_m"],
-            "rate_limited": bool(np.any(motion["rate_limited"]))}
+    return {
+        "actuator_min_m": stroke["actuator_min_m"],
+        "actuator_max_m": stroke["actuator_max_m"],
+        "in_stroke": stroke["in_stroke"],
+        "operational_range_m": stroke["operational_range_m"],
+        "rate_limited": bool(np.any(motion["rate_limited"])),
+    }
 
 
 def fly_and_cue(model, task, seed=0, turbulence=None, washout=None):

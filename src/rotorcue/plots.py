@@ -4,6 +4,7 @@ frequency in rad/s with the 12 OMCT frequencies marked; angles in degrees.
 No backend is chosen here: in a notebook or a script the figures use the user's backend; the
 command line, which only writes files, selects the non-interactive Agg for its own process
 (:func:`rotorcue.cli.main`)."""
+
 import matplotlib.pyplot as plt
 import numpy as np
 
@@ -58,18 +59,22 @@ def plot_padfield_derivatives(reports, path):
         ax.legend(fontsize=6)
     for ax in axes[-1]:
         ax.set_xlabel("speed [kt]", fontsize=8)
-    for ax in axes.ravel()[len(names):]:
+    for ax in axes.ravel()[len(names) :]:
         ax.set_visible(False)
-    fig.suptitle("Principal derivatives: rotorcue 6-DOF Lynx (lines) and Padfield's Helisim (markers); "
-                 "X, Y, Z per m [1/s or m/s^2/rad], L', M, N' per inertia [1/(m s) or 1/s^2 per rad]", fontsize=9)
+    fig.suptitle(
+        "Principal derivatives: rotorcue 6-DOF Lynx (lines) and Padfield's Helisim (markers); "
+        "X, Y, Z per m [1/s or m/s^2/rad], L', M, N' per inertia [1/(m s) or 1/s^2 per rad]",
+        fontsize=9,
+    )
     return _save(fig, path)
 
 
 def plot_error_heatmap(reports, path):
     """Relative error |ours - Padfield| / |Padfield| of each principal derivative at each speed."""
     names = list(reports[0]["principal"])
-    error = np.array([[r["principal_error"][n] if r["principal_error"][n] is not None else np.nan for r in reports]
-                      for n in names])
+    error = np.array(
+        [[r["principal_error"][n] if r["principal_error"][n] is not None else np.nan for r in reports] for n in names]
+    )
     fig, ax = plt.subplots(figsize=(7, 7))
     image = ax.imshow(np.minimum(error * 100, 100), cmap="RdYlGn_r", vmin=0, vmax=100, aspect="auto")
     ax.set_xticks(range(len(reports)), [f"{r['speed_kt']}" for r in reports])
@@ -168,15 +173,18 @@ def plot_motion_space(geometry, path, points=161):
 
     def feasible(poses):
         lengths = actuator_lengths(geometry, poses)
-        return np.all((lengths >= geometry.min_operational_length)
-                      & (lengths <= geometry.max_operational_length), axis=-1)
+        return np.all(
+            (lengths >= geometry.min_operational_length) & (lengths <= geometry.max_operational_length), axis=-1
+        )
 
     surge = np.linspace(-1.5, 1.5, points)
     heave = np.linspace(-1.0, 1.0, points)
     pitch = np.radians(np.linspace(-40, 40, points))
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.5))
-    for ax, other, label, index, scale in ((axes[0], heave, "heave z [m] (down +)", 2, 1.0),
-                                           (axes[1], pitch, "pitch [deg]", 4, 180 / np.pi)):
+    for ax, other, label, index, scale in (
+        (axes[0], heave, "heave z [m] (down +)", 2, 1.0),
+        (axes[1], pitch, "pitch [deg]", 4, 180 / np.pi),
+    ):
         xx, yy = np.meshgrid(surge, other)
         poses = np.zeros(xx.shape + (6,))
         poses[..., 0], poses[..., index] = xx, yy
@@ -250,11 +258,13 @@ def plot_omct(rows, curves, path, frequencies=OMCT_FREQUENCIES):
         if test in curves:
             omega, response = curves[test]
             phase = response_phase(response)
-            tabulated = ([r for r in rows if r["test"] == test and r["method"] == "analytic"]
-                         or [r for r in rows if r["test"] == test])
+            tabulated = [r for r in rows if r["test"] == test and r["method"] == "analytic"] or [
+                r for r in rows if r["test"] == test
+            ]
             if tabulated:  # each curve point on the branch of the tabulated phases near it
-                guide = np.interp(np.log(omega), np.log([r["omega_rad_s"] for r in tabulated]),
-                                  [r["phase_deg"] for r in tabulated])
+                guide = np.interp(
+                    np.log(omega), np.log([r["omega_rad_s"] for r in tabulated]), [r["phase_deg"] for r in tabulated]
+                )
                 phase += 360.0 * np.round((guide - phase) / 360.0)
             axes[0, j].plot(omega, np.abs(response), "C0-", label="analytic")
             axes[1, j].plot(omega, phase, "C0-")
@@ -289,15 +299,21 @@ def plot_sweep(rows, param, path, frequencies=OMCT_FREQUENCIES):
                 phase = np.array([r["phase_deg"] for r in pts])
                 ok = np.array([r["in_stroke"] for r in pts])
                 if marker:
-                    axes[0, j].plot(w, gain, marker, color=colour, mfc="none", ms=4,
-                                    label=f"{param} = {value:g}, time domain")
+                    axes[0, j].plot(
+                        w, gain, marker, color=colour, mfc="none", ms=4, label=f"{param} = {value:g}, time domain"
+                    )
                     axes[1, j].plot(w, phase, marker, color=colour, mfc="none", ms=4)
                     continue
                 for k in range(len(w) - 1):
                     style = "-" if ok[k] and ok[k + 1] else ":"
-                    axes[0, j].plot(w[k:k + 2], gain[k:k + 2], style, color=colour,
-                                    label=f"{param} = {value:g}" if k == 0 else None)
-                    axes[1, j].plot(w[k:k + 2], phase[k:k + 2], style, color=colour)
+                    axes[0, j].plot(
+                        w[k : k + 2],
+                        gain[k : k + 2],
+                        style,
+                        color=colour,
+                        label=f"{param} = {value:g}" if k == 0 else None,
+                    )
+                    axes[1, j].plot(w[k : k + 2], phase[k : k + 2], style, color=colour)
         _label_bode(axes, j, f"{key} {test} (dotted: out of stroke)")
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return _save(fig, path)
@@ -309,13 +325,25 @@ def plot_criteria(points, regions, path):
     for ax, kind in zip(axes, ("rotational", "translational")):
         for level, colour in (("medium", "#f3e3a0"), ("high", "#a8dba8")):
             box = regions[kind][level]
-            ax.add_patch(plt.Rectangle((box["gain_min"], 0), box["gain_max"] - box["gain_min"],
-                                       box["phase_max_deg"], color=colour, label=f"{level} fidelity"))
+            ax.add_patch(
+                plt.Rectangle(
+                    (box["gain_min"], 0),
+                    box["gain_max"] - box["gain_min"],
+                    box["phase_max_deg"],
+                    color=colour,
+                    label=f"{level} fidelity",
+                )
+            )
         for p in points:
             if p["axis_kind"] == kind:
                 ax.plot(p["gain"], p["phase_distortion_deg"], "ko")
-                ax.annotate(f"test {p['test']}", (p["gain"], p["phase_distortion_deg"]), fontsize=8,
-                            xytext=(4, 4), textcoords="offset points")
+                ax.annotate(
+                    f"test {p['test']}",
+                    (p["gain"], p["phase_distortion_deg"]),
+                    fontsize=8,
+                    xytext=(4, 4),
+                    textcoords="offset points",
+                )
         ax.set_xlim(0, 1.2)
         ax.set_ylim(0, 180)
         ax.set_xlabel("gain at 1 rad/s [-]")
@@ -344,9 +372,11 @@ def plot_mte(trace, summary, path):
     axes[1, 1].plot(t, np.degrees(trace["theta1s"]), label="theta1s")
     axes[1, 1].plot(t, np.degrees(trace["theta"]), label="pitch")
     axes[1, 1].set_ylabel("angle [deg]")
-    for ax, name, label in ((axes[2, 0], "specific_force_x", "f_x [m/s^2]"),
-                            (axes[2, 1], "specific_force_z", "f_z [m/s^2]"),
-                            (axes[3, 0], "pitch_acceleration", "q_dot [rad/s^2]")):
+    for ax, name, label in (
+        (axes[2, 0], "specific_force_x", "f_x [m/s^2]"),
+        (axes[2, 1], "specific_force_z", "f_z [m/s^2]"),
+        (axes[3, 0], "pitch_acceleration", "q_dot [rad/s^2]"),
+    ):
         ax.plot(t, trace[name], label="aircraft")
         ax.plot(t, trace[f"simulator_{name}"], label="simulator")
         ax.set_ylabel(label)
@@ -380,14 +410,24 @@ def plot_mte_sixdof(trace, summary, path):
     axes[0, 1].plot(t, trace["altitude"], label="height")
     axes[0, 1].plot(t, trace["altitude_ref"], "--", label="reference")
     axes[0, 1].set_ylabel("height [m]")
-    for name, label in (("phi", "roll phi"), ("theta", "pitch theta"), ("psi", "heading psi"), ("psi_ref", "heading reference")):
+    for name, label in (
+        ("phi", "roll phi"),
+        ("theta", "pitch theta"),
+        ("psi", "heading psi"),
+        ("psi_ref", "heading reference"),
+    ):
         axes[0, 2].plot(t, np.degrees(trace[name]), "--" if name == "psi_ref" else "-", label=label)
     axes[0, 2].set_ylabel("angle [deg]")
     for name in ("theta0", "theta1s", "theta1c", "theta0T"):
         axes[1, 0].plot(t, np.degrees(trace[name]), label=name)
     axes[1, 0].set_ylabel("control [deg]")
-    panels = [(axes[1, 1], "specific_force_x"), (axes[1, 2], "specific_force_y"), (axes[2, 0], "specific_force_z"),
-              (axes[2, 1], "roll_acceleration"), (axes[2, 2], "yaw_acceleration")]
+    panels = [
+        (axes[1, 1], "specific_force_x"),
+        (axes[1, 2], "specific_force_y"),
+        (axes[2, 0], "specific_force_z"),
+        (axes[2, 1], "roll_acceleration"),
+        (axes[2, 2], "yaw_acceleration"),
+    ]
     for ax, name in panels:
         ax.plot(t, trace[name], lw=0.8, label="aircraft")
         if f"simulator_{name}" in trace:
@@ -403,8 +443,14 @@ def plot_mte_sixdof(trace, summary, path):
     return _save(fig, path)
 
 
-SIGNAL_UNITS = {"specific_force_x": "m/s^2", "specific_force_y": "m/s^2", "specific_force_z": "m/s^2",
-                "pitch_acceleration": "rad/s^2", "roll_acceleration": "rad/s^2", "yaw_acceleration": "rad/s^2"}
+SIGNAL_UNITS = {
+    "specific_force_x": "m/s^2",
+    "specific_force_y": "m/s^2",
+    "specific_force_z": "m/s^2",
+    "pitch_acceleration": "rad/s^2",
+    "roll_acceleration": "rad/s^2",
+    "yaw_acceleration": "rad/s^2",
+}
 RELIABLE_FRACTION = 0.01  # phase drawn grey where the amplitude is below this fraction of the peak
 
 
@@ -429,8 +475,14 @@ def plot_spectra(spectra, path, frequencies=OMCT_FREQUENCIES):
         strong = keep & (amplitude >= RELIABLE_FRACTION * amplitude[keep].max())
         weak = keep & ~strong
         axes[1, j].semilogx(omega[strong], phase[strong], ".", ms=2, color="C0", label="phase")
-        axes[1, j].semilogx(omega[weak], phase[weak], ".", ms=1.5, color="0.75",
-                            label=f"phase, amplitude < {RELIABLE_FRACTION:.0%} of peak")
+        axes[1, j].semilogx(
+            omega[weak],
+            phase[weak],
+            ".",
+            ms=1.5,
+            color="0.75",
+            label=f"phase, amplitude < {RELIABLE_FRACTION:.0%} of peak",
+        )
         _label_spectrum(axes, j, name, SIGNAL_UNITS.get(name, "-"), "phase [deg]", legend_loc="lower left")
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return _save(fig, path)
@@ -451,10 +503,23 @@ def plot_tailored(result, path, frequencies=OMCT_FREQUENCIES):
     noisy = {(f["omega_rad_s"], f["axis"], f.get("run", 0)) for f in result.get("imu", [])}
     for j, (axis, test) in enumerate(axes_order):
         original = [r for r in result["original"] if r["test"] == test]
-        axes[0, j].plot([r["omega_rad_s"] for r in original], [r["gain"] for r in original], "--", color="0.4",
-                        lw=2.5, alpha=0.5, label=f"original test {test}")
-        axes[1, j].plot([r["omega_rad_s"] for r in original], [r["phase_deg"] for r in original], "--", color="0.4",
-                        lw=2.5, alpha=0.5)
+        axes[0, j].plot(
+            [r["omega_rad_s"] for r in original],
+            [r["gain"] for r in original],
+            "--",
+            color="0.4",
+            lw=2.5,
+            alpha=0.5,
+            label=f"original test {test}",
+        )
+        axes[1, j].plot(
+            [r["omega_rad_s"] for r in original],
+            [r["phase_deg"] for r in original],
+            "--",
+            color="0.4",
+            lw=2.5,
+            alpha=0.5,
+        )
         for curve in result.get("direct_curves", []):
             omega, frf = curve[axis]
             keep = (omega >= frequencies[0]) & (omega <= frequencies[-1])
@@ -462,16 +527,21 @@ def plot_tailored(result, path, frequencies=OMCT_FREQUENCIES):
         mean = {(r["omega_rad_s"], r["method"]): r for r in result.get("mean", {}).get("frf", []) if r["axis"] == axis}
         for method, marker in (("analytic", "o-"), ("time", "s"), ("direct", "^")):
             for i, run in enumerate(runs):
-                pts = [r for r in result["frf"] if r["axis"] == axis and r["method"] == method
-                       and r.get("run", 0) == run]
+                pts = [
+                    r for r in result["frf"] if r["axis"] == axis and r["method"] == method and r.get("run", 0) == run
+                ]
                 if not pts:
                     continue
                 w = np.array([r["omega_rad_s"] for r in pts])
                 gain = np.array([r["gain"] for r in pts])
                 phase = np.array([r["phase_deg"] for r in pts])
                 if several and method != "direct":
-                    phase = np.array([nearest_branch(p, mean[(x, method)]["phase_deg"])
-                                      if (x, method) in mean else p for p, x in zip(phase, w)])
+                    phase = np.array(
+                        [
+                            nearest_branch(p, mean[(x, method)]["phase_deg"]) if (x, method) in mean else p
+                            for p, x in zip(phase, w)
+                        ]
+                    )
                 colour = f"C{i % 10}" if several else {"analytic": "C0", "time": "C3", "direct": "C2"}[method]
                 label = f"run {run}, {method}" if several else f"tailored, {method}"
                 size = 4 + 2.5 * (len(runs) - 1 - i)  # concentric markers: equal runs stay visible
@@ -480,12 +550,20 @@ def plot_tailored(result, path, frequencies=OMCT_FREQUENCIES):
                 grey = np.array([(x, axis, run) in noisy for x in w])
                 if grey.any():
                     first = "input below 2 x IMU noise" not in axes[0, j].get_legend_handles_labels()[1]
-                    axes[0, j].plot(w[grey], gain[grey], "x", color="0.6", ms=6,
-                                    label="input below 2 x IMU noise" if first else "_noise")
+                    axes[0, j].plot(
+                        w[grey],
+                        gain[grey],
+                        "x",
+                        color="0.6",
+                        ms=6,
+                        label="input below 2 x IMU noise" if first else "_noise",
+                    )
                     axes[1, j].plot(w[grey], phase[grey], "x", color="0.6", ms=6)
-        _mean_band(axes[:, j], [m for m in result.get("mean", {}).get("frf", []) if m["axis"] == axis],
-                   {(r["method"], r["omega_rad_s"]): r for r in result.get("std", {}).get("frf", [])
-                    if r["axis"] == axis})
+        _mean_band(
+            axes[:, j],
+            [m for m in result.get("mean", {}).get("frf", []) if m["axis"] == axis],
+            {(r["method"], r["omega_rad_s"]): r for r in result.get("std", {}).get("frf", []) if r["axis"] == axis},
+        )
         _label_bode(axes, j, f"{axis} (tailored) vs test {test}")
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return _save(fig, path)
@@ -502,16 +580,26 @@ def _mean_band(pair, mean, std):
             width = np.array([s.get(key) or 0.0 for s in spread], dtype=float)
             low = np.maximum(centre - width, centre * 0.05) if key == "gain" else centre - width
             ax.plot(w, centre, "k-", lw=1.6, zorder=1, label=f"mean, {method}" if key == "gain" else None)
-            ax.fill_between(w, low, centre + width, color="k", alpha=0.12, zorder=0,
-                            label="+/-1 std over runs" if key == "gain" else None)
+            ax.fill_between(
+                w,
+                low,
+                centre + width,
+                color="k",
+                alpha=0.12,
+                zorder=0,
+                label="+/-1 std over runs" if key == "gain" else None,
+            )
 
 
 def plot_tailored_inputs(result, imu_limits, path, frequencies=OMCT_FREQUENCIES):
     """Tailored amplitudes and relative phases (reference Fig. 11) with twice the IMU noise (Fig. 5-8);
     one colour per run (several runs: marker size falls with the run, so equal points stay visible)."""
     fig, axes = plt.subplots(2, 3, figsize=(13, 6), sharex=True)
-    keys = (("pitch", "pitch_acceleration_amp", None), ("surge", "surge_amp", "surge_phase_deg"),
-            ("heave", "heave_amp", "heave_phase_deg"))
+    keys = (
+        ("pitch", "pitch_acceleration_amp", None),
+        ("surge", "surge_amp", "surge_phase_deg"),
+        ("heave", "heave_amp", "heave_phase_deg"),
+    )
     rows = [r for r in result["inputs"] if r["missing_reason"] is None]
     runs = sorted({r.get("run", 0) for r in rows}) or [0]
     w_all = np.array(sorted({r["omega_rad_s"] for r in rows}))
@@ -567,12 +655,19 @@ def plot_pareto(result, path):
     evaluated, the Pareto front, the baseline and the best point (time-domain stroke)."""
     front = result.front
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
-    ax.plot([p["stroke_used"] for p in front], [p["objective"] for p in front], "o-", color="C0", ms=3,
-            label="Pareto front (predicted stroke)")
+    ax.plot(
+        [p["stroke_used"] for p in front],
+        [p["objective"] for p in front],
+        "o-",
+        color="C0",
+        ms=3,
+        label="Pareto front (predicted stroke)",
+    )
     for name, colour, marker in (("baseline", "C3", "s"), ("best", "C2", "*")):
         point = getattr(result, name)
-        ax.plot(point["stroke_used"], point["objective"], marker, color=colour, ms=10,
-                label=f"{name} (time-domain stroke)")
+        ax.plot(
+            point["stroke_used"], point["objective"], marker, color=colour, ms=10, label=f"{name} (time-domain stroke)"
+        )
     ax.axvline(1.0, color="k", lw=1, label="operational stroke")
     ax.axvline(1.0 - result.stroke_margin, color="k", lw=1, ls="--", label="search limit (stroke margin)")
     ax.set_xscale("log")
@@ -622,17 +717,23 @@ def plot_tailored_vs_original(tailored, original, path, frequencies=OMCT_FREQUEN
     for test in range(1, 11):
         row, col = 2 * ((test - 1) // 5), (test - 1) % 5
         gain_ax, phase_ax = axes[row, col], axes[row + 1, col]
-        curve = sorted((r for r in original if r["test"] == test and r["method"] == "analytic"),
-                       key=lambda r: r["omega_rad_s"])
+        curve = sorted(
+            (r for r in original if r["test"] == test and r["method"] == "analytic"), key=lambda r: r["omega_rad_s"]
+        )
         for rows, style, label in ((original, "C0-", "original"), (tailored, "C3o", "tailored")):
-            pts = sorted((r for r in rows if r["test"] == test and r["method"] == "analytic"),
-                         key=lambda r: r["omega_rad_s"])
+            pts = sorted(
+                (r for r in rows if r["test"] == test and r["method"] == "analytic"), key=lambda r: r["omega_rad_s"]
+            )
             if pts:
                 w = [r["omega_rad_s"] for r in pts]
                 phase = [r["phase_deg"] for r in pts]
                 if rows is tailored and curve:  # each tailored point on the original's branch at its frequency
-                    phase = nearest_branch(phase, np.interp(np.log(w), np.log([r["omega_rad_s"] for r in curve]),
-                                                            [r["phase_deg"] for r in curve]))
+                    phase = nearest_branch(
+                        phase,
+                        np.interp(
+                            np.log(w), np.log([r["omega_rad_s"] for r in curve]), [r["phase_deg"] for r in curve]
+                        ),
+                    )
                 gain_ax.loglog(w, [r["gain"] for r in pts], style, mfc="none", ms=4, label=label)
                 phase_ax.semilogx(w, phase, style, mfc="none", ms=4, label=label)
         unit = next((r.get("gain_unit", "-") for r in original if r["test"] == test), "-")
@@ -652,6 +753,7 @@ def plot_tailored_inputs_six(result, imu_limits, path, frequencies=OMCT_FREQUENC
     """Six-axis tailored inputs: amplitude (log axes, with the IMU check's limit) and phase
     relative to the reference axis (deg) per axis; one colour per run."""
     from .omct.tailored_six import AXIS_INPUTS, INPUT_UNITS
+
     fig, axes = plt.subplots(2, 6, figsize=(22, 6), sharex=True)
     rows = [r for r in result["inputs"] if r["missing_reason"] is None]
     runs = sorted({r.get("run", 0) for r in rows}) or [0]
@@ -661,9 +763,12 @@ def plot_tailored_inputs_six(result, imu_limits, path, frequencies=OMCT_FREQUENC
             pts = [r for r in rows if r.get("run", 0) == run and (r[f"{axis}_amp"] or 0) > 0]  # at rest: not drawn
             w = [r["omega_rad_s"] for r in pts]
             label = f"run {run}" if len(runs) > 1 else "tailored"
-            axes[0, j].loglog(w, [r[f"{axis}_amp"] for r in pts], "o", mfc="none", ms=4, color=f"C{i % 10}", label=label)
-            axes[1, j].semilogx(w, [r[f"{axis}_phase_deg"] for r in pts], "o", mfc="none", ms=4, color=f"C{i % 10}",
-                                label=label)
+            axes[0, j].loglog(
+                w, [r[f"{axis}_amp"] for r in pts], "o", mfc="none", ms=4, color=f"C{i % 10}", label=label
+            )
+            axes[1, j].semilogx(
+                w, [r[f"{axis}_phase_deg"] for r in pts], "o", mfc="none", ms=4, color=f"C{i % 10}", label=label
+            )
         if w_all.size:
             axes[0, j].loglog(w_all, imu_limits[axis](w_all), "r:", label="IMU check limit")
         _label_spectrum(axes, j, axis, INPUT_UNITS[axis], "phase relative to the reference axis [deg]")

@@ -1,4 +1,5 @@
 """Progress bars on stderr (tqdm), for sweeps, reports and large trace files."""
+
 import sys
 
 from tqdm import tqdm
@@ -13,8 +14,15 @@ class ProgressBar:
 
     def __init__(self, total, label="", show=None, unit="it"):
         enabled = sys.stderr.isatty() if show is None else bool(show)
-        self._bar = tqdm(total=max(int(total), 1), desc=label, unit=unit, unit_scale=unit == "B",
-                         disable=not enabled, file=sys.stderr, leave=True)
+        self._bar = tqdm(
+            total=max(int(total), 1),
+            desc=label,
+            unit=unit,
+            unit_scale=unit == "B",
+            disable=not enabled,
+            file=sys.stderr,
+            leave=True,
+        )
 
     def update(self, step=1):
         """Advance by ``step``."""

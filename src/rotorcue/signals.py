@@ -1,4 +1,5 @@
 """Sinusoid records and single-bin Fourier analysis for frequency-response extraction."""
+
 import math
 
 import numpy as np
@@ -41,12 +42,13 @@ def single_bin_dft(time, signal, omega, start=0.0):
     dt = time[1] - time[0]
     periods = math.floor((time[-1] - start + dt / 2) / period + 1e-9)
     if periods < 1:
-        raise RotorcueError(f"record too short for omega = {omega:g} rad/s: needs one period of {period:.3g} s "
-                            f"after t = {start:g} s")
+        raise RotorcueError(
+            f"record too short for omega = {omega:g} rad/s: needs one period of {period:.3g} s after t = {start:g} s"
+        )
     count = int(round(periods * period / dt))
     first = int(round(start / dt))
-    t = time[first:first + count]
-    x = np.asarray(signal, dtype=float)[..., first:first + count]
+    t = time[first : first + count]
+    x = np.asarray(signal, dtype=float)[..., first : first + count]
     x = x - x.mean(axis=-1, keepdims=True)
     return 2.0 / count * np.sum(x * np.exp(-1j * omega * t), axis=-1)
 
@@ -76,17 +78,21 @@ def sample_interval(time, name="t", min_samples=3, max_interval=None, tolerance=
     steps = np.diff(time)
     if np.any(steps <= 0):
         k = int(np.argmax(steps <= 0)) + 1
-        raise RotorcueError(f"{name} does not increase: {time[k]:.10g} s at sample {k} after {time[k - 1]:.10g} s; "
-                            "valid: strictly increasing times")
+        raise RotorcueError(
+            f"{name} does not increase: {time[k]:.10g} s at sample {k} after {time[k - 1]:.10g} s; "
+            "valid: strictly increasing times"
+        )
     index = np.arange(time.size)
     slope, start = np.polyfit(index, time, 1)
     offset = time - (start + slope * index)
     dt = steps.mean()  # (t[-1] - t[0]) / (n - 1): the interval the record spans, as the FFT grid uses
     k = int(np.argmax(np.abs(offset)))
     if abs(offset[k]) > tolerance * dt:
-        raise RotorcueError(f"{name} is not evenly spaced: sample {k} at {time[k]:.10g} s lies "
-                            f"{abs(offset[k]) / dt:.1%} of the {dt:.6g} s interval off the uniform grid; valid: every "
-                            f"time within {tolerance:.0%} of it (resample an uneven record with --resample HZ)")
+        raise RotorcueError(
+            f"{name} is not evenly spaced: sample {k} at {time[k]:.10g} s lies "
+            f"{abs(offset[k]) / dt:.1%} of the {dt:.6g} s interval off the uniform grid; valid: every "
+            f"time within {tolerance:.0%} of it (resample an uneven record with --resample HZ)"
+        )
     if max_interval is not None and dt > max_interval * (1 + 1e-9):
         raise out_of_range(name, f"sample interval {dt:.6g} s", f"<= {max_interval:g} s (>= {1 / max_interval:g} Hz)")
     return float(dt)

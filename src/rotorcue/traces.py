@@ -5,6 +5,7 @@ text), with a progress bar for large files; a file is written whole or not at al
 (:mod:`rotorcue.outputs`). Sample times may be rounded (e.g. to 0.1 ms) or stored as float32:
 evenness is judged by :func:`rotorcue.signals.sample_interval` against a fitted uniform grid.
 """
+
 import itertools
 import os
 
@@ -21,8 +22,10 @@ PROGRESS_BYTES = 20_000_000  # files larger than this show a progress bar on a t
 def _header(path, handle):
     line = handle.readline()
     if not line.strip():
-        raise RotorcueError(f"trace file {str(path)!r} is empty; valid: a header row of column names, then one "
-                            "row of numbers per sample")
+        raise RotorcueError(
+            f"trace file {str(path)!r} is empty; valid: a header row of column names, then one "
+            "row of numbers per sample"
+        )
     header = [name.strip() for name in line.strip().split(",")]
     if any(not name for name in header):
         raise RotorcueError(f"trace file {str(path)!r}: empty column name in the header {line.strip()!r}")
@@ -63,8 +66,7 @@ def read_trace(path, allowed=None, required=("t",), progress=None):
             raise RotorcueError(f"trace file {str(path)!r}: missing column(s) {missing}")
         chunks, row = [], 1
         show = (size > PROGRESS_BYTES) if progress is None else progress
-        with ProgressBar(size, f"reading {os.path.basename(str(path))}", show=None if show else False,
-                         unit="B") as bar:
+        with ProgressBar(size, f"reading {os.path.basename(str(path))}", show=None if show else False, unit="B") as bar:
             while True:
                 lines = [line for line in itertools.islice(handle, CHUNK_ROWS) if line.strip()]
                 if not lines:
@@ -74,8 +76,10 @@ def read_trace(path, allowed=None, required=("t",), progress=None):
                 except ValueError as exc:
                     raise RotorcueError(f"trace file {str(path)!r}, rows {row + 1}-{row + len(lines)}: {exc}") from None
                 if chunk.shape[1] != len(header):
-                    raise RotorcueError(f"trace file {str(path)!r}: {len(header)} header names but "
-                                        f"{chunk.shape[1]} columns from row {row + 1}")
+                    raise RotorcueError(
+                        f"trace file {str(path)!r}: {len(header)} header names but "
+                        f"{chunk.shape[1]} columns from row {row + 1}"
+                    )
                 chunks.append(chunk)
                 row += len(lines)
                 bar.update(sum(len(line) for line in lines))
@@ -85,8 +89,9 @@ def read_trace(path, allowed=None, required=("t",), progress=None):
     bad = ~np.isfinite(data)
     if bad.any():
         r, c = np.argwhere(bad)[0]
-        raise RotorcueError(f"trace file {str(path)!r} contains non-finite values (first: column {header[c]!r}, "
-                            f"data row {r + 1})")
+        raise RotorcueError(
+            f"trace file {str(path)!r} contains non-finite values (first: column {header[c]!r}, data row {r + 1})"
+        )
     return {name: data[:, i] for i, name in enumerate(header)}
 
 
@@ -110,7 +115,7 @@ def write_trace(path, columns, progress=None):
         handle.write(",".join(names) + "\n")
         with ProgressBar(rows, f"writing {os.path.basename(str(path))}", show=None if show else False) as bar:
             for start in range(0, rows, CHUNK_ROWS):
-                block = np.column_stack([a[start:start + CHUNK_ROWS] for a in arrays])
+                block = np.column_stack([a[start : start + CHUNK_ROWS] for a in arrays])
                 np.savetxt(handle, block, delimiter=",", fmt="%.10g")
                 bar.update(len(block))
     return path
@@ -126,6 +131,7 @@ def resample_trace(trace, rate):
         The same columns, ``t`` uniform.
     """
     from scipy.interpolate import CubicSpline
+
     if not (isinstance(rate, (int, float)) and np.isfinite(rate) and rate > 0):
         raise out_of_range("--resample", rate, "a sample rate > 0 Hz")
     time = np.asarray(trace["t"], dtype=float)
@@ -135,5 +141,11 @@ def resample_trace(trace, rate):
     grid = time[order][0] + np.arange(int(np.floor((time[order][-1] - time[order][0]) * rate + 1e-9)) + 1) / rate
     if grid.size < 4:
         raise out_of_range("--resample", rate, f"a rate giving at least 4 samples over the {np.ptp(time):.3g} s record")
-    return {"t": grid, **{name: CubicSpline(time[order], np.asarray(values)[order])(grid)
-                          for name, values in trace.items() if name != "t"}}
+    return {
+        "t": grid,
+        **{
+            name: CubicSpline(time[order], np.asarray(values)[order])(grid)
+            for name, values in trace.items()
+            if name != "t"
+        },
+    }

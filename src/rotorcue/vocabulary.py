@@ -11,6 +11,7 @@ Sign conventions (body axes x forward, y right, z down; angles rad; Euler 3-2-1)
 * ``*_acceleration`` is the body angular acceleration (p-dot, q-dot, r-dot), rad/s^2, pitch
   positive nose-up, roll right wing down, yaw nose right.
 """
+
 from types import MappingProxyType
 
 #: The six motion axes, rotational first (the order of the six-axis tables).
@@ -27,15 +28,29 @@ ANGULAR_ACCELERATIONS = ("roll_acceleration", "pitch_acceleration", "yaw_acceler
 WASHOUT_INPUTS = SPECIFIC_FORCES + ANGULAR_ACCELERATIONS
 
 #: Axis -> the washout input (an aircraft trace column) that drives it.
-AXIS_INPUTS = MappingProxyType({"roll": "roll_acceleration", "pitch": "pitch_acceleration",
-                                "yaw": "yaw_acceleration", "surge": "specific_force_x",
-                                "sway": "specific_force_y", "heave": "specific_force_z"})
+AXIS_INPUTS = MappingProxyType(
+    {
+        "roll": "roll_acceleration",
+        "pitch": "pitch_acceleration",
+        "yaw": "yaw_acceleration",
+        "surge": "specific_force_x",
+        "sway": "specific_force_y",
+        "heave": "specific_force_z",
+    }
+)
 #: Axis -> the unit of its input signal.
 INPUT_UNITS = MappingProxyType({axis: ("rad/s^2" if axis in ROTATIONAL_AXES else "m/s^2") for axis in AXES})
 #: Axis -> the simulator's direct cue of that axis (the column the engine writes).
-AXIS_CUES = MappingProxyType({"roll": "simulator_roll", "pitch": "simulator_pitch", "yaw": "simulator_yaw",
-                              "surge": "simulator_specific_force_x", "sway": "simulator_specific_force_y",
-                              "heave": "simulator_specific_force_z"})
+AXIS_CUES = MappingProxyType(
+    {
+        "roll": "simulator_roll",
+        "pitch": "simulator_pitch",
+        "yaw": "simulator_yaw",
+        "surge": "simulator_specific_force_x",
+        "sway": "simulator_specific_force_y",
+        "heave": "simulator_specific_force_z",
+    }
+)
 
 #: Padfield's state and control order (his ch. 4 and App. 4B): the 6-DOF model's and its
 #: controller's. theta1s is longitudinal cyclic (positive nose-down), theta1c lateral cyclic.
@@ -48,8 +63,9 @@ OMCT_FREQUENCIES = (0.1, 0.158, 0.251, 0.398, 0.631, 1.0, 1.585, 2.512, 3.981, 6
 
 #: Test -> the axis that drives it (ICAO 9625's ten tests; ``models/omct_icao.toml`` is checked
 #: against this map at load).
-TEST_AXES = MappingProxyType({1: "pitch", 2: "pitch", 3: "roll", 4: "roll", 5: "yaw", 6: "surge", 7: "surge",
-                              8: "sway", 9: "sway", 10: "heave"})
+TEST_AXES = MappingProxyType(
+    {1: "pitch", 2: "pitch", 3: "roll", 4: "roll", 5: "yaw", 6: "surge", 7: "surge", 8: "sway", 9: "sway", 10: "heave"}
+)
 #: Axis -> its direct OMCT test (the test whose output is the axis' own cue).
 DIRECT_TEST = MappingProxyType({"pitch": 1, "roll": 3, "yaw": 5, "surge": 6, "sway": 8, "heave": 10})
 

@@ -10,6 +10,7 @@ inputs linear between samples, which is also how python-control's
 ``input_output_response`` interpolates sampled input; so the two agree up to
 the solver tolerance and the rate limiter's discretisation.
 """
+
 from functools import lru_cache
 
 import numpy as np
@@ -81,8 +82,9 @@ class WashoutEngine:
             ratio = self._value(force) / self.params.gravity
             worst = np.max(np.abs(ratio))
             if worst > 1:
-                raise RotorcueError(f"{block.name}: low-passed specific force reaches {worst:.3g} g; "
-                                    "valid: below 1 g (asin undefined)")
+                raise RotorcueError(
+                    f"{block.name}: low-passed specific force reaches {worst:.3g} g; valid: below 1 g (asin undefined)"
+                )
             commands.append(sign * np.arcsin(ratio))
         return commands
 
@@ -171,8 +173,12 @@ class WashoutEngine:
         # Angular accelerations: the attitude sum applied to its inputs' second derivatives, the
         # rotational channel's exactly (the chain times s^2), the rate-limited tilt's by differences.
         attitude = next(b for b in signal_flow(self.params.structure) if b.outputs == ATTITUDE)
-        second = [self._value(_Chain.after(signals[n], [1.0, 0.0, 0.0], [1.0])) if isinstance(signals[n], _Chain)
-                  else _second_derivative(self._value(signals[n]), self.dt) for n in attitude.inputs]
+        second = [
+            self._value(_Chain.after(signals[n], [1.0, 0.0, 0.0], [1.0]))
+            if isinstance(signals[n], _Chain)
+            else _second_derivative(self._value(signals[n]), self.dt)
+            for n in attitude.inputs
+        ]
         for row, name in zip(attitude.matrix, ATTITUDE):
             out[f"{name}_acceleration"] = sum(c * x for c, x in zip(row, second) if c)
         if np.any(self.pilot_offset):
@@ -188,9 +194,14 @@ class WashoutEngine:
         r = -theta' sin(phi) + psi' cos(phi) cos(theta)."""
         d = lambda x: np.gradient(x, self.dt, axis=-1)  # noqa: E731
         droll, dpitch, dyaw = d(roll), d(pitch), d(yaw)
-        rates = np.stack([droll - dyaw * np.sin(pitch),
-                          dpitch * np.cos(roll) + dyaw * np.sin(roll) * np.cos(pitch),
-                          -dpitch * np.sin(roll) + dyaw * np.cos(roll) * np.cos(pitch)], axis=-1)
+        rates = np.stack(
+            [
+                droll - dyaw * np.sin(pitch),
+                dpitch * np.cos(roll) + dyaw * np.sin(roll) * np.cos(pitch),
+                -dpitch * np.sin(roll) + dyaw * np.cos(roll) * np.cos(pitch),
+            ],
+            axis=-1,
+        )
         accelerations = np.gradient(rates, self.dt, axis=-2)
         r = np.broadcast_to(self.pilot_offset, rates.shape)
         return np.cross(accelerations, r) + np.cross(rates, np.cross(rates, r))

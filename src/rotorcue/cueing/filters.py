@@ -2,6 +2,7 @@
 
 One source for the python-control blocks and the fast engine's discretisation.
 """
+
 import numpy as np
 
 

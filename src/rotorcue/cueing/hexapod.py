@@ -6,6 +6,7 @@ is (x, y, z, roll, pitch, yaw) of the upper-frame centroid relative to neutral,
 angles as in :mod:`.rotations`. Actuator i joins lower point b_i to upper point
 p + L_IS(beta) u_i, where u_i is fixed in the upper frame.
 """
+
 import math
 from dataclasses import dataclass
 
@@ -61,8 +62,9 @@ def load_geometry(path=None):
         if not v[key] > 0:
             raise out_of_range(key, v[key], "> 0")
     if not 0 < v["min_length"] <= v["min_operational_length"] < v["max_operational_length"] <= v["max_length"]:
-        raise RotorcueError(f"{source}: need 0 < min_length <= min_operational_length < "
-                            "max_operational_length <= max_length")
+        raise RotorcueError(
+            f"{source}: need 0 < min_length <= min_operational_length < max_operational_length <= max_length"
+        )
     upper, upper_angles = _pair_points(v["upper_radius"], v["upper_pair_spacing"], v["upper_pair_azimuth"])
     lower, lower_angles = _pair_points(v["lower_radius"], v["lower_pair_spacing"], v["lower_pair_azimuth"])
     # Pair each upper point with the angularly nearest lower point (one-to-one).
@@ -71,8 +73,15 @@ def load_geometry(path=None):
         gap = np.abs(np.angle(np.exp(1j * (lower_angles - angle))))
         gap[order] = np.inf
         order.append(int(np.argmin(gap)))
-    return HexapodGeometry(upper, lower[order], v["neutral_height"], v["min_length"], v["max_length"],
-                           v["min_operational_length"], v["max_operational_length"])
+    return HexapodGeometry(
+        upper,
+        lower[order],
+        v["neutral_height"],
+        v["min_length"],
+        v["max_length"],
+        v["min_operational_length"],
+        v["max_operational_length"],
+    )
 
 
 def actuator_lengths(geometry, pose):
@@ -132,10 +141,14 @@ def pose_from_lengths(geometry, lengths, guess=None, tolerance=1e-12, max_iterat
         for k in range(6):
             d = np.zeros(6)
             d[k] = step
-            jacobian[..., k] = (actuator_lengths(geometry, pose + d) - actuator_lengths(geometry, pose - d)) / (2 * step)
+            jacobian[..., k] = (actuator_lengths(geometry, pose + d) - actuator_lengths(geometry, pose - d)) / (
+                2 * step
+            )
         pose = pose - np.linalg.solve(jacobian, residual[..., None])[..., 0]
-    raise RotorcueError(f"forward kinematics did not converge (largest length residual "
-                        f"{np.max(np.abs(residual)):.3g} m); the lengths may admit no pose")
+    raise RotorcueError(
+        f"forward kinematics did not converge (largest length residual "
+        f"{np.max(np.abs(residual)):.3g} m); the lengths may admit no pose"
+    )
 
 
 def stroke_report(geometry, lengths):
@@ -152,11 +165,16 @@ def stroke_report(geometry, lengths):
         ``in_stroke`` (bool), ``operational_range_m``.
     """
     low, high = np.min(lengths, axis=0), np.max(lengths, axis=0)
-    return {"min_m": low.tolist(), "max_m": high.tolist(), "actuator_min_m": float(low.min()),
-            "actuator_max_m": float(high.max()),
-            "in_stroke": bool(low.min() >= geometry.min_operational_length
-                              and high.max() <= geometry.max_operational_length),
-            "operational_range_m": [geometry.min_operational_length, geometry.max_operational_length]}
+    return {
+        "min_m": low.tolist(),
+        "max_m": high.tolist(),
+        "actuator_min_m": float(low.min()),
+        "actuator_max_m": float(high.max()),
+        "in_stroke": bool(
+            low.min() >= geometry.min_operational_length and high.max() <= geometry.max_operational_length
+        ),
+        "operational_range_m": [geometry.min_operational_length, geometry.max_operational_length],
+    }
 
 
 def stroke_limited_pose(geometry, pose):

@@ -14,6 +14,7 @@ Settings are vectorised: pass one :class:`WashoutParameters` or a sequence of th
 The ``zero`` signals (e.g. ``{"tilt_pitch"}``) are held at zero, which gives the variants the
 describing-function split needs (one tilt angle removed).
 """
+
 import numpy as np
 
 from .parameters import STRUCTURES
@@ -37,12 +38,19 @@ class WashoutBatch:
     def __init__(self, settings):
         self.settings = [settings] if not isinstance(settings, (list, tuple)) else list(settings)
         first = self.settings[0]
-        self.axes = {axis: {key: np.array([[p.axes[axis][key]] for p in self.settings], dtype=float)
-                            for key in _SETTING_KEYS if key in first.axes[axis]} for axis in first.axes}
+        self.axes = {
+            axis: {
+                key: np.array([[p.axes[axis][key]] for p in self.settings], dtype=float)
+                for key in _SETTING_KEYS
+                if key in first.axes[axis]
+            }
+            for axis in first.axes
+        }
         self.gravity = np.array([[p.gravity] for p in self.settings], dtype=float)
         self.rate_limit = np.array([[p.rate_limit] for p in self.settings], dtype=float)
-        self.members = {structure: [k for k, p in enumerate(self.settings) if p.structure == structure]
-                        for structure in STRUCTURES}
+        self.members = {
+            structure: [k for k, p in enumerate(self.settings) if p.structure == structure] for structure in STRUCTURES
+        }
 
     def __len__(self):
         return len(self.settings)

@@ -1,4 +1,5 @@
 """Recorded aircraft motion through the washout and the hexapod (one call)."""
+
 import numpy as np
 
 from ..errors import RotorcueError
@@ -10,8 +11,16 @@ from .rotations import to_body, to_inertial
 _POSE = ("simulator_x", "simulator_y", "simulator_z", "simulator_roll", "simulator_pitch", "simulator_yaw")
 
 
-def simulate_motion(washout, geometry, time, inputs, stroke_limit=False, rate_limiter=True,
-                    stroke_check_interval=None, pilot_offset=(0.0, 0.0, 0.0)):
+def simulate_motion(
+    washout,
+    geometry,
+    time,
+    inputs,
+    stroke_limit=False,
+    rate_limiter=True,
+    stroke_check_interval=None,
+    pilot_offset=(0.0, 0.0, 0.0),
+):
     """Aircraft motion -> simulator motion and actuator lengths.
 
     Parameters
@@ -59,8 +68,9 @@ def simulate_motion(washout, geometry, time, inputs, stroke_limit=False, rate_li
         gravity = np.array([0.0, 0.0, washout.gravity])
         force = np.stack([out[f"simulator_specific_force_{c}"] for c in "xyz"], axis=-1)
         commanded_acceleration = to_inertial(force, pose[:, 3], pose[:, 4], pose[:, 5]) + gravity
-        reached_force = to_body(commanded_acceleration + d2[:, :3] - gravity, reached[:, 3], reached[:, 4],
-                                reached[:, 5])
+        reached_force = to_body(
+            commanded_acceleration + d2[:, :3] - gravity, reached[:, 3], reached[:, 4], reached[:, 5]
+        )
         for i, key in enumerate(_POSE):
             out[key] = reached[:, i]
         for i, c in enumerate("xyz"):

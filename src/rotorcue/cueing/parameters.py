@@ -2,6 +2,7 @@
 
 Angles inside are rad; the file gives the tilt rate limit in deg/s (as the field quotes it).
 """
+
 import copy
 import math
 from dataclasses import dataclass
@@ -9,6 +10,7 @@ from dataclasses import dataclass
 from ..config import default_path, load_toml, load_values, table_values
 from ..errors import RotorcueError, out_of_range
 from ..vocabulary import AXES, ROTATIONAL_AXES, TRANSLATIONAL_AXES  # noqa: F401 (the washout's channels)
+
 TILT_AXES = ("surge", "sway")  # axes with a tilt-coordination low-pass
 _AXIS_KEYS = {"gain": ">= 0", "omega_n": "> 0", "zeta": "> 0", "omega_b": ">= 0 (0: no first-order term)"}
 _TILT_KEYS = {"omega_lp": "> 0", "zeta_lp": "> 0"}
@@ -107,16 +109,20 @@ def from_table(table):
     ``table["structure"]`` (optional, default :data:`DEFAULT_STRUCTURE`) names the wiring."""
     unknown_sections = set(table) - set(AXES) - {"tilt", "structure"}
     if unknown_sections:
-        raise RotorcueError(f"unknown washout section(s) {sorted(unknown_sections)}; "
-                            f"valid: {list(AXES) + ['tilt', 'structure']}")
+        raise RotorcueError(
+            f"unknown washout section(s) {sorted(unknown_sections)}; valid: {list(AXES) + ['tilt', 'structure']}"
+        )
     structure = table.get("structure", DEFAULT_STRUCTURE)
     if structure not in STRUCTURES:
         raise out_of_range("structure", structure, " | ".join(STRUCTURES))
-    axes = {axis: _section(axis, table.get(axis, {}), dict(_AXIS_KEYS, **(_TILT_KEYS if axis in TILT_AXES else {})))
-            for axis in AXES}
+    axes = {
+        axis: _section(axis, table.get(axis, {}), dict(_AXIS_KEYS, **(_TILT_KEYS if axis in TILT_AXES else {})))
+        for axis in AXES
+    }
     tilt = _section("tilt", table.get("tilt", {}), _GLOBAL_KEYS)
-    return WashoutParameters(axes=axes, rate_limit=math.radians(tilt["rate_limit"]), gravity=tilt["gravity"],
-                             structure=structure)
+    return WashoutParameters(
+        axes=axes, rate_limit=math.radians(tilt["rate_limit"]), gravity=tilt["gravity"], structure=structure
+    )
 
 
 def load_washout(path=None, overrides=None, structure=None):
@@ -183,13 +189,20 @@ def washout_toml(params, sources, default_source, header=""):
     import json
 
     def entry(key, value, unit):
-        return (f"{key.rpartition('.')[2]} = {{ value = {json.dumps(value)}, unit = {json.dumps(unit)}, "
-                f"source = {json.dumps(sources.get(key, default_source))} }}")
+        return (
+            f"{key.rpartition('.')[2]} = {{ value = {json.dumps(value)}, unit = {json.dumps(unit)}, "
+            f"source = {json.dumps(sources.get(key, default_source))} }}"
+        )
+
     lines = [f"# {line}" for line in header.splitlines()] + [""]
     lines.append(entry("structure", params.structure, "-"))
     for axis in AXES:
         lines += ["", f"[{axis}]"]
         lines += [entry(f"{axis}.{key}", float(value), _UNITS[key]) for key, value in params.axes[axis].items()]
-    lines += ["", "[tilt]", entry("tilt.rate_limit", math.degrees(params.rate_limit), "deg/s"),
-              entry("tilt.gravity", params.gravity, "m/s^2")]
+    lines += [
+        "",
+        "[tilt]",
+        entry("tilt.rate_limit", math.degrees(params.rate_limit), "deg/s"),
+        entry("tilt.gravity", params.gravity, "m/s^2"),
+    ]
     return "\n".join(lines) + "\n"

@@ -6,6 +6,7 @@ analytic response is then exact), it is what a real-time MCA runs, and it
 converges to the ideal continuous limiter at second order in dt: it leaves the
 input one sample late at most and rejoins it exactly on a sample.
 """
+
 import numpy as np
 
 

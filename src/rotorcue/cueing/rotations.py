@@ -9,6 +9,7 @@ forward push, which is why tilt coordination pitches nose-up for forward acceler
 Matrices are stored entry-major, shape (3, 3, ...), so each entry is a contiguous
 array over samples (three times faster to apply than (..., 3, 3) on long records).
 """
+
 import numpy as np
 
 
@@ -21,16 +22,21 @@ def body_from_inertial(roll, pitch, yaw):
     cr, sr = (np.cos(roll), np.sin(roll)) if np.any(roll) else (one, zero)
     cy, sy = (np.cos(yaw), np.sin(yaw)) if np.any(yaw) else (one, zero)
     srsp, crsp = sr * sp, cr * sp
-    return np.array([[cp * cy, cp * sy, -sp],
-                     [srsp * cy - cr * sy, srsp * sy + cr * cy, sr * cp],
-                     [crsp * cy + sr * sy, crsp * sy - sr * cy, cr * cp]])
+    return np.array(
+        [
+            [cp * cy, cp * sy, -sp],
+            [srsp * cy - cr * sy, srsp * sy + cr * cy, sr * cp],
+            [crsp * cy + sr * sy, crsp * sy - sr * cy, cr * cp],
+        ]
+    )
 
 
 def _apply(matrix, vector, transpose):
     vector = np.asarray(vector, dtype=float)
     m = matrix if not transpose else np.swapaxes(matrix, 0, 1)
-    return np.stack([m[i, 0] * vector[..., 0] + m[i, 1] * vector[..., 1] + m[i, 2] * vector[..., 2]
-                     for i in range(3)], axis=-1)
+    return np.stack(
+        [m[i, 0] * vector[..., 0] + m[i, 1] * vector[..., 1] + m[i, 2] * vector[..., 2] for i in range(3)], axis=-1
+    )
 
 
 def to_body(vector, roll=None, pitch=None, yaw=None, matrix=None):

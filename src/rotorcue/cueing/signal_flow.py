@@ -37,6 +37,7 @@ nose-up for +f_x (theta = asin(f_x / g)) and rolls left-wing-down for +f_y
 (phi = -asin(f_y / g)), because a right roll phi turns the rest specific force (0, 0, -g)
 into body f_y = -g sin(phi) (:mod:`rotorcue.cueing.rotations`).
 """
+
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -46,11 +47,28 @@ from .parameters import ROTATIONAL_AXES, STRUCTURES, TRANSLATIONAL_AXES
 INPUTS = WASHOUT_INPUTS
 ATTITUDE = ("simulator_roll", "simulator_pitch", "simulator_yaw")
 ROTATIONAL_ATTITUDE = ("highpass_roll_angle", "highpass_pitch_angle", "highpass_yaw_angle")
-OUTPUTS = ("simulator_specific_force_x", "simulator_specific_force_y", "simulator_specific_force_z",
-           *ATTITUDE, "simulator_x", "simulator_y", "simulator_z")
+OUTPUTS = (
+    "simulator_specific_force_x",
+    "simulator_specific_force_y",
+    "simulator_specific_force_z",
+    *ATTITUDE,
+    "simulator_x",
+    "simulator_y",
+    "simulator_z",
+)
 TILT = ("tilt_pitch", "tilt_roll")
-KINDS = ("scale_force", "scale", "highpass", "double_integral", "lowpass", "tilt", "rate_limit", "sum",
-         "to_inertial", "to_simulator")
+KINDS = (
+    "scale_force",
+    "scale",
+    "highpass",
+    "double_integral",
+    "lowpass",
+    "tilt",
+    "rate_limit",
+    "sum",
+    "to_inertial",
+    "to_simulator",
+)
 _XYZ = ("x", "y", "z")
 
 
@@ -107,29 +125,52 @@ def signal_flow(structure):
     tuple of Block
     """
     scaled_f = tuple(f"scaled_{name}" for name in SPECIFIC_FORCES)
-    blocks = [Block("scale_specific_force", "scale_force", SPECIFIC_FORCES, scaled_f, TRANSLATIONAL_AXES),
-              Block("scale_angular_acceleration", "scale", ANGULAR_ACCELERATIONS,
-                    tuple(f"scaled_{name}" for name in ANGULAR_ACCELERATIONS), ROTATIONAL_AXES)]
+    blocks = [
+        Block("scale_specific_force", "scale_force", SPECIFIC_FORCES, scaled_f, TRANSLATIONAL_AXES),
+        Block(
+            "scale_angular_acceleration",
+            "scale",
+            ANGULAR_ACCELERATIONS,
+            tuple(f"scaled_{name}" for name in ANGULAR_ACCELERATIONS),
+            ROTATIONAL_AXES,
+        ),
+    ]
     for axis in ROTATIONAL_AXES:
-        blocks += [Block(f"highpass_{axis}", "highpass", (f"scaled_{axis}_acceleration",),
-                         (f"highpass_{axis}_acceleration",), (axis,)),
-                   Block(f"integrate_{axis}", "double_integral", (f"highpass_{axis}_acceleration",),
-                         (f"highpass_{axis}_angle",))]
+        blocks += [
+            Block(
+                f"highpass_{axis}",
+                "highpass",
+                (f"scaled_{axis}_acceleration",),
+                (f"highpass_{axis}_acceleration",),
+                (axis,),
+            ),
+            Block(
+                f"integrate_{axis}", "double_integral", (f"highpass_{axis}_acceleration",), (f"highpass_{axis}_angle",)
+            ),
+        ]
     lowpassed = ("lowpass_specific_force_x", "lowpass_specific_force_y")
     commands = ("tilt_pitch_command", "tilt_roll_command")
-    blocks += [Block("tilt_lowpass_surge", "lowpass", (scaled_f[0],), (lowpassed[0],), ("surge",)),
-               Block("tilt_lowpass_sway", "lowpass", (scaled_f[1],), (lowpassed[1],), ("sway",)),
-               Block("tilt_angle", "tilt", lowpassed, commands, signs=(1.0, -1.0)),
-               Block("tilt_rate_limiter", "rate_limit", commands, TILT),
-               # attitude = rotational-channel angle + tilt: roll += tilt_roll, pitch += tilt_pitch.
-               Block("attitude", "sum", ROTATIONAL_ATTITUDE + TILT, ATTITUDE,
-                     matrix=((1, 0, 0, 0, 1), (0, 1, 0, 1, 0), (0, 0, 1, 0, 0)))]
+    blocks += [
+        Block("tilt_lowpass_surge", "lowpass", (scaled_f[0],), (lowpassed[0],), ("surge",)),
+        Block("tilt_lowpass_sway", "lowpass", (scaled_f[1],), (lowpassed[1],), ("sway",)),
+        Block("tilt_angle", "tilt", lowpassed, commands, signs=(1.0, -1.0)),
+        Block("tilt_rate_limiter", "rate_limit", commands, TILT),
+        # attitude = rotational-channel angle + tilt: roll += tilt_roll, pitch += tilt_pitch.
+        Block(
+            "attitude",
+            "sum",
+            ROTATIONAL_ATTITUDE + TILT,
+            ATTITUDE,
+            matrix=((1, 0, 0, 0, 1), (0, 1, 0, 1, 0), (0, 0, 1, 0, 0)),
+        ),
+    ]
     inertial = tuple(f"inertial_acceleration_{c}" for c in _XYZ)
     acceleration = tuple(f"simulator_acceleration_{c}" for c in _XYZ)
-    blocks.append(Block("to_inertial", "to_inertial", scaled_f + tuple(translational_attitude(structure)),
-                        inertial))
+    blocks.append(Block("to_inertial", "to_inertial", scaled_f + tuple(translational_attitude(structure)), inertial))
     for axis, c, a_i, a_s in zip(TRANSLATIONAL_AXES, _XYZ, inertial, acceleration):
-        blocks += [Block(f"highpass_{axis}", "highpass", (a_i,), (a_s,), (axis,)),
-                   Block(f"integrate_{axis}", "double_integral", (a_s,), (f"simulator_{c}",))]
+        blocks += [
+            Block(f"highpass_{axis}", "highpass", (a_i,), (a_s,), (axis,)),
+            Block(f"integrate_{axis}", "double_integral", (a_s,), (f"simulator_{c}",)),
+        ]
     blocks.append(Block("to_simulator", "to_simulator", acceleration + ATTITUDE, OUTPUTS[:3]))
     return tuple(blocks)

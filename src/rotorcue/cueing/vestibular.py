@@ -7,6 +7,7 @@
   rate as 5.9 H_SCC (unit mid-band gain) so it compares with rate thresholds.
 * Thresholds quoted there: 0.05 m/s^2 specific force; 0.1 to 0.5 deg/s angular velocity.
 """
+
 import math
 
 import control as ct
@@ -20,14 +21,24 @@ ANGULAR_RATE_THRESHOLD = (math.radians(0.1), math.radians(0.5))  # rad/s, low an
 
 def otolith():
     """Otolith model, eq. 2-1 (specific force -> perceived specific force)."""
-    return ct.tf([1.0, 1.0], np.polymul([0.5, 1.0], [0.016, 1.0]), inputs="specific_force",
-                 outputs="perceived_specific_force", name="otolith")
+    return ct.tf(
+        [1.0, 1.0],
+        np.polymul([0.5, 1.0], [0.016, 1.0]),
+        inputs="specific_force",
+        outputs="perceived_specific_force",
+        name="otolith",
+    )
 
 
 def semicircular_canal():
     """Canal model, eq. 2-2 scaled by 5.9 (angular velocity -> perceived angular velocity)."""
-    return ct.tf(5.9 * np.polymul([1.0, 0.0], [0.11, 1.0]), np.polymul([5.9, 1.0], [0.005, 1.0]),
-                 inputs="angular_velocity", outputs="perceived_angular_velocity", name="semicircular_canal")
+    return ct.tf(
+        5.9 * np.polymul([1.0, 0.0], [0.11, 1.0]),
+        np.polymul([5.9, 1.0], [0.005, 1.0]),
+        inputs="angular_velocity",
+        outputs="perceived_angular_velocity",
+        name="semicircular_canal",
+    )
 
 
 def exceeds_threshold(time, signal, organ, threshold=None):
@@ -50,8 +61,10 @@ def exceeds_threshold(time, signal, organ, threshold=None):
     peak : float
         Largest absolute perceived value.
     """
-    models = {"otolith": (otolith, SPECIFIC_FORCE_THRESHOLD),
-              "semicircular_canal": (semicircular_canal, ANGULAR_RATE_THRESHOLD[0])}
+    models = {
+        "otolith": (otolith, SPECIFIC_FORCE_THRESHOLD),
+        "semicircular_canal": (semicircular_canal, ANGULAR_RATE_THRESHOLD[0]),
+    }
     if organ not in models:
         raise out_of_range("organ", organ, " or ".join(models))
     factory, default = models[organ]

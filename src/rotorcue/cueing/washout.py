@@ -9,7 +9,7 @@ Block diagram (docs/design.md §5), every arrow a named signal:
           |                                                |        ^                  |
           +--> tilt_lowpass_{surge,sway} --> tilt_angle --> tilt_rate_limiter --+      highpass_{surge,sway,heave}
     *_acceleration --scale--> highpass_{roll,pitch,yaw} --> integrate_* --> attitude (+ tilt) = simulator_*
-                                                                 simulator_acceleration_* --> integrate --> simulator_x/y/z
+                                                   simulator_acceleration_* --> integrate --> simulator_x/y/z
                                             to_simulator: L_SI(beta)(a_sim - g) --> simulator_specific_force_*
 
 Two structures, one switch (:func:`translational_attitude`): the attitude that ``to_inertial``
@@ -26,13 +26,21 @@ The nonlinear system uses Euler rotations, asin and the rate limiter; the linear
 (``linear=True``) uses small angles, a linear tilt and a pass-through for the rate limiter, and takes
 *deviations from rest* (f - (0, 0, -g)) as its specific-force inputs and outputs.
 """
+
 import control as ct
 import numpy as np
 
 from .filters import highpass, lowpass
 from .rotations import to_body, to_inertial
-from .signal_flow import (ANGULAR_ACCELERATIONS, INPUTS, KINDS, OUTPUTS, SPECIFIC_FORCES,  # noqa: F401
-                          signal_flow, translational_attitude)
+from .signal_flow import (  # noqa: F401
+    ANGULAR_ACCELERATIONS,
+    INPUTS,
+    KINDS,
+    OUTPUTS,
+    SPECIFIC_FORCES,
+    signal_flow,
+    translational_attitude,
+)
 
 # The continuous reference approximates the ideal rate limiter by high-gain tracking:
 # d(tilt)/dt = clip((command - tilt) / tau, -R, R). tau = 1 ms keeps its lag (tau*omega)
@@ -46,13 +54,21 @@ def _filter_block(num, den, block):
 
 def static_gain(matrix, inputs, outputs, name):
     """A named memoryless linear block y = D u."""
-    return ct.ss(np.zeros((0, 0)), np.zeros((0, len(inputs))), np.zeros((len(outputs), 0)),
-                 np.atleast_2d(matrix), inputs=list(inputs), outputs=list(outputs), name=name)
+    return ct.ss(
+        np.zeros((0, 0)),
+        np.zeros((0, len(inputs))),
+        np.zeros((len(outputs), 0)),
+        np.atleast_2d(matrix),
+        inputs=list(inputs),
+        outputs=list(outputs),
+        name=name,
+    )
 
 
 def _static(block, function):
-    return ct.nlsys(None, lambda t, x, u, p: function(u), inputs=list(block.inputs), outputs=list(block.outputs),
-                    name=block.name)
+    return ct.nlsys(
+        None, lambda t, x, u, p: function(u), inputs=list(block.inputs), outputs=list(block.outputs), name=block.name
+    )
 
 
 def _block_system(block, params, linear):
@@ -80,11 +96,16 @@ def _block_system(block, params, linear):
         if linear:
             return static_gain(np.eye(len(block.inputs)), block.inputs, block.outputs, block.name)
         return ct.nlsys(
-            lambda t, x, u, p: np.clip((u - x) / p["tilt_tracking_time_constant"],
-                                       -p["tilt_rate_limit"], p["tilt_rate_limit"]),
-            lambda t, x, u, p: x, inputs=list(block.inputs), outputs=list(block.outputs),
-            states=list(block.outputs), name=block.name,
-            params={"tilt_rate_limit": params.rate_limit, "tilt_tracking_time_constant": TRACKING_TIME_CONSTANT})
+            lambda t, x, u, p: np.clip(
+                (u - x) / p["tilt_tracking_time_constant"], -p["tilt_rate_limit"], p["tilt_rate_limit"]
+            ),
+            lambda t, x, u, p: x,
+            inputs=list(block.inputs),
+            outputs=list(block.outputs),
+            states=list(block.outputs),
+            name=block.name,
+            params={"tilt_rate_limit": params.rate_limit, "tilt_tracking_time_constant": TRACKING_TIME_CONSTANT},
+        )
     if kind == "sum":
         return static_gain(block.matrix, block.inputs, block.outputs, block.name)
     if kind in ("to_inertial", "to_simulator"):
@@ -137,8 +158,9 @@ def build_washout(params, linear=False, blocks=None):
     all_blocks = washout_blocks(params, linear)
     all_blocks.update(blocks or {})
     name = "classical_washout_linear" if linear else "classical_washout"
-    return ct.interconnect(list(all_blocks.values()), inputs=list(INPUTS), outputs=list(OUTPUTS), name=name,
-                           check_unused=False)
+    return ct.interconnect(
+        list(all_blocks.values()), inputs=list(INPUTS), outputs=list(OUTPUTS), name=name, check_unused=False
+    )
 
 
 def linear_frequency_response(params, output, input_, omega):
@@ -164,18 +186,35 @@ def linear_frequency_response(params, output, input_, omega):
 
 def washout_description(params):
     """The interconnection as data: structure, blocks (inputs, outputs, kind), signals, settings."""
-    blocks = [{"name": name, "inputs": list(block.input_labels), "outputs": list(block.output_labels),
-               "kind": "nonlinear" if not isinstance(block, ct.StateSpace) else f"linear, {block.nstates} states"}
-              for name, block in washout_blocks(params).items()]
-    return {"structure": params.structure, "to_inertial_attitude": translational_attitude(params.structure),
-            "blocks": blocks, "inputs": list(INPUTS), "outputs": list(OUTPUTS), "settings": _flat_settings(params)}
+    blocks = [
+        {
+            "name": name,
+            "inputs": list(block.input_labels),
+            "outputs": list(block.output_labels),
+            "kind": "nonlinear" if not isinstance(block, ct.StateSpace) else f"linear, {block.nstates} states",
+        }
+        for name, block in washout_blocks(params).items()
+    ]
+    return {
+        "structure": params.structure,
+        "to_inertial_attitude": translational_attitude(params.structure),
+        "blocks": blocks,
+        "inputs": list(INPUTS),
+        "outputs": list(OUTPUTS),
+        "settings": _flat_settings(params),
+    }
 
 
 def describe_washout(params):
     """Readable description of the interconnection: blocks, their signals, parameters."""
     d = washout_description(params)
-    lines = [f"classical washout, structure {d['structure']} (nonlinear interconnection)", "",
-             f"to_inertial rotates with: {', '.join(d['to_inertial_attitude'])}", "", "blocks:"]
+    lines = [
+        f"classical washout, structure {d['structure']} (nonlinear interconnection)",
+        "",
+        f"to_inertial rotates with: {', '.join(d['to_inertial_attitude'])}",
+        "",
+        "blocks:",
+    ]
     for b in d["blocks"]:
         lines.append(f"  {b['name']:<28} {', '.join(b['inputs'])} -> {', '.join(b['outputs'])}  ({b['kind']})")
     lines += ["", f"inputs:  {', '.join(d['inputs'])}", f"outputs: {', '.join(d['outputs'])}", "", "parameters:"]
@@ -186,5 +225,9 @@ def describe_washout(params):
 
 def _flat_settings(params):
     table = params.as_table()
-    return {f"{axis}.{key}": value for axis, entries in table.items() if isinstance(entries, dict)
-            for key, value in entries.items()}
+    return {
+        f"{axis}.{key}": value
+        for axis, entries in table.items()
+        if isinstance(entries, dict)
+        for key, value in entries.items()
+    }

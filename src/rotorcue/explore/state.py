@@ -18,6 +18,7 @@ value), and :meth:`Explorer.views` recomputes everything the page draws, analyti
 the setting as a washout file (every value with a source line) under a name it makes safe,
 inside the save folder only.
 """
+
 import datetime
 import math
 import re
@@ -33,20 +34,25 @@ from ..errors import RotorcueError, out_of_range
 from ..omct.analytic import analytic_curve
 from ..omct.criteria import CRITERION_FREQUENCY, DIRECT_TESTS, classify, load_regions
 from ..omct.definitions import load_signal_table
-from ..vocabulary import ROTATIONAL_AXES
 from ..omct.optimise import predict, stroke_fraction, task_spectrum
 from ..omct.run import analytic_batch, max_amplitude_scale, run_omct
 from ..omct.sweep import TAILORED_KINDS, tailored_options
 from ..omct.tailored_inputs import present_axes
-from ..vocabulary import DIRECT_TEST, WASHOUT_INPUTS
 from ..outputs import atomic_path
+from ..vocabulary import DIRECT_TEST, ROTATIONAL_AXES, WASHOUT_INPUTS
 
 CURVE_POINTS = 100
 # Slider ranges (file units): every value inside is valid for the washout (gains >= 0, break
 # frequencies and damping > 0); the fields refuse anything outside with this range named.
-RANGES = {"gain": (0.0, 1.5, "-"), "omega_n": (0.01, 10.0, "rad/s"), "zeta": (0.1, 3.0, "-"),
-          "omega_b": (0.0, 5.0, "rad/s"), "omega_lp": (0.05, 10.0, "rad/s"), "zeta_lp": (0.1, 3.0, "-"),
-          "rate_limit": (0.1, 30.0, "deg/s")}
+RANGES = {
+    "gain": (0.0, 1.5, "-"),
+    "omega_n": (0.01, 10.0, "rad/s"),
+    "zeta": (0.1, 3.0, "-"),
+    "omega_b": (0.0, 5.0, "rad/s"),
+    "omega_lp": (0.05, 10.0, "rad/s"),
+    "zeta_lp": (0.1, 3.0, "-"),
+    "rate_limit": (0.1, 30.0, "deg/s"),
+}
 _SAFE = re.compile(r"[^A-Za-z0-9_-]+")
 
 
@@ -82,8 +88,9 @@ class Explorer:
         self.amplitude_scale, self.tests = 1.0, [1, 6, 10]
         self._spectrum = task_spectrum(trace, washout.gravity) if trace is not None else None
         self._tailored = tailored_options(trace, washout.gravity, "spline", "analytic") if trace is not None else None
-        self._direct_tests = ([DIRECT_TEST[a] for a in present_axes(trace, washout.gravity)] if trace is not None
-                              else None)
+        self._direct_tests = (
+            [DIRECT_TEST[a] for a in present_axes(trace, washout.gravity)] if trace is not None else None
+        )
 
     # ----------------------------------------------------------------- settings
     def settings(self):
@@ -101,8 +108,9 @@ class Explorer:
             for name, value in entries.items():
                 if name in RANGES:
                     low, high, unit = RANGES[name]
-                    rows.append({"key": f"{axis}.{name}", "value": float(value), "low": low, "high": high,
-                                 "unit": unit})
+                    rows.append(
+                        {"key": f"{axis}.{name}", "value": float(value), "low": low, "high": high, "unit": unit}
+                    )
         return rows
 
     def set(self, key, value):
@@ -169,35 +177,55 @@ class Explorer:
         result = {}
         for j, number in enumerate(batch["tests"]):
             test = table.tests[number]
-            curve = analytic_curve(self.washout, test, grid, table.amplitude_curve(test.input, grid,
-                                                                                   self.amplitude_scale))
+            curve = analytic_curve(
+                self.washout, test, grid, table.amplitude_curve(test.input, grid, self.amplitude_scale)
+            )
             points_phase = batch["phase_deg"][0, j]
             # The curve's phase on the branch of the 12 points (rotorcue.phase).
             phase = np.degrees(np.unwrap(np.angle(curve)))
             phase += 360.0 * np.round((np.interp(grid[0], table.frequencies, points_phase) - phase[0]) / 360.0)
-            result[number] = {"omega": grid, "gain": np.abs(curve), "phase_deg": phase,
-                              "points_omega": table.frequencies, "points_gain": batch["gain"][0, j],
-                              "points_phase_deg": points_phase, "name": test.name}
+            result[number] = {
+                "omega": grid,
+                "gain": np.abs(curve),
+                "phase_deg": phase,
+                "points_omega": table.frequencies,
+                "points_gain": batch["gain"][0, j],
+                "points_phase_deg": points_phase,
+                "name": test.name,
+            }
         return result
 
     def criteria(self):
         """The direct tests at 1 rad/s: ``test, kind, gain, phase_deg, fidelity``."""
-        batch = analytic_batch([self.washout], tests=list(DIRECT_TESTS), table=self.table,
-                               amplitude_scale=self.amplitude_scale)
+        batch = analytic_batch(
+            [self.washout], tests=list(DIRECT_TESTS), table=self.table, amplitude_scale=self.amplitude_scale
+        )
         k = int(np.argmin(np.abs(batch["omega_rad_s"] - CRITERION_FREQUENCY)))
         rows = []
         for j, number in enumerate(batch["tests"]):
             kind = "rotational" if self.table.tests[number].input in ROTATIONAL_AXES else "translational"
             gain, phase = float(batch["gain"][0, j, k]), float(batch["phase_deg"][0, j, k])
-            rows.append({"test": number, "kind": kind, "gain": gain, "phase_deg": phase,
-                         "fidelity": classify(gain, phase, self.regions[kind])})
+            rows.append(
+                {
+                    "test": number,
+                    "kind": kind,
+                    "gain": gain,
+                    "phase_deg": phase,
+                    "fidelity": classify(gain, phase, self.regions[kind]),
+                }
+            )
         return rows
 
     def stroke(self):
         """Predicted stroke used (fraction of the operational stroke) by the OMCT tests shown and
         by the task; ``exceeded`` where a fraction passes 1."""
-        batch = analytic_batch([self.washout], tests=self.tests, table=self.table,
-                               amplitude_scale=self.amplitude_scale, geometry=self.geometry)
+        batch = analytic_batch(
+            [self.washout],
+            tests=self.tests,
+            table=self.table,
+            amplitude_scale=self.amplitude_scale,
+            geometry=self.geometry,
+        )
         omct = float(np.max(stroke_fraction(self.geometry, batch["actuator_min_m"], batch["actuator_max_m"])))
         task = None
         if self._spectrum is not None:
@@ -214,10 +242,15 @@ class Explorer:
         inputs = {k: np.asarray(v, dtype=float) for k, v in self.trace.items() if k in WASHOUT_INPUTS}
         out = WashoutEngine(self.washout, dt).run(inputs)
         aircraft_q = np.cumsum(inputs.get("pitch_acceleration", np.zeros_like(t))) * dt
-        return {"t": t, "aircraft_fx": inputs.get("specific_force_x", np.zeros_like(t)),
-                "simulator_fx": out["simulator_specific_force_x"], "aircraft_q": aircraft_q,
-                "simulator_q": np.gradient(out["simulator_pitch"], dt),
-                "specific_force_threshold": SPECIFIC_FORCE_THRESHOLD, "rate_threshold": ANGULAR_RATE_THRESHOLD[1]}
+        return {
+            "t": t,
+            "aircraft_fx": inputs.get("specific_force_x", np.zeros_like(t)),
+            "simulator_fx": out["simulator_specific_force_x"],
+            "aircraft_q": aircraft_q,
+            "simulator_q": np.gradient(out["simulator_pitch"], dt),
+            "specific_force_threshold": SPECIFIC_FORCE_THRESHOLD,
+            "rate_threshold": ANGULAR_RATE_THRESHOLD[1],
+        }
 
     def tailored(self):
         """The task's tailored OMCT (analytic; each moving axis' direct response) and the original
@@ -238,8 +271,13 @@ class Explorer:
         dict
             ``bode``, ``criteria``, ``stroke``, ``trace``, ``tailored`` (see the module docstring).
         """
-        return {"bode": self.bode(), "criteria": self.criteria(), "stroke": self.stroke(),
-                "trace": self.through_washout(), "tailored": self.tailored()}
+        return {
+            "bode": self.bode(),
+            "criteria": self.criteria(),
+            "stroke": self.stroke(),
+            "trace": self.through_washout(),
+            "tailored": self.tailored(),
+        }
 
     def time_markers(self, progress=None):
         """The chosen tests in the time domain (slow: seconds per test).
@@ -254,8 +292,14 @@ class Explorer:
         list of dict
             :func:`rotorcue.omct.run.run_omct` rows (method ``time``).
         """
-        return run_omct(self.washout, tests=self.tests, method="time", amplitude_scale=self.amplitude_scale,
-                        table=self.table, progress=progress)
+        return run_omct(
+            self.washout,
+            tests=self.tests,
+            method="time",
+            amplitude_scale=self.amplitude_scale,
+            table=self.table,
+            progress=progress,
+        )
 
     def save(self, name):
         """Write the setting as a washout file in the save folder.
@@ -276,13 +320,18 @@ class Explorer:
         while path.exists():
             path, count = self.save_dir / f"{stem}-{count}.toml", count + 1
         date = datetime.date.today().isoformat()
-        changed = {s["key"] for s in self.settings()
-                   if not math.isclose(self.washout.value(s["key"]), self.initial.value(s["key"]))}
+        changed = {
+            s["key"]
+            for s in self.settings()
+            if not math.isclose(self.washout.value(s["key"]), self.initial.value(s["key"]))
+        }
         line = f"rotorcue explore {date}: set in the OMCT explorer" + (f" for the {self.task}" if self.task else "")
-        text = washout_toml(self.washout, {k: line for k in changed | ({"structure"} if self.washout.structure
-                                                                         != self.initial.structure else set())},
-                            f"unchanged from {self.source}", f"Washout settings saved from the rotorcue OMCT explorer "
-                                                             f"on {date}.")
+        text = washout_toml(
+            self.washout,
+            {k: line for k in changed | ({"structure"} if self.washout.structure != self.initial.structure else set())},
+            f"unchanged from {self.source}",
+            f"Washout settings saved from the rotorcue OMCT explorer on {date}.",
+        )
         with atomic_path(path) as temporary:
             temporary.write_text(text)
         return path

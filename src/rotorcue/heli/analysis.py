@@ -1,4 +1,5 @@
 """One-call helicopter analyses behind the CLI: trims, derivative reports, sweeps."""
+
 from .linearise import derivative_table, linearise
 from .model import HelicopterModel
 from .modes import name_modes
@@ -33,8 +34,15 @@ def derivative_report(model, speed, method="numeric", compare_padfield=False):
     for mode in modes:
         re, im = mode["eigenvalue"]
         eigenvalues += [[re, im], [re, -im]] if im else [[re, 0.0]]
-    report = {"speed_m_s": float(speed), "hub_stiffness": model.hub_stiffness, "trim": point.as_dict(),
-              "stability": stability, "control": control, "eigenvalues": eigenvalues, "modes": modes}
+    report = {
+        "speed_m_s": float(speed),
+        "hub_stiffness": model.hub_stiffness,
+        "trim": point.as_dict(),
+        "stability": stability,
+        "control": control,
+        "eigenvalues": eigenvalues,
+        "modes": modes,
+    }
     if compare_padfield:
         report["padfield"] = padfield_derivatives(speed)
         report["notes"] = list(AXIS_NOTES)
@@ -43,8 +51,11 @@ def derivative_report(model, speed, method="numeric", compare_padfield=False):
         other_stability, other_control = derivative_table(other, trim(other, speed, method))
         report["variants"] = {
             f"hub_stiffness_{'on' if model.hub_stiffness else 'off'}": {"stability": stability, "control": control},
-            f"hub_stiffness_{'off' if model.hub_stiffness else 'on'}": {"stability": other_stability,
-                                                                        "control": other_control}}
+            f"hub_stiffness_{'off' if model.hub_stiffness else 'on'}": {
+                "stability": other_stability,
+                "control": other_control,
+            },
+        }
     return report
 
 
@@ -61,6 +72,7 @@ def drag_area_for_cyclic(model, speed, theta1c, bracket=(1e-3, None)):
 
     def gap(area):
         return numeric_trim(HelicopterModel(model.params.with_values(drag_area=area)), speed).theta1c_rad - theta1c
+
     low, high = bracket[0], bracket[1] or model.params.drag_area
     return float(brentq(gap, low, high, xtol=1e-6))
 

@@ -21,6 +21,7 @@ Conventions (docs/design.md §3):
   it (-D u_air / V, -D w_air / V; not the reference's -D cos theta, docs/design.md §11); the kinematic
   terms (-qw, +qu, gravity) use the inertial u, w. Zero in trim and linearisation.
 """
+
 from functools import lru_cache
 
 import sympy as sp
@@ -28,17 +29,39 @@ import sympy as sp
 STATES = ("u", "w", "theta", "q")
 CONTROLS = ("theta0", "theta1c")
 GUSTS = ("gust_u", "gust_w")
-PARAMETERS = ("mass", "pitch_inertia", "rotor_radius", "rotor_speed", "solidity",
-              "lift_curve_slope", "lock_number", "hub_height", "hub_stiffness",
-              "blade_count", "drag_coefficient", "drag_area", "air_density", "gravity",
-              "hub_stiffness_on")
+PARAMETERS = (
+    "mass",
+    "pitch_inertia",
+    "rotor_radius",
+    "rotor_speed",
+    "solidity",
+    "lift_curve_slope",
+    "lock_number",
+    "hub_height",
+    "hub_stiffness",
+    "blade_count",
+    "drag_coefficient",
+    "drag_area",
+    "air_density",
+    "gravity",
+    "hub_stiffness_on",
+)
 # m/s: regularises the airspeed in the drag, sqrt(u^2 + w^2 + floor^2), so its AD derivative is
 # finite at V = 0; it changes the drag by floor^2 / (2 V^2) relative (1e-21 at 20 m/s) and the hover
 # drag derivatives by -(1/2) C_D rho S floor / m (1.5e-12 1/s).
 AIRSPEED_FLOOR = 1e-9
 # Outputs besides the state derivative, in this order.
-OUTPUTS = ("thrust", "a1", "lambda_i", "mu", "lambda_c", "drag",
-           "specific_force_x", "specific_force_z", "pitch_acceleration")
+OUTPUTS = (
+    "thrust",
+    "a1",
+    "lambda_i",
+    "mu",
+    "lambda_c",
+    "drag",
+    "specific_force_x",
+    "specific_force_z",
+    "pitch_acceleration",
+)
 
 
 @lru_cache(maxsize=1)
@@ -68,19 +91,24 @@ def longitudinal_equations():
     inflow = lambda_c + lambda_i
 
     # eq. 7 / 3-4: quasi-steady longitudinal flapping (positive back), with pitch-rate lag.
-    a1 = (sp.Rational(8, 3) * mu * theta0 - 2 * mu * inflow
-          - 16 / p["lock_number"] * q / p["rotor_speed"]) / (1 - mu**2 / 2)
+    a1 = (sp.Rational(8, 3) * mu * theta0 - 2 * mu * inflow - 16 / p["lock_number"] * q / p["rotor_speed"]) / (
+        1 - mu**2 / 2
+    )
     # eq. 6a: blade-element thrust coefficient (lift slope, not the coning angle a_0).
-    ct_blade = p["lift_curve_slope"] * p["solidity"] / 4 * (
-        sp.Rational(2, 3) * theta0 * (1 + sp.Rational(3, 2) * mu**2) - inflow)
+    ct_blade = (
+        p["lift_curve_slope"]
+        * p["solidity"]
+        / 4
+        * (sp.Rational(2, 3) * theta0 * (1 + sp.Rational(3, 2) * mu**2) - inflow)
+    )
     # eq. 6b: Glauert, with the flow resolved in the tip-path plane (angle alpha_c - a1):
     # V cos(alpha_c - a1) = mu cos a1 + lambda_c sin a1, V sin(alpha_c - a1) = lambda_c cos a1 - mu sin a1.
     mu_disc = mu * sp.cos(a1) + lambda_c * sp.sin(a1)
     lambda_disc = lambda_c * sp.cos(a1) - mu * sp.sin(a1)
-    ct_glauert = 2 * lambda_i * sp.sqrt(mu_disc**2 + (lambda_disc + lambda_i)**2)
+    ct_glauert = 2 * lambda_i * sp.sqrt(mu_disc**2 + (lambda_disc + lambda_i) ** 2)
 
     # eq. 3-12a (docs/design.md §11: not C_T 1/2 rho V^2 S).
-    thrust = ct_blade * p["air_density"] * tip_speed**2 * sp.pi * p["rotor_radius"]**2
+    thrust = ct_blade * p["air_density"] * tip_speed**2 * sp.pi * p["rotor_radius"] ** 2
     # eq. 3-2b. The drag opposes the air-relative velocity: (-D u_air / V, -D w_air / V), written
     # as -(1/2) C_D rho S V (u_air, w_air), smooth at V = 0. The reference's eq. 5a/5b
     # (-D cos theta, -D sin theta) equals it only for forward airflow along the earth horizontal
@@ -94,8 +122,10 @@ def longitudinal_equations():
     specific_force_x = (thrust * sp.sin(disc_tilt) - drag_factor * airspeed * u_air) / p["mass"]
     specific_force_z = (-thrust * sp.cos(disc_tilt) - drag_factor * airspeed * w_air) / p["mass"]
     # eq. 5c (h_R restored, docs/design.md §11); optional hingeless-hub moment.
-    pitch_moment = (-thrust * p["hub_height"] * sp.sin(disc_tilt)
-                    - p["hub_stiffness_on"] * p["blade_count"] / 2 * p["hub_stiffness"] * disc_tilt)
+    pitch_moment = (
+        -thrust * p["hub_height"] * sp.sin(disc_tilt)
+        - p["hub_stiffness_on"] * p["blade_count"] / 2 * p["hub_stiffness"] * disc_tilt
+    )
     pitch_acceleration = pitch_moment / p["pitch_inertia"]
 
     # eq. 5a, 5b, 5d written through eq. 3-19: du = f_x - g sin(theta) - q w, dw = f_z + g cos(theta) + q u.
@@ -105,12 +135,15 @@ def longitudinal_equations():
         q,
         pitch_acceleration,
     )
-    outputs = (thrust, a1, lambda_i, mu, lambda_c, drag,
-               specific_force_x, specific_force_z, pitch_acceleration)
+    outputs = (thrust, a1, lambda_i, mu, lambda_c, drag, specific_force_x, specific_force_z, pitch_acceleration)
     return {
-        "symbols": {"states": (u, w, theta, q), "controls": (theta0, theta1c),
-                    "lambda_i": lambda_i, "parameters": tuple(p.values()),
-                    "gusts": (gust_u, gust_w)},
+        "symbols": {
+            "states": (u, w, theta, q),
+            "controls": (theta0, theta1c),
+            "lambda_i": lambda_i,
+            "parameters": tuple(p.values()),
+            "gusts": (gust_u, gust_w),
+        },
         "inflow_residual": ct_blade - ct_glauert,
         "state_derivative": state_derivative,
         "outputs": outputs,

@@ -15,13 +15,16 @@ property of the model (``states``, ``controls``, ``axes``), never a module name 
 
 :func:`helicopter` is the one factory: a packaged name (:data:`PACKAGED`) or a model file.
 """
+
 from abc import ABC, abstractmethod
 
 from ..errors import RotorcueError, out_of_range
 
 #: Packaged models: name -> (file in ``models/``, description).
-PACKAGED = {"lynx": ("lynx.toml", "the reference's 3-DOF longitudinal Lynx"),
-            "lynx-6dof": ("lynx_6dof.toml", "the 6-DOF Lynx at Helisim's level")}
+PACKAGED = {
+    "lynx": ("lynx.toml", "the reference's 3-DOF longitudinal Lynx"),
+    "lynx-6dof": ("lynx_6dof.toml", "the 6-DOF Lynx at Helisim's level"),
+}
 
 
 class Trim(ABC):
@@ -82,8 +85,11 @@ class Helicopter(ABC):
     def check_trim(self, point):
         """Refuse a trim of another model (by its type and state size) with the argument named."""
         if not isinstance(point, Trim) or len(point.state) != len(self.states):
-            raise out_of_range("point", type(point).__name__,
-                               f"a trim of this model ({self.label}): model.trim(speed) or rc.trim(model, speed)")
+            raise out_of_range(
+                "point",
+                type(point).__name__,
+                f"a trim of this model ({self.label}): model.trim(speed) or rc.trim(model, speed)",
+            )
 
     def check_figure(self, figure):
         if figure not in self.figures:
@@ -110,6 +116,7 @@ def helicopter(name="lynx", hub_stiffness=False):
     from pathlib import Path
 
     from ..config import load_toml
+
     if name is None:
         name = "lynx"
     if isinstance(name, bool) or not isinstance(name, (str, Path)) or not str(name).strip():
@@ -123,10 +130,14 @@ def helicopter(name="lynx", hub_stiffness=False):
     sixdof = key == "lynx-6dof" or (path is not None and "roll_inertia" in load_toml(path))
     if sixdof:
         if hub_stiffness:
-            raise RotorcueError("hub_stiffness = True is the 3-DOF model's option; the 6-DOF model always has its "
-                                "hub spring (valid: False)")
+            raise RotorcueError(
+                "hub_stiffness = True is the 3-DOF model's option; the 6-DOF model always has its "
+                "hub spring (valid: False)"
+            )
         from .sixdof import build_sixdof
+
         return build_sixdof(path, name=key)
     from .model import HelicopterModel
     from .parameters import load_parameters
+
     return HelicopterModel(load_parameters(path), hub_stiffness=hub_stiffness, name=key)

@@ -4,6 +4,7 @@ The inflow lambda_i is the root of C_T(blade element) - C_T(Glauert); CasADi's
 Newton rootfinder solves it, and differentiates through it by the implicit function
 theorem, so linearisation is exact (no finite perturbations).
 """
+
 import math
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -22,13 +23,20 @@ INFLOW_TOLERANCE = 1e-13  # on C_T residual; C_T is O(5e-3), so ~1e-10 relative
 
 def _parameter_values(params, hub_stiffness):
     values = {
-        "mass": params.mass, "pitch_inertia": params.pitch_inertia,
-        "rotor_radius": params.rotor_radius, "rotor_speed": params.rotor_speed,
-        "solidity": params.solidity, "lift_curve_slope": params.lift_curve_slope,
-        "lock_number": params.lock_number, "hub_height": params.hub_height,
-        "hub_stiffness": params.hub_stiffness, "blade_count": params.blade_count,
-        "drag_coefficient": params.drag_coefficient, "drag_area": params.drag_area,
-        "air_density": params.air_density, "gravity": params.gravity,
+        "mass": params.mass,
+        "pitch_inertia": params.pitch_inertia,
+        "rotor_radius": params.rotor_radius,
+        "rotor_speed": params.rotor_speed,
+        "solidity": params.solidity,
+        "lift_curve_slope": params.lift_curve_slope,
+        "lock_number": params.lock_number,
+        "hub_height": params.hub_height,
+        "hub_stiffness": params.hub_stiffness,
+        "blade_count": params.blade_count,
+        "drag_coefficient": params.drag_coefficient,
+        "drag_area": params.drag_area,
+        "air_density": params.air_density,
+        "gravity": params.gravity,
         "hub_stiffness_on": 1.0 if hub_stiffness else 0.0,
     }
     return [float(values[name]) for name in PARAMETERS]
@@ -78,31 +86,41 @@ class HelicopterModel(Helicopter):
 
     def with_values(self, **changes):
         """The same model with some parameters changed (``HelicopterParameters`` names)."""
-        return HelicopterModel(self.params.with_values(**changes), self.hub_stiffness, self.inflow_iterations, self.name)
+        return HelicopterModel(
+            self.params.with_values(**changes), self.hub_stiffness, self.inflow_iterations, self.name
+        )
 
     def trim(self, speed, climb_rate=0.0, sideslip=0.0, method="numeric"):
         """Level trim (:func:`rotorcue.heli.trim.trim`, ``method`` "numeric" or "analytic"); the
         longitudinal model flies level without sideslip, so ``climb_rate`` and ``sideslip`` are 0."""
         from .trim import trim
+
         for argument, value in (("climb_rate", climb_rate), ("sideslip", sideslip)):
             if value != 0:
-                raise out_of_range(argument, value, f"0 for {self.label}, which trims in level flight (the 6-DOF "
-                                                    "model, --model lynx-6dof, climbs and sideslips)")
+                raise out_of_range(
+                    argument,
+                    value,
+                    f"0 for {self.label}, which trims in level flight (the 6-DOF "
+                    "model, --model lynx-6dof, climbs and sideslips)",
+                )
         return trim(self, speed, method)
 
     def linearise(self, point):
         """:func:`rotorcue.heli.linearise.linearise` at a trim of this model."""
         from .linearise import linearise
+
         self.check_trim(point)
         return linearise(self, point)
 
     def derivative_report(self, speed, compare_padfield=False, method="numeric"):
         """:func:`rotorcue.heli.analysis.derivative_report` (hub variants beside Padfield's)."""
         from .analysis import derivative_report
+
         return derivative_report(self, speed, method, compare_padfield)
 
     def format_derivatives(self, report):
         from ..tables import format_derivative_report
+
         return format_derivative_report(report)
 
     def figure_reports(self, figure):
@@ -112,6 +130,7 @@ class HelicopterModel(Helicopter):
 
         from .simulate import cyclic_block_response
         from .trim import analytic_trim, numeric_trim
+
         self.check_figure(figure)
         if figure == "trim":
             speeds = np.linspace(0, 0.3 * self.params.tip_speed, 16)
@@ -128,11 +147,18 @@ class HelicopterModel(Helicopter):
         x, u = ca.SX.sym("x", 4), ca.SX.sym("u", 2)
         lam, gust = ca.SX.sym("lambda_i"), ca.SX.sym("gust", 2)
         theta0, theta1c = sym["controls"]  # the reference's symbols; the model's control is theta1s = -theta1c
-        leaves = {**dict(zip(sym["states"], ca.vertsplit(x))), theta0: u[0], theta1c: -u[1],
-                  sym["lambda_i"]: lam, **dict(zip(sym["gusts"], ca.vertsplit(gust))),
-                  **dict(zip(sym["parameters"], _parameter_values(self.params, self.hub_stiffness)))}
+        leaves = {
+            **dict(zip(sym["states"], ca.vertsplit(x))),
+            theta0: u[0],
+            theta1c: -u[1],
+            sym["lambda_i"]: lam,
+            **dict(zip(sym["gusts"], ca.vertsplit(gust))),
+            **dict(zip(sym["parameters"], _parameter_values(self.params, self.hub_stiffness))),
+        }
         cache = {}
-        exprs = [to_casadi(e, leaves, cache) for e in [eqs["inflow_residual"], *eqs["state_derivative"], *eqs["outputs"]]]
+        exprs = [
+            to_casadi(e, leaves, cache) for e in [eqs["inflow_residual"], *eqs["state_derivative"], *eqs["outputs"]]
+        ]
         residual, derivative, outputs = exprs[0], ca.vertcat(*exprs[1:5]), ca.vertcat(*exprs[5:])
         return x, u, lam, gust, residual, derivative, outputs
 
@@ -148,9 +174,12 @@ class HelicopterModel(Helicopter):
         """CasADi rootfinder: (lambda_i guess, [x; controls; gust]) -> lambda_i."""
         x, u, lam, gust, residual, _, _ = self._symbolic
         residual_fn = ca.Function("inflow_residual", [lam, ca.vertcat(x, u, gust)], [residual])
-        return ca.rootfinder("inflow", "newton", residual_fn,
-                             {"abstol": INFLOW_TOLERANCE, "max_iter": self.inflow_iterations,
-                              "error_on_fail": True})
+        return ca.rootfinder(
+            "inflow",
+            "newton",
+            residual_fn,
+            {"abstol": INFLOW_TOLERANCE, "max_iter": self.inflow_iterations, "error_on_fail": True},
+        )
 
     @cached_property
     def gusty_dynamics(self):
@@ -164,8 +193,9 @@ class HelicopterModel(Helicopter):
         xm, um, gm = ca.MX.sym("x", 4), ca.MX.sym("controls", 2), ca.MX.sym("gust", 2)
         lam_m = self.inflow_solver(self.hover_inflow_guess, ca.vertcat(xm, um, gm))
         der_m, out_m = with_inflow(xm, um, lam_m, gm)
-        return ca.Function("longitudinal_dynamics_gust", [xm, um, gm], [der_m, out_m],
-                           ["x", "controls", "gust"], ["x_dot", "outputs"])
+        return ca.Function(
+            "longitudinal_dynamics_gust", [xm, um, gm], [der_m, out_m], ["x", "controls", "gust"], ["x_dot", "outputs"]
+        )
 
     @cached_property
     def dynamics(self):
@@ -176,8 +206,7 @@ class HelicopterModel(Helicopter):
         """
         xm, um = ca.MX.sym("x", 4), ca.MX.sym("controls", 2)
         der_m, out_m = self.gusty_dynamics(xm, um, ca.DM.zeros(2))
-        return ca.Function("longitudinal_dynamics", [xm, um], [der_m, out_m],
-                           ["x", "controls"], ["x_dot", "outputs"])
+        return ca.Function("longitudinal_dynamics", [xm, um], [der_m, out_m], ["x", "controls"], ["x_dot", "outputs"])
 
     def evaluate(self, x, controls):
         """Evaluate the model numerically.
@@ -209,5 +238,6 @@ class HelicopterModel(Helicopter):
             x_dot, outputs = self.dynamics(x, controls)
         except RuntimeError as exc:
             raise RotorcueError(
-                f"inflow (blade element = Glauert) did not converge at {_format_point(x, controls)}") from exc
+                f"inflow (blade element = Glauert) did not converge at {_format_point(x, controls)}"
+            ) from exc
         return np.asarray(x_dot).ravel(), dict(zip(OUTPUTS, np.asarray(outputs).ravel()))

@@ -3,6 +3,7 @@
 Participation factors p_ki = |v_ki w_ik| (right and left eigenvectors) are
 independent of state scaling, so m/s and rad states compare fairly.
 """
+
 import math
 
 import numpy as np
@@ -58,9 +59,12 @@ def name_modes(a):
 def characteristics(name, lam):
     """``mode, eigenvalue [re, im], frequency_rad_s, damping`` and period / time to half or double."""
     magnitude = abs(lam)
-    entry = {"mode": name, "eigenvalue": [float(lam.real), float(abs(lam.imag))],
-             "frequency_rad_s": float(magnitude),
-             "damping": float(-lam.real / magnitude) if magnitude > 0 else math.nan}
+    entry = {
+        "mode": name,
+        "eigenvalue": [float(lam.real), float(abs(lam.imag))],
+        "frequency_rad_s": float(magnitude),
+        "damping": float(-lam.real / magnitude) if magnitude > 0 else math.nan,
+    }
     if abs(lam.imag) > 1e-12:
         entry["period_s"] = float(2 * math.pi / abs(lam.imag))
     if lam.real < 0:
@@ -93,10 +97,15 @@ def name_modes_6dof(a):
 
     def part(k, *states):
         return float(sum(share[index[s], k] for s in states))
+
     real = [k for k, lam in enumerate(eigenvalues) if abs(lam.imag) <= 1e-12]
     names = {}
-    for mode, states in (("roll subsidence", ("p",)), ("heave subsidence", ("w",)),
-                         ("pitch subsidence", ("q", "theta")), ("spiral", ("phi", "r"))):
+    for mode, states in (
+        ("roll subsidence", ("p",)),
+        ("heave subsidence", ("w",)),
+        ("pitch subsidence", ("q", "theta")),
+        ("spiral", ("phi", "r")),
+    ):
         candidates = [k for k in real if k not in names and part(k, *states) > 0.3]
         if mode == "spiral":
             candidates = sorted(candidates, key=lambda k: abs(eigenvalues[k]))[:1]

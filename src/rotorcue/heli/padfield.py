@@ -9,6 +9,7 @@ Mapping (docs/design.md §3 and §11):
   the kinematic terms with Ue = V cos(Theta_e), We = V sin(Theta_e), level flight,
   Theta_e read from the theta column (X_theta = -g cos Theta_e, Z_theta = -g sin Theta_e).
 """
+
 import math
 
 import numpy as np
@@ -42,8 +43,10 @@ def tabulated_speed_kt(speed_m_s, data=None):
     k = int(np.argmin(np.abs(speeds * KNOT - speed_m_s)))
     if abs(speeds[k] * KNOT - speed_m_s) > SPEED_TOLERANCE:
         listed = ", ".join(f"{v * KNOT:.3f} ({v:g} kt)" for v in speeds)
-        raise RotorcueError(f"--compare padfield: speed = {speed_m_s:g} m/s is not a speed Padfield tabulates; "
-                            f"valid: within {SPEED_TOLERANCE} m/s of {listed} m/s")
+        raise RotorcueError(
+            f"--compare padfield: speed = {speed_m_s:g} m/s is not a speed Padfield tabulates; "
+            f"valid: within {SPEED_TOLERANCE} m/s of {listed} m/s"
+        )
     return int(speeds[k])
 
 
@@ -85,8 +88,7 @@ def padfield_derivatives(speed_m_s, data=None):
     for axis in ("X", "Z", "M"):
         control[f"{axis}_theta0"] = float(b[row[axis], i_theta0])
         control[f"{axis}_theta1s"] = float(b[row[axis], i_theta1s])
-    return {"speed_kt": speed_kt, "speed_m_s": v, "pitch_rad": pitch,
-            "stability": stability, "control": control}
+    return {"speed_kt": speed_kt, "speed_m_s": v, "pitch_rad": pitch, "stability": stability, "control": control}
 
 
 def padfield_longitudinal_eigenvalues(speed_kt, data=None):

@@ -1,4 +1,5 @@
 """Lynx parameters from ``models/lynx.toml`` (or a user file), validated."""
+
 import math
 from dataclasses import dataclass, fields, replace
 
@@ -50,8 +51,17 @@ class HelicopterParameters:
 
 
 # Physical ranges; zero is allowed only where the model stays meaningful.
-_POSITIVE = {"mass", "pitch_inertia", "rotor_radius", "rotor_speed", "blade_chord",
-             "lift_curve_slope", "lock_number", "air_density", "gravity"}
+_POSITIVE = {
+    "mass",
+    "pitch_inertia",
+    "rotor_radius",
+    "rotor_speed",
+    "blade_chord",
+    "lift_curve_slope",
+    "lock_number",
+    "air_density",
+    "gravity",
+}
 _NON_NEGATIVE = {"hub_height", "hub_stiffness", "drag_coefficient", "drag_area"}
 
 

@@ -5,6 +5,7 @@ model is smooth and its fastest mode is ~0.5 s, so dt = 0.01 s is far inside
 RK4's stability and accuracy range, and a fixed step gives evenly sampled traces
 for the motion system and the FFTs downstream.
 """
+
 from functools import lru_cache
 
 import casadi as ca
@@ -12,9 +13,9 @@ import control as ct
 import numpy as np
 
 from ..errors import RotorcueError
+from ..integrate import rk4_step
 from ..signals import sample_interval
 from .equations import OUTPUTS
-from ..integrate import rk4_step
 
 
 @lru_cache(maxsize=16)
@@ -59,8 +60,9 @@ def simulate(model, x0, time, controls):
 BLOCK_AMPLITUDE = np.radians(0.5)  # rad: small enough to stay linear for ~15 s from hover
 
 
-def cyclic_block_response(model, trim_point, linear_system, amplitude_rad=BLOCK_AMPLITUDE,
-                          start_s=1.0, width_s=1.0, duration_s=30.0, dt=0.01):
+def cyclic_block_response(
+    model, trim_point, linear_system, amplitude_rad=BLOCK_AMPLITUDE, start_s=1.0, width_s=1.0, duration_s=30.0, dt=0.01
+):
     """Linear and nonlinear response to a block input on the reference's theta1c (forward
     cyclic, = -theta1s; reference Fig. 3-11).
 
@@ -79,6 +81,9 @@ def cyclic_block_response(model, trim_point, linear_system, amplitude_rad=BLOCK_
     discrete = ct.c2d(linear_system, dt, method="zoh")
     perturbation = ct.forced_response(discrete, T=time, U=np.vstack([np.zeros_like(time), -block]))
     y = dict(zip(linear_system.output_labels, perturbation.outputs))
-    return {"time": time, "theta1c": -controls[:, 1],
-            "nonlinear": {"u": states[:, 0], "theta": states[:, 2]},
-            "linear": {"u": trim_point.state[0] + y["u"], "theta": trim_point.state[2] + y["theta"]}}
+    return {
+        "time": time,
+        "theta1c": -controls[:, 1],
+        "nonlinear": {"u": states[:, 0], "theta": states[:, 2]},
+        "linear": {"u": trim_point.state[0] + y["u"], "theta": trim_point.state[2] + y["theta"]},
+    }

@@ -5,6 +5,7 @@ unknowns (uniform inflow, three flapping harmonics, tail-rotor inflow) are solve
 Newton rootfinder inside every evaluation, and differentiated through it by the implicit
 function theorem, so the Jacobians are exact.
 """
+
 import math
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -17,15 +18,31 @@ from ..config import load_values
 from ..errors import RotorcueError, out_of_range
 from ..vocabulary import AXES
 from .helicopter import Helicopter, Trim
-from .symbolic import to_casadi
 from .sixdof_equations import CONTROLS, GUSTS, OUTPUTS, PARAMETERS, ROTOR_UNKNOWNS, STATES, sixdof_equations
+from .symbolic import to_casadi
 
 MODEL_FILE = "lynx_6dof.toml"
 ROTOR_TOLERANCE = 1e-12
 TRIM_TOLERANCE = 1e-9
-_POSITIVE = ("mass", "roll_inertia", "pitch_inertia", "yaw_inertia", "rotor_radius", "rotor_speed", "blade_chord",
-             "blade_count", "lift_curve_slope", "lock_number", "flap_frequency_ratio_squared", "tail_rotor_radius",
-             "tail_rotor_solidity", "tail_rotor_gearing", "tail_rotor_lift_curve_slope", "air_density", "gravity")
+_POSITIVE = (
+    "mass",
+    "roll_inertia",
+    "pitch_inertia",
+    "yaw_inertia",
+    "rotor_radius",
+    "rotor_speed",
+    "blade_chord",
+    "blade_count",
+    "lift_curve_slope",
+    "lock_number",
+    "flap_frequency_ratio_squared",
+    "tail_rotor_radius",
+    "tail_rotor_solidity",
+    "tail_rotor_gearing",
+    "tail_rotor_lift_curve_slope",
+    "air_density",
+    "gravity",
+)
 _OPTIONS = ("tail_on", "spring_on")  # switches for the reduction to the 3-DOF physics (1 = on)
 
 
@@ -44,8 +61,9 @@ def load_sixdof_parameters(path=None):
         if name in _POSITIVE and value <= 0:
             raise out_of_range(name, value, "> 0")
     if values["roll_inertia"] * values["yaw_inertia"] <= values["product_of_inertia"] ** 2:
-        raise out_of_range("product_of_inertia", values["product_of_inertia"],
-                           "|I_xz| < sqrt(I_xx I_zz) (a positive-definite inertia)")
+        raise out_of_range(
+            "product_of_inertia", values["product_of_inertia"], "|I_xz| < sqrt(I_xx I_zz) (a positive-definite inertia)"
+        )
     return {**{k: float(v) for k, v in values.items()}, "tail_on": 1.0, "spring_on": 1.0}
 
 
@@ -80,8 +98,9 @@ class SixDofModel(Helicopter):
         """:func:`trim_sixdof` (``method`` is "numeric": the closed-form trim is the 3-DOF model's)."""
         if method != "numeric":
             raise out_of_range("method", method, f"numeric for {self.label} (the analytic trim is the 3-DOF model's)")
-        return trim_sixdof(self, speed, initial=initial, longitudinal=longitudinal, climb_rate=climb_rate,
-                           sideslip=sideslip)
+        return trim_sixdof(
+            self, speed, initial=initial, longitudinal=longitudinal, climb_rate=climb_rate, sideslip=sideslip
+        )
 
     def linearise(self, point, heading=False):
         """:func:`linearise_sixdof` at a trim of this model."""
@@ -91,20 +110,24 @@ class SixDofModel(Helicopter):
     def derivative_report(self, speed, compare_padfield=False, method="numeric"):
         """:func:`rotorcue.heli.sixdof_analysis.sixdof_report` (Padfield's A and B beside ours)."""
         from .sixdof_analysis import sixdof_report
+
         if method != "numeric":
             raise out_of_range("method", method, f"numeric for {self.label} (the analytic trim is the 3-DOF model's)")
         if compare_padfield:  # an untabulated speed is refused before any work
             from .padfield import tabulated_speed_kt
+
             tabulated_speed_kt(speed)
         return sixdof_report(self, speed, compare_padfield)
 
     def format_derivatives(self, report):
         from ..tables import format_sixdof_report
+
         return format_sixdof_report(report)
 
     def figure_reports(self, figure):
         """Both figures: the reports at Padfield's tabulated speeds (0-140 kt), compared."""
         from .sixdof_analysis import padfield_speeds_m_s, sixdof_report
+
         self.check_figure(figure)
         return ([sixdof_report(self, s, compare_padfield=True) for s in padfield_speeds_m_s()],)
 
@@ -125,9 +148,13 @@ class SixDofModel(Helicopter):
         sym = eqs["symbols"]
         x, u, z = ca.SX.sym("x", len(STATES)), ca.SX.sym("u", len(CONTROLS)), ca.SX.sym("z", len(ROTOR_UNKNOWNS))
         g = ca.SX.sym("gust", len(GUSTS))
-        leaves = {**dict(zip(sym["states"], ca.vertsplit(x))), **dict(zip(sym["controls"], ca.vertsplit(u))),
-                  **dict(zip(sym["unknowns"], ca.vertsplit(z))), **dict(zip(sym["gusts"], ca.vertsplit(g))),
-                  **{s: self.params[name] for s, name in zip(sym["parameters"], PARAMETERS)}}
+        leaves = {
+            **dict(zip(sym["states"], ca.vertsplit(x))),
+            **dict(zip(sym["controls"], ca.vertsplit(u))),
+            **dict(zip(sym["unknowns"], ca.vertsplit(z))),
+            **dict(zip(sym["gusts"], ca.vertsplit(g))),
+            **{s: self.params[name] for s, name in zip(sym["parameters"], PARAMETERS)},
+        }
         cache = {}
         convert = [to_casadi(e, leaves, cache) for e in eqs["rotor_residuals"]]
         derivative = [to_casadi(e, leaves, cache) for e in eqs["state_derivative"]]
@@ -147,23 +174,29 @@ class SixDofModel(Helicopter):
         (z, [x; controls; gust]) -> rotor residuals, outputs (x, controls, z, gust)): for a
         simulator that solves the rotor itself (e.g. warm-started) in gusts (body axes, m/s)."""
         x, u, z, g, residual, derivative, outputs = self._gusty_functions
-        return (ca.Function("derivative_given_rotor", [x, u, z, g], [derivative]),
-                ca.Function("rotor_residual_given", [z, ca.vertcat(x, u, g)], [residual]),
-                ca.Function("outputs_given_rotor", [x, u, z, g], [outputs]))
+        return (
+            ca.Function("derivative_given_rotor", [x, u, z, g], [derivative]),
+            ca.Function("rotor_residual_given", [z, ca.vertcat(x, u, g)], [residual]),
+            ca.Function("outputs_given_rotor", [x, u, z, g], [outputs]),
+        )
 
     @cached_property
     def rotor_solver(self):
         """Rootfinder (z guess, [x; u]) -> rotor unknowns z = (lambda0, beta0, beta1c, beta1s, lambda0T)."""
         x, u, z, residual, _, _ = self._functions
         function = ca.Function("rotor_residual", [z, ca.vertcat(x, u)], [residual])
-        return ca.rootfinder("rotor", "newton", function, {"abstol": ROTOR_TOLERANCE, "max_iter": 50,
-                                                             "error_on_fail": True})
+        return ca.rootfinder(
+            "rotor", "newton", function, {"abstol": ROTOR_TOLERANCE, "max_iter": 50, "error_on_fail": True}
+        )
 
     @property
     def rotor_guess(self):
         p = self.params
-        ct_hover = p["mass"] * p["gravity"] / (p["air_density"] * (p["rotor_speed"] * p["rotor_radius"]) ** 2
-                                               * math.pi * p["rotor_radius"] ** 2)
+        ct_hover = (
+            p["mass"]
+            * p["gravity"]
+            / (p["air_density"] * (p["rotor_speed"] * p["rotor_radius"]) ** 2 * math.pi * p["rotor_radius"] ** 2)
+        )
         return [math.sqrt(ct_hover / 2), 0.05, 0.0, 0.0, 0.05]
 
     @cached_property
@@ -218,11 +251,17 @@ class SixDofTrim(Trim):
     residual: float
 
     def as_dict(self):
-        return {"speed_m_s": self.speed_m_s, **{f"{n}_rad": float(v) for n, v in zip(CONTROLS, self.controls)},
-                "theta_rad": self.theta, "phi_rad": self.phi,
-                **{k: float(self.outputs[k]) for k in ("beta0", "beta1c", "beta1s", "lambda0", "lambda0T", "mu",
-                                                        "thrust", "tail_rotor_thrust")},
-                "residual": self.residual}
+        return {
+            "speed_m_s": self.speed_m_s,
+            **{f"{n}_rad": float(v) for n, v in zip(CONTROLS, self.controls)},
+            "theta_rad": self.theta,
+            "phi_rad": self.phi,
+            **{
+                k: float(self.outputs[k])
+                for k in ("beta0", "beta1c", "beta1s", "lambda0", "lambda0T", "mu", "thrust", "tail_rotor_thrust")
+            },
+            "residual": self.residual,
+        }
 
 
 def level_state(speed, theta, phi, climb_rate=0.0, sideslip=0.0):
@@ -287,8 +326,10 @@ def trim_sixdof(model, speed, initial=None, longitudinal=False, climb_rate=0.0, 
     worst = int(np.argmax(np.abs(residual_vector)))
     residual = float(np.abs(residual_vector).max())
     if not residual < TRIM_TOLERANCE:
-        raise RotorcueError(f"6-DOF trim at speed = {speed:g} m/s did not converge: {names[worst]}_dot "
-                            f"= {residual_vector[worst]:.3g} left unbalanced")
+        raise RotorcueError(
+            f"6-DOF trim at speed = {speed:g} m/s did not converge: {names[worst]}_dot "
+            f"= {residual_vector[worst]:.3g} left unbalanced"
+        )
     return SixDofTrim(float(speed), solution[:4], float(solution[4]), float(solution[5]), state, outputs, residual)
 
 
@@ -320,5 +361,13 @@ def linearise_sixdof(model, point, heading=False):
         b = b8
         states = list(STATES) + ["psi"]
     n = len(states)
-    return ct.ss(a, b, np.eye(n), np.zeros((n, len(CONTROLS))), states=states, inputs=list(CONTROLS),
-                 outputs=states, name="lynx_6dof_linear")
+    return ct.ss(
+        a,
+        b,
+        np.eye(n),
+        np.zeros((n, len(CONTROLS))),
+        states=states,
+        inputs=list(CONTROLS),
+        outputs=states,
+        name="lynx_6dof_linear",
+    )

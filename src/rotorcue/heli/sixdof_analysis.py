@@ -5,6 +5,7 @@ form (states u, w, q, theta, v, p, phi, r; controls theta0, theta1s, theta1c, th
 gravity and kinematics in A, so the X row's q column is X_q - W_e, and L, N are the
 inertia-coupled L', N').
 """
+
 import numpy as np
 
 from ..errors import RotorcueError
@@ -14,21 +15,40 @@ from .sixdof import linearise_sixdof, trim_sixdof
 from .sixdof_equations import CONTROLS, STATES
 
 # Padfield's principal derivatives: name -> (matrix, row state, column state or control).
-PRINCIPAL = {"Xu": ("A", "u", "u"), "Xw": ("A", "u", "w"), "Zu": ("A", "w", "u"), "Zw": ("A", "w", "w"),
-             "Mu": ("A", "q", "u"), "Mw": ("A", "q", "w"), "Mq": ("A", "q", "q"), "Yv": ("A", "v", "v"),
-             "Lv": ("A", "p", "v"), "Lp": ("A", "p", "p"), "Lr": ("A", "p", "r"), "Nv": ("A", "r", "v"),
-             "Np": ("A", "r", "p"), "Nr": ("A", "r", "r"), "X_theta1s": ("B", "u", "theta1s"),
-             "Z_theta0": ("B", "w", "theta0"), "M_theta0": ("B", "q", "theta0"), "M_theta1s": ("B", "q", "theta1s"),
-             "L_theta1c": ("B", "p", "theta1c"), "Y_theta0T": ("B", "v", "theta0T"), "N_theta0": ("B", "r", "theta0"),
-             "N_theta0T": ("B", "r", "theta0T")}
+PRINCIPAL = {
+    "Xu": ("A", "u", "u"),
+    "Xw": ("A", "u", "w"),
+    "Zu": ("A", "w", "u"),
+    "Zw": ("A", "w", "w"),
+    "Mu": ("A", "q", "u"),
+    "Mw": ("A", "q", "w"),
+    "Mq": ("A", "q", "q"),
+    "Yv": ("A", "v", "v"),
+    "Lv": ("A", "p", "v"),
+    "Lp": ("A", "p", "p"),
+    "Lr": ("A", "p", "r"),
+    "Nv": ("A", "r", "v"),
+    "Np": ("A", "r", "p"),
+    "Nr": ("A", "r", "r"),
+    "X_theta1s": ("B", "u", "theta1s"),
+    "Z_theta0": ("B", "w", "theta0"),
+    "M_theta0": ("B", "q", "theta0"),
+    "M_theta1s": ("B", "q", "theta1s"),
+    "L_theta1c": ("B", "p", "theta1c"),
+    "Y_theta0T": ("B", "v", "theta0T"),
+    "N_theta0": ("B", "r", "theta0"),
+    "N_theta0T": ("B", "r", "theta0T"),
+}
 ROTOR_DOMINATED = ("Zw", "Z_theta0", "Mq", "M_theta1s", "Lp", "L_theta1c", "X_theta1s")
 
 
 def principal(a, b):
     """``{name: value}`` of :data:`PRINCIPAL` from A and B."""
     matrices = {"A": a, "B": b}
-    return {name: float(matrices[m][STATES.index(row), (STATES if m == "A" else CONTROLS).index(col)])
-            for name, (m, row, col) in PRINCIPAL.items()}
+    return {
+        name: float(matrices[m][STATES.index(row), (STATES if m == "A" else CONTROLS).index(col)])
+        for name, (m, row, col) in PRINCIPAL.items()
+    }
 
 
 def padfield_matrices(speed_m_s, data=None):
@@ -54,7 +74,7 @@ def sixdof_report(model, speed, compare_padfield=False):
     Returns
     -------
     dict
-        ``speed_m_s``, ``trim``, ``states``, ``controls``, ``A`` (8x8), ``B`` (8x4),
+        ``speed_m_s``, ``model`` (its label), ``trim``, ``states``, ``controls``, ``A`` (8x8), ``B`` (8x4),
         ``principal``, ``eigenvalues`` ([re, im]), ``modes``; with the comparison also
         ``speed_kt``, ``padfield_A``, ``padfield_B``, ``relative_error_A``, ``relative_error_B``
         (None where Padfield's entry is 0), ``padfield_principal``, ``principal_error``
@@ -63,18 +83,34 @@ def sixdof_report(model, speed, compare_padfield=False):
     point = trim_sixdof(model, speed)
     linear = linearise_sixdof(model, point)
     a, b = np.asarray(linear.A), np.asarray(linear.B)
-    report = {"speed_m_s": float(speed), "trim": point.as_dict(), "states": list(STATES), "controls": list(CONTROLS),
-              "A": a.tolist(), "B": b.tolist(), "principal": principal(a, b), "eigenvalues": _roots(a),
-              "modes": name_modes_6dof(a)}
+    report = {
+        "speed_m_s": float(speed),
+        "model": model.label,
+        "trim": point.as_dict(),
+        "states": list(STATES),
+        "controls": list(CONTROLS),
+        "A": a.tolist(),
+        "B": b.tolist(),
+        "principal": principal(a, b),
+        "eigenvalues": _roots(a),
+        "modes": name_modes_6dof(a),
+    }
     if compare_padfield:
         pa, pb, kt = padfield_matrices(speed)
         theirs = principal(pa, pb)
-        report.update(speed_kt=kt, padfield_A=pa.tolist(), padfield_B=pb.tolist(),
-                      relative_error_A=_relative(a, pa), relative_error_B=_relative(b, pb),
-                      padfield_principal=theirs,
-                      principal_error={k: (abs(v - theirs[k]) / abs(theirs[k]) if theirs[k] else None)
-                                       for k, v in report["principal"].items()},
-                      padfield_eigenvalues=_roots(pa), padfield_modes=name_modes_6dof(pa))
+        report.update(
+            speed_kt=kt,
+            padfield_A=pa.tolist(),
+            padfield_B=pb.tolist(),
+            relative_error_A=_relative(a, pa),
+            relative_error_B=_relative(b, pb),
+            padfield_principal=theirs,
+            principal_error={
+                k: (abs(v - theirs[k]) / abs(theirs[k]) if theirs[k] else None) for k, v in report["principal"].items()
+            },
+            padfield_eigenvalues=_roots(pa),
+            padfield_modes=name_modes_6dof(pa),
+        )
     return report
 
 
@@ -116,19 +152,28 @@ def goal_summary(reports):
         all_miss = [n for n, e in error.items() if e is None or e > 0.25]
         modes = mode_errors(r)
         mode_miss = [n for n, e in modes.items() if e > 0.15]
-        rows.append({"speed_kt": r["speed_kt"],
-                     "rotor_within_10pct": 1 - len(rotor_miss) / len(ROTOR_DOMINATED),
-                     "all_within_25pct": 1 - len(all_miss) / len(error),
-                     "modes_within_15pct": 1 - len(mode_miss) / len(modes),
-                     "rotor_misses": ", ".join(rotor_miss), "all_misses": ", ".join(all_miss),
-                     "mode_misses": ", ".join(mode_miss)})
+        rows.append(
+            {
+                "speed_kt": r["speed_kt"],
+                "rotor_within_10pct": 1 - len(rotor_miss) / len(ROTOR_DOMINATED),
+                "all_within_25pct": 1 - len(all_miss) / len(error),
+                "modes_within_15pct": 1 - len(mode_miss) / len(modes),
+                "rotor_misses": ", ".join(rotor_miss),
+                "all_misses": ", ".join(all_miss),
+                "mode_misses": ", ".join(mode_miss),
+            }
+        )
     return rows
 
 
 FIT_SPEED_KT = 100  # the one speed the unknowns are fitted at
 # Unknowns Padfield's table does not give, each fitted to the one derivative it governs most.
-FITTED = {"fuselage_side_area": "Yv", "fuselage_pitch_volume": "Mw", "tail_rotor_lock_number": "N_theta0T",
-          "fin_lift_curve_slope": "Nv"}
+FITTED = {
+    "fuselage_side_area": "Yv",
+    "fuselage_pitch_volume": "Mw",
+    "tail_rotor_lock_number": "N_theta0T",
+    "fin_lift_curve_slope": "Nv",
+}
 
 
 def fit_unknowns(model, speed_kt=FIT_SPEED_KT, start=(13.0, 17.0, 4.0, 3.0)):
@@ -142,6 +187,7 @@ def fit_unknowns(model, speed_kt=FIT_SPEED_KT, start=(13.0, 17.0, 4.0, 3.0)):
         ``{parameter: value}`` for :data:`FITTED`.
     """
     from scipy.optimize import root
+
     pa, pb, _ = padfield_matrices(speed_kt * KNOT)
     target = principal(pa, pb)
 
@@ -150,6 +196,7 @@ def fit_unknowns(model, speed_kt=FIT_SPEED_KT, start=(13.0, 17.0, 4.0, 3.0)):
         point = trim_sixdof(trial, speed_kt * KNOT)
         ours = principal(*trial.jacobians(point.state, point.controls))
         return [(ours[d] - target[d]) / abs(target[d]) for d in FITTED.values()]
+
     solution = root(errors, list(start), method="hybr", options={"xtol": 1e-10})
     if not solution.success:
         raise RotorcueError(f"fit of {list(FITTED)} at {speed_kt} kt did not converge: {solution.message}")
@@ -160,7 +207,16 @@ def reduced_to_3dof_physics(model):
     """The model stripped to the 3-DOF physics: no tail rotor, fin, tailplane or fuselage forces,
     no twist, shaft tilt, hub offset, profile drag or hub spring (lambda_beta = 1); trim it with
     ``trim_sixdof(..., longitudinal=True)``."""
-    return model.with_values(tail_on=0.0, spring_on=0.0, blade_twist=0.0, shaft_forward_tilt=0.0,
-                             hub_forward_offset=0.0, flap_frequency_ratio_squared=1.0, profile_drag_delta0=0.0,
-                             profile_drag_delta2=0.0, fuselage_drag_area=0.0, fuselage_side_area=0.0,
-                             fuselage_pitch_volume=0.0)
+    return model.with_values(
+        tail_on=0.0,
+        spring_on=0.0,
+        blade_twist=0.0,
+        shaft_forward_tilt=0.0,
+        hub_forward_offset=0.0,
+        flap_frequency_ratio_squared=1.0,
+        profile_drag_delta0=0.0,
+        profile_drag_delta2=0.0,
+        fuselage_drag_area=0.0,
+        fuselage_side_area=0.0,
+        fuselage_pitch_volume=0.0,
+    )

@@ -42,6 +42,7 @@ Physics
 The rotor's internal unknowns (lambda_0, beta0, beta1c, beta1s, lambda_0T) are the roots of
 :data:`ROTOR_RESIDUALS` and are solved by CasADi's Newton rootfinder (rotorcue.heli.sixdof).
 """
+
 from functools import lru_cache
 
 import numpy as np
@@ -53,19 +54,68 @@ STATES = PADFIELD_STATES  # Padfield's order
 CONTROLS = PADFIELD_CONTROLS
 ROTOR_UNKNOWNS = ("lambda0", "beta0", "beta1c", "beta1s", "lambda0T")
 GUSTS = ("gust_u", "gust_v", "gust_w")  # body-axis gust velocities (m/s); the air moves at (u, v, w) - gust
-PARAMETERS = ("mass", "roll_inertia", "pitch_inertia", "yaw_inertia", "product_of_inertia", "rotor_radius",
-              "rotor_speed", "blade_chord", "blade_count", "lift_curve_slope", "blade_twist", "lock_number",
-              "flap_frequency_ratio_squared", "hub_stiffness", "shaft_forward_tilt", "hub_height",
-              "hub_forward_offset", "profile_drag_delta0", "profile_drag_delta2", "tail_rotor_radius",
-              "tail_rotor_solidity", "tail_rotor_gearing", "tail_rotor_lift_curve_slope", "tail_rotor_delta0",
-              "tail_rotor_delta3", "tail_rotor_lock_number",
-              "tail_rotor_arm", "tail_rotor_height", "tailplane_area", "tailplane_arm", "tailplane_incidence",
-              "tailplane_lift_curve_slope", "tailplane_wash_factor", "fin_area", "fin_arm", "fin_incidence",
-              "fin_lift_curve_slope", "fin_height", "fuselage_drag_area", "fuselage_side_area", "fuselage_pitch_volume",
-              "air_density", "gravity",
-              "tail_on", "spring_on")
-OUTPUTS = ("thrust", "tail_rotor_thrust", "rotor_torque", "ct", "mu", "lambda0", "beta0", "beta1c", "beta1s",
-           "lambda0T", "specific_force_x", "specific_force_y", "specific_force_z")
+PARAMETERS = (
+    "mass",
+    "roll_inertia",
+    "pitch_inertia",
+    "yaw_inertia",
+    "product_of_inertia",
+    "rotor_radius",
+    "rotor_speed",
+    "blade_chord",
+    "blade_count",
+    "lift_curve_slope",
+    "blade_twist",
+    "lock_number",
+    "flap_frequency_ratio_squared",
+    "hub_stiffness",
+    "shaft_forward_tilt",
+    "hub_height",
+    "hub_forward_offset",
+    "profile_drag_delta0",
+    "profile_drag_delta2",
+    "tail_rotor_radius",
+    "tail_rotor_solidity",
+    "tail_rotor_gearing",
+    "tail_rotor_lift_curve_slope",
+    "tail_rotor_delta0",
+    "tail_rotor_delta3",
+    "tail_rotor_lock_number",
+    "tail_rotor_arm",
+    "tail_rotor_height",
+    "tailplane_area",
+    "tailplane_arm",
+    "tailplane_incidence",
+    "tailplane_lift_curve_slope",
+    "tailplane_wash_factor",
+    "fin_area",
+    "fin_arm",
+    "fin_incidence",
+    "fin_lift_curve_slope",
+    "fin_height",
+    "fuselage_drag_area",
+    "fuselage_side_area",
+    "fuselage_pitch_volume",
+    "air_density",
+    "gravity",
+    "tail_on",
+    "spring_on",
+)
+OUTPUTS = (
+    "thrust",
+    "tail_rotor_thrust",
+    "rotor_torque",
+    "ct",
+    "mu",
+    "lambda0",
+    "beta0",
+    "beta1c",
+    "beta1s",
+    "lambda0T",
+    "specific_force_x",
+    "specific_force_y",
+    "specific_force_z",
+)
 
 AZIMUTHS = 12  # trapezoid points: exact for the degree <= 5 trigonometric integrands
 _GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(3)
@@ -123,14 +173,18 @@ def _main_rotor(p, velocity, rates, controls, unknowns):
             u_t = element.dot(e_t)
             u_p = lam0 + element.dot(normal)
             pitch = theta0 + p["blade_twist"] * x + theta1s * s + theta1c * c
-            lift = u_t**2 * pitch - u_p * u_t        # lift per 1/2 rho a c (Omega R)^2
-            inplane = u_p * u_t * pitch - u_p**2     # lift tilted back by the inflow angle, same units
+            lift = u_t**2 * pitch - u_p * u_t  # lift per 1/2 rho a c (Omega R)^2
+            inplane = u_p * u_t * pitch - u_p**2  # lift tilted back by the inflow angle, same units
             lift_sum += weight * lift
             moment_sum += weight * x * lift
             inplane_sum += weight * inplane
             torque_sum += weight * x * inplane
-        flap_residual = (-b1c * c - b1s * s) + p["flap_frequency_ratio_squared"] * beta \
-            - 2 * (wbar[0] * c - wbar[1] * s) - p["lock_number"] / 2 * moment_sum
+        flap_residual = (
+            (-b1c * c - b1s * s)
+            + p["flap_frequency_ratio_squared"] * beta
+            - 2 * (wbar[0] * c - wbar[1] * s)
+            - p["lock_number"] / 2 * moment_sum
+        )
         for i, weight_fn in enumerate((1, c, s)):
             flap[i] += weight_fn * flap_residual / AZIMUTHS
         lift_mean += lift_sum / AZIMUTHS
@@ -149,18 +203,26 @@ def _main_rotor(p, velocity, rates, controls, unknowns):
             u_t = (mu + x * e_t + _cross(wbar, x * sp.Matrix([-c, s, 0]))).dot(e_t)
             drag_force += -weight * u_t**2 * e_t / AZIMUTHS
             drag_torque += weight * x * u_t**2 / AZIMUTHS
-    scale = p["air_density"] * tip**2 * sp.pi * radius**2 * a * solidity / 2   # C_T-like -> newtons
+    scale = p["air_density"] * tip**2 * sp.pi * radius**2 * a * solidity / 2  # C_T-like -> newtons
     shaft_force = scale * (force + delta / a * drag_force)  # thrust acts along -z_s (lift along the normal)
     torque_nm = scale * radius * (torque + delta / a * drag_torque)
     spring = p["spring_on"] * p["blade_count"] / 2 * p["hub_stiffness"]
     shaft_moment = sp.Matrix([-spring * b1s, -spring * b1c, torque_nm])
     inflow = mu[2]
-    glauert = 2 * lam0 * sp.sqrt(mu[0]**2 + mu[1]**2 + (lam0 - inflow)**2)
+    glauert = 2 * lam0 * sp.sqrt(mu[0] ** 2 + mu[1] ** 2 + (lam0 - inflow) ** 2)
     body_force = _body(shaft_force, tilt)
     body_moment = _body(shaft_moment, tilt) + _cross(hub, body_force)
     thrust = -shaft_force[2]
-    return {"force": body_force, "moment": body_moment, "flap": flap, "inflow": ct - glauert, "ct": ct,
-            "thrust": thrust, "torque": torque_nm, "mu": sp.sqrt(mu[0]**2 + mu[1]**2)}
+    return {
+        "force": body_force,
+        "moment": body_moment,
+        "flap": flap,
+        "inflow": ct - glauert,
+        "ct": ct,
+        "thrust": thrust,
+        "torque": torque_nm,
+        "mu": sp.sqrt(mu[0] ** 2 + mu[1] ** 2),
+    }
 
 
 def _tail_rotor(p, velocity, rates, theta0t, lam0t):
@@ -171,7 +233,7 @@ def _tail_rotor(p, velocity, rates, theta0t, lam0t):
     local = (velocity + _cross(rates, where)) / tip
     # The tail rotor's "down" (the way its wake goes) is -y: mu_z along -y, disc plane x-z.
     mu_z = -local[1]
-    mu2 = local[0]**2 + local[2]**2
+    mu2 = local[0] ** 2 + local[2] ** 2
     a, s = p["tail_rotor_lift_curve_slope"], p["tail_rotor_solidity"]
     # Delta-3: the blades' pitch falls by -tan(delta_3) per radian of coning, theta* = theta0T +
     # tan(delta_3) beta0T, with the hinged tail rotor's quasi-steady coning
@@ -181,10 +243,10 @@ def _tail_rotor(p, velocity, rates, theta0t, lam0t):
     coning = forcing / (1 - lock / 8 * k3 * (1 + mu2))
     pitch = theta0t + k3 * coning
     ct = a * s / 2 * (pitch * (sp.Rational(1, 3) + mu2 / 2) + (mu_z - lam0t) / 2)
-    glauert = 2 * lam0t * sp.sqrt(mu2 + (lam0t - mu_z)**2)
-    thrust = p["tail_on"] * ct * p["air_density"] * tip**2 * sp.pi * p["tail_rotor_radius"]**2
+    glauert = 2 * lam0t * sp.sqrt(mu2 + (lam0t - mu_z) ** 2)
+    thrust = p["tail_on"] * ct * p["air_density"] * tip**2 * sp.pi * p["tail_rotor_radius"] ** 2
     # Helisim's fin blockage: the fin behind the tail rotor takes 3 S_fn / (4 pi R_T^2) of its force.
-    blockage = 1 - 3 * p["fin_area"] / (4 * sp.pi * p["tail_rotor_radius"]**2)
+    blockage = 1 - 3 * p["fin_area"] / (4 * sp.pi * p["tail_rotor_radius"] ** 2)
     force = sp.Matrix([0, blockage * thrust, 0])
     return {"force": force, "moment": _cross(where, force), "inflow": ct - glauert, "thrust": thrust}
 
@@ -197,13 +259,23 @@ def _surfaces(p, velocity, rates, lam0):
     wash = p["tailplane_wash_factor"] * lam0 * p["rotor_speed"] * p["rotor_radius"]
     # Lift up (-z) grows with the flow angle from below: air relative to the surface has
     # vertical component wash - w_tp (down), so the angle is (w_tp - wash) / u_tp.
-    z_tp = -p["tail_on"] * half_rho * p["tailplane_area"] * p["tailplane_lift_curve_slope"] * (
-        p["tailplane_incidence"] * v_tp[0]**2 + v_tp[0] * (v_tp[2] - wash))
+    z_tp = (
+        -p["tail_on"]
+        * half_rho
+        * p["tailplane_area"]
+        * p["tailplane_lift_curve_slope"]
+        * (p["tailplane_incidence"] * v_tp[0] ** 2 + v_tp[0] * (v_tp[2] - wash))
+    )
     f_tp = sp.Matrix([0, 0, z_tp])
     fn = sp.Matrix([-p["fin_arm"], 0, -p["fin_height"]])
     v_fn = velocity + _cross(rates, fn)
-    y_fn = -p["tail_on"] * half_rho * p["fin_area"] * p["fin_lift_curve_slope"] * (
-        p["fin_incidence"] * v_fn[0]**2 + v_fn[0] * v_fn[1])
+    y_fn = (
+        -p["tail_on"]
+        * half_rho
+        * p["fin_area"]
+        * p["fin_lift_curve_slope"]
+        * (p["fin_incidence"] * v_fn[0] ** 2 + v_fn[0] * v_fn[1])
+    )
     f_fn = sp.Matrix([0, y_fn, 0])
     speed = sp.sqrt(velocity.dot(velocity) + sp.Float(1e-18))
     f_fus = -half_rho * p["fuselage_drag_area"] * speed * velocity
@@ -237,8 +309,9 @@ def sixdof_equations():
     # Every aerodynamic part sees the air-relative velocity (body axes): the aircraft's minus the
     # gust's; the inertial and kinematic terms keep the aircraft's own.
     air = velocity - gust
-    main = _main_rotor(p, air, rates, (u["theta0"], u["theta1s"], u["theta1c"]),
-                       (z["lambda0"], z["beta0"], z["beta1c"], z["beta1s"]))
+    main = _main_rotor(
+        p, air, rates, (u["theta0"], u["theta1s"], u["theta1c"]), (z["lambda0"], z["beta0"], z["beta1c"], z["beta1s"])
+    )
     tail = _tail_rotor(p, air, rates, u["theta0T"], z["lambda0T"])
     f_surf, m_surf = _surfaces(p, air, rates, z["lambda0"])
     force = main["force"] + tail["force"] + f_surf
@@ -258,13 +331,41 @@ def sixdof_equations():
     phi_dot = pp + (qq * sp.sin(phi) + rr * sp.cos(phi)) * sp.tan(theta)
     theta_dot = qq * sp.cos(phi) - rr * sp.sin(phi)
     psi_dot = (qq * sp.sin(phi) + rr * sp.cos(phi)) / sp.cos(theta)
-    derivative = {"u": accel[0], "w": accel[2], "q": q_dot, "theta": theta_dot, "v": accel[1], "p": p_dot,
-                  "phi": phi_dot, "r": r_dot}
+    derivative = {
+        "u": accel[0],
+        "w": accel[2],
+        "q": q_dot,
+        "theta": theta_dot,
+        "v": accel[1],
+        "p": p_dot,
+        "phi": phi_dot,
+        "r": r_dot,
+    }
     specific = force / m
-    outputs = (main["thrust"], tail["thrust"], main["torque"], main["ct"], main["mu"], z["lambda0"], z["beta0"],
-               z["beta1c"], z["beta1s"], z["lambda0T"], specific[0], specific[1], specific[2])
-    return {"symbols": {"states": tuple(x.values()), "controls": tuple(u.values()),
-                        "unknowns": tuple(z.values()), "parameters": tuple(p.values()), "gusts": tuple(gust)},
-            "rotor_residuals": (*main["flap"], main["inflow"], tail["inflow"]),
-            "state_derivative": tuple(derivative[name] for name in STATES) + (psi_dot,),
-            "outputs": outputs}
+    outputs = (
+        main["thrust"],
+        tail["thrust"],
+        main["torque"],
+        main["ct"],
+        main["mu"],
+        z["lambda0"],
+        z["beta0"],
+        z["beta1c"],
+        z["beta1s"],
+        z["lambda0T"],
+        specific[0],
+        specific[1],
+        specific[2],
+    )
+    return {
+        "symbols": {
+            "states": tuple(x.values()),
+            "controls": tuple(u.values()),
+            "unknowns": tuple(z.values()),
+            "parameters": tuple(p.values()),
+            "gusts": tuple(gust),
+        },
+        "rotor_residuals": (*main["flap"], main["inflow"], tail["inflow"]),
+        "state_derivative": tuple(derivative[name] for name in STATES) + (psi_dot,),
+        "outputs": outputs,
+    }

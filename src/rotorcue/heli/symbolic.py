@@ -1,4 +1,5 @@
 """Symbolic equations to CasADi: the one converter both models' equations go through."""
+
 import casadi as ca
 import sympy as sp
 

@@ -3,6 +3,7 @@
 Level flight at airspeed V: earth velocity (V, 0), so body velocities
 u = V cos(theta), w = V sin(theta), and q = 0.
 """
+
 import math
 from dataclasses import asdict, dataclass
 
@@ -60,8 +61,9 @@ def _check_speed(model, speed):
     limit = MAX_ADVANCE_RATIO * model.params.tip_speed
     if speed < 0 or speed > limit:
         # The printed limit is rounded down, so a value typed from the message is accepted.
-        raise out_of_range("speed", speed, f"0 <= speed <= {math.floor(limit * 1e4) / 1e4:.4f} m/s "
-                                           f"(0 <= mu <= {MAX_ADVANCE_RATIO})")
+        raise out_of_range(
+            "speed", speed, f"0 <= speed <= {math.floor(limit * 1e4) / 1e4:.4f} m/s (0 <= mu <= {MAX_ADVANCE_RATIO})"
+        )
 
 
 def _residual(model, x, controls):
@@ -91,18 +93,22 @@ def analytic_trim(model, speed):
     p = model.params
     drag = p.drag_coefficient * 0.5 * p.air_density * speed**2 * p.drag_area
     weight = p.mass * p.gravity
-    pitch = -math.atan(drag / weight)                                       # eq. 3-11c
-    thrust = weight * math.cos(pitch) - drag * math.sin(pitch)              # eq. 3-11d
-    ct = thrust / (p.air_density * p.tip_speed**2 * p.disk_area)            # eq. 3-12a
-    mu = speed / p.tip_speed                                                # eq. 3-12c
+    pitch = -math.atan(drag / weight)  # eq. 3-11c
+    thrust = weight * math.cos(pitch) - drag * math.sin(pitch)  # eq. 3-11d
+    ct = thrust / (p.air_density * p.tip_speed**2 * p.disk_area)  # eq. 3-12a
+    mu = speed / p.tip_speed  # eq. 3-12c
     disc = math.atan(drag / weight)
-    glauert = lambda lam: 2 * lam * math.hypot(mu * math.cos(disc), mu * math.sin(disc) + lam) - ct
-    lambda_i = brentq(glauert, 1e-9, 1.0, xtol=1e-15)                       # eq. 3-12b
+
+    def glauert(lam):
+        return 2 * lam * math.hypot(mu * math.cos(disc), mu * math.sin(disc) + lam) - ct
+
+    lambda_i = brentq(glauert, 1e-9, 1.0, xtol=1e-15)  # eq. 3-12b
     d_w = drag / weight
     matrix = np.array([[1 + 1.5 * mu**2, -8 / 3 * mu], [-mu, 2 / 3 + mu**2]])
-    rhs = np.array([-2 * mu**2 * d_w - 2 * mu * lambda_i,
-                    4 / p.solidity * ct / p.lift_curve_slope + mu * d_w + lambda_i])
-    theta1c, theta0 = np.linalg.solve(matrix, rhs)                           # eq. 3-17
+    rhs = np.array(
+        [-2 * mu**2 * d_w - 2 * mu * lambda_i, 4 / p.solidity * ct / p.lift_curve_slope + mu * d_w + lambda_i]
+    )
+    theta1c, theta0 = np.linalg.solve(matrix, rhs)  # eq. 3-17
     point = TrimPoint(speed, mu, theta0, -theta1c, pitch, lambda_i, theta1c, thrust, math.nan, "analytic")
     residual, _ = _residual(model, point.state, point.controls)
     return TrimPoint(**{**asdict(point), "residual": residual})
@@ -136,13 +142,30 @@ def numeric_trim(model, speed, initial=None):
     equations = ca.Function("trim_equations", [z], [x_dot[[0, 1, 3]]])
     solver = ca.rootfinder("trim", "newton", equations, {"abstol": 1e-12, "max_iter": 50, "error_on_fail": False})
     z_sol = np.asarray(solver([start.theta0_rad, start.theta1s_rad, start.pitch_rad])).ravel()
-    point = TrimPoint(speed, speed / model.params.tip_speed, z_sol[0], z_sol[1], z_sol[2],
-                      math.nan, math.nan, math.nan, math.nan, "numeric")
+    point = TrimPoint(
+        speed,
+        speed / model.params.tip_speed,
+        z_sol[0],
+        z_sol[1],
+        z_sol[2],
+        math.nan,
+        math.nan,
+        math.nan,
+        math.nan,
+        "numeric",
+    )
     residual, outputs = _residual(model, point.state, point.controls)
     if not residual < RESIDUAL_LIMIT:
         raise RotorcueError(f"numeric trim at speed = {speed} m/s did not converge (residual {residual:.3g})")
-    return TrimPoint(**{**asdict(point), "lambda_i": outputs["lambda_i"], "a1_rad": outputs["a1"],
-                        "thrust_n": outputs["thrust"], "residual": residual})
+    return TrimPoint(
+        **{
+            **asdict(point),
+            "lambda_i": outputs["lambda_i"],
+            "a1_rad": outputs["a1"],
+            "thrust_n": outputs["thrust"],
+            "residual": residual,
+        }
+    )
 
 
 def trim(model, speed, method="numeric"):

@@ -20,6 +20,7 @@ abort's u_ref = V sin^2(pi tau / T), T = 2 D / V, as the reference flies it.
   centre; with direction +1 the aircraft translates to its right, so the bearing of the
   aircraft from the centre a = pi - s / R decreases and so does psi = a - pi (r = -s_dot / R).
 """
+
 import math
 from dataclasses import dataclass
 
@@ -59,19 +60,28 @@ def speed_profile(tau, speed, ramp, cruise, arriving=False):
     if arriving:  # the cruise from tau = -inf, then the deceleration ramp of the general profile
         s, s_dot, s_ddot = speed_profile(tau - cruise + ramp, speed, ramp, 0.0)
         before = tau < cruise
-        return (np.where(before, speed * (tau - cruise), s - speed * ramp / 2) + speed * cruise,
-                np.where(before, speed, s_dot), np.where(before, 0.0, s_ddot))
+        return (
+            np.where(before, speed * (tau - cruise), s - speed * ramp / 2) + speed * cruise,
+            np.where(before, speed, s_dot),
+            np.where(before, 0.0, s_ddot),
+        )
     w = math.pi / (2 * ramp)
     a = np.clip(tau, 0.0, ramp)  # time in the acceleration
     c = np.clip(tau - ramp, 0.0, cruise)  # in the cruise
     d = np.clip(tau - ramp - cruise, 0.0, ramp)  # in the deceleration
     s = speed * (a / 2 - np.sin(2 * w * a) / (4 * w)) + speed * c + speed * (d / 2 + np.sin(2 * w * d) / (4 * w))
     accelerating, decelerating = (tau > 0) & (tau < ramp), (tau > ramp + cruise) & (tau < 2 * ramp + cruise)
-    s_dot = np.where(tau <= 0, 0.0, np.where(accelerating, speed * np.sin(w * a) ** 2,
-                                             np.where(tau < ramp + cruise, speed, speed * np.cos(w * d) ** 2)))
+    s_dot = np.where(
+        tau <= 0,
+        0.0,
+        np.where(
+            accelerating, speed * np.sin(w * a) ** 2, np.where(tau < ramp + cruise, speed, speed * np.cos(w * d) ** 2)
+        ),
+    )
     s_dot = np.where(tau >= 2 * ramp + cruise, 0.0, s_dot)
-    s_ddot = np.where(accelerating, speed * w * np.sin(2 * w * a), np.where(decelerating, -speed * w * np.sin(2 * w * d),
-                                                                           0.0))
+    s_ddot = np.where(
+        accelerating, speed * w * np.sin(2 * w * a), np.where(decelerating, -speed * w * np.sin(2 * w * d), 0.0)
+    )
     return s, s_dot, s_ddot
 
 
@@ -139,8 +149,8 @@ class Course:
         a_dot, a_ddot = -self.direction * s_dot / r, -self.direction * s_ddot / r
         values[0], values[1] = r + r * np.cos(a), r * np.sin(a)
         values[4], values[5] = -r * a_dot * np.sin(a), r * a_dot * np.cos(a)
-        values[8] = -r * a_ddot * np.sin(a) - r * a_dot ** 2 * np.cos(a)
-        values[9] = r * a_ddot * np.cos(a) - r * a_dot ** 2 * np.sin(a)
+        values[8] = -r * a_ddot * np.sin(a) - r * a_dot**2 * np.cos(a)
+        values[9] = r * a_ddot * np.cos(a) - r * a_dot**2 * np.sin(a)
         values[3], values[7] = a - math.pi, a_dot  # nose at the centre
         return values
 
@@ -165,8 +175,9 @@ def load_course(task, path=None):
     if task == "takeoff-abort":
         c = load_mte_settings()["takeoff_abort"]["trajectory"]
         speed = c["peak_speed_kt"] * KNOT
-        return Course(task, c["duration_s"], c["start_s"], c["altitude_ft"] * FOOT, speed,
-                      c["distance_ft"] * FOOT / speed, 0.0)
+        return Course(
+            task, c["duration_s"], c["start_s"], c["altitude_ft"] * FOOT, speed, c["distance_ft"] * FOOT / speed, 0.0
+        )
     key = task.replace("-", "_")
     c = load_values(path, "mte_6dof.toml")["courses"][key]
     _check(c, key)
@@ -174,12 +185,29 @@ def load_course(task, path=None):
         return Course(task, c["duration_s"], 0.0, c["height_ft"] * FOOT, 0.0, 1.0, 0.0)
     if task == "lateral-reposition":
         speed = c["peak_speed_kt"] * KNOT
-        return Course(task, c["duration_s"], c["start_s"], c["height_ft"] * FOOT, speed,
-                      c["distance_ft"] * FOOT / speed, 0.0, track=c["direction"] * math.pi / 2)
+        return Course(
+            task,
+            c["duration_s"],
+            c["start_s"],
+            c["height_ft"] * FOOT,
+            speed,
+            c["distance_ft"] * FOOT / speed,
+            0.0,
+            track=c["direction"] * math.pi / 2,
+        )
     radius = c["radius_ft"] * FOOT
     speed = 2 * math.pi * radius / (c["lap_s"] - c["ramp_s"])  # V (T_r + T_c) = 2 pi R, 2 T_r + T_c = lap
-    return Course(task, c["start_s"] + c["lap_s"] + c["hold_s"], c["start_s"], c["height_ft"] * FOOT, speed,
-                  c["ramp_s"], c["lap_s"] - 2 * c["ramp_s"], radius=radius, direction=c["direction"])
+    return Course(
+        task,
+        c["start_s"] + c["lap_s"] + c["hold_s"],
+        c["start_s"],
+        c["height_ft"] * FOOT,
+        speed,
+        c["ramp_s"],
+        c["lap_s"] - 2 * c["ramp_s"],
+        radius=radius,
+        direction=c["direction"],
+    )
 
 
 def load_longitudinal_course(task):
@@ -202,8 +230,16 @@ def load_longitudinal_course(task):
         raise out_of_range("task", task, "hover | takeoff-abort")
     c = load_mte_settings()["hover"]["trajectory"]
     duration = c["start_s"] + c["deceleration_s"] + c["hold_s"] + c["margin_s"]
-    return Course(task, duration, c["start_s"], c["altitude_ft"] * FOOT, c["start_speed_kt"] * KNOT,
-                  c["deceleration_s"], 0.0, arriving=True)
+    return Course(
+        task,
+        duration,
+        c["start_s"],
+        c["altitude_ft"] * FOOT,
+        c["start_speed_kt"] * KNOT,
+        c["deceleration_s"],
+        0.0,
+        arriving=True,
+    )
 
 
 def _check(c, key):
@@ -221,5 +257,8 @@ def _check(c, key):
     if "distance_ft" in c:
         motion = 2 * c["distance_ft"] * FOOT / (c["peak_speed_kt"] * KNOT)
         if c["duration_s"] < c["start_s"] + motion:
-            raise out_of_range(f"courses.{key}.duration_s", c["duration_s"],
-                               f">= start_s + the motion's {motion:.1f} s = {c['start_s'] + motion:.1f} s")
+            raise out_of_range(
+                f"courses.{key}.duration_s",
+                c["duration_s"],
+                f">= start_s + the motion's {motion:.1f} s = {c['start_s'] + motion:.1f} s",
+            )

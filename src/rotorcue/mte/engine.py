@@ -7,6 +7,7 @@ engine chains it over the n steps of the record with CasADi's ``mapaccum``, so t
 call; an SX step is compiled to C where a compiler is found (:mod:`rotorcue.compiled`), any other
 step (one holding a rootfinder, MX) runs on CasADi's virtual machine, the fallback.
 """
+
 import numpy as np
 
 from ..compiled import compiled

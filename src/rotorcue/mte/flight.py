@@ -13,6 +13,7 @@ control's least and greatest value, deg), ``controls_saturated_fraction`` (the f
 samples with a control at its limit; None for a controller without limits), ``ads33`` (the
 score), and ``simulator`` once cued (:func:`rotorcue.pipeline.fly_and_cue`).
 """
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -22,8 +23,17 @@ from ..heli.helicopter import Helicopter
 from . import TASKS
 from .courses import load_course, load_longitudinal_course
 
-SUMMARY_KEYS = ("task", "model", "duration_s", "turbulence", "seed", "max_speed_m_s", "controls_range_deg",
-                "controls_saturated_fraction", "ads33")
+SUMMARY_KEYS = (
+    "task",
+    "model",
+    "duration_s",
+    "turbulence",
+    "seed",
+    "max_speed_m_s",
+    "controls_range_deg",
+    "controls_saturated_fraction",
+    "ads33",
+)
 MAX_SEED = 2**32 - 1  # numpy's SeedSequence takes any non-negative int; the CLI's range
 
 
@@ -57,6 +67,7 @@ class Trace(dict):
         pathlib.Path
         """
         from ..traces import write_trace
+
         return write_trace(path, {k: v for k, v in self.items() if np.ndim(v) == 1 and len(v) == len(self["t"])})
 
 
@@ -77,27 +88,38 @@ class Flight:
 def flight_of(model):
     """The :class:`Flight` that flies a model (its ``flight`` names it)."""
     if not isinstance(model, Helicopter):
-        raise out_of_range("model", type(model).__name__, "a helicopter model: rc.helicopter('lynx'), "
-                           "rc.helicopter('lynx-6dof') or rc.helicopter(FILE)")
+        raise out_of_range(
+            "model",
+            type(model).__name__,
+            "a helicopter model: rc.helicopter('lynx'), rc.helicopter('lynx-6dof') or rc.helicopter(FILE)",
+        )
     return FLIGHTS[model.flight]
 
 
 def _fly_longitudinal(model, task, seed, turbulence):
     from .scoring import score_hover, score_takeoff_abort
     from .tasks import fly_task, load_mte_settings
+
     settings = load_mte_settings()
     columns = fly_task(model, task, seed=seed, turbulence=turbulence, settings=settings)
     score = score_takeoff_abort(columns, settings) if task == "takeoff-abort" else score_hover(columns, settings)
     used = bool(np.any(columns["gust_u"]) or np.any(columns["gust_w"]))
-    summary = {"task": task, "duration_s": float(columns["t"][-1]), "turbulence": used, "seed": seed if used else None,
-               "max_speed_m_s": float(np.max(columns["ground_speed"])),
-               "controls_range_deg": _ranges(columns, model.controls),
-               "controls_saturated_fraction": float(np.mean(columns["saturated"])), "ads33": score}
+    summary = {
+        "task": task,
+        "duration_s": float(columns["t"][-1]),
+        "turbulence": used,
+        "seed": seed if used else None,
+        "max_speed_m_s": float(np.max(columns["ground_speed"])),
+        "controls_range_deg": _ranges(columns, model.controls),
+        "controls_saturated_fraction": float(np.mean(columns["saturated"])),
+        "ads33": score,
+    }
     return summary, columns
 
 
 def _fly_sixdof(model, task, seed, turbulence):
     from .sixdof_tasks import fly_sixdof
+
     summary, columns = fly_sixdof(model, task, seed=seed, turbulence=turbulence)
     summary["controls_range_deg"] = _ranges(columns, model.controls)
     summary["controls_saturated_fraction"] = None  # the 6-DOF controller has no control limits
@@ -110,8 +132,10 @@ def _ranges(columns, controls):
 
 #: The flights, by the name a model's ``flight`` gives: the 3-DOF cascaded controller along the
 #: reference's courses (``models/mte.toml``), the 6-DOF controller along its courses.
-FLIGHTS = {"longitudinal": Flight(TASKS[:2], _fly_longitudinal, "plot_mte", load_longitudinal_course),
-           "sixdof": Flight(TASKS, _fly_sixdof, "plot_mte_sixdof", load_course)}
+FLIGHTS = {
+    "longitudinal": Flight(TASKS[:2], _fly_longitudinal, "plot_mte", load_longitudinal_course),
+    "sixdof": Flight(TASKS, _fly_sixdof, "plot_mte_sixdof", load_course),
+}
 
 
 def all_tasks():
@@ -124,7 +148,7 @@ def check_task(model, task, argument="task"):
     tasks = flight_of(model).tasks
     if task not in tasks:
         others = [t for t in all_tasks() if t not in tasks]
-        fix = (f" ({', '.join(others)}: the 6-DOF model, --model lynx-6dof)" if task in others else "")
+        fix = f" ({', '.join(others)}: the 6-DOF model, --model lynx-6dof)" if task in others else ""
         raise out_of_range(argument, task, f"{' | '.join(tasks)} for {model.label}{fix}")
     return task
 

@@ -21,13 +21,15 @@ The 6-DOF tasks (:func:`score_sixdof`; trace columns of :mod:`.sixdof_tasks`, x 
   ``stabilised_within_ft`` of the end point below 1 kt and stays so (from the start).
 * pirouette: *complete* when the aircraft, its bearing from the centre having turned more
   than three quarters of the circle, is back within the circle's desired band of the start
-  point (from the start: ADS-33's "arrive back over the starting point"); the circle error is the largest | |p - c| - R |, the heading error the
-  largest |psi - bearing of the centre| (wrapped to +/- 180 deg), the altitude error the largest,
-  all from the start to completion; *stabilised* after completion when within the circle's
-  desired band of the start point below 1 kt, staying so.
+  point (from the start: ADS-33's "arrive back over the starting point"); the circle error is
+  the largest | |p - c| - R |, the heading error the largest |psi - bearing of the centre|
+  (wrapped to +/- 180 deg), the altitude error the largest, all from the start to completion;
+  *stabilised* after completion when within the circle's desired band of the start point below
+  1 kt, staying so.
 
 Every score carries ``verified``: false where ``models/ads33.toml`` marks its numbers unverified.
 """
+
 import numpy as np
 
 from ..config import default_path, load_toml
@@ -63,8 +65,13 @@ def _score(measured, standards):
         criterion = standards[name]
         level = _level(value, criterion) if np.isfinite(value) else "not adequate"
         levels.append(level)
-        result[name] = {"value": float(value), "desired": criterion["desired"], "adequate": criterion["adequate"],
-                        "unit": criterion["unit"], "level": level}
+        result[name] = {
+            "value": float(value),
+            "desired": criterion["desired"],
+            "adequate": criterion["adequate"],
+            "unit": criterion["unit"],
+            "level": level,
+        }
         if not criterion.get("verified", True):
             result[name]["verified"] = False
     order = ("desired", "adequate", "not adequate")
@@ -82,8 +89,12 @@ def score_takeoff_abort(trace, settings, standards=None):
     settled = (np.abs(error) <= 20 * FOOT) & (np.abs(trace["ground_speed"]) <= SETTLED_SPEED)
     k = _stays_from(settled)
     complete = trace["t"][k] - start if k < len(settled) else np.inf
-    measured = {"max_altitude": float(np.max(trace["altitude"]) / FOOT), "time_to_complete": float(complete),
-                "end_point_error": float(abs(error[-1]) / FOOT), "overshoot": float(max(np.max(error), 0.0) / FOOT)}
+    measured = {
+        "max_altitude": float(np.max(trace["altitude"]) / FOOT),
+        "time_to_complete": float(complete),
+        "end_point_error": float(abs(error[-1]) / FOOT),
+        "overshoot": float(max(np.max(error), 0.0) / FOOT),
+    }
     return _score(measured, standards["takeoff_abort"])
 
 
@@ -94,17 +105,23 @@ def score_hover(trace, settings, standards=None):
     start = trajectory["start_s"]
     position = (trace["x"] - trace["x_ref"][-1]) / FOOT
     height = (trace["altitude"] - trace["altitude_ref"]) / FOOT
-    inside = ((np.abs(position) <= standards["longitudinal_position"]["adequate"])
-              & (np.abs(trace["ground_speed"]) <= SETTLED_SPEED) & (trace["t"] >= start))
+    inside = (
+        (np.abs(position) <= standards["longitudinal_position"]["adequate"])
+        & (np.abs(trace["ground_speed"]) <= SETTLED_SPEED)
+        & (trace["t"] >= start)
+    )
     k = _stays_from(inside)
     t = trace["t"]
     if k >= len(t):
         measured = {"time_to_stabilise": np.inf, "hold": 0.0, "longitudinal_position": np.inf, "altitude": np.inf}
     else:
         window = (t >= t[k]) & (t <= t[k] + trajectory["hold_s"])
-        measured = {"time_to_stabilise": float(t[k] - start), "hold": float(t[-1] - t[k]),
-                    "longitudinal_position": float(np.max(np.abs(position[window]))),
-                    "altitude": float(np.max(np.abs(height[window])))}
+        measured = {
+            "time_to_stabilise": float(t[k] - start),
+            "hold": float(t[-1] - t[k]),
+            "longitudinal_position": float(np.max(np.abs(position[window]))),
+            "altitude": float(np.max(np.abs(height[window]))),
+        }
     return _score(measured, standards)
 
 
@@ -130,8 +147,12 @@ def score_sixdof(task, trace, course, standards=None):
     """
     standards = standards or load_standards()
     section = {"hover": "hover_6dof", "takeoff-abort": "takeoff_abort_6dof"}.get(task, task.replace("-", "_"))
-    measure = {"hover": _hover_6dof, "takeoff-abort": _takeoff_abort_6dof, "lateral-reposition": _lateral_reposition,
-               "pirouette": _pirouette}[task]
+    measure = {
+        "hover": _hover_6dof,
+        "takeoff-abort": _takeoff_abort_6dof,
+        "lateral-reposition": _lateral_reposition,
+        "pirouette": _pirouette,
+    }[task]
     return _score(measure(trace, course, standards[section]), standards[section])
 
 
@@ -147,8 +168,12 @@ def _settles(trace, north, east, radius):
 
 def _hover_6dof(trace, course, standards):
     x0, y0, h0 = trace["x_ref"][0], trace["y_ref"][0], trace["altitude_ref"][0]
-    return {"longitudinal_position": _largest(trace["x"] - x0) / FOOT, "lateral_position": _largest(trace["y"] - y0) / FOOT,
-            "altitude": _largest(trace["altitude"] - h0) / FOOT, "heading": float(np.degrees(_largest(trace["psi"])))}
+    return {
+        "longitudinal_position": _largest(trace["x"] - x0) / FOOT,
+        "lateral_position": _largest(trace["y"] - y0) / FOOT,
+        "altitude": _largest(trace["altitude"] - h0) / FOOT,
+        "heading": float(np.degrees(_largest(trace["psi"]))),
+    }
 
 
 def _complete_after_start(trace, k, start):
@@ -158,19 +183,24 @@ def _complete_after_start(trace, k, start):
 def _takeoff_abort_6dof(trace, course, standards):
     north, east = trace["x_ref"][-1], trace["y_ref"][-1]
     k = _settles(trace, north, east, 20 * FOOT)
-    return {"max_altitude": float(np.max(trace["altitude"]) / FOOT),
-            "time_to_complete": _complete_after_start(trace, k, course.start),
-            "end_point_error": float(np.hypot(trace["x"][-1] - north, trace["y"][-1] - east) / FOOT),
-            "overshoot": float(max(np.max(trace["x"] - north), 0.0) / FOOT),
-            "lateral_track": _largest(trace["y"]) / FOOT, "heading": float(np.degrees(_largest(trace["psi"])))}
+    return {
+        "max_altitude": float(np.max(trace["altitude"]) / FOOT),
+        "time_to_complete": _complete_after_start(trace, k, course.start),
+        "end_point_error": float(np.hypot(trace["x"][-1] - north, trace["y"][-1] - east) / FOOT),
+        "overshoot": float(max(np.max(trace["x"] - north), 0.0) / FOOT),
+        "lateral_track": _largest(trace["y"]) / FOOT,
+        "heading": float(np.degrees(_largest(trace["psi"]))),
+    }
 
 
 def _lateral_reposition(trace, course, standards):
     k = _settles(trace, trace["x_ref"][-1], trace["y_ref"][-1], standards["stabilised_within_ft"] * FOOT)
-    return {"longitudinal_track": _largest(trace["x"]) / FOOT,
-            "altitude": _largest(trace["altitude"] - trace["altitude_ref"]) / FOOT,
-            "heading": float(np.degrees(_largest(trace["psi"] - trace["psi_ref"]))),
-            "time_to_complete": _complete_after_start(trace, k, course.start)}
+    return {
+        "longitudinal_track": _largest(trace["x"]) / FOOT,
+        "altitude": _largest(trace["altitude"] - trace["altitude_ref"]) / FOOT,
+        "heading": float(np.degrees(_largest(trace["psi"] - trace["psi_ref"]))),
+        "time_to_complete": _complete_after_start(trace, k, course.start),
+    }
 
 
 def _pirouette(trace, course, standards):
@@ -182,12 +212,23 @@ def _pirouette(trace, course, standards):
     k = int(done[0]) if done.size else len(bearing)
     window = slice(0, max(k, 1))
     nose = np.angle(np.exp(1j * (trace["psi"] - (bearing + np.pi))))  # heading error to the centre, wrapped
-    settled = _settles({n: v[k:] for n, v in trace.items() if n in ("x", "y", "ground_speed")}, trace["x_ref"][0],
-                       trace["y_ref"][0], band) if k < len(bearing) else 0
-    stabilise = (float(trace["t"][k + settled] - trace["t"][k]) if k < len(bearing) and k + settled < len(bearing)
-                 else np.inf)
-    return {"circle": _largest(np.hypot(trace["x"] - cn, trace["y"] - ce) - course.radius, window) / FOOT,
-            "altitude": _largest(trace["altitude"] - trace["altitude_ref"], window) / FOOT,
-            "heading": float(np.degrees(_largest(nose, window))),
-            "time_to_complete": _complete_after_start(trace, k, course.start),
-            "time_to_stabilise": stabilise}
+    settled = (
+        _settles(
+            {n: v[k:] for n, v in trace.items() if n in ("x", "y", "ground_speed")},
+            trace["x_ref"][0],
+            trace["y_ref"][0],
+            band,
+        )
+        if k < len(bearing)
+        else 0
+    )
+    stabilise = (
+        float(trace["t"][k + settled] - trace["t"][k]) if k < len(bearing) and k + settled < len(bearing) else np.inf
+    )
+    return {
+        "circle": _largest(np.hypot(trace["x"] - cn, trace["y"] - ce) - course.radius, window) / FOOT,
+        "altitude": _largest(trace["altitude"] - trace["altitude_ref"], window) / FOOT,
+        "heading": float(np.degrees(_largest(nose, window))),
+        "time_to_complete": _complete_after_start(trace, k, course.start),
+        "time_to_stabilise": stabilise,
+    }

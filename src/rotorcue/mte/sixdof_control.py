@@ -21,6 +21,7 @@ them. The controller is one CasADi function, so the same expression flies the no
 and, differentiated at a trim, gives the gain matrix of the exact linear closed loop whose
 loop-at-a-time margins (:func:`loop_margins`) are the design's.
 """
+
 import functools
 import math
 from dataclasses import dataclass, fields
@@ -30,12 +31,23 @@ import control as ct
 import numpy as np
 
 from ..config import load_values
-from ..vocabulary import PADFIELD_CONTROLS as CONTROLS, PADFIELD_STATES as STATES
+from ..vocabulary import PADFIELD_CONTROLS as CONTROLS
+from ..vocabulary import PADFIELD_STATES as STATES
 from .engine import stage_references
 
 AUGMENTED = STATES + ("psi", "north", "east", "height")
-REFERENCE = ("north", "east", "height", "psi", "north_rate", "east_rate", "height_rate", "psi_rate",
-             "north_acceleration", "east_acceleration")
+REFERENCE = (
+    "north",
+    "east",
+    "height",
+    "psi",
+    "north_rate",
+    "east_rate",
+    "height_rate",
+    "psi_rate",
+    "north_acceleration",
+    "east_acceleration",
+)
 LOOPS = ("theta0", "theta1s", "theta1c", "theta0T", "theta_command", "phi_command")
 
 
@@ -136,9 +148,12 @@ def controller(x, reference, trim, gains, gravity, attitude_commands=None):
     a_f, a_l = _heading_axes(psi, reference[8], reference[9])
     pitch_loop, roll_loop = _position_loops(x, reference, gains)
     extra = attitude_commands if attitude_commands is not None else ca.DM.zeros(2)
-    theta_c = (trim[4] - ca.atan(a_f / gravity) + ca.fmin(ca.fmax(pitch_loop, -g.attitude_limit), g.attitude_limit)
-               + extra[0])
-    phi_c = trim[5] + ca.atan(a_l / gravity) + ca.fmin(ca.fmax(roll_loop, -g.attitude_limit), g.attitude_limit) + extra[1]
+    theta_c = (
+        trim[4] - ca.atan(a_f / gravity) + ca.fmin(ca.fmax(pitch_loop, -g.attitude_limit), g.attitude_limit) + extra[0]
+    )
+    phi_c = (
+        trim[5] + ca.atan(a_l / gravity) + ca.fmin(ca.fmax(roll_loop, -g.attitude_limit), g.attitude_limit) + extra[1]
+    )
     theta0 = trim[0] + g.k_h * (reference[2] - x[11]) + g.k_hd * (reference[6] - rates[2])
     theta1s = trim[1] + g.k_theta * (theta_c - x[3]) - g.k_q * x[2]
     theta1c = trim[2] - g.k_phi * (phi_c - x[6]) + g.k_p * x[5]
@@ -167,8 +182,11 @@ def linear_loops(model, point, gains):
     f = augmented_dynamics(model)
     xs, us, ds = ca.MX.sym("x", len(AUGMENTED)), ca.MX.sym("u", len(CONTROLS)), ca.MX.sym("d", 2)
     law = controller(xs, _trim_reference(x0), trim, gains, model.params["gravity"], ds)
-    jac = ca.Function("loop_jacobians", [xs, us, ds], [ca.jacobian(f(xs, us), xs), ca.jacobian(f(xs, us), us),
-                                             ca.jacobian(law, xs), ca.jacobian(law, ds)])
+    jac = ca.Function(
+        "loop_jacobians",
+        [xs, us, ds],
+        [ca.jacobian(f(xs, us), xs), ca.jacobian(f(xs, us), us), ca.jacobian(law, xs), ca.jacobian(law, ds)],
+    )
     a, b, k, kc = (np.asarray(m) for m in jac(x0, trim[:4], np.zeros(2)))
     # The reference moves with the trim speed: position errors are about the moving point, so
     # the north/east rows of A carry no drift for the perturbation (dx = x - x_ref).
@@ -203,8 +221,11 @@ def loop_margins(model, point, gains):
             others = closed - b @ kc[:, [j]] @ o
             loop = ct.ss(others, b @ kc[:, [j]], -o, 0)
         gm, pm, _, _, w_gain, _ = ct.stability_margins(loop)
-        result[name] = {"phase_margin_deg": float(pm), "gain_margin_db": float(20 * np.log10(gm)) if np.isfinite(gm)
-                        else float("inf"), "crossover_rad_s": float(w_gain)}
+        result[name] = {
+            "phase_margin_deg": float(pm),
+            "gain_margin_db": float(20 * np.log10(gm)) if np.isfinite(gm) else float("inf"),
+            "crossover_rad_s": float(w_gain),
+        }
     return result
 
 
@@ -232,6 +253,7 @@ def hold_trim(point):
         values = np.tile(start[:, None], (1, t.size))
         values[:3] += start[4:7, None] * t
         return values
+
     return reference
 
 
@@ -265,26 +287,32 @@ def closed_loop_step(model, dt, rotor_iterations=ROTOR_ITERATIONS):
     None, by CasADi's rootfinder to 1e-12 (the reference method).
     """
     from ..integrate import rk4_step
+
     size, count = len(REFERENCE), 6 + len(fields(Gains))
     sym = ca.SX if rotor_iterations else ca.MX
-    xz, refs, gust, params = sym.sym("xz", len(AUGMENTED) + 5), sym.sym("refs", 3 * size), sym.sym("gust", 3), \
-        sym.sym("p", count)
+    xz, refs, gust, params = (
+        sym.sym("xz", len(AUGMENTED) + 5),
+        sym.sym("refs", 3 * size),
+        sym.sym("gust", 3),
+        sym.sym("p", count),
+    )
     trim, gains = params[:6], Gains(*ca.vertsplit(params[6:]))
     with_rotor, residual, _ = model.rotor_parts
     if rotor_iterations:
         solve = rotor_newton(model, rotor_iterations)
     else:
-        solve = ca.rootfinder("rotor_warm", "newton", residual, {"abstol": 1e-12, "max_iter": 50,
-                                                                 "error_on_fail": True})
+        solve = ca.rootfinder(
+            "rotor_warm", "newton", residual, {"abstol": 1e-12, "max_iter": 50, "error_on_fail": True}
+        )
     gravity = model.params["gravity"]
-    rotor = [xz[len(AUGMENTED):]]
+    rotor = [xz[len(AUGMENTED) :]]
 
     def rates(state, stage):
-        controls = controller(state, refs[stage * size:(stage + 1) * size], trim, gains, gravity)
+        controls = controller(state, refs[stage * size : (stage + 1) * size], trim, gains, gravity)
         rotor.append(solve(rotor[-1], ca.vertcat(state[:8], controls, gust)))
         return ca.vertcat(with_rotor(state[:8], controls, rotor[-1], gust), earth_velocity(state))
 
-    next_state = rk4_step(rates, xz[:len(AUGMENTED)], dt)
+    next_state = rk4_step(rates, xz[: len(AUGMENTED)], dt)
     return ca.Function("closed_loop_step", [xz, refs, gust, params], [ca.vertcat(next_state, rotor[-1])])
 
 
@@ -294,11 +322,23 @@ def _flight_function(model, dt, rotor_iterations, compile, n):
     compiled for the SX Newton step, the VM for the rootfinder), once per model, step, method and
     length in a process."""
     from .engine import chained
+
     return chained(closed_loop_step(model, dt, rotor_iterations), n, compile)
 
 
-def closed_loop_flight(model, point, gains, initial_offset, duration, dt=0.01, reference=None, gusts=None,
-                       return_rotor=False, rotor_iterations=ROTOR_ITERATIONS, compile=True):
+def closed_loop_flight(
+    model,
+    point,
+    gains,
+    initial_offset,
+    duration,
+    dt=0.01,
+    reference=None,
+    gusts=None,
+    return_rotor=False,
+    rotor_iterations=ROTOR_ITERATIONS,
+    compile=True,
+):
     """Fly the nonlinear 6-DOF model under :func:`controller` from a trim plus an offset.
 
     The RK4 step of the closed loop (:func:`closed_loop_step`: controller at every stage, the
@@ -342,7 +382,7 @@ def closed_loop_flight(model, point, gains, initial_offset, duration, dt=0.01, r
     gusts = np.zeros((3, n)) if gusts is None else np.asarray(gusts, dtype=float)
     params = np.tile(parameter_vector(trim, gains)[:, None], (1, n))
     accumulated = np.asarray(flight(np.concatenate([start, z0]), stages, gusts, params)).T
-    states = np.vstack([start, accumulated[:, :len(AUGMENTED)]])
+    states = np.vstack([start, accumulated[:, : len(AUGMENTED)]])
     if return_rotor:
-        return np.arange(n + 1) * dt, states, np.vstack([z0, accumulated[:, len(AUGMENTED):]])
+        return np.arange(n + 1) * dt, states, np.vstack([z0, accumulated[:, len(AUGMENTED) :]])
     return np.arange(n + 1) * dt, states

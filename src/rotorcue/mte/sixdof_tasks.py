@@ -14,6 +14,7 @@ washout inputs at the centre of gravity: specific forces (the aerodynamic force 
 body axes) and the angular accelerations, so it feeds the six-axis tailored OMCT
 (:mod:`rotorcue.omct.tailored_six`) and ``rotorcue spectrum``.
 """
+
 import functools
 from dataclasses import fields
 
@@ -24,8 +25,19 @@ from ..compiled import compiled
 from ..errors import RotorcueError
 from .courses import load_course
 from .scoring import score_sixdof
-from .sixdof_control import (AUGMENTED, REFERENCE, ROTOR_ITERATIONS, Gains, closed_loop_flight, controller, earth_velocity,
-                             load_gains, parameter_vector, rotor_newton, trim_point)
+from .sixdof_control import (
+    AUGMENTED,
+    REFERENCE,
+    ROTOR_ITERATIONS,
+    Gains,
+    closed_loop_flight,
+    controller,
+    earth_velocity,
+    load_gains,
+    parameter_vector,
+    rotor_newton,
+    trim_point,
+)
 from .tasks import load_mte_settings
 from .turbulence import DrydenSettings, dryden_gusts, dryden_lateral_gusts
 
@@ -77,18 +89,34 @@ def fly_sixdof(model, task, seed=0, turbulence=None, duration=None, settings=Non
         gusts = np.zeros((3, n))
     offset = np.zeros(len(AUGMENTED))
     offset[9:12] = course.reference(0.0)[:3, 0]  # over the start point (the trim's is the origin)
-    _, states, rotor = closed_loop_flight(model, point, gains, offset, duration, DT, reference=course.reference,
-                                          gusts=gusts, return_rotor=True)
+    _, states, rotor = closed_loop_flight(
+        model, point, gains, offset, duration, DT, reference=course.reference, gusts=gusts, return_rotor=True
+    )
     trace = {"t": t, **{TRACE_NAMES.get(name, name): states[:, i] for i, name in enumerate(AUGMENTED)}}
     reference = course.reference(t)
-    trace.update({"x_ref": reference[0], "y_ref": reference[1], "altitude_ref": reference[2], "psi_ref": reference[3],
-                  "ground_speed": np.hypot(*_earth_rates(states)[:2])})
+    trace.update(
+        {
+            "x_ref": reference[0],
+            "y_ref": reference[1],
+            "altitude_ref": reference[2],
+            "psi_ref": reference[3],
+            "ground_speed": np.hypot(*_earth_rates(states)[:2]),
+        }
+    )
     trace.update(_controls_and_cues(model, point, gains, states, rotor, np.hstack([gusts, gusts[:, -1:]]), reference))
-    summary = {"task": task, "model": model.name, "duration_s": float(duration), "turbulence": turbulence,
-               "seed": seed if turbulence else None, "ads33": score_sixdof(task, trace, course),
-               "max_speed_m_s": float(np.max(trace["ground_speed"])),
-               "controls_range_deg": {c: [float(np.degrees(trace[c].min())), float(np.degrees(trace[c].max()))]
-                                      for c in ("theta0", "theta1s", "theta1c", "theta0T")}}
+    summary = {
+        "task": task,
+        "model": model.name,
+        "duration_s": float(duration),
+        "turbulence": turbulence,
+        "seed": seed if turbulence else None,
+        "ads33": score_sixdof(task, trace, course),
+        "max_speed_m_s": float(np.max(trace["ground_speed"])),
+        "controls_range_deg": {
+            c: [float(np.degrees(trace[c].min())), float(np.degrees(trace[c].max()))]
+            for c in ("theta0", "theta1s", "theta1c", "theta0T")
+        },
+    }
     return summary, trace
 
 
@@ -104,17 +132,34 @@ def _controls_and_cues(model, point, gains, states, rotor, gusts, reference):
     the rotor by Newton from the flight's last stage solution, nearby."""
     _, trim = trim_point(point)
     count = states.shape[0]
-    c, d, fx, fy, fz, residual = (np.asarray(v) for v in _trace_sampler(model).map(count)(
-        states.T, gusts, rotor.T, reference, np.tile(parameter_vector(trim, gains)[:, None], (1, count))))
+    c, d, fx, fy, fz, residual = (
+        np.asarray(v)
+        for v in _trace_sampler(model).map(count)(
+            states.T, gusts, rotor.T, reference, np.tile(parameter_vector(trim, gains)[:, None], (1, count))
+        )
+    )
     bad = np.flatnonzero(~np.all(np.isfinite(states), axis=1) | ~(residual.ravel() <= ROTOR_RESIDUAL))
     if bad.size:  # the fixed Newton steps lost the rotor, or the flight diverged
-        raise RotorcueError(f"6-DOF flight: the rotor (inflow and flapping) did not converge at t = "
-                            f"{bad[0] * DT:.2f} s (residual {residual.ravel()[bad[0]]:.3g}); the task asks more "
-                            "than the model and controller can fly")
-    return {"theta0": c[0], "theta1s": c[1], "theta1c": c[2], "theta0T": c[3],
-            "gust_u": gusts[0], "gust_v": gusts[1], "gust_w": gusts[2],
-            "specific_force_x": fx.ravel(), "specific_force_y": fy.ravel(), "specific_force_z": fz.ravel(),
-            "roll_acceleration": d[5], "pitch_acceleration": d[2], "yaw_acceleration": d[7]}
+        raise RotorcueError(
+            f"6-DOF flight: the rotor (inflow and flapping) did not converge at t = "
+            f"{bad[0] * DT:.2f} s (residual {residual.ravel()[bad[0]]:.3g}); the task asks more "
+            "than the model and controller can fly"
+        )
+    return {
+        "theta0": c[0],
+        "theta1s": c[1],
+        "theta1c": c[2],
+        "theta0T": c[3],
+        "gust_u": gusts[0],
+        "gust_v": gusts[1],
+        "gust_w": gusts[2],
+        "specific_force_x": fx.ravel(),
+        "specific_force_y": fy.ravel(),
+        "specific_force_z": fz.ravel(),
+        "roll_acceleration": d[5],
+        "pitch_acceleration": d[2],
+        "yaw_acceleration": d[7],
+    }
 
 
 @functools.lru_cache(maxsize=4)
@@ -131,7 +176,17 @@ def _trace_sampler(model):
     out = outputs(xs[:8], controls, z, gust)
     names = list(model.outputs)
     _, residual, _ = model.rotor_parts
-    return compiled(ca.Function("trace_sample", [xs, gust, guess, ref, params],
-                                [controls, derivative, out[names.index("specific_force_x")],
-                                 out[names.index("specific_force_y")], out[names.index("specific_force_z")],
-                                 ca.norm_inf(residual(z, ca.vertcat(xs[:8], controls, gust)))]))
+    return compiled(
+        ca.Function(
+            "trace_sample",
+            [xs, gust, guess, ref, params],
+            [
+                controls,
+                derivative,
+                out[names.index("specific_force_x")],
+                out[names.index("specific_force_y")],
+                out[names.index("specific_force_z")],
+                ca.norm_inf(residual(z, ca.vertcat(xs[:8], controls, gust))),
+            ],
+        )
+    )

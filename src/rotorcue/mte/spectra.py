@@ -4,6 +4,7 @@ One-sided FFT, no window by default (as the reference), optional window. Amplitu
 scaled so a sinusoid A cos(omega t + phi) on a bin reads A (and the mean reads as itself
 at 0 rad/s); phase is phi in degrees (cosine reference).
 """
+
 import numpy as np
 from scipy.signal import get_window
 
@@ -11,8 +12,14 @@ from ..errors import RotorcueError, out_of_range
 from ..signals import sample_interval
 
 # The six washout inputs; a trace's spectra cover those it holds (the 3-DOF tasks: f_x, f_z, pitch).
-SPECTRUM_SIGNALS = ("specific_force_x", "specific_force_y", "specific_force_z", "roll_acceleration",
-                    "pitch_acceleration", "yaw_acceleration")
+SPECTRUM_SIGNALS = (
+    "specific_force_x",
+    "specific_force_y",
+    "specific_force_z",
+    "roll_acceleration",
+    "pitch_acceleration",
+    "yaw_acceleration",
+)
 
 
 def amplitude_phase(time, signal, window=None):

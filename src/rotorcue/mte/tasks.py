@@ -10,6 +10,7 @@ State (u, w, theta, q, x, h): body velocities (m/s), pitch (rad), pitch rate (ra
 ground distance x (m, forward) and height h (m, up):
 x_dot = u cos(theta) + w sin(theta), h_dot = u sin(theta) - w cos(theta).
 """
+
 import functools
 import math
 
@@ -34,8 +35,10 @@ def load_mte_settings(path=None):
 def _describe(state):
     """``u = ... m/s, w = ..., theta = ... deg, q = ... deg/s`` of a (u, w, theta, q, ...) state."""
     u, w, theta, q = state[:4]
-    return (f"state u = {u:.3g} m/s, w = {w:.3g} m/s, theta = {np.degrees(theta):.3g} deg, "
-            f"q = {np.degrees(q):.3g} deg/s (speed {np.hypot(u, w):.3g} m/s)")
+    return (
+        f"state u = {u:.3g} m/s, w = {w:.3g} m/s, theta = {np.degrees(theta):.3g} deg, "
+        f"q = {np.degrees(q):.3g} deg/s (speed {np.hypot(u, w):.3g} m/s)"
+    )
 
 
 def _controller(state, reference, trim, gains, limits):
@@ -57,8 +60,10 @@ def _controller(state, reference, trim, gains, limits):
     command = gains["speed_gain"] * (u_ref - ground) + gains["position_gain"] * (x_ref - x)
     command = ca.fmin(ca.fmax(command, -limits["pitch"]), limits["pitch"])
     theta1c = -trim[1] + gains["pitch_gain"] * (command - theta) + gains["pitch_rate_gain"] * (0.0 - q)
-    limited = ca.vertcat(ca.fmin(ca.fmax(theta0, limits["theta0"][0]), limits["theta0"][1]),
-                         -ca.fmin(ca.fmax(theta1c, -limits["theta1c"]), limits["theta1c"]))
+    limited = ca.vertcat(
+        ca.fmin(ca.fmax(theta0, limits["theta0"][0]), limits["theta0"][1]),
+        -ca.fmin(ca.fmax(theta1c, -limits["theta1c"]), limits["theta1c"]),
+    )
     return limited, ca.vertcat(theta0, -theta1c)
 
 
@@ -81,8 +86,9 @@ def _closed_loop(model, dt, gains, limits, n):
         climb = state[0] * ca.sin(theta) - state[1] * ca.cos(theta)
         return ca.vertcat(x_dot, ground, climb)
 
-    step = ca.Function("mte_step", [s, refs, gust, trim],
-                       [rk4_step(lambda state, k: f(state, refs[3 * k:3 * k + 3]), s, dt)])
+    step = ca.Function(
+        "mte_step", [s, refs, gust, trim], [rk4_step(lambda state, k: f(state, refs[3 * k : 3 * k + 3]), s, dt)]
+    )
     ref = ca.MX.sym("ref", 3)
     control = ca.Function("mte_controller", [s, ref, trim], list(_controller(s, ref, trim, gains, limits)))
     return step, chained(step, n), control
@@ -118,6 +124,7 @@ def fly_task(model, task, seed=0, turbulence=None, settings=None, course=None):
         gust_u, gust_w`` and ``saturated`` (bool per sample: a control at its limit).
     """
     from .courses import load_longitudinal_course
+
     if task not in LONGITUDINAL_TASKS:
         raise out_of_range("task", task, " | ".join(LONGITUDINAL_TASKS))
     settings = settings or load_mte_settings()
@@ -130,12 +137,16 @@ def fly_task(model, task, seed=0, turbulence=None, settings=None, course=None):
     time = np.arange(n + 1) * dt
     reference = _longitudinal_reference(course)
     u_ref, x_ref, h_ref = reference(time)
-    gusts = dryden_gusts(time, DrydenSettings(**settings["turbulence"]), seed) if turbulence else np.zeros((len(time), 2))
+    gusts = (
+        dryden_gusts(time, DrydenSettings(**settings["turbulence"]), seed) if turbulence else np.zeros((len(time), 2))
+    )
     trim = model.trim(float(u_ref[0]))
     state = np.concatenate([trim.state, [0.0, h_ref[0]]])
-    bounds = (("pitch", math.radians(limits["pitch_command_deg"])),
-              ("theta0", (math.radians(limits["theta0_min_deg"]), math.radians(limits["theta0_max_deg"]))),
-              ("theta1c", math.radians(limits["theta1c_max_deg"])))
+    bounds = (
+        ("pitch", math.radians(limits["pitch_command_deg"])),
+        ("theta0", (math.radians(limits["theta0_min_deg"]), math.radians(limits["theta0_max_deg"]))),
+        ("theta1c", math.radians(limits["theta1c_max_deg"])),
+    )
     step, flight, control = _closed_loop(model, dt, tuple(sorted(gains.items())), bounds, n)
     trim_controls = trim.controls
     stages = stage_references(reference, n, dt)
@@ -153,13 +164,29 @@ def fly_task(model, task, seed=0, turbulence=None, settings=None, course=None):
     _, outputs = model.gusty_dynamics.map(len(time))(states[:, :4].T, controls.T, gusts.T)
     out = dict(zip(model.outputs, np.asarray(outputs)))
     theta = states[:, 2]
-    return {"t": time, "u": states[:, 0], "w": states[:, 1], "theta": theta, "q": states[:, 3],
-            "theta0": controls[:, 0], "theta1s": controls[:, 1], "x": states[:, 4], "altitude": states[:, 5],
-            "ground_speed": states[:, 0] * np.cos(theta) + states[:, 1] * np.sin(theta),
-            "u_ref": u_ref, "x_ref": x_ref, "altitude_ref": h_ref, "thrust": out["thrust"], "drag": out["drag"],
-            "specific_force_x": out["specific_force_x"], "specific_force_z": out["specific_force_z"],
-            "pitch_acceleration": out["pitch_acceleration"], "gust_u": gusts[:, 0], "gust_w": gusts[:, 1],
-            "saturated": saturated}
+    return {
+        "t": time,
+        "u": states[:, 0],
+        "w": states[:, 1],
+        "theta": theta,
+        "q": states[:, 3],
+        "theta0": controls[:, 0],
+        "theta1s": controls[:, 1],
+        "x": states[:, 4],
+        "altitude": states[:, 5],
+        "ground_speed": states[:, 0] * np.cos(theta) + states[:, 1] * np.sin(theta),
+        "u_ref": u_ref,
+        "x_ref": x_ref,
+        "altitude_ref": h_ref,
+        "thrust": out["thrust"],
+        "drag": out["drag"],
+        "specific_force_x": out["specific_force_x"],
+        "specific_force_z": out["specific_force_z"],
+        "pitch_acceleration": out["pitch_acceleration"],
+        "gust_u": gusts[:, 0],
+        "gust_w": gusts[:, 1],
+        "saturated": saturated,
+    }
 
 
 def _locate_failure(task, step, state, stages, gusts, trim_controls, time):
@@ -170,7 +197,8 @@ def _locate_failure(task, step, state, stages, gusts, trim_controls, time):
         except RuntimeError:
             raise RotorcueError(f"{task}: inflow did not converge at t = {time[k]:.2f} s, {_describe(state)}") from None
         if not np.all(np.isfinite(following)):
-            raise RotorcueError(f"{task}: the simulation diverged at t = {time[k]:.2f} s, last finite "
-                                f"{_describe(state)}")
+            raise RotorcueError(
+                f"{task}: the simulation diverged at t = {time[k]:.2f} s, last finite {_describe(state)}"
+            )
         state = following
     raise RotorcueError(f"{task}: the flight failed, but no single step does")  # not reached: the chain is the steps

@@ -16,6 +16,7 @@ e^{A dt} plus a Gaussian increment with the exact covariance (Van Loan), and sta
 the stationary covariance, so the record is stationary from t = 0 and its variance is
 sigma^2 at any dt.
 """
+
 import math
 from dataclasses import dataclass
 
@@ -130,8 +131,6 @@ def dryden_gusts(time, settings=DrydenSettings(), seed=0):
         gusts[k] = c @ state
         state = phi @ state + root @ rng.standard_normal(n)
     return gusts
-
-
 
 
 def dryden_lateral_spectrum(settings, omega):

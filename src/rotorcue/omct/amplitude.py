@@ -7,6 +7,7 @@ states its rate limit or its washout structure. :func:`amplitude_study` runs bot
 structures side by side: the ``uncompensated`` washout (K (HP + LP) in the linear limit)
 reproduces the reading with the default 3 deg/s, the ``reid-nahon`` one cannot reach it.
 """
+
 import math
 from dataclasses import replace
 from functools import lru_cache
@@ -39,12 +40,22 @@ def amplitude_dependence(washout, amplitudes=(0.1, 0.25, 0.5, 1.0, 1.5, 2.0), om
         scale = amplitude / table.translational_amplitude[omega_index]
         limit = max_amplitude_scale(washout, table, ["surge"]) * table.translational_amplitude[omega_index]
         if amplitude > limit:
-            raise out_of_range("amplitudes", float(amplitude), f"<= {math.floor(limit * 1e6) / 1e6:.6f} m/s^2 (the "
-                               "tilt's low-passed specific force stays below 1 g)")
+            raise out_of_range(
+                "amplitudes",
+                float(amplitude),
+                f"<= {math.floor(limit * 1e6) / 1e6:.6f} m/s^2 (the tilt's low-passed specific force stays below 1 g)",
+            )
         for row in run_omct(washout, tests=[6], method="both", amplitude_scale=scale, table=table):
             if math.isclose(row["omega_rad_s"], table.frequencies[omega_index]):
-                rows.append({"amplitude_m_s2": float(amplitude), "method": row["method"], "gain": row["gain"],
-                             "phase_deg": row["phase_deg"], "rate_limited": row["rate_limited"]})
+                rows.append(
+                    {
+                        "amplitude_m_s2": float(amplitude),
+                        "method": row["method"],
+                        "gain": row["gain"],
+                        "phase_deg": row["phase_deg"],
+                        "rate_limited": row["rate_limited"],
+                    }
+                )
     return rows
 
 
@@ -76,8 +87,9 @@ def _test6():
     return load_signal_table().tests[6]
 
 
-def matching_rate_limit(washout, target_gain=REFERENCE_READING["gains"][1],
-                        amplitude=REFERENCE_READING["amplitudes_m_s2"][1], omega=1.0):
+def matching_rate_limit(
+    washout, target_gain=REFERENCE_READING["gains"][1], amplitude=REFERENCE_READING["amplitudes_m_s2"][1], omega=1.0
+):
     """The tilt rate limit that brings test 6 closest to ``target_gain`` at ``amplitude``.
 
     The limit only changes the describing function, a function of rho = R / (a omega)
@@ -89,6 +101,7 @@ def matching_rate_limit(washout, target_gain=REFERENCE_READING["gains"][1],
     dict
         ``rate_limit_deg_s`` (best), ``gain`` (reached there), ``target_gain``, ``reachable``.
     """
+
     def gain(log_limit):
         limited = replace(washout, rate_limit=math.radians(10.0**log_limit))
         return test6_gain(limited, amplitude, omega)
@@ -96,9 +109,18 @@ def matching_rate_limit(washout, target_gain=REFERENCE_READING["gains"][1],
     # The gap is flat (no limiting) above ~a omega and oscillates below: grid, then refine.
     grid = np.linspace(-1.0, 1.5, 251)
     start = grid[int(np.argmin([abs(gain(x) - target_gain) for x in grid]))]
-    best = minimize_scalar(lambda x: abs(gain(x) - target_gain), bounds=(start - 0.01, start + 0.01),
-                           method="bounded", options={"xatol": 1e-7})
+    best = minimize_scalar(
+        lambda x: abs(gain(x) - target_gain),
+        bounds=(start - 0.01, start + 0.01),
+        method="bounded",
+        options={"xatol": 1e-7},
+    )
     reached = gain(best.x)
-    return {"rate_limit_deg_s": float(10.0**best.x), "gain": float(reached), "target_gain": target_gain,
-            "amplitude_m_s2": amplitude, "omega_rad_s": omega,
-            "reachable": bool(abs(reached - target_gain) < 1e-3)}
+    return {
+        "rate_limit_deg_s": float(10.0**best.x),
+        "gain": float(reached),
+        "target_gain": target_gain,
+        "amplitude_m_s2": amplitude,
+        "omega_rad_s": omega,
+        "reachable": bool(abs(reached - target_gain) < 1e-3),
+    }

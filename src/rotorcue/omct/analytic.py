@@ -17,9 +17,12 @@ from .definitions import linear_input_coefficients, output_signal, time_inputs
 
 def _tilt_block(params, pitch=True, roll=True):
     g = params.gravity
-    return static_gain([[1 / g if pitch else 0.0, 0.0], [0.0, -1 / g if roll else 0.0]],
-                       ["lowpass_specific_force_x", "lowpass_specific_force_y"],
-                       ["tilt_pitch_command", "tilt_roll_command"], "tilt_angle")
+    return static_gain(
+        [[1 / g if pitch else 0.0, 0.0], [0.0, -1 / g if roll else 0.0]],
+        ["lowpass_specific_force_x", "lowpass_specific_force_y"],
+        ["tilt_pitch_command", "tilt_roll_command"],
+        "tilt_angle",
+    )
 
 
 def responses_at(params, omega, describing_function=True):
@@ -110,8 +113,15 @@ def axis_excitation(axis, omega, amplitude, probes, gravity, variant="gravity"):
         inputs, base = time_inputs(axis, amplitude[k], omega[k], time, gravity, variant)
         return inputs, {"base": base}
 
-    return Excitation(omega, unit_drive(axis, omega, gravity, variant) * amplitude, {"base": amplitude + 0j},
-                      tuple(probes), time_signals, lambda grid: unit_drive(axis, grid, gravity, variant), axis)
+    return Excitation(
+        omega,
+        unit_drive(axis, omega, gravity, variant) * amplitude,
+        {"base": amplitude + 0j},
+        tuple(probes),
+        time_signals,
+        lambda grid: unit_drive(axis, grid, gravity, variant),
+        axis,
+    )
 
 
 def test_probe(test, cross_output="angle"):

@@ -22,6 +22,7 @@ dense linear curve where the excitation offers one, else over its own points) an
 at its largest gain; time-domain phases take their analytic partner's branch. With both
 methods each pair is flagged ``methods_disagree`` beyond 1 % in gain or 1 deg in phase.
 """
+
 import math
 from dataclasses import dataclass, field
 from typing import Callable, Optional
@@ -106,15 +107,21 @@ def tilt_amplitudes(settings, excitation):
     axes, g = batch.axes, batch.gravity
     s = 1j * np.asarray(excitation.omega, dtype=float)[None, :]
     drive = excitation.drive
-    pitch = np.abs(axes["surge"]["gain"] * lowpass_response(axes["surge"], s) * drive[INPUTS.index("specific_force_x")] / g)
-    roll = np.abs(axes["sway"]["gain"] * lowpass_response(axes["sway"], s) * drive[INPUTS.index("specific_force_y")] / g)
+    pitch = np.abs(
+        axes["surge"]["gain"] * lowpass_response(axes["surge"], s) * drive[INPUTS.index("specific_force_x")] / g
+    )
+    roll = np.abs(
+        axes["sway"]["gain"] * lowpass_response(axes["sway"], s) * drive[INPUTS.index("specific_force_y")] / g
+    )
     return pitch, roll
 
 
 def _combine(per_output, output, omega, gravity):
     """An OMCT output signal from the linear washout outputs (``[output, ..., F]``)."""
-    return sum(np.asarray(c) * per_output[OUTPUTS.index(name)]
-               for name, c in linear_combination(output, omega, gravity).items())
+    return sum(
+        np.asarray(c) * per_output[OUTPUTS.index(name)]
+        for name, c in linear_combination(output, omega, gravity).items()
+    )
 
 
 @dataclass
@@ -162,13 +169,15 @@ def analytic(settings, excitation, describing_function=True):
         n_roll = rate_limiter_df(roll_amp, omega[None, :], rate)
         limited = np.maximum(pitch_amp, roll_amp) * omega[None, :] > rate
     if n_pitch is None or (np.all(n_pitch == 1) and np.all(n_roll == 1)):
-        per_output = linear_responses(settings, omega, drive=drive)          # (9, S, F)
+        per_output = linear_responses(settings, omega, drive=drive)  # (9, S, F)
     else:
         full, no_pitch, no_roll = tilt_variants(settings, omega, drive)
         per_output = full + (n_pitch - 1) * (full - no_pitch) + (n_roll - 1) * (full - no_roll)
     gravity = settings.settings[0].gravity
-    values = {p.label: _combine(per_output, p.output, omega, gravity) / excitation.references[p.reference]
-              for p in excitation.probes}
+    values = {
+        p.label: _combine(per_output, p.output, omega, gravity) / excitation.references[p.reference]
+        for p in excitation.probes
+    }
     pose = np.stack([per_output[OUTPUTS.index(name)] for name in POSE], axis=1)
     return AnalyticResult(values, limited, pose)
 
@@ -210,12 +219,21 @@ def analytic_phases(settings, excitation, values):
 
 
 def _row(probe, method, omega, gain, phase, limited, low, high, geometry):
-    row = {"label": probe.label, "method": method, "omega_rad_s": float(omega), "gain": float(gain),
-           "phase_deg": float(phase)}
+    row = {
+        "label": probe.label,
+        "method": method,
+        "omega_rad_s": float(omega),
+        "gain": float(gain),
+        "phase_deg": float(phase),
+    }
     if probe.unit is not None:
         row["gain_unit"] = probe.unit
-    row.update(rate_limited=bool(limited), actuator_min_m=float(low), actuator_max_m=float(high),
-               in_stroke=bool(geometry.min_operational_length <= low and high <= geometry.max_operational_length))
+    row.update(
+        rate_limited=bool(limited),
+        actuator_min_m=float(low),
+        actuator_max_m=float(high),
+        in_stroke=bool(geometry.min_operational_length <= low and high <= geometry.max_operational_length),
+    )
     return row
 
 
@@ -234,15 +252,22 @@ def time_domain(washout, excitation, k, table, geometry, stroke_limit=False):
     time, discard = record(omega, table)
     inputs, references = excitation.time_signals(k, time)
     # Stroke extremes of a smooth pose: >= 64 samples per period and >= 20 Hz suffice.
-    outputs, stroke = simulate_motion(washout, geometry, time, inputs, stroke_limit=stroke_limit,
-                                      stroke_check_interval=min(2 * math.pi / omega / 64, 0.05))
+    outputs, stroke = simulate_motion(
+        washout,
+        geometry,
+        time,
+        inputs,
+        stroke_limit=stroke_limit,
+        stroke_check_interval=min(2 * math.pi / omega / 64, 0.05),
+    )
     names = sorted({p.reference for p in excitation.probes})
     measured = [nonlinear_signal(p.output, outputs, omega, washout.gravity) for p in excitation.probes]
-    bins = single_bin_dft(time, np.stack([references[n] for n in names] + [m[0] for m in measured]), omega,
-                          discard)
-    reference = dict(zip(names, bins[:len(names)]))
-    values = {p.label: factor * value / reference[p.reference]
-              for p, (_, factor), value in zip(excitation.probes, measured, bins[len(names):])}
+    bins = single_bin_dft(time, np.stack([references[n] for n in names] + [m[0] for m in measured]), omega, discard)
+    reference = dict(zip(names, bins[: len(names)]))
+    values = {
+        p.label: factor * value / reference[p.reference]
+        for p, (_, factor), value in zip(excitation.probes, measured, bins[len(names) :])
+    }
     return values, bool(outputs["rate_limited"]), (stroke["actuator_min_m"], stroke["actuator_max_m"])
 
 
@@ -283,17 +308,28 @@ def measure(washout, excitations, method, table, geometry, stroke_limit=False, p
             for p in excitation.probes:
                 a = result.values[p.label][0, k]
                 analytic_rows[p.label].append(
-                    _row(p, "analytic", omega, abs(a), phases[p.label][0, k], result.rate_limited[0, k],
-                         *((low[k], high[k]) if method != "time" else (math.nan, math.nan)), geometry))
+                    _row(
+                        p,
+                        "analytic",
+                        omega,
+                        abs(a),
+                        phases[p.label][0, k],
+                        result.rate_limited[0, k],
+                        *((low[k], high[k]) if method != "time" else (math.nan, math.nan)),
+                        geometry,
+                    )
+                )
             if method == "analytic":
                 continue
-            values, limited, (reached_low, reached_high) = time_domain(washout, excitation, k, table, geometry,
-                                                                       stroke_limit)
+            values, limited, (reached_low, reached_high) = time_domain(
+                washout, excitation, k, table, geometry, stroke_limit
+            )
             for p in excitation.probes:
                 v = values[p.label]
                 phase = nearest_branch(np.degrees(np.angle(v)), phases[p.label][0, k])
-                time_rows[p.label].append(_row(p, "time", omega, abs(v), phase, limited, reached_low, reached_high,
-                                               geometry))
+                time_rows[p.label].append(
+                    _row(p, "time", omega, abs(v), phase, limited, reached_low, reached_high, geometry)
+                )
             done += 1
             if progress:
                 progress(done, total)
@@ -304,8 +340,10 @@ def measure(washout, excitations, method, table, geometry, stroke_limit=False, p
         for p in excitation.probes:
             if method == "both":
                 for a, t in zip(analytic_rows[p.label], time_rows[p.label]):
-                    disagree = (abs(t["gain"] - a["gain"]) > GAIN_TOLERANCE * max(a["gain"], 1e-12)
-                                or abs(t["phase_deg"] - a["phase_deg"]) > PHASE_TOLERANCE_DEG)
+                    disagree = (
+                        abs(t["gain"] - a["gain"]) > GAIN_TOLERANCE * max(a["gain"], 1e-12)
+                        or abs(t["phase_deg"] - a["phase_deg"]) > PHASE_TOLERANCE_DEG
+                    )
                     a["methods_disagree"] = t["methods_disagree"] = bool(disagree)
             if method != "time":
                 rows += analytic_rows[p.label]

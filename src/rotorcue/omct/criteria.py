@@ -1,4 +1,5 @@
 """Sinacori-Schroeder placement of the direct OMCT tests at 1 rad/s."""
+
 import math
 
 from ..config import default_path, load_toml
@@ -41,9 +42,16 @@ def criteria(washout, method="analytic", regions=None, table=None):
         if not math.isclose(row["omega_rad_s"], CRITERION_FREQUENCY):
             continue
         kind = "rotational" if table.tests[row["test"]].input in ROTATIONAL_AXES else "translational"
-        result.append({"test": row["test"], "method": row["method"], "axis_kind": kind, "gain": row["gain"],
-                       "phase_deg": row["phase_deg"],
-                       "phase_distortion_deg": abs((row["phase_deg"] + 180.0) % 360.0 - 180.0),
-                       "fidelity": classify(row["gain"], row["phase_deg"], regions[kind]),
-                       "approximate": bool(regions.get("approximate", False))})
+        result.append(
+            {
+                "test": row["test"],
+                "method": row["method"],
+                "axis_kind": kind,
+                "gain": row["gain"],
+                "phase_deg": row["phase_deg"],
+                "phase_distortion_deg": abs((row["phase_deg"] + 180.0) % 360.0 - 180.0),
+                "fidelity": classify(row["gain"], row["phase_deg"], regions[kind]),
+                "approximate": bool(regions.get("approximate", False)),
+            }
+        )
     return result

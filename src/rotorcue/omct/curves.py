@@ -1,4 +1,5 @@
 """Smooth analytic curves for OMCT figures."""
+
 import numpy as np
 
 from .analytic import analytic_curve

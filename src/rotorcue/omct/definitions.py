@@ -8,6 +8,7 @@ Input axes (base signal u = A sin(omega t), A from the signal table):
 * ``roll``: roll acceleration u only (coordinated roll: f_y = 0, as ICAO assumes).
 * ``yaw``: yaw acceleration u.  ``surge``/``sway``: f_x/f_y = u.  ``heave``: f_z = -g + u.
 """
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -18,9 +19,18 @@ from ..signals import record_length
 from ..vocabulary import AXES, AXIS_INPUTS, ROTATIONAL_AXES, TEST_AXES, TRANSLATIONAL_AXES
 
 SURGE_VARIANTS = {"gravity": 1.0, "zero": 0.0, "inverted": -1.0}
-OUTPUT_SIGNALS = ("pitch_acceleration", "roll_acceleration", "yaw_acceleration", "pitch_angle", "roll_angle",
-                  "surge_acceleration", "sway_acceleration", "specific_force_x", "specific_force_y",
-                  "specific_force_z")
+OUTPUT_SIGNALS = (
+    "pitch_acceleration",
+    "roll_acceleration",
+    "yaw_acceleration",
+    "pitch_angle",
+    "roll_angle",
+    "surge_acceleration",
+    "sway_acceleration",
+    "specific_force_x",
+    "specific_force_y",
+    "specific_force_z",
+)
 _ANGULAR_INPUT = {axis: AXIS_INPUTS[axis] for axis in ROTATIONAL_AXES}
 _FORCE_INPUT = {axis: AXIS_INPUTS[axis] for axis in TRANSLATIONAL_AXES}
 
@@ -73,14 +83,25 @@ def load_signal_table(path=None):
     for key, entry in raw.get("tests", {}).items():
         test = OmctTest(int(key), entry["input"], entry["output"], entry["gain_unit"], entry["name"])
         if test.input not in AXES or test.output not in OUTPUT_SIGNALS:
-            raise RotorcueError(f"{source}: test {key} has input {test.input!r} / output {test.output!r}; "
-                                f"valid inputs {AXES}, outputs {OUTPUT_SIGNALS}")
+            raise RotorcueError(
+                f"{source}: test {key} has input {test.input!r} / output {test.output!r}; "
+                f"valid inputs {AXES}, outputs {OUTPUT_SIGNALS}"
+            )
         if TEST_AXES.get(test.number) != test.input:
-            raise RotorcueError(f"{source}: test {key} is driven by {test.input!r}; ICAO 9625's test {key} is driven "
-                                f"by {TEST_AXES.get(test.number)!r} (rotorcue.vocabulary.TEST_AXES)")
+            raise RotorcueError(
+                f"{source}: test {key} is driven by {test.input!r}; ICAO 9625's test {key} is driven "
+                f"by {TEST_AXES.get(test.number)!r} (rotorcue.vocabulary.TEST_AXES)"
+            )
         tests[test.number] = test
-    return SignalTable(freqs, trans, rot, float(values["settle_time"]), int(values["analysed_periods"]),
-                       float(values["sample_rate"]), tests)
+    return SignalTable(
+        freqs,
+        trans,
+        rot,
+        float(values["settle_time"]),
+        int(values["analysed_periods"]),
+        float(values["sample_rate"]),
+        tests,
+    )
 
 
 def output_signal(test, cross_output="angle"):

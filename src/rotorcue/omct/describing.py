@@ -15,6 +15,7 @@ rho = R / (a omega). Steady state, in units of a:
 N is the first Fourier coefficient of the output over the input, b1 + j a1, integrated
 exactly over the piecewise sine/ramp waveform.
 """
+
 import math
 
 import numpy as np
@@ -30,9 +31,11 @@ def _sine_segment(a, b):
 
 def _ramp_segment(a, b, value_at_a, slope):
     """(int y sin, int y cos) of y = value_at_a + slope (phi - a) over [a, b]."""
+
     def primitive(phi):
         y = value_at_a + slope * (phi - a)
         return -y * np.cos(phi) + slope * np.sin(phi), y * np.sin(phi) + slope * np.cos(phi)
+
     (s1, c1), (s0, c0) = primitive(b), primitive(a)
     return s1 - s0, c1 - c0
 
@@ -51,10 +54,12 @@ def _rejoin(rho, depart):
 def _partly_limited(rho):
     depart = -np.arccos(rho)
     rejoin = _rejoin(rho, depart)
-    parts = [_ramp_segment(depart, rejoin, np.sin(depart), rho),
-             _sine_segment(rejoin, np.pi + depart),
-             _ramp_segment(np.pi + depart, np.pi + rejoin, -np.sin(depart), -rho),
-             _sine_segment(np.pi + rejoin, 2 * np.pi + depart)]
+    parts = [
+        _ramp_segment(depart, rejoin, np.sin(depart), rho),
+        _sine_segment(rejoin, np.pi + depart),
+        _ramp_segment(np.pi + depart, np.pi + rejoin, -np.sin(depart), -rho),
+        _sine_segment(np.pi + rejoin, 2 * np.pi + depart),
+    ]
     return (sum(p[0] for p in parts) + 1j * sum(p[1] for p in parts)) / np.pi
 
 

@@ -44,6 +44,7 @@ search is repeated, at most :data:`MAX_ROUNDS` times; ``best["rounds"]`` records
 from the Sinacori-Schroeder high-fidelity box (gain deficit or excess and phase distortion
 beyond the box, summed in squares, phase in units of the box's limit).
 """
+
 import math
 import time as clock
 from dataclasses import dataclass
@@ -57,10 +58,10 @@ from ..cueing.motion import simulate_motion
 from ..cueing.parameters import valid_keys
 from ..cueing.signal_flow import INPUTS, OUTPUTS
 from ..errors import RotorcueError, out_of_range
+from ..vocabulary import AXES, AXIS_CUES, AXIS_INPUTS, ROTATIONAL_AXES
 from .criteria import CRITERION_FREQUENCY, DIRECT_TESTS, load_regions
 from .definitions import load_signal_table
 from .run import analytic_batch
-from ..vocabulary import AXES, AXIS_CUES, AXIS_INPUTS, ROTATIONAL_AXES
 
 MAX_ROUNDS = 3  # searches, each with the predicted-stroke limit recalibrated by the time domain
 CANAL_THRESHOLD = math.radians(0.5)  # rad/s, the high estimate of rotorcue.cueing.vestibular
@@ -211,7 +212,7 @@ def predict(settings, spectrum, geometry):
     """
     batch = settings if isinstance(settings, WashoutBatch) else WashoutBatch(settings)
     w = spectrum.omega
-    out = linear_responses(batch, w, drive=spectrum.drive)          # (9, S, K)
+    out = linear_responses(batch, w, drive=spectrum.drive)  # (9, S, K)
     errors = {}
     for axis in spectrum.axes:
         inp, output, factor = DIRECT[axis]
@@ -220,10 +221,16 @@ def predict(settings, spectrum, geometry):
         errors[axis] = np.sum(np.abs(y - x) ** 2, axis=-1) / np.sum(np.abs(x) ** 2)
     fidelity = np.mean(list(errors.values()), axis=0)
     s = 1j * w[None, :]
-    tilts = [batch.axes["surge"]["gain"] * lowpass_response(batch.axes["surge"], s)
-             * spectrum.drive[INPUTS.index("specific_force_x")] / batch.gravity,
-             -batch.axes["sway"]["gain"] * lowpass_response(batch.axes["sway"], s)
-             * spectrum.drive[INPUTS.index("specific_force_y")] / batch.gravity]
+    tilts = [
+        batch.axes["surge"]["gain"]
+        * lowpass_response(batch.axes["surge"], s)
+        * spectrum.drive[INPUTS.index("specific_force_x")]
+        / batch.gravity,
+        -batch.axes["sway"]["gain"]
+        * lowpass_response(batch.axes["sway"], s)
+        * spectrum.drive[INPUTS.index("specific_force_y")]
+        / batch.gravity,
+    ]
     false_cue = np.zeros(len(batch))
     tilt_rate = np.zeros(len(batch))
     for tilt in tilts:
@@ -354,11 +361,15 @@ class OptimisationResult:
 def _summary(washout, keys, spectrum, geometry):
     prediction = predict([washout], spectrum, geometry)
     check = time_domain_check(washout, spectrum, geometry)
-    return {"settings": {k: float(washout.value(k)) for k in keys}, "objective": float(prediction.fidelity[0]),
-            "axis_errors": {a: float(v[0]) for a, v in prediction.axis_errors.items()},
-            "false_cue": float(prediction.false_cue[0]),
-            "criteria_distance": float(criteria_distance([washout])[0]),
-            "predicted_stroke_used": float(prediction.stroke_used[0]), **check}
+    return {
+        "settings": {k: float(washout.value(k)) for k in keys},
+        "objective": float(prediction.fidelity[0]),
+        "axis_errors": {a: float(v[0]) for a, v in prediction.axis_errors.items()},
+        "false_cue": float(prediction.false_cue[0]),
+        "criteria_distance": float(criteria_distance([washout])[0]),
+        "predicted_stroke_used": float(prediction.stroke_used[0]),
+        **check,
+    }
 
 
 def pareto_front(objective, used):
@@ -372,8 +383,9 @@ def pareto_front(objective, used):
     return front
 
 
-def optimise(washout, trace, bounds, stroke_margin=0.05, seed=0, maxiter=60, popsize=12, tol=1e-6,
-             geometry=None, progress=None):
+def optimise(
+    washout, trace, bounds, stroke_margin=0.05, seed=0, maxiter=60, popsize=12, tol=1e-6, geometry=None, progress=None
+):
     """Search the washout settings in ``bounds`` for the best fidelity inside the stroke.
 
     Parameters
@@ -442,13 +454,27 @@ def optimise(washout, trace, bounds, stroke_margin=0.05, seed=0, maxiter=60, pop
     rounds = []
     for _ in range(MAX_ROUNDS):
         result = differential_evolution(
-            objective, [bounds[k] for k in keys], vectorized=True, updating="deferred", seed=seed, maxiter=maxiter,
-            popsize=popsize, tol=tol, polish=False, callback=callback,
-            constraints=NonlinearConstraint(constraints, -np.inf, [allowed, 1.0]))
+            objective,
+            [bounds[k] for k in keys],
+            vectorized=True,
+            updating="deferred",
+            seed=seed,
+            maxiter=maxiter,
+            popsize=popsize,
+            tol=tol,
+            polish=False,
+            callback=callback,
+            constraints=NonlinearConstraint(constraints, -np.inf, [allowed, 1.0]),
+        )
         best = washout.with_overrides(dict(zip(keys, result.x)))
         best_summary = _summary(best, keys, spectrum, geometry)
-        rounds.append({"allowed_predicted_stroke": allowed, "predicted_stroke_used": best_summary["predicted_stroke_used"],
-                       "stroke_used": best_summary["stroke_used"]})
+        rounds.append(
+            {
+                "allowed_predicted_stroke": allowed,
+                "predicted_stroke_used": best_summary["predicted_stroke_used"],
+                "stroke_used": best_summary["stroke_used"],
+            }
+        )
         if best_summary["stroke_used"] <= 1.0 - stroke_margin:
             break
         # The nonlinear washout (e.g. the heave of large tilts) used more stroke than the linear
@@ -460,8 +486,14 @@ def optimise(washout, trace, bounds, stroke_margin=0.05, seed=0, maxiter=60, pop
     # The front: settings whose tilt stays within the rate limit (where the prediction holds).
     valid = np.flatnonzero(seen["tilt_ok"])
     objective_values, used = np.array(seen["objective"])[valid], np.array(seen["used"])[valid]
-    front = [{"objective": float(objective_values[k]), "stroke_used": float(used[k]),
-              "settings": dict(zip(keys, map(float, seen["x"][valid[k]])))}
-             for k in pareto_front(objective_values, used)]
-    return OptimisationResult(baseline_summary, best_summary, len(seen["objective"]), seconds, front, best,
-                              stroke_margin)
+    front = [
+        {
+            "objective": float(objective_values[k]),
+            "stroke_used": float(used[k]),
+            "settings": dict(zip(keys, map(float, seen["x"][valid[k]]))),
+        }
+        for k in pareto_front(objective_values, used)
+    ]
+    return OptimisationResult(
+        baseline_summary, best_summary, len(seen["objective"]), seconds, front, best, stroke_margin
+    )

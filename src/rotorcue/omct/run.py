@@ -4,17 +4,26 @@ Each row: ``test, method, omega_rad_s, gain, phase_deg`` (output minus input, de
 ``gain_unit, rate_limited, actuator_min_m, actuator_max_m, in_stroke``; with both methods
 also ``methods_disagree`` (gain apart by more than 1 % or phase by more than 1 deg).
 """
+
 import math
 from dataclasses import replace
 
 import numpy as np
 
 from ..cueing.hexapod import load_geometry
-from ..errors import out_of_range
 from ..cueing.linear import WashoutBatch
+from ..errors import out_of_range
 from .analytic import axis_excitation, test_probe
-from .core import (GAIN_TOLERANCE, METHODS, PHASE_TOLERANCE_DEG, analytic, analytic_phases,  # noqa: F401
-                   measure, predicted_stroke, tilt_amplitudes)
+from .core import (  # noqa: F401
+    GAIN_TOLERANCE,
+    METHODS,
+    PHASE_TOLERANCE_DEG,
+    analytic,
+    analytic_phases,
+    measure,
+    predicted_stroke,
+    tilt_amplitudes,
+)
 from .definitions import load_signal_table, surge_sign
 
 _METHOD_ORDER = {"analytic": 0, "time": 1}
@@ -27,8 +36,17 @@ def omct_excitations(washout, table, tests, amplitude_scale=1.0, test1_surge="gr
     for number in tests:
         by_axis.setdefault(table.tests[number].input, []).append(test_probe(table.tests[number], cross_output))
     omega = table.frequencies
-    return [axis_excitation(axis, omega, [table.amplitude(axis, k, amplitude_scale) for k in range(omega.size)],
-                            probes, washout.gravity, test1_surge) for axis, probes in by_axis.items()]
+    return [
+        axis_excitation(
+            axis,
+            omega,
+            [table.amplitude(axis, k, amplitude_scale) for k in range(omega.size)],
+            probes,
+            washout.gravity,
+            test1_surge,
+        )
+        for axis, probes in by_axis.items()
+    ]
 
 
 def max_amplitude_scale(washout, table, axes, test1_surge="gravity"):
@@ -37,8 +55,9 @@ def max_amplitude_scale(washout, table, axes, test1_surge="gravity"):
     omega = table.frequencies
     worst = 0.0
     for axis in axes:
-        excitation = axis_excitation(axis, omega, [table.amplitude(axis, k) for k in range(omega.size)], [],
-                                     washout.gravity, test1_surge)
+        excitation = axis_excitation(
+            axis, omega, [table.amplitude(axis, k) for k in range(omega.size)], [], washout.gravity, test1_surge
+        )
         worst = max(worst, *(float(np.max(a)) for a in tilt_amplitudes([washout], excitation)))
     return math.inf if worst == 0 else 1.0 / worst
 
@@ -47,9 +66,12 @@ def _check_tilt(washout, table, axes, amplitude_scale, test1_surge):
     """Refuse, as the time domain does, amplitudes whose tilt would need asin of more than 1 g."""
     limit = max_amplitude_scale(washout, table, axes, test1_surge)
     if amplitude_scale > limit:
-        raise out_of_range("amplitude_scale", amplitude_scale,
-                           f"<= {math.floor(limit * 1e6) / 1e6:.6f} (above it the tilt's low-passed specific "
-                           "force exceeds 1 g, where asin is undefined)")
+        raise out_of_range(
+            "amplitude_scale",
+            amplitude_scale,
+            f"<= {math.floor(limit * 1e6) / 1e6:.6f} (above it the tilt's low-passed specific "
+            "force exceeds 1 g, where asin is undefined)",
+        )
 
 
 def _check_batch_tilt(settings, excitation, offset):
@@ -57,8 +79,11 @@ def _check_batch_tilt(settings, excitation, offset):
     worst = np.maximum(*tilt_amplitudes(settings, excitation)).max(axis=-1)
     if np.any(worst > 1):
         k = int(np.argmax(worst > 1))
-        raise out_of_range(f"settings[{offset + k}]", f"tilt of {worst[k]:.3g} g on the {excitation.name} drive",
-                           "<= 1 g (asin undefined above it; lower amplitude_scale)")
+        raise out_of_range(
+            f"settings[{offset + k}]",
+            f"tilt of {worst[k]:.3g} g on the {excitation.name} drive",
+            "<= 1 g (asin undefined above it; lower amplitude_scale)",
+        )
 
 
 def _check_tests(table, tests):
@@ -69,9 +94,19 @@ def _check_tests(table, tests):
     return tests
 
 
-def run_omct(washout, tests=None, method="both", amplitude_scale=1.0, test1_surge="gravity",
-             cross_output="angle", stroke_limit=False, table=None, geometry=None, progress=None,
-             settle_time=None):
+def run_omct(
+    washout,
+    tests=None,
+    method="both",
+    amplitude_scale=1.0,
+    test1_surge="gravity",
+    cross_output="angle",
+    stroke_limit=False,
+    table=None,
+    geometry=None,
+    progress=None,
+    settle_time=None,
+):
     """Run OMCT tests.
 
     Parameters
@@ -115,8 +150,15 @@ def run_omct(washout, tests=None, method="both", amplitude_scale=1.0, test1_surg
     tests = _check_tests(table, tests)
     _check_tilt(washout, table, {table.tests[n].input for n in tests}, amplitude_scale, test1_surge)
     excitations = omct_excitations(washout, table, tests, amplitude_scale, test1_surge, cross_output)
-    rows = measure(washout, excitations, method, table, geometry, stroke_limit,
-                   _per_frequency(progress, len(table.frequencies), len(excitations), method))
+    rows = measure(
+        washout,
+        excitations,
+        method,
+        table,
+        geometry,
+        stroke_limit,
+        _per_frequency(progress, len(table.frequencies), len(excitations), method),
+    )
     result = [{"test": row.pop("label"), **row} for row in rows]
     result.sort(key=lambda r: (r["test"], _METHOD_ORDER[r["method"]], r["omega_rad_s"]))
     return result
@@ -130,11 +172,20 @@ def _per_frequency(progress, frequencies, excitations, method):
 
     def report(done, total):
         progress(math.floor(done * frequencies / runs), frequencies)
+
     return report
 
 
-def analytic_batch(settings, tests=None, table=None, amplitude_scale=1.0, test1_surge="gravity",
-                   cross_output="angle", geometry=None, chunk=256):
+def analytic_batch(
+    settings,
+    tests=None,
+    table=None,
+    amplitude_scale=1.0,
+    test1_surge="gravity",
+    cross_output="angle",
+    geometry=None,
+    chunk=256,
+):
     """The analytic OMCT of many washout settings at once (vectorised over settings).
 
     The same core and branch rule as :func:`run_omct` with ``method="analytic"``, without
@@ -169,13 +220,18 @@ def analytic_batch(settings, tests=None, table=None, amplitude_scale=1.0, test1_
     table = table or load_signal_table()
     tests = _check_tests(table, tests)
     shape = (len(settings), len(tests), table.frequencies.size)
-    result = {"tests": tests, "omega_rad_s": table.frequencies, "gain": np.empty(shape),
-              "phase_deg": np.empty(shape), "rate_limited": np.empty(shape, dtype=bool)}
+    result = {
+        "tests": tests,
+        "omega_rad_s": table.frequencies,
+        "gain": np.empty(shape),
+        "phase_deg": np.empty(shape),
+        "rate_limited": np.empty(shape, dtype=bool),
+    }
     if geometry is not None:
         result.update(actuator_min_m=np.empty(shape), actuator_max_m=np.empty(shape))
     column = {n: j for j, n in enumerate(tests)}
     for start in range(0, len(settings), chunk):
-        part = WashoutBatch(settings[start:start + chunk])
+        part = WashoutBatch(settings[start : start + chunk])
         rows = slice(start, start + len(part))
         for excitation in omct_excitations(part.settings[0], table, tests, amplitude_scale, test1_surge, cross_output):
             _check_batch_tilt(part, excitation, start)

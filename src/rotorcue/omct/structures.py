@@ -7,6 +7,7 @@ Tests 1, 7 and 10 do not depend on the structure at all (the structure changes o
 scaled specific force is rotated, which no angle and no heave output sees), so only tests 2
 and 6 can tell the two apart.
 """
+
 import numpy as np
 
 from ..cueing.parameters import STRUCTURES
@@ -35,8 +36,10 @@ def _amplitude_claim(washout, table):
     low, high = _at(washout, test, 1.0, 0.1), _at(washout, test, 1.0, 2.0)
     (w1, d1), (w2, d2) = _dip(washout, test, 1.0), _dip(washout, test, 2.0)
     holds = abs(low - 0.3) < 0.075 and abs(high - 0.05) < 0.025 and w2 < w1 and d2 < d1
-    return holds, (f"test 6 at 1 rad/s {low:.3f} -> {high:.3f}; dip {w1:.2f} -> {w2:.2f} rad/s, "
-                   f"{d1:.3f} -> {d2:.3f} (1 -> 2 m/s^2)")
+    return holds, (
+        f"test 6 at 1 rad/s {low:.3f} -> {high:.3f}; dip {w1:.2f} -> {w2:.2f} rad/s, "
+        f"{d1:.3f} -> {d2:.3f} (1 -> 2 m/s^2)"
+    )
 
 
 def _surge_break_claim(washout, table):
@@ -45,8 +48,9 @@ def _surge_break_claim(washout, table):
     test = table.tests[6]
     dips = [_dip(washout.with_overrides({"surge.omega_n": v}), test) for v in (1.0, 0.5, 0.1)]
     holds = dips[0][0] > dips[1][0] > dips[2][0] and dips[0][1] < dips[1][1] < dips[2][1]
-    return holds, "omega_nx 1 -> 0.5 -> 0.1: dip at " + " -> ".join(f"{w:.2f}" for w, _ in dips) + \
-        " rad/s, gain " + " -> ".join(f"{d:.3f}" for _, d in dips)
+    return holds, "omega_nx 1 -> 0.5 -> 0.1: dip at " + " -> ".join(
+        f"{w:.2f}" for w, _ in dips
+    ) + " rad/s, gain " + " -> ".join(f"{d:.3f}" for _, d in dips)
 
 
 def _test2_lowpass_claim(washout, table):
@@ -55,8 +59,10 @@ def _test2_lowpass_claim(washout, table):
     test = table.tests[2]
     gain = np.abs(analytic_curve(washout, test, _GRID))
     holds = gain[0] >= 0.9 * gain.max() and gain[-1] < 0.1 * gain.max()
-    return holds, (f"|H2| {gain[0]:.3f} at 0.1 rad/s, largest {gain.max():.3f} at "
-                   f"{_GRID[int(np.argmax(gain))]:.2f} rad/s, {gain[-1]:.4f} at 15.8 rad/s")
+    return holds, (
+        f"|H2| {gain[0]:.3f} at 0.1 rad/s, largest {gain.max():.3f} at "
+        f"{_GRID[int(np.argmax(gain))]:.2f} rad/s, {gain[-1]:.4f} at 15.8 rad/s"
+    )
 
 
 def _pitch_break_claim(washout, table):
@@ -68,20 +74,33 @@ def _pitch_break_claim(washout, table):
 
 def _independent_claim(washout, table):
     """Tests 1, 7 and 10 are the same in both structures (reference Fig. 4, 5, App. E-2, E-3, H)."""
-    other = washout.with_overrides({"structure": "uncompensated" if washout.structure == "reid-nahon"
-                                    else "reid-nahon"})
-    worst = max(float(np.max(np.abs(analytic_curve(washout, table.tests[n], _GRID)
-                                    / analytic_curve(other, table.tests[n], _GRID) - 1))) for n in (1, 7, 10))
+    other = washout.with_overrides(
+        {"structure": "uncompensated" if washout.structure == "reid-nahon" else "reid-nahon"}
+    )
+    worst = max(
+        float(
+            np.max(
+                np.abs(
+                    analytic_curve(washout, table.tests[n], _GRID) / analytic_curve(other, table.tests[n], _GRID) - 1
+                )
+            )
+        )
+        for n in (1, 7, 10)
+    )
     return worst < 1e-12, f"largest relative difference of tests 1, 7, 10 between structures {worst:.1e}"
 
 
-CLAIMS = (("Fig. 4-8 / paper Fig. 7", "test 6 at 1 rad/s falls from about 0.3 to 0.05 with amplitude; "
-           "the dip moves left and deepens", _amplitude_claim),
-          ("Fig. 4-5", "lower surge break frequency: the dip moves left and smooths out", _surge_break_claim),
-          ("App. D-3", "test 2 resembles a low-pass filter", _test2_lowpass_claim),
-          ("paper Fig. 6, App. E-1", "higher pitch break frequency: more pitch-to-surge cross-talk",
-           _pitch_break_claim),
-          ("Fig. 4, 5, App. E-2, E-3, H", "tests 1, 7 and 10 (identical in both structures)", _independent_claim))
+CLAIMS = (
+    (
+        "Fig. 4-8 / paper Fig. 7",
+        "test 6 at 1 rad/s falls from about 0.3 to 0.05 with amplitude; the dip moves left and deepens",
+        _amplitude_claim,
+    ),
+    ("Fig. 4-5", "lower surge break frequency: the dip moves left and smooths out", _surge_break_claim),
+    ("App. D-3", "test 2 resembles a low-pass filter", _test2_lowpass_claim),
+    ("paper Fig. 6, App. E-1", "higher pitch break frequency: more pitch-to-surge cross-talk", _pitch_break_claim),
+    ("Fig. 4, 5, App. E-2, E-3, H", "tests 1, 7 and 10 (identical in both structures)", _independent_claim),
+)
 
 
 def structure_evidence(washout, table=None):
@@ -102,6 +121,13 @@ def structure_evidence(washout, table=None):
     for source, claim, measure in CLAIMS:
         for structure in STRUCTURES:
             holds, measured = measure(washout.with_overrides({"structure": structure}), table)
-            rows.append({"source": source, "claim": claim, "structure": structure, "reproduced": bool(holds),
-                         "measured": measured})
+            rows.append(
+                {
+                    "source": source,
+                    "claim": claim,
+                    "structure": structure,
+                    "reproduced": bool(holds),
+                    "measured": measured,
+                }
+            )
     return rows

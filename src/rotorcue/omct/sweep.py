@@ -3,6 +3,7 @@
 Workers receive plain dicts (settings table, options) and rebuild the models
 themselves, so the same job runs in local processes or on a Dask cluster.
 """
+
 import math
 import os
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -12,7 +13,8 @@ from ..errors import RotorcueError, out_of_range
 from ..progress import ProgressBar
 from .run import analytic_batch, run_omct
 from .tailored_inputs import estimate_inputs
-from .tailored_six import FITS as FITS_SIX, estimate_inputs_six, is_six_axis, run_tailored, run_tailored_six
+from .tailored_six import FITS as FITS_SIX
+from .tailored_six import estimate_inputs_six, is_six_axis, run_tailored, run_tailored_six
 
 AMPLITUDE = "amplitude"  # sweeps the input amplitude scale instead of an MCA setting
 #: Sweep kinds of the tailored OMCT: the three-axis (longitudinal) and six-axis measurement.
@@ -72,17 +74,21 @@ def _dask_client(address, timeout=10):
     except ImportError:
         raise RotorcueError("--dask needs the optional dependency: pip install 'rotorcue[dask]'") from None
     from distributed.comm import parse_address
+
     try:
         parse_address(address)
         if ":" not in address.split("://")[-1]:
             raise ValueError("no port")
     except (ValueError, TypeError):
-        raise RotorcueError(f"--dask = {address!r} is not a scheduler address; valid: e.g. tcp://127.0.0.1:8786") from None
+        raise RotorcueError(
+            f"--dask = {address!r} is not a scheduler address; valid: e.g. tcp://127.0.0.1:8786"
+        ) from None
     try:
         return Client(address, timeout=timeout)
     except (OSError, TimeoutError) as exc:
-        raise RotorcueError(f"--dask = {address!r}: no Dask scheduler answered within {timeout} s "
-                            f"({type(exc).__name__})") from None
+        raise RotorcueError(
+            f"--dask = {address!r}: no Dask scheduler answered within {timeout} s ({type(exc).__name__})"
+        ) from None
 
 
 def run_sweep(washout, param, values, dask=None, workers=None, progress=None, **options):
@@ -114,6 +120,7 @@ def run_sweep(washout, param, values, dask=None, workers=None, progress=None, **
     with ProgressBar(len(payloads), f"sweep {param}", show=progress) as bar:
         if dask is not None:
             from dask.distributed import as_completed as dask_completed
+
             client = dask if hasattr(dask, "submit") else _dask_client(dask)
             futures = client.map(_job, payloads, pure=False)
             for future in dask_completed(futures):
@@ -162,17 +169,22 @@ def analytic_sweep(settings, workers=None, chunk=512, progress=None, **options):
         As :func:`rotorcue.omct.run.analytic_batch`, all settings in order.
     """
     import numpy as np
+
     settings = list(settings)
     if not (isinstance(chunk, int) and chunk >= 1):
         raise out_of_range("chunk", chunk, "an integer >= 1")
     workers = workers or os.cpu_count() or 1
     if workers <= 1 or len(settings) <= chunk:
         return analytic_batch(settings, chunk=chunk, **options)
-    payloads = [{"start": k, "tables": [p.as_table() for p in settings[k:k + chunk]], "options": options}
-                for k in range(0, len(settings), chunk)]
+    payloads = [
+        {"start": k, "tables": [p.as_table() for p in settings[k : k + chunk]], "options": options}
+        for k in range(0, len(settings), chunk)
+    ]
     parts = {}
-    with ProgressBar(len(payloads), "analytic sweep", show=progress) as bar, \
-            ProcessPoolExecutor(max_workers=min(workers, len(payloads))) as pool:
+    with (
+        ProgressBar(len(payloads), "analytic sweep", show=progress) as bar,
+        ProcessPoolExecutor(max_workers=min(workers, len(payloads))) as pool,
+    ):
         for future in as_completed([pool.submit(_batch_job, p) for p in payloads]):
             start, part = future.result()
             parts[start] = part

@@ -8,6 +8,7 @@ original OMCT is. Analytic: the linear washout's MIMO response to the superposed
 (tilt describing function at the drive's tilt amplitude). Direct: the
 trace's own simulator FFT over its aircraft FFT at the nearest bins (reference §5-1).
 """
+
 import math
 
 import numpy as np
@@ -54,8 +55,15 @@ def direct_frf(trace, simulator, table=None, window=None):
             if w * duration < 2 * 2 * math.pi:
                 continue
             k = int(np.argmin(np.abs(omega - w)))
-            rows.append({"axis": axis, "method": "direct", "omega_rad_s": float(w), "gain": float(abs(frf[k])),
-                         "phase_deg": float(np.degrees(np.angle(frf[k])))})
+            rows.append(
+                {
+                    "axis": axis,
+                    "method": "direct",
+                    "omega_rad_s": float(w),
+                    "gain": float(abs(frf[k])),
+                    "phase_deg": float(np.degrees(np.angle(frf[k]))),
+                }
+            )
     return rows, curves
 
 
@@ -95,12 +103,19 @@ def imu_noise(imu=None, highest_frequency=None):
     if not (isinstance(dt, (int, float)) and dt > 0):
         raise out_of_range("output_interval", dt, "> 0 s")
     if highest_frequency is not None and dt > math.pi / highest_frequency:
-        raise out_of_range("output_interval", dt, f"0 < dt <= pi / {highest_frequency:g} rad/s = "
-                           f"{math.pi / highest_frequency:.4f} s (Nyquist; a longer interval aliases the "
-                           "highest OMCT frequency)")
+        raise out_of_range(
+            "output_interval",
+            dt,
+            f"0 < dt <= pi / {highest_frequency:g} rad/s = "
+            f"{math.pi / highest_frequency:.4f} s (Nyquist; a longer interval aliases the "
+            "highest OMCT frequency)",
+        )
     bandwidth = 1.0 / (2.0 * dt)
-    return {"dt": dt, "rate": math.radians(imu["gyro_noise_density"]) * math.sqrt(bandwidth),
-            "acceleration": imu["accelerometer_noise_density"] * 1e-6 * imu["standard_gravity"] * math.sqrt(bandwidth)}
+    return {
+        "dt": dt,
+        "rate": math.radians(imu["gyro_noise_density"]) * math.sqrt(bandwidth),
+        "acceleration": imu["accelerometer_noise_density"] * 1e-6 * imu["standard_gravity"] * math.sqrt(bandwidth),
+    }
 
 
 def imu_limits(imu=None, highest_frequency=None):
@@ -116,12 +131,22 @@ def imu_limits(imu=None, highest_frequency=None):
 
     def acceleration(w):
         return np.full(np.shape(w), k * sigma["acceleration"])
-    return {"roll": rate, "pitch": rate, "yaw": rate, "surge": acceleration, "sway": acceleration,
-            "heave": acceleration}
+
+    return {
+        "roll": rate,
+        "pitch": rate,
+        "yaw": rate,
+        "surge": acceleration,
+        "sway": acceleration,
+        "heave": acceleration,
+    }
 
 
-LONGITUDINAL_INPUT_KEYS = {"pitch": ("pitch_acceleration_amp", "rad/s^2"), "surge": ("surge_amp", "m/s^2"),
-                           "heave": ("heave_amp", "m/s^2")}  # the longitudinal inputs' amplitude columns
+LONGITUDINAL_INPUT_KEYS = {
+    "pitch": ("pitch_acceleration_amp", "rad/s^2"),
+    "surge": ("surge_amp", "m/s^2"),
+    "heave": ("heave_amp", "m/s^2"),
+}  # the longitudinal inputs' amplitude columns
 
 
 def imu_check(inputs, imu=None, table=None, keys=None):

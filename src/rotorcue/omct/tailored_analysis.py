@@ -1,12 +1,13 @@
 """One call for the tailored OMCT from one or several traces (MTE runs or recorded CSVs)."""
+
 from ..cueing.hexapod import load_geometry
 from ..cueing.motion import simulate_motion
+from ..vocabulary import SPLINE_SECTIONS
 from .definitions import load_signal_table
 from .run import run_omct
 from .tailored import AXES, ORIGINAL_TEST, direct_frf, imu_check, statistics
-from .tailored_six import run_tailored
 from .tailored_inputs import estimate_inputs
-from ..vocabulary import SPLINE_SECTIONS
+from .tailored_six import run_tailored
 
 INPUT_KEYS = ("pitch_acceleration_amp", "surge_amp", "surge_phase_deg", "heave_amp", "heave_phase_deg")
 
@@ -17,8 +18,9 @@ def _simulator_response(washout, trace):
     return {name: outputs[f"simulator_{name}"] for name, _ in AXES.values()}
 
 
-def tailored_omct(washout, traces, fit="spline", method="both", sections=SPLINE_SECTIONS, window=None, table=None,
-                  stroke_limit=False):
+def tailored_omct(
+    washout, traces, fit="spline", method="both", sections=SPLINE_SECTIONS, window=None, table=None, stroke_limit=False
+):
     """Tailored inputs, FRFs and IMU check for each trace, with statistics over several.
 
     Parameters
@@ -57,16 +59,25 @@ def tailored_omct(washout, traces, fit="spline", method="both", sections=SPLINE_
         all_frf.append(frf)
         imu += flagged
         notes += run_notes
-    result = {"inputs": [r for rows in all_inputs for r in rows], "frf": [r for rows in all_frf for r in rows],
-              "imu": imu, "notes": notes,
-              "original": run_omct(washout, tests=list(ORIGINAL_TEST.values()), method="analytic", table=table)}
+    result = {
+        "inputs": [r for rows in all_inputs for r in rows],
+        "frf": [r for rows in all_frf for r in rows],
+        "imu": imu,
+        "notes": notes,
+        "original": run_omct(washout, tests=list(ORIGINAL_TEST.values()), method="analytic", table=table),
+    }
     if curves:
         result["direct_curves"] = curves
     if len(traces) > 1:
-        mean_in, std_in = statistics(all_inputs, INPUT_KEYS, ("omega_rad_s",),
-                                     phases={"surge_phase_deg": "surge_amp", "heave_phase_deg": "heave_amp"})
-        mean_frf, std_frf = statistics(all_frf, ("gain", "phase_deg"), ("axis", "method", "omega_rad_s"),
-                                       phases={"phase_deg": "gain"})
+        mean_in, std_in = statistics(
+            all_inputs,
+            INPUT_KEYS,
+            ("omega_rad_s",),
+            phases={"surge_phase_deg": "surge_amp", "heave_phase_deg": "heave_amp"},
+        )
+        mean_frf, std_frf = statistics(
+            all_frf, ("gain", "phase_deg"), ("axis", "method", "omega_rad_s"), phases={"phase_deg": "gain"}
+        )
         result["mean"] = {"inputs": mean_in, "frf": mean_frf}
         result["std"] = {"inputs": std_in, "frf": std_frf}
     return result

@@ -14,6 +14,7 @@ the reference prints the difference the other way round), estimated at the 12 OM
 
 A frequency is missing, with the reason, where the record holds fewer than two of its periods.
 """
+
 import math
 
 import numpy as np
@@ -34,6 +35,7 @@ MIN_POINTS_PER_SECTION = 3
 def trace_fft(trace, window=None):
     """Complex one-sided spectra of the three signals, amplitude-scaled, with bin frequencies."""
     from ..mte.spectra import amplitude_phase
+
     spectra = {}
     for name in SIGNALS:
         omega, amplitude, phase = amplitude_phase(trace["t"], trace[name], window)
@@ -74,8 +76,9 @@ def present_axes(trace, gravity=9.81):
     return [axis for axis in AXES if axis in axes]
 
 
-def estimate_axis_inputs(trace, fit="spline", sections=SPLINE_SECTIONS, table=None, gravity=9.81, window=None,
-                         axes=None, reference_axis=None):
+def estimate_axis_inputs(
+    trace, fit="spline", sections=SPLINE_SECTIONS, table=None, gravity=9.81, window=None, axes=None, reference_axis=None
+):
     """Tailored amplitudes and relative phases of any axes at the OMCT frequencies: the one
     estimator behind the three-axis (:func:`estimate_inputs`) and the six-axis
     (:func:`rotorcue.omct.tailored_six.estimate_inputs_six`) tailored OMCT.
@@ -121,7 +124,9 @@ def estimate_axis_inputs(trace, fit="spline", sections=SPLINE_SECTIONS, table=No
     else:
         missing = [AXIS_INPUTS[a] for a in axes if AXIS_INPUTS[a] not in trace]
         if missing:
-            raise RotorcueError(f"trace has no column {', '.join(missing)}; valid: t and {', '.join(AXIS_INPUTS[a] for a in axes)}")
+            raise RotorcueError(
+                f"trace has no column {', '.join(missing)}; valid: t and {', '.join(AXIS_INPUTS[a] for a in axes)}"
+            )
     if not axes:
         raise RotorcueError("the trace moves no washout input; valid: any of " + ", ".join(AXIS_INPUTS.values()))
     spectra = {}
@@ -137,31 +142,40 @@ def estimate_axis_inputs(trace, fit="spline", sections=SPLINE_SECTIONS, table=No
     elif reference_axis not in axes:
         raise out_of_range("reference_axis", reference_axis, " | ".join(axes))
     magnitude = np.abs(spectra[reference_axis])
-    unit = np.divide(spectra[reference_axis], magnitude, out=np.ones_like(spectra[reference_axis]),
-                     where=magnitude > 0)  # 1 where the reference is 0
+    unit = np.divide(
+        spectra[reference_axis], magnitude, out=np.ones_like(spectra[reference_axis]), where=magnitude > 0
+    )  # 1 where the reference is 0
     relative = {axis: spectra[axis] / unit for axis in axes}
     notes = []
     if fit == "spline":
         count = _sections_for(omega[band], low, high, sections)
         if count < sections:
-            notes.append(f"spline: the {duration:.1f} s record resolves {omega[1]:.3f} rad/s; {sections} sections "
-                         f"would hold fewer than {MIN_POINTS_PER_SECTION} FFT points each, so {count} were used")
+            notes.append(
+                f"spline: the {duration:.1f} s record resolves {omega[1]:.3f} rad/s; {sections} sections "
+                f"would hold fewer than {MIN_POINTS_PER_SECTION} FFT points each, so {count} were used"
+            )
         if count == 0:
             notes.append("spline: too few FFT points for any spline; falling back to nearest points")
             fit = "nearest"
         else:
-            fitted = {axis: (_spline(omega, np.abs(rel), low, high, count),
-                             _spline(omega, np.cos(np.angle(rel)), low, high, count),
-                             _spline(omega, np.sin(np.angle(rel)), low, high, count))
-                      for axis, rel in relative.items()}
+            fitted = {
+                axis: (
+                    _spline(omega, np.abs(rel), low, high, count),
+                    _spline(omega, np.cos(np.angle(rel)), low, high, count),
+                    _spline(omega, np.sin(np.angle(rel)), low, high, count),
+                )
+                for axis, rel in relative.items()
+            }
     rows = []
     for w in table.frequencies:
         row = {"omega_rad_s": float(w), "reference_axis": reference_axis, "missing_reason": None}
         for axis in AXES:
             row[f"{axis}_amp"] = row[f"{axis}_phase_deg"] = None if w < resolved else 0.0
         if w < resolved:
-            row["missing_reason"] = (f"the {duration:.1f} s record holds fewer than {MIN_PERIODS} periods of "
-                                     f"{w:g} rad/s (needs {MIN_PERIODS * 2 * math.pi / w:.0f} s)")
+            row["missing_reason"] = (
+                f"the {duration:.1f} s record holds fewer than {MIN_PERIODS} periods of "
+                f"{w:g} rad/s (needs {MIN_PERIODS * 2 * math.pi / w:.0f} s)"
+            )
             rows.append(row)
             continue
         for axis, rel in relative.items():
@@ -186,8 +200,13 @@ def estimate_axis_inputs(trace, fit="spline", sections=SPLINE_SECTIONS, table=No
 
 
 #: The three-axis rows' keys (the reference's pitch, surge and heave, phases relative to pitch).
-THREE_AXIS_KEYS = {"pitch_acceleration_amp": "pitch_amp", "surge_amp": "surge_amp", "surge_phase_deg": "surge_phase_deg",
-                   "heave_amp": "heave_amp", "heave_phase_deg": "heave_phase_deg"}
+THREE_AXIS_KEYS = {
+    "pitch_acceleration_amp": "pitch_amp",
+    "surge_amp": "surge_amp",
+    "surge_phase_deg": "surge_phase_deg",
+    "heave_amp": "heave_amp",
+    "heave_phase_deg": "heave_phase_deg",
+}
 
 
 def estimate_inputs(trace, fit="spline", sections=SPLINE_SECTIONS, window=None, table=None):
@@ -213,10 +232,23 @@ def estimate_inputs(trace, fit="spline", sections=SPLINE_SECTIONS, window=None, 
     """
     if fit not in FITS:
         raise out_of_range("fit", fit, " | ".join(FITS))
-    rows, notes = estimate_axis_inputs(trace, "nearest" if fit == "direct" else fit, sections, table, window=window,
-                                       axes=LONGITUDINAL_AXES, reference_axis="pitch")
-    return [{"omega_rad_s": r["omega_rad_s"], **{key: r[six] for key, six in THREE_AXIS_KEYS.items()},
-             "missing_reason": r["missing_reason"]} for r in rows], notes
+    rows, notes = estimate_axis_inputs(
+        trace,
+        "nearest" if fit == "direct" else fit,
+        sections,
+        table,
+        window=window,
+        axes=LONGITUDINAL_AXES,
+        reference_axis="pitch",
+    )
+    return [
+        {
+            "omega_rad_s": r["omega_rad_s"],
+            **{key: r[six] for key, six in THREE_AXIS_KEYS.items()},
+            "missing_reason": r["missing_reason"],
+        }
+        for r in rows
+    ], notes
 
 
 def six_axis_rows(rows):

@@ -85,8 +85,11 @@ def six_axis_excitation(rows, gravity, table=None, cross_output="angle", tests=T
             probes.append(Probe(number, output, AXIS_INPUTS[test.input], unit))
 
     def time_signals(k, time):
-        signals = {name: np.imag(drive[i, k] * np.exp(1j * omega[k] * time))
-                   for i, name in enumerate(WASHOUT_INPUTS) if drive[i, k] != 0}
+        signals = {
+            name: np.imag(drive[i, k] * np.exp(1j * omega[k] * time))
+            for i, name in enumerate(WASHOUT_INPUTS)
+            if drive[i, k] != 0
+        }
         references_k = dict(signals)
         if "specific_force_z" in signals:
             signals["specific_force_z"] = signals["specific_force_z"] - gravity
@@ -95,8 +98,9 @@ def six_axis_excitation(rows, gravity, table=None, cross_output="angle", tests=T
     return Excitation(omega, drive, references, tuple(probes), time_signals, None, "six-axis tailored")
 
 
-def run_tailored_six(washout, inputs, method="both", table=None, geometry=None, stroke_limit=False,
-                     cross_output="angle", tests=True):
+def run_tailored_six(
+    washout, inputs, method="both", table=None, geometry=None, stroke_limit=False, cross_output="angle", tests=True
+):
     """Six-axis tailored OMCT at the frequencies the inputs resolve.
 
     Parameters
@@ -136,8 +140,15 @@ def run_tailored_six(washout, inputs, method="both", table=None, geometry=None, 
         else:
             result.append({"axis": table.tests[label].input, "test": label, **row})
     order = list(AXIS_INPUTS)
-    result.sort(key=lambda r: (r["test"] is not None, r["test"] or 0, order.index(r["axis"]),
-                               r["method"] != "analytic", r["omega_rad_s"]))
+    result.sort(
+        key=lambda r: (
+            r["test"] is not None,
+            r["test"] or 0,
+            order.index(r["axis"]),
+            r["method"] != "analytic",
+            r["omega_rad_s"],
+        )
+    )
     return result
 
 
@@ -168,8 +179,9 @@ def run_tailored(washout, inputs, method="both", table=None, geometry=None, stro
     return [{k: v for k, v in r.items() if k != "test"} for r in rows]
 
 
-def tailored_six_omct(washout, traces, fit="spline", method="both", sections=SPLINE_SECTIONS, table=None,
-                      stroke_limit=False, window=None):
+def tailored_six_omct(
+    washout, traces, fit="spline", method="both", sections=SPLINE_SECTIONS, table=None, stroke_limit=False, window=None
+):
     """Six-axis tailored inputs, FRFs and IMU check for each trace, with statistics over several.
 
     Parameters
@@ -200,8 +212,9 @@ def tailored_six_omct(washout, traces, fit="spline", method="both", sections=SPL
     table = table or load_signal_table()
     all_inputs, all_frf, imu, notes = [], [], [], []
     for run, trace in enumerate(traces):
-        inputs, run_notes = estimate_inputs_six(trace, fit=fit, sections=sections, table=table, gravity=washout.gravity,
-                                                window=window)
+        inputs, run_notes = estimate_inputs_six(
+            trace, fit=fit, sections=sections, table=table, gravity=washout.gravity, window=window
+        )
         frf = run_tailored_six(washout, inputs, method=method, table=table, stroke_limit=stroke_limit)
         keys = {axis: (f"{axis}_amp", INPUT_UNITS[axis]) for axis in present_axes(trace, washout.gravity)}
         flagged = imu_check(inputs, table=table, keys=keys)  # an axis at rest is not measured
@@ -210,13 +223,19 @@ def tailored_six_omct(washout, traces, fit="spline", method="both", sections=SPL
         all_frf.append([{**tag, **r} for r in frf])
         imu += [{**tag, **r} for r in flagged]
         notes += [n for n in run_notes if n not in notes]
-    result = {"inputs": [r for rows in all_inputs for r in rows], "frf": [r for rows in all_frf for r in rows],
-              "imu": imu, "notes": notes}
+    result = {
+        "inputs": [r for rows in all_inputs for r in rows],
+        "frf": [r for rows in all_frf for r in rows],
+        "imu": imu,
+        "notes": notes,
+    }
     if len(traces) > 1:
         input_keys = [f"{a}_{k}" for a in AXIS_INPUTS for k in ("amp", "phase_deg")]
-        mean_in, std_in = statistics(all_inputs, input_keys, ("omega_rad_s",),
-                                     phases={f"{a}_phase_deg": f"{a}_amp" for a in AXIS_INPUTS})
-        mean, std = statistics(all_frf, ["gain", "phase_deg"], ("axis", "test", "method", "omega_rad_s"),
-                               phases={"phase_deg": "gain"})
+        mean_in, std_in = statistics(
+            all_inputs, input_keys, ("omega_rad_s",), phases={f"{a}_phase_deg": f"{a}_amp" for a in AXIS_INPUTS}
+        )
+        mean, std = statistics(
+            all_frf, ["gain", "phase_deg"], ("axis", "test", "method", "omega_rad_s"), phases={"phase_deg": "gain"}
+        )
         result["mean"], result["std"] = {"inputs": mean_in, "frf": mean}, {"inputs": std_in, "frf": std}
     return result

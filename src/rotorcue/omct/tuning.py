@@ -8,16 +8,15 @@ that setting leaves the operational stroke.
 """
 
 from ..cueing.hexapod import load_geometry
+from ..cueing.motion import simulate_motion
 from ..cueing.parameters import from_table
 from ..errors import out_of_range
-from ..cueing.motion import simulate_motion
 from ..mte.spectra import amplitude_phase
+from ..vocabulary import AXIS_INPUTS, WASHOUT_INPUTS
 from .curves import omct_curves
 from .definitions import load_signal_table
 from .sweep import sweep_payloads
 from .tailored_inputs import present_axes
-from ..vocabulary import AXIS_INPUTS, WASHOUT_INPUTS
-
 
 
 def dominant_frequencies(trace, axis, gain, low, high):
@@ -42,7 +41,9 @@ def tuning_view(washout, param, values, test_number, trace, table=None):
     moved = present_axes(trace, washout.gravity)
     if test_number not in table.tests or table.tests[test_number].input not in moved:
         valid = sorted(n for n, t in table.tests.items() if t.input in moved)
-        raise out_of_range("test", test_number, f"a test driven by an axis the task moves ({', '.join(moved)}): {valid}")
+        raise out_of_range(
+            "test", test_number, f"a test driven by an axis the task moves ({', '.join(moved)}): {valid}"
+        )
     test = table.tests[test_number]
     inputs = {name: trace[name] for name in WASHOUT_INPUTS if name in trace}
     geometry = load_geometry()
@@ -53,7 +54,15 @@ def tuning_view(washout, param, values, test_number, trace, table=None):
         _, stroke = simulate_motion(setting, geometry, trace["t"], inputs, stroke_check_interval=0.05)
         in_stroke[payload["value"]] = stroke["in_stroke"]
         ranges[payload["value"]] = (stroke["actuator_min_m"], stroke["actuator_max_m"])
-    spectrum = dominant_frequencies(trace, test.input, washout.axes[test.input]["gain"], table.frequencies[0],
-                                    table.frequencies[-1])
-    return {"test": test_number, "param": param, "values": list(curves), "curves": curves,
-            "in_stroke": in_stroke, "actuator_range": ranges, "spectrum": spectrum}
+    spectrum = dominant_frequencies(
+        trace, test.input, washout.axes[test.input]["gain"], table.frequencies[0], table.frequencies[-1]
+    )
+    return {
+        "test": test_number,
+        "param": param,
+        "values": list(curves),
+        "curves": curves,
+        "in_stroke": in_stroke,
+        "actuator_range": ranges,
+        "spectrum": spectrum,
+    }

@@ -1,4 +1,5 @@
 """Regenerable reports: ``rotorcue report [NAME ...|all] [--out reports/] [--quick]``."""
+
 from ..progress import ProgressBar
 from . import heli, mte, mte_sixdof, omct, tailored, tuning
 from .builder import ReportBuilder
@@ -8,8 +9,11 @@ REPORTS = {
     "omct-verification": ("OMCT verification: ten tests, analytic and time domain", omct.build_verification, 2),
     "omct-sensitivity": ("OMCT sensitivity: settings, amplitude, test-1 surge input", omct.build_sensitivity, 4),
     "mte": ("Mission task elements: take-off & abort, hover", mte.build, 2),
-    "mte-6dof": ("Mission task elements of the 6-DOF Lynx: hover, take-off & abort, lateral reposition, pirouette",
-                 mte_sixdof.build, 5),
+    "mte-6dof": (
+        "Mission task elements of the 6-DOF Lynx: hover, take-off & abort, lateral reposition, pirouette",
+        mte_sixdof.build,
+        5,
+    ),
     "tailored-omct": ("The tailored OMCT", tailored.build, 4),
     "criteria": ("Sinacori-Schroeder criteria", omct.build_criteria, 0),
     "tuning": ("Washout tuning by optimisation", tuning.build, 2),
@@ -44,6 +48,7 @@ def build_reports(names, out_dir, quick=False, progress=None, force=False):
 
     from ..errors import RotorcueError, out_of_range
     from ..outputs import atomic_folder, atomic_path
+
     names = list(REPORTS) if names in (None, [], ["all"]) else names
     for name in names:
         if name not in REPORTS:
@@ -53,19 +58,23 @@ def build_reports(names, out_dir, quick=False, progress=None, force=False):
         raise RotorcueError(f"--out = {str(out)!r} is a file; valid: a folder")
     out.mkdir(parents=True, exist_ok=True)
     if quick and not force:
-        full = [n for n in names if (out / n / BUILD_FILE).exists()
-                and not json.loads((out / n / BUILD_FILE).read_text()).get("quick", True)]
+        full = [
+            n
+            for n in names
+            if (out / n / BUILD_FILE).exists() and not json.loads((out / n / BUILD_FILE).read_text()).get("quick", True)
+        ]
         if full:
-            raise RotorcueError(f"--quick would replace the full build of {full} in {str(out)!r}; valid: another "
-                                "--out folder, or --force")
+            raise RotorcueError(
+                f"--quick would replace the full build of {full} in {str(out)!r}; valid: another "
+                "--out folder, or --force"
+            )
     total = sum(REPORTS[n][2] + 1 for n in names)
     written = []
     with ExitStack() as folders, ProgressBar(total, "reports", show=progress) as bar:
         for name in names:
             title, build, _ = REPORTS[name]
             folder = folders.enter_context(atomic_folder(out / name))
-            report = ReportBuilder(name, title + (" (quick build)" if quick else ""), folder.parent,
-                                   folder=folder)
+            report = ReportBuilder(name, title + (" (quick build)" if quick else ""), folder.parent, folder=folder)
             build(report, quick=quick, progress=bar.update)
             report.write()
             (folder / BUILD_FILE).write_text(json.dumps({"quick": bool(quick)}) + "\n")

@@ -3,11 +3,11 @@
 Every number a caption quotes goes through :meth:`ReportBuilder.fact`, which records it in
 ``facts.json`` beside the report, so captions can be checked against the library.
 """
+
 import csv
 import html
 import json
 from pathlib import Path
-
 
 INLINE_ROWS = 15  # longer tables are linked as CSV, not printed inline
 
@@ -34,8 +34,10 @@ class ReportBuilder:
 
     def fact(self, key, value, fmt="{:.4g}"):
         """Record a number quoted in the text and return it formatted."""
-        self.facts[key] = {"value": value if isinstance(value, (str, bool)) or value is None else float(value),
-                           "text": fmt.format(value)}
+        self.facts[key] = {
+            "value": value if isinstance(value, (str, bool)) or value is None else float(value),
+            "text": fmt.format(value),
+        }
         return self.facts[key]["text"]
 
     def text(self, markdown):
@@ -70,13 +72,15 @@ class ReportBuilder:
         """The page's lead: its figures and the numbers its text quotes (from :meth:`fact`)."""
         lines = ["## At a glance\n"]
         if self.figures:
-            lines.append('<div class="glance">' + "".join(f'<a href="{f}"><img src="{f}" alt="{f}"></a>'
-                                                          for f in self.figures) + "</div>\n")
+            lines.append(
+                '<div class="glance">'
+                + "".join(f'<a href="{f}"><img src="{f}" alt="{f}"></a>' for f in self.figures)
+                + "</div>\n"
+            )
         if self.facts:
             lines += ["| quoted number | value |", "|---|---|"]
             lines += [f"| {key} | {entry['text']} |" for key, entry in self.facts.items()]
-            lines.append("\nEvery number here is recorded in [facts.json](facts.json) and re-checked by the "
-                         "tests.\n")
+            lines.append("\nEvery number here is recorded in [facts.json](facts.json) and re-checked by the tests.\n")
         return "\n".join(lines)
 
     def write(self):
@@ -88,14 +92,19 @@ class ReportBuilder:
         return self.folder / "index.md"
 
 
-_STYLE = ("body{font-family:sans-serif;max-width:70em;margin:auto}img{max-width:100%}"
-          "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px}"
-          ".glance img{width:24%;margin:0.25%;border:1px solid #ddd}")
+_STYLE = (
+    "body{font-family:sans-serif;max-width:70em;margin:auto}img{max-width:100%}"
+    "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px}"
+    ".glance img{width:24%;margin:0.25%;border:1px solid #ddd}"
+)
 
 
 def markdown_to_html(markdown, title):
     """A standalone HTML page of a report's markdown (markdown-it-py, CommonMark with tables)."""
     from markdown_it import MarkdownIt
+
     body = MarkdownIt("commonmark").enable("table").render(markdown)
-    return (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
-            f"<style>{_STYLE}</style></head><body>\n{body}</body></html>\n")
+    return (
+        f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
+        f"<style>{_STYLE}</style></head><body>\n{body}</body></html>\n"
+    )

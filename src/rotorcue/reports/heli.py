@@ -1,4 +1,5 @@
 """Report ``heli-trim-derivatives``: trim, derivatives and modes against Padfield (reference ch. 3)."""
+
 import numpy as np
 
 from .. import plots
@@ -19,8 +20,10 @@ def _valid_mu(residual, threshold=0.05):
 def _reference_cyclic(control):
     """Control derivatives in the reference's forward cyclic theta1c = -theta1s, as its Tables
     3-2 and 3-3 quote them (the models' control is Padfield's theta1s)."""
-    return {name.replace("theta1s", "theta1c"): -value if name.endswith("theta1s") else value
-            for name, value in control.items()}
+    return {
+        name.replace("theta1s", "theta1c"): -value if name.endswith("theta1s") else value
+        for name, value in control.items()
+    }
 
 
 def _trim_end(report, model, numeric_end, analytic_end, speeds):
@@ -32,13 +35,14 @@ def _trim_end(report, model, numeric_end, analytic_end, speeds):
         f"{report.fact('theta1c_numeric_mu03', np.degrees(numeric_end.theta1c_rad), '{:.2f}')} deg (analytic "
         f"{report.fact('theta1c_analytic_mu03', np.degrees(analytic_end.theta1c_rad), '{:.2f}')} deg) with the drag "
         f"the reference states (C_D {model.params.drag_coefficient:g} on the disc area, "
-        f"{model.params.drag_area:.1f} m^2), not the \"up to 4 deg\" of its text. Reaching 4 deg needs a drag area "
+        f'{model.params.drag_area:.1f} m^2), not the "up to 4 deg" of its text. Reaching 4 deg needs a drag area '
         f"of {report.fact('drag_area_for_4deg_m2', area, '{:.2f}')} m^2, and with that the analytic trim stays below "
         f"the otolith threshold up to mu = {report.fact('analytic_trim_valid_mu_4deg', _valid_mu(analytic_trim_residual(small, speeds)), '{:.2f}')}, "
-        "not the reference's 0.2: no single drag area gives both its \"up to 4 deg\" and its \"valid up to "
-        "mu = 0.2\" (docs/design.md §11). Drag acts against the air-relative velocity (-D u/V, -D w/V); in "
+        'not the reference\'s 0.2: no single drag area gives both its "up to 4 deg" and its "valid up to '
+        'mu = 0.2" (docs/design.md §11). Drag acts against the air-relative velocity (-D u/V, -D w/V); in '
         "level trim that is the reference's -D (cos theta, sin theta), so these trims are the reference's "
-        "equations.")
+        "equations."
+    )
 
 
 def build(report, quick=False, progress=None):
@@ -49,25 +53,36 @@ def build(report, quick=False, progress=None):
     analytic = [analytic_trim(model, s) for s in speeds]
     numeric = [numeric_trim(model, s) for s in speeds]
     at_02 = numeric_trim(model, 0.2 * tip), analytic_trim(model, 0.2 * tip)
-    report.text("Trim, linearisation and eigenmotions of the 3-DOF Lynx, against Padfield's Helisim Lynx. "
-                "Derivatives are per unit mass or inertia (Padfield's normalisation); the tables quote "
-                "longitudinal cyclic as the reference does, positive forward (theta1c = -theta1s, Padfield's "
-                "theta1s being the models' control).")
-    report.figure("trim.png", lambda p: plots.plot_trim(analytic, numeric, p),
-                  "Reference Fig. 3-7: trimmed controls, flapping and pitch against mu, the reference's analytic "
-                  "trim (dashed) and rotorcue's exact trim (solid). They agree below mu = 0.1 and part beyond "
-                  f"0.2, as the reference notes: at mu = 0.2 theta1c is {report.fact('theta1c_numeric_mu02', np.degrees(at_02[0].theta1c_rad), '{:.2f}')} deg exact and "
-                  f"{report.fact('theta1c_analytic_mu02', np.degrees(at_02[1].theta1c_rad), '{:.2f}')} deg analytic. "
-                  "The reference's figure is not in its text, so its curves cannot be overlaid.")
-    report.table("trim.csv", [{**p.as_dict(), "theta1c_rad": p.theta1c_rad} for p in analytic + numeric],
-                 ["method", "speed_m_s", "mu", "theta0_rad", "theta1c_rad", "pitch_rad", "a1_rad", "residual"],
-                 "Trim points behind the figure; residual is max |du, dw, dq| of the nonlinear model.")
+    report.text(
+        "Trim, linearisation and eigenmotions of the 3-DOF Lynx, against Padfield's Helisim Lynx. "
+        "Derivatives are per unit mass or inertia (Padfield's normalisation); the tables quote "
+        "longitudinal cyclic as the reference does, positive forward (theta1c = -theta1s, Padfield's "
+        "theta1s being the models' control)."
+    )
+    report.figure(
+        "trim.png",
+        lambda p: plots.plot_trim(analytic, numeric, p),
+        "Reference Fig. 3-7: trimmed controls, flapping and pitch against mu, the reference's analytic "
+        "trim (dashed) and rotorcue's exact trim (solid). They agree below mu = 0.1 and part beyond "
+        f"0.2, as the reference notes: at mu = 0.2 theta1c is {report.fact('theta1c_numeric_mu02', np.degrees(at_02[0].theta1c_rad), '{:.2f}')} deg exact and "
+        f"{report.fact('theta1c_analytic_mu02', np.degrees(at_02[1].theta1c_rad), '{:.2f}')} deg analytic. "
+        "The reference's figure is not in its text, so its curves cannot be overlaid.",
+    )
+    report.table(
+        "trim.csv",
+        [{**p.as_dict(), "theta1c_rad": p.theta1c_rad} for p in analytic + numeric],
+        ["method", "speed_m_s", "mu", "theta0_rad", "theta1c_rad", "pitch_rad", "a1_rad", "residual"],
+        "Trim points behind the figure; residual is max |du, dw, dq| of the nonlinear model.",
+    )
     residual = analytic_trim_residual(model, speeds)
-    report.figure("trim_residual.png", lambda p: plots.plot_trim_residual(residual, p),
-                  "Reference Fig. 3-8: what the analytic trim leaves unbalanced in the nonlinear model, against "
-                  "the 0.05 m/s^2 otolith threshold. It stays below it up to mu = "
-                  f"{report.fact('analytic_trim_valid_mu', _valid_mu(residual), '{:.2f}')} "
-                  "on this grid (the reference: 0.2); the exact trim's residual is below 1e-9 everywhere.")
+    report.figure(
+        "trim_residual.png",
+        lambda p: plots.plot_trim_residual(residual, p),
+        "Reference Fig. 3-8: what the analytic trim leaves unbalanced in the nonlinear model, against "
+        "the 0.05 m/s^2 otolith threshold. It stays below it up to mu = "
+        f"{report.fact('analytic_trim_valid_mu', _valid_mu(residual), '{:.2f}')} "
+        "on this grid (the reference: 0.2); the exact trim's residual is below 1e-9 everywhere.",
+    )
     _trim_end(report, model, numeric[-1], analytic[-1], speeds)
     rows = []
     for kt in PADFIELD_SPEEDS_KT:
@@ -75,19 +90,45 @@ def build(report, quick=False, progress=None):
             r = derivative_report(m, kt * KNOT, compare_padfield=True)
             rows.append({"speed_kt": kt, "model": variant, **r["stability"], **_reference_cyclic(r["control"])})
             if variant == "reference":
-                rows.append({"speed_kt": kt, "model": "Padfield", **r["padfield"]["stability"],
-                             **_reference_cyclic(r["padfield"]["control"])})
+                rows.append(
+                    {
+                        "speed_kt": kt,
+                        "model": "Padfield",
+                        **r["padfield"]["stability"],
+                        **_reference_cyclic(r["padfield"]["control"]),
+                    }
+                )
         if progress:
             progress()
     hover = {row["model"]: row for row in rows if row["speed_kt"] == 0}
-    names = ["Xu", "Xw", "Xq", "Zu", "Zw", "Zq", "Mu", "Mw", "Mq", "X_theta0", "X_theta1c", "Z_theta0",
-             "Z_theta1c", "M_theta0", "M_theta1c"]
+    names = [
+        "Xu",
+        "Xw",
+        "Xq",
+        "Zu",
+        "Zw",
+        "Zq",
+        "Mu",
+        "Mw",
+        "Mq",
+        "X_theta0",
+        "X_theta1c",
+        "Z_theta0",
+        "Z_theta1c",
+        "M_theta0",
+        "M_theta1c",
+    ]
     report.text("## Derivatives against Padfield (reference Tables 3-2, 3-3)")
-    report.table("derivatives.csv", rows, ["speed_kt", "model"] + names,
-                 "Stability and control derivatives at Padfield's speeds (140 kt lies beyond mu = 0.3), the "
-                 "cyclic in the reference's theta1c (forward, = -theta1s, as its tables quote it; the models "
-                 "take Padfield's theta1s). The reference's Table 3-3 compares its cyclic with Padfield's "
-                 "lateral theta1c; here the partner is -theta1s (docs/design.md §11).", fmt="{:.4g}")
+    report.table(
+        "derivatives.csv",
+        rows,
+        ["speed_kt", "model"] + names,
+        "Stability and control derivatives at Padfield's speeds (140 kt lies beyond mu = 0.3), the "
+        "cyclic in the reference's theta1c (forward, = -theta1s, as its tables quote it; the models "
+        "take Padfield's theta1s). The reference's Table 3-3 compares its cyclic with Padfield's "
+        "lateral theta1c; here the partner is -theta1s (docs/design.md §11).",
+        fmt="{:.4g}",
+    )
     report.text(
         f"In hover Zw is {report.fact('Zw_hover', hover['reference']['Zw'])} against Padfield's "
         f"{report.fact('Zw_padfield', hover['Padfield']['Zw'])} (reference Table 3-2: -0.27) and Z_theta0 "
@@ -102,44 +143,79 @@ def build(report, quick=False, progress=None):
         f"{report.fact('Xtheta1c_hover', hover['reference']['X_theta1c'])} against -X_theta1s = "
         f"{report.fact('Xtheta1c_padfield', hover['Padfield']['X_theta1c'])} (the reference's 9.81 vs 2 "
         "compared it with lateral cyclic). X_theta0 and M_theta0 are zero here because the hub sits above the "
-        "c.g. with the shaft vertical; Padfield's shaft tilt and offset give them.")
+        "c.g. with the shaft vertical; Padfield's shaft tilt and offset give them."
+    )
     eig_speeds = np.linspace(0, 60, 7 if quick else 13)
     eig = [derivative_report(model, s) for s in eig_speeds]
     phugoid0 = next(m for m in eig[0]["modes"] if m["mode"] == "phugoid")
-    report.figure("eigenvalues.png", lambda p: plots.plot_eigenvalues(eig, p),
-                  "Reference Fig. 3-10: eigenvalues from hover to 60 m/s. The phugoid stays unstable (hover: "
-                  f"{report.fact('phugoid_real_hover', phugoid0['eigenvalue'][0])} "
-                  f"+/- {report.fact('phugoid_imag_hover', phugoid0['eigenvalue'][1])}j 1/s, period "
-                  f"{report.fact('phugoid_period_hover', phugoid0['period_s'], '{:.1f}')} s); pitch and heave "
-                  "subsidences are stable, as the reference found.")
-    padfield_eig = [{"speed_kt": kt, "source": source, "eigenvalues": ", ".join(
-        f"{z.real:.3f}{z.imag:+.3f}j" for z in sorted(values, key=lambda z: (z.real, z.imag)))}
+    report.figure(
+        "eigenvalues.png",
+        lambda p: plots.plot_eigenvalues(eig, p),
+        "Reference Fig. 3-10: eigenvalues from hover to 60 m/s. The phugoid stays unstable (hover: "
+        f"{report.fact('phugoid_real_hover', phugoid0['eigenvalue'][0])} "
+        f"+/- {report.fact('phugoid_imag_hover', phugoid0['eigenvalue'][1])}j 1/s, period "
+        f"{report.fact('phugoid_period_hover', phugoid0['period_s'], '{:.1f}')} s); pitch and heave "
+        "subsidences are stable, as the reference found.",
+    )
+    padfield_eig = [
+        {
+            "speed_kt": kt,
+            "source": source,
+            "eigenvalues": ", ".join(
+                f"{z.real:.3f}{z.imag:+.3f}j" for z in sorted(values, key=lambda z: (z.real, z.imag))
+            ),
+        }
         for kt in PADFIELD_SPEEDS_KT
-        for source, values in (("rotorcue", np.array([complex(*e) for e in derivative_report(model, kt * KNOT)["eigenvalues"]])),
-                               ("Padfield (longitudinal subset)", padfield_longitudinal_eigenvalues(kt)))]
-    report.table("eigenvalues_vs_padfield.csv", padfield_eig, ["speed_kt", "source", "eigenvalues"],
-                 "Eigenvalues against Padfield's longitudinal subset (lateral coupling cut). Padfield's pitch "
-                 "damping (Mq about -2 against -0.25) makes his short-period roots much faster.")
-    report.table("modes.csv", [{"speed_m_s": r["speed_m_s"], **m, "eigenvalue": f"{m['eigenvalue'][0]:.4f} "
-                                f"+/- {m['eigenvalue'][1]:.4f}j"} for r in eig for m in r["modes"]],
-                 ["speed_m_s", "mode", "eigenvalue", "frequency_rad_s", "damping"], "Named modes.")
+        for source, values in (
+            ("rotorcue", np.array([complex(*e) for e in derivative_report(model, kt * KNOT)["eigenvalues"]])),
+            ("Padfield (longitudinal subset)", padfield_longitudinal_eigenvalues(kt)),
+        )
+    ]
+    report.table(
+        "eigenvalues_vs_padfield.csv",
+        padfield_eig,
+        ["speed_kt", "source", "eigenvalues"],
+        "Eigenvalues against Padfield's longitudinal subset (lateral coupling cut). Padfield's pitch "
+        "damping (Mq about -2 against -0.25) makes his short-period roots much faster.",
+    )
+    report.table(
+        "modes.csv",
+        [
+            {"speed_m_s": r["speed_m_s"], **m, "eigenvalue": f"{m['eigenvalue'][0]:.4f} +/- {m['eigenvalue'][1]:.4f}j"}
+            for r in eig
+            for m in r["modes"]
+        ],
+        ["speed_m_s", "mode", "eigenvalue", "frequency_rad_s", "damping"],
+        "Named modes.",
+    )
     point = numeric_trim(model, 0.0)
     response = cyclic_block_response(model, point, linearise(model, point))
     every = 100  # samples: one row per second
-    report.table("phugoid.csv", [{"time_s": float(response["time"][k]), "theta1c_rad": float(response["theta1c"][k]),
-                                  "u_nonlinear": float(response["nonlinear"]["u"][k]),
-                                  "u_linear": float(response["linear"]["u"][k]),
-                                  "theta_nonlinear": float(response["nonlinear"]["theta"][k]),
-                                  "theta_linear": float(response["linear"]["theta"][k])}
-                                 for k in range(0, len(response["time"]), every)],
-                 ["time_s", "theta1c_rad", "u_nonlinear", "u_linear", "theta_nonlinear", "theta_linear"],
-                 "The block response, one row per second.")
-    report.figure("phugoid.png", lambda p: plots.plot_cyclic_block(response, p),
-                  "Reference Fig. 3-11: a 0.5 deg, 1 s forward-cyclic block from hover, linear (dashed) and "
-                  "nonlinear (solid). They agree while the motion is small and part as the pitch grows past "
-                  "20 deg, as the reference found: the largest nonlinear pitch in 30 s is "
-                  f"{report.fact('pitch_peak_nonlinear', np.degrees(np.max(np.abs(response['nonlinear']['theta']))), '{:.1f}')} deg, "
-                  f"the linear model's {report.fact('pitch_peak_linear', np.degrees(np.max(np.abs(response['linear']['theta']))), '{:.1f}')} deg.")
+    report.table(
+        "phugoid.csv",
+        [
+            {
+                "time_s": float(response["time"][k]),
+                "theta1c_rad": float(response["theta1c"][k]),
+                "u_nonlinear": float(response["nonlinear"]["u"][k]),
+                "u_linear": float(response["linear"]["u"][k]),
+                "theta_nonlinear": float(response["nonlinear"]["theta"][k]),
+                "theta_linear": float(response["linear"]["theta"][k]),
+            }
+            for k in range(0, len(response["time"]), every)
+        ],
+        ["time_s", "theta1c_rad", "u_nonlinear", "u_linear", "theta_nonlinear", "theta_linear"],
+        "The block response, one row per second.",
+    )
+    report.figure(
+        "phugoid.png",
+        lambda p: plots.plot_cyclic_block(response, p),
+        "Reference Fig. 3-11: a 0.5 deg, 1 s forward-cyclic block from hover, linear (dashed) and "
+        "nonlinear (solid). They agree while the motion is small and part as the pitch grows past "
+        "20 deg, as the reference found: the largest nonlinear pitch in 30 s is "
+        f"{report.fact('pitch_peak_nonlinear', np.degrees(np.max(np.abs(response['nonlinear']['theta']))), '{:.1f}')} deg, "
+        f"the linear model's {report.fact('pitch_peak_linear', np.degrees(np.max(np.abs(response['linear']['theta']))), '{:.1f}')} deg.",
+    )
     _sixdof_section(report, progress)
 
 
@@ -147,27 +223,35 @@ def build(report, quick=False, progress=None):
 # section below where it can be (the text quotes only measured numbers).
 _CAUSES = {
     "Lr": "the roll moment from yaw rate, which in Helisim grows with speed: it needs a side force acting above "
-          "the roll axis that grows with speed (the fin, in the rotor wake), while rotorcue's fin lift slope is "
-          "fitted to N_v and its height is an assumption",
+    "the roll axis that grows with speed (the fin, in the rotor wake), while rotorcue's fin lift slope is "
+    "fitted to N_v and its height is an assumption",
     "Nr": "yaw damping from the tail rotor and the fin together, whose split rotorcue cannot pin down with the "
-          "fin lift slope fitted to N_v",
+    "fin lift slope fitted to N_v",
     "Nv": "weathercock stability at low speed, where the tail rotor in sideslip dominates and the fitted fin "
-          "(fitted at 100 kt) does not",
+    "(fitted at 100 kt) does not",
     "Xw": "the fuselage's X force with angle of attack: rotorcue's fuselage is a drag area only, without the "
-          "lift and drag tables of Helisim's fuselage",
+    "lift and drag tables of Helisim's fuselage",
     "Zu": "the rotor's Z force with speed near its minimum, where both values are small and a small absolute "
-          "difference is a large relative one",
+    "difference is a large relative one",
     "X_theta1s": "the rotor's in-plane (H) force under cyclic: rotorcue resolves blade-element in-plane forces in "
-                 "shaft axes, Helisim in hub-wind axes with its own H-force terms",
+    "shaft axes, Helisim in hub-wind axes with its own H-force terms",
     "Lv": "lateral flapping with sideslip: Helisim's inflow has first-harmonic (wake-skew) terms that rotorcue's "
-          "uniform inflow has not",
+    "uniform inflow has not",
 }
 
 
 def _sixdof_section(report, progress=None):
     """The 6-DOF Lynx against Padfield's Helisim matrices, 0-140 kt."""
     from ..heli.helicopter import helicopter
-    from ..heli.sixdof_analysis import FITTED, FIT_SPEED_KT, goal_summary, mode_errors, padfield_speeds_m_s, sixdof_report
+    from ..heli.sixdof_analysis import (
+        FIT_SPEED_KT,
+        FITTED,
+        goal_summary,
+        mode_errors,
+        padfield_speeds_m_s,
+        sixdof_report,
+    )
+
     model = helicopter("lynx-6dof")
     reports = [sixdof_report(model, s, compare_padfield=True) for s in padfield_speeds_m_s()]
     if progress:
@@ -183,20 +267,41 @@ def _sixdof_section(report, progress=None):
         f"trim attitudes come out at Theta_e {report.fact('sixdof_hover_theta_deg', np.degrees(hover['trim']['theta_rad']), '{:.2f}')} deg "
         f"and Phi_e {report.fact('sixdof_hover_phi_deg', np.degrees(hover['trim']['phi_rad']), '{:.2f}')} deg "
         "(Padfield's A matrix: 4.22 and -3.05 deg); at 140 kt Theta_e is "
-        f"{report.fact('sixdof_140kt_theta_deg', np.degrees(fast['trim']['theta_rad']), '{:.2f}')} deg (Padfield: -3.60).")
-    report.figure("sixdof_derivatives.png", lambda p: plots.plot_padfield_derivatives(reports, p),
-                  "The principal derivatives against speed: rotorcue's 6-DOF Lynx (lines) and Padfield's Helisim "
-                  "(markers).")
-    report.figure("sixdof_error_heatmap.png", lambda p: plots.plot_error_heatmap(reports, p),
-                  "Relative error of each principal derivative at each of Padfield's speeds, %.")
-    report.figure("sixdof_eigenvalues.png", lambda p: plots.plot_eigenvalues_6dof(reports, p),
-                  "Eigenvalues of both models over 0-140 kt (dark to light).")
+        f"{report.fact('sixdof_140kt_theta_deg', np.degrees(fast['trim']['theta_rad']), '{:.2f}')} deg (Padfield: -3.60)."
+    )
+    report.figure(
+        "sixdof_derivatives.png",
+        lambda p: plots.plot_padfield_derivatives(reports, p),
+        "The principal derivatives against speed: rotorcue's 6-DOF Lynx (lines) and Padfield's Helisim (markers).",
+    )
+    report.figure(
+        "sixdof_error_heatmap.png",
+        lambda p: plots.plot_error_heatmap(reports, p),
+        "Relative error of each principal derivative at each of Padfield's speeds, %.",
+    )
+    report.figure(
+        "sixdof_eigenvalues.png",
+        lambda p: plots.plot_eigenvalues_6dof(reports, p),
+        "Eigenvalues of both models over 0-140 kt (dark to light).",
+    )
     goals = goal_summary(reports)
-    report.table("sixdof_goals.csv", goals, ["speed_kt", "rotor_within_10pct", "all_within_25pct", "modes_within_15pct",
-                                             "rotor_misses", "all_misses", "mode_misses"],
-                 "The goals per speed: fraction of the rotor-dominated derivatives (Zw, Z_theta0, Mq, M_theta1s, "
-                 "Lp, L_theta1c, X_theta1s) within 10 %, of all 22 principal derivatives within 25 %, of the six "
-                 "modes within 15 % (|lambda - lambda_P| / |lambda_P|), and what misses.", fmt="{:.2f}")
+    report.table(
+        "sixdof_goals.csv",
+        goals,
+        [
+            "speed_kt",
+            "rotor_within_10pct",
+            "all_within_25pct",
+            "modes_within_15pct",
+            "rotor_misses",
+            "all_misses",
+            "mode_misses",
+        ],
+        "The goals per speed: fraction of the rotor-dominated derivatives (Zw, Z_theta0, Mq, M_theta1s, "
+        "Lp, L_theta1c, X_theta1s) within 10 %, of all 22 principal derivatives within 25 %, of the six "
+        "modes within 15 % (|lambda - lambda_P| / |lambda_P|), and what misses.",
+        fmt="{:.2f}",
+    )
     low = [g for g in goals if g["speed_kt"] <= 80]
     rotor_misses = "; ".join(f"{g['speed_kt']} kt {g['rotor_misses']}" for g in goals if g["rotor_misses"])
     report.text(
@@ -207,31 +312,38 @@ def _sixdof_section(report, progress=None):
         "of them at the worst of those speeds. Modes within 15 %: "
         f"{report.fact('sixdof_modes_min_fraction', min(g['modes_within_15pct'] for g in goals), '{:.2f}')} to "
         f"{report.fact('sixdof_modes_max_fraction', max(g['modes_within_15pct'] for g in goals), '{:.2f}')} per speed; "
-        "the spiral misses everywhere, the hover Dutch roll and phugoid too.")
+        "the spiral misses everywhere, the hover Dutch roll and phugoid too."
+    )
     rows = []
     for r in reports:
-        rows.append({"speed_kt": r["speed_kt"], **{f"{k} [%]": 100 * v if v is not None else None
-                                                  for k, v in r["principal_error"].items()},
-                     **{f"{k} mode [%]": 100 * v for k, v in mode_errors(r).items()}})
-    report.table("sixdof_errors.csv", rows, list(rows[0]), "Every relative error, % (full table as CSV).",
-                 fmt="{:.1f}")
+        rows.append(
+            {
+                "speed_kt": r["speed_kt"],
+                **{f"{k} [%]": 100 * v if v is not None else None for k, v in r["principal_error"].items()},
+                **{f"{k} mode [%]": 100 * v for k, v in mode_errors(r).items()},
+            }
+        )
+    report.table("sixdof_errors.csv", rows, list(rows[0]), "Every relative error, % (full table as CSV).", fmt="{:.1f}")
     _reduction(report)
     misses = sorted({name for g in goals for name in g["all_misses"].split(", ") if name})
     report.text("Where the model falls short, and why:")
     for name in misses:
         off = [r for r in reports if r["principal_error"][name] is None or r["principal_error"][name] > 0.25]
         worst = max(off, key=lambda r: r["principal_error"][name] or np.inf)
-        report.text(f"- {name}, more than 25 % off at {', '.join(str(r['speed_kt']) for r in off)} kt (worst "
-                    f"{worst['speed_kt']} kt: rotorcue {worst['principal'][name]:.4g}, Padfield "
-                    f"{worst['padfield_principal'][name]:.4g}): {_CAUSES.get(name, 'not yet traced to one term')}.")
+        report.text(
+            f"- {name}, more than 25 % off at {', '.join(str(r['speed_kt']) for r in off)} kt (worst "
+            f"{worst['speed_kt']} kt: rotorcue {worst['principal'][name]:.4g}, Padfield "
+            f"{worst['padfield_principal'][name]:.4g}): {_CAUSES.get(name, 'not yet traced to one term')}."
+        )
 
 
 def _reduction(report):
     """The 6-DOF model reduced to the 3-DOF physics, against the 3-DOF model in hover."""
+    from ..heli.helicopter import helicopter
     from ..heli.linearise import derivative_table
     from ..heli.sixdof import trim_sixdof
-    from ..heli.helicopter import helicopter
     from ..heli.sixdof_analysis import principal, reduced_to_3dof_physics
+
     reduced = reduced_to_3dof_physics(helicopter("lynx-6dof"))
     point = trim_sixdof(reduced, 0.0, longitudinal=True)
     a, b = reduced.jacobians(point.state, point.controls)
@@ -249,4 +361,5 @@ def _reduction(report):
         f"leaves out, so X_q is {report.fact('reduced_Xq', xq6, '{:.3f}')} against {report.fact('three_dof_Xq', stability['Xq'], '{:.3f}')} and, "
         f"through the hub height, M_q {report.fact('reduced_Mq', six['Mq'], '{:.3f}')} against "
         f"{report.fact('three_dof_Mq', stability['Mq'], '{:.3f}')}; X_u is {report.fact('reduced_Xu', six['Xu'], '{:.4f}')} "
-        f"against {report.fact('three_dof_Xu', stability['Xu'], '{:.4f}')}.")
+        f"against {report.fact('three_dof_Xu', stability['Xu'], '{:.4f}')}."
+    )

@@ -1,13 +1,14 @@
 """Report ``mte-6dof``: the four tasks flown by the 6-DOF Lynx, their ADS-33 scores, spectra and
 the simulator's response, and the controller's loop margins."""
+
 import math
 
 import numpy as np
 
 from .. import plots
 from ..cueing.parameters import load_washout
-from ..heli.sixdof import trim_sixdof
 from ..heli.helicopter import helicopter
+from ..heli.sixdof import trim_sixdof
 from ..mte import TASKS
 from ..mte.courses import load_course
 from ..mte.sixdof_control import LOOPS, load_gains, loop_margins
@@ -24,12 +25,14 @@ def build(report, quick=False, progress=None):
     """Margins at hover and 40 kt, then every task flown (the hover in turbulence, seed 1)."""
     model, gains = helicopter("lynx-6dof"), load_gains()
     washout = load_washout(DEFAULT_MCA)
-    report.text("The 6-DOF Lynx (`lynx-6dof`) flown by rotorcue's pilot-like controller "
-                "(`rotorcue.mte.sixdof_control`: position and heading loops over attitude and rate loops on all "
-                "four controls, with the course's acceleration anticipated as attitude) along each task's course "
-                "(`models/mte_6dof.toml`), scored against ADS-33E-PRF (`models/ads33.toml`) and cued through the "
-                f"SRS reference washout (`{DEFAULT_MCA}`). Traces are written beside this page; "
-                "`rotorcue tailored --trace` takes them.")
+    report.text(
+        "The 6-DOF Lynx (`lynx-6dof`) flown by rotorcue's pilot-like controller "
+        "(`rotorcue.mte.sixdof_control`: position and heading loops over attitude and rate loops on all "
+        "four controls, with the course's acceleration anticipated as attitude) along each task's course "
+        "(`models/mte_6dof.toml`), scored against ADS-33E-PRF (`models/ads33.toml`) and cued through the "
+        f"SRS reference washout (`{DEFAULT_MCA}`). Traces are written beside this page; "
+        "`rotorcue tailored --trace` takes them."
+    )
     _margins(report, model, gains)
     if progress:
         progress()
@@ -45,17 +48,22 @@ def _margins(report, model, gains):
         margins = loop_margins(model, trim_sixdof(model, speed * KNOT), gains)
         rows += [{"speed_kt": speed, "loop": loop, **margins[loop]} for loop in LOOPS]
     least = min(rows, key=lambda r: r["phase_margin_deg"])
-    report.table("controller_margins.csv", rows, ["speed_kt", "loop", "phase_margin_deg", "gain_margin_db",
-                                                  "crossover_rad_s"],
-                 "Loop-at-a-time margins of the linearised closed loop: each actuator (theta0, theta1s, theta1c, "
-                 "theta0T) and each outer attitude command broken with the other loops closed.")
-    report.text(f"The least phase margin is {report.fact('least_phase_margin_deg', least['phase_margin_deg'], '{:.1f}')} "
-                f"deg ({least['loop']} at {least['speed_kt']:g} kt; the design asks at least 45 deg). The attitude "
-                "loops cross over near "
-                f"{report.fact('pitch_crossover_hover_rad_s', rows[LOOPS.index('theta1s')]['crossover_rad_s'], '{:.1f}')} "
-                "rad/s (pitch, hover), the position loops near "
-                f"{report.fact('position_crossover_hover_rad_s', rows[LOOPS.index('theta_command')]['crossover_rad_s'], '{:.2f}')} "
-                "rad/s: the cascade separates by an order of magnitude.")
+    report.table(
+        "controller_margins.csv",
+        rows,
+        ["speed_kt", "loop", "phase_margin_deg", "gain_margin_db", "crossover_rad_s"],
+        "Loop-at-a-time margins of the linearised closed loop: each actuator (theta0, theta1s, theta1c, "
+        "theta0T) and each outer attitude command broken with the other loops closed.",
+    )
+    report.text(
+        f"The least phase margin is {report.fact('least_phase_margin_deg', least['phase_margin_deg'], '{:.1f}')} "
+        f"deg ({least['loop']} at {least['speed_kt']:g} kt; the design asks at least 45 deg). The attitude "
+        "loops cross over near "
+        f"{report.fact('pitch_crossover_hover_rad_s', rows[LOOPS.index('theta1s')]['crossover_rad_s'], '{:.1f}')} "
+        "rad/s (pitch, hover), the position loops near "
+        f"{report.fact('position_crossover_hover_rad_s', rows[LOOPS.index('theta_command')]['crossover_rad_s'], '{:.2f}')} "
+        "rad/s: the cascade separates by an order of magnitude."
+    )
 
 
 def _task(report, model, washout, task):
@@ -64,25 +72,43 @@ def _task(report, model, washout, task):
     write_trace(report.folder / f"{task}.csv", trace)
     score = summary["ads33"]
     key = task.replace("-", "_")
-    caveat = "" if score["verified"] else (" The standards of this task are not verified: ADS-33E-PRF could not be "
-                                           "consulted here, and the numbers are as recalled (see models/ads33.toml).")
-    report.figure(f"{task}.png", lambda p: plots.plot_mte_sixdof(trace, summary, p),
-                  f"{task} ({'Dryden turbulence, seed %d' % HOVER_SEED if summary['turbulence'] else 'still air'}): "
-                  f"ground track and height against the course, attitudes, controls, aircraft against simulator "
-                  f"cues. ADS-33 level {report.fact(f'{key}_level', score['level'], '{}')}; actuators "
-                  f"{summary['simulator']['actuator_min_m']:.3f}-{summary['simulator']['actuator_max_m']:.3f} m, "
-                  f"{'inside' if summary['simulator']['in_stroke'] else 'outside'} the operational stroke.{caveat}")
-    report.table(f"{key}_ads33.csv", [{"criterion": k, **v} for k, v in score.items() if isinstance(v, dict)],
-                 ["criterion", "value", "unit", "desired", "adequate", "level"], f"ADS-33 ({score['column']}).")
+    caveat = (
+        ""
+        if score["verified"]
+        else (
+            " The standards of this task are not verified: ADS-33E-PRF could not be "
+            "consulted here, and the numbers are as recalled (see models/ads33.toml)."
+        )
+    )
+    report.figure(
+        f"{task}.png",
+        lambda p: plots.plot_mte_sixdof(trace, summary, p),
+        f"{task} ({'Dryden turbulence, seed %d' % HOVER_SEED if summary['turbulence'] else 'still air'}): "
+        f"ground track and height against the course, attitudes, controls, aircraft against simulator "
+        f"cues. ADS-33 level {report.fact(f'{key}_level', score['level'], '{}')}; actuators "
+        f"{summary['simulator']['actuator_min_m']:.3f}-{summary['simulator']['actuator_max_m']:.3f} m, "
+        f"{'inside' if summary['simulator']['in_stroke'] else 'outside'} the operational stroke.{caveat}",
+    )
+    report.table(
+        f"{key}_ads33.csv",
+        [{"criterion": k, **v} for k, v in score.items() if isinstance(v, dict)],
+        ["criterion", "value", "unit", "desired", "adequate", "level"],
+        f"ADS-33 ({score['column']}).",
+    )
     if task == "pirouette":
         course = load_course(task)
         t = trace["t"]
         cruise = (t > course.start + course.ramp + 3.0) & (t < course.start + course.ramp + course.cruise)
         rate = float(np.degrees(np.mean(np.gradient(trace["psi"], t)[cruise])))
-        report.text(f"The pirouette's heading rate over the circle is {report.fact('pirouette_heading_rate_deg_s', rate, '{:.2f}')} "
-                    f"deg/s against the course's {math.degrees(-course.speed / course.radius):.2f} deg/s "
-                    f"(-V / R, V = {course.speed:.2f} m/s, R = {course.radius:.2f} m); the largest circle error is "
-                    f"{report.fact('pirouette_circle_ft', score['circle']['value'], '{:.2f}')} ft.")
+        report.text(
+            f"The pirouette's heading rate over the circle is {report.fact('pirouette_heading_rate_deg_s', rate, '{:.2f}')} "
+            f"deg/s against the course's {math.degrees(-course.speed / course.radius):.2f} deg/s "
+            f"(-V / R, V = {course.speed:.2f} m/s, R = {course.radius:.2f} m); the largest circle error is "
+            f"{report.fact('pirouette_circle_ft', score['circle']['value'], '{:.2f}')} ft."
+        )
     spectra = trace_spectra(trace)
-    report.figure(f"{task}_spectra.png", lambda p: plots.plot_spectra(spectra, p),
-                  f"Amplitude and phase spectra of the six washout inputs of the {task} (no window).")
+    report.figure(
+        f"{task}_spectra.png",
+        lambda p: plots.plot_spectra(spectra, p),
+        f"Amplitude and phase spectra of the six washout inputs of the {task} (no window).",
+    )

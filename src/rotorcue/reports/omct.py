@@ -1,19 +1,30 @@
 """Reports ``omct-verification``, ``omct-sensitivity`` and ``criteria`` (reference ch. 4, App. D, E, H)."""
+
 from dataclasses import replace
 
 from .. import plots
-from ..cueing.parameters import load_washout
-from ..cueing.parameters import STRUCTURES
+from ..cueing.parameters import STRUCTURES, load_washout
 from ..omct.amplitude import amplitude_study
-from ..omct.structures import structure_evidence
 from ..omct.criteria import criteria, load_regions
 from ..omct.curves import omct_curves
 from ..omct.definitions import load_signal_table
 from ..omct.run import run_omct
+from ..omct.structures import structure_evidence
 from ..omct.sweep import run_sweep
 
-COLUMNS = ["test", "method", "omega_rad_s", "gain", "phase_deg", "gain_unit", "rate_limited", "actuator_min_m",
-           "actuator_max_m", "in_stroke", "methods_disagree"]
+COLUMNS = [
+    "test",
+    "method",
+    "omega_rad_s",
+    "gain",
+    "phase_deg",
+    "gain_unit",
+    "rate_limited",
+    "actuator_min_m",
+    "actuator_max_m",
+    "in_stroke",
+    "methods_disagree",
+]
 
 
 def build_verification(report, quick=False, progress=None):
@@ -21,36 +32,57 @@ def build_verification(report, quick=False, progress=None):
     washout, table = load_washout("srs_reference"), load_signal_table()
     rows = run_omct(washout, method="both", table=table)
     flagged = sorted({(r["test"], r["omega_rad_s"]) for r in rows if r.get("methods_disagree")})
-    report.text("The ten OMCT tests of the SRS reference settings (reference Table 4-2), analytic (linear "
-                "interconnection with the tilt rate limiter's describing function) and time domain (the "
-                "nonlinear MCA, reference record lengths, single DFT bin).")
+    report.text(
+        "The ten OMCT tests of the SRS reference settings (reference Table 4-2), analytic (linear "
+        "interconnection with the tilt rate limiter's describing function) and time domain (the "
+        "nonlinear MCA, reference record lengths, single DFT bin)."
+    )
     for group in ((1, 2, 3, 4, 5), (6, 7, 8, 9, 10)):
         subset = [r for r in rows if r["test"] in group]
         curves = omct_curves(washout, table, group)
-        report.figure(f"tests_{group[0]}_{group[-1]}.png", lambda p, s=subset, c=curves: plots.plot_omct(s, c, p),
-                      f"Reference App. D: tests {group[0]}-{group[-1]}, analytic lines, time-domain markers. "
-                      "The reference compared with SRS measurements not included in its text.")
+        report.figure(
+            f"tests_{group[0]}_{group[-1]}.png",
+            lambda p, s=subset, c=curves: plots.plot_omct(s, c, p),
+            f"Reference App. D: tests {group[0]}-{group[-1]}, analytic lines, time-domain markers. "
+            "The reference compared with SRS measurements not included in its text.",
+        )
         if progress:
             progress()
     test6 = next(r for r in rows if r["test"] == 6 and r["method"] == "analytic" and r["omega_rad_s"] == 1.0)
-    report.text(f"The methods agree within 1 % and 1 deg except at {report.fact('disagreeing_points', len(flagged), '{:d}')} "
-                f"point(s) ({', '.join(f'test {t} at {w:g} rad/s' for t, w in flagged) or 'none'}). "
-                f"Test 6 at 1 rad/s reads {report.fact('test6_gain_1rad', test6['gain'])} with the default 3 deg/s "
-                "tilt-rate limit active.")
+    report.text(
+        f"The methods agree within 1 % and 1 deg except at {report.fact('disagreeing_points', len(flagged), '{:d}')} "
+        f"point(s) ({', '.join(f'test {t} at {w:g} rad/s' for t, w in flagged) or 'none'}). "
+        f"Test 6 at 1 rad/s reads {report.fact('test6_gain_1rad', test6['gain'])} with the default 3 deg/s "
+        "tilt-rate limit active."
+    )
     _test2_settling(report, washout, table)
     report.table("omct.csv", rows, COLUMNS, "All rows.")
 
 
 def _test2_settling(report, washout, table):
     """Where test 2's methods part at high frequency: start transient and sampling, measured."""
+
     def gap(settle, rate, omega, scale=1.0):
-        rows = run_omct(washout, tests=[2], method="both", settle_time=settle, amplitude_scale=scale,
-                        table=replace(table, sample_rate=rate))
+        rows = run_omct(
+            washout,
+            tests=[2],
+            method="both",
+            settle_time=settle,
+            amplitude_scale=scale,
+            table=replace(table, sample_rate=rate),
+        )
         a, t = (next(r for r in rows if r["method"] == m and r["omega_rad_s"] == omega) for m in ("analytic", "time"))
         return abs(t["gain"] / a["gain"] - 1) * 100, abs(t["phase_deg"] - a["phase_deg"])
+
     top = float(table.frequencies[-1])
-    default, settled, fine = (gap(st, fs, w) for st, fs, w in ((table.settle_time, table.sample_rate, 10.0),
-                                                               (30.0, table.sample_rate, 10.0), (30.0, 400.0, top)))
+    default, settled, fine = (
+        gap(st, fs, w)
+        for st, fs, w in (
+            (table.settle_time, table.sample_rate, 10.0),
+            (30.0, table.sample_rate, 10.0),
+            (30.0, 400.0, top),
+        )
+    )
     small = gap(table.settle_time, table.sample_rate, 10.0, 0.1)
     report.text(
         "Test 2 is where the methods part, at 10 and 15.8 rad/s: its gain there is 0.01-0.003 (m/s^2)/(rad/s^2), "
@@ -62,40 +94,66 @@ def _test2_settling(report, washout, table):
         "the phase that remains is the 100 Hz sampling, and at 400 Hz with a 30 s settle 15.8 rad/s agrees to "
         f"{report.fact('test2_gap_top_fine_pct', fine[0], '{:.3f}')} % / {report.fact('test2_gap_top_fine_deg', fine[1], '{:.2f}')} deg. "
         f"A tenth of the input amplitude leaves the default gap unchanged ({report.fact('test2_gap_10rad_small_pct', small[0], '{:.2f}')} %), "
-        "as a linear effect does.")
+        "as a linear effect does."
+    )
 
 
-SENSITIVITY = (("pitch.omega_n", (0.4, 0.8, 1.2, 1.6), (1, 2), "App. E-1 / Fig. 6 (pitch high-pass: pitch-to-surge cross-talk)"),
-               ("surge.omega_lp", (0.5, 1.0, 2.0, 3.0), (1, 2, 6, 7), "App. E-2 / Fig. 4 (tilt low-pass: surge-to-pitch cross-talk)"),
-               ("surge.omega_n", (0.1, 0.5, 1.0, 2.0), (6,), "App. E-3 / Fig. 4-5 (surge high-pass)"),
-               ("heave.omega_n", (1.0, 2.5, 4.0), (10,), "App. E-3 (heave high-pass)"))
+SENSITIVITY = (
+    ("pitch.omega_n", (0.4, 0.8, 1.2, 1.6), (1, 2), "App. E-1 / Fig. 6 (pitch high-pass: pitch-to-surge cross-talk)"),
+    (
+        "surge.omega_lp",
+        (0.5, 1.0, 2.0, 3.0),
+        (1, 2, 6, 7),
+        "App. E-2 / Fig. 4 (tilt low-pass: surge-to-pitch cross-talk)",
+    ),
+    ("surge.omega_n", (0.1, 0.5, 1.0, 2.0), (6,), "App. E-3 / Fig. 4-5 (surge high-pass)"),
+    ("heave.omega_n", (1.0, 2.5, 4.0), (10,), "App. E-3 (heave high-pass)"),
+)
 
 
 def build_sensitivity(report, quick=False, progress=None):
     """MCA settings, input amplitude, test-1 surge variants (App. E, H, Fig. 4-7)."""
     washout, table = load_washout("paper"), load_signal_table()
     method = "analytic" if quick else "both"
-    report.text("Sensitivity of the OMCT to the washout settings of the reference's paper (Table 2) and to "
-                f"the input amplitude. Method: {method}; dotted segments leave the actuator stroke.")
+    report.text(
+        "Sensitivity of the OMCT to the washout settings of the reference's paper (Table 2) and to "
+        f"the input amplitude. Method: {method}; dotted segments leave the actuator stroke."
+    )
     for param, values, tests, source in SENSITIVITY:
         values = values[::2] if quick else values
-        rows = run_sweep(washout, param, values, tests=list(tests), method=method, progress=False,
-                         workers=1 if quick else None, table=table)
+        rows = run_sweep(
+            washout,
+            param,
+            values,
+            tests=list(tests),
+            method=method,
+            progress=False,
+            workers=1 if quick else None,
+            table=table,
+        )
         name = param.replace(".", "_")
-        report.figure(f"{name}.png", lambda p, r=rows, q=param: plots.plot_sweep(r, q, p),
-                      f"Reference {source}: {param} = {', '.join(f'{v:g}' for v in values)}.")
+        report.figure(
+            f"{name}.png",
+            lambda p, r=rows, q=param: plots.plot_sweep(r, q, p),
+            f"Reference {source}: {param} = {', '.join(f'{v:g}' for v in values)}.",
+        )
         report.table(f"{name}.csv", rows, ["value"] + COLUMNS[:-1])
         if progress:
             progress()
     _amplitude_section(report, washout, table, quick)
-    variants = {v: run_omct(washout, tests=[1], method="analytic", test1_surge=v, table=table)
-                for v in ("gravity", "zero", "inverted")}
+    variants = {
+        v: run_omct(washout, tests=[1], method="analytic", test1_surge=v, table=table)
+        for v in ("gravity", "zero", "inverted")
+    }
     merged = [dict(r, test=f"1 ({v})") for v, rows_ in variants.items() for r in rows_]
-    report.figure("test1_surge_variants.png", lambda p: plots.plot_omct(merged, {}, p),
-                  "Reference Fig. 5: test 1 with f_x = g sin(theta) (the OMCT), 0 (coordinated) and "
-                  f"-g sin(theta). At 0.1 rad/s the gains are {report.fact('test1_gravity_low', variants['gravity'][0]['gain'], '{:.3f}')}, "
-                  f"{report.fact('test1_zero_low', variants['zero'][0]['gain'], '{:.3f}')} and "
-                  f"{report.fact('test1_inverted_low', variants['inverted'][0]['gain'], '{:.3f}')}.")
+    report.figure(
+        "test1_surge_variants.png",
+        lambda p: plots.plot_omct(merged, {}, p),
+        "Reference Fig. 5: test 1 with f_x = g sin(theta) (the OMCT), 0 (coordinated) and "
+        f"-g sin(theta). At 0.1 rad/s the gains are {report.fact('test1_gravity_low', variants['gravity'][0]['gain'], '{:.3f}')}, "
+        f"{report.fact('test1_zero_low', variants['zero'][0]['gain'], '{:.3f}')} and "
+        f"{report.fact('test1_inverted_low', variants['inverted'][0]['gain'], '{:.3f}')}.",
+    )
 
 
 def _amplitude_section(report, washout, table, quick):
@@ -105,21 +163,35 @@ def _amplitude_section(report, washout, table, quick):
     rows = []
     for structure in STRUCTURES:
         setting = washout.with_overrides({"structure": structure})
-        rows += [dict(r, test=f"6 ({structure})") for r in
-                 run_sweep(setting, "amplitude", amplitudes, tests=[6], method="both", progress=False, workers=1,
-                           table=table)]
+        rows += [
+            dict(r, test=f"6 ({structure})")
+            for r in run_sweep(
+                setting, "amplitude", amplitudes, tests=[6], method="both", progress=False, workers=1, table=table
+            )
+        ]
     report.text("## Input amplitude and the washout structure (reference Fig. 7 / 4-8, App. H)")
-    report.figure("amplitude_test6.png", lambda p: plots.plot_sweep(rows, "amplitude [m/s^2]", p),
-                  "Reference Fig. 7 / 4-8: test 6 against input amplitude in both washout structures, describing "
-                  "function (lines) and nonlinear time domain (markers), 3 deg/s tilt-rate limit. reid-nahon "
-                  "rotates the scaled specific force with the whole simulator attitude (the tilt included), "
-                  "uncompensated with the rotational channel's only.")
-    report.table("amplitude.csv", dependence, ["structure", "amplitude_m_s2", "method", "gain", "phase_deg",
-                                               "rate_limited"], "Test 6 at 1 rad/s against amplitude.")
+    report.figure(
+        "amplitude_test6.png",
+        lambda p: plots.plot_sweep(rows, "amplitude [m/s^2]", p),
+        "Reference Fig. 7 / 4-8: test 6 against input amplitude in both washout structures, describing "
+        "function (lines) and nonlinear time domain (markers), 3 deg/s tilt-rate limit. reid-nahon "
+        "rotates the scaled specific force with the whole simulator attitude (the tilt included), "
+        "uncompensated with the rotational channel's only.",
+    )
+    report.table(
+        "amplitude.csv",
+        dependence,
+        ["structure", "amplitude_m_s2", "method", "gain", "phase_deg", "rate_limited"],
+        "Test 6 at 1 rad/s against amplitude.",
+    )
 
     def gain(structure, amplitude):
-        return next(r["gain"] for r in dependence if r["structure"] == structure and r["method"] == "analytic"
-                    and r["amplitude_m_s2"] == amplitude)
+        return next(
+            r["gain"]
+            for r in dependence
+            if r["structure"] == structure and r["method"] == "analytic" and r["amplitude_m_s2"] == amplitude
+        )
+
     rn, un = matches["reid-nahon"], matches["uncompensated"]
     report.text(
         "The reference reads test 6 at 1 rad/s from about 0.3 at 0.1 m/s^2 to about 0.05 at 2 m/s^2, the dip "
@@ -133,19 +205,33 @@ def _amplitude_section(report, washout, table, quick):
         f"{report.fact('test6_low_amplitude_uncompensated', gain('uncompensated', amplitudes[0]), '{:.3f}')} "
         "(K (HP + LP) = 0.350 in the linear limit) to "
         f"{report.fact('test6_2ms2_uncompensated', gain('uncompensated', 2.0), '{:.3f}')}: it reproduces the "
-        f"reference with the default limit (exactly 0.05 at {report.fact('rate_limit_match_uncompensated_deg_s', un['rate_limit_deg_s'], '{:.2f}')} deg/s).")
+        f"reference with the default limit (exactly 0.05 at {report.fact('rate_limit_match_uncompensated_deg_s', un['rate_limit_deg_s'], '{:.2f}')} deg/s)."
+    )
     evidence = structure_evidence(washout, table)
-    report.table("structure_evidence.csv", evidence, ["source", "claim", "structure", "reproduced", "measured"],
-                 "What the reference's text says of each figure, measured on both structures (paper settings).")
-    split = {s: [r["source"] for r in evidence if r["structure"] == s and r["reproduced"]
-                 and not all(e["reproduced"] for e in evidence if e["source"] == r["source"])] for s in STRUCTURES}
+    report.table(
+        "structure_evidence.csv",
+        evidence,
+        ["source", "claim", "structure", "reproduced", "measured"],
+        "What the reference's text says of each figure, measured on both structures (paper settings).",
+    )
+    split = {
+        s: [
+            r["source"]
+            for r in evidence
+            if r["structure"] == s
+            and r["reproduced"]
+            and not all(e["reproduced"] for e in evidence if e["source"] == r["source"])
+        ]
+        for s in STRUCTURES
+    }
     report.text(
         "Which structure is the reference's? Tests 1, 7 and 10 are identical in both, so its figures of those "
         "tests cannot tell. Of the figures that can, only the uncompensated structure reproduces "
         f"{report.fact('structure_uncompensated_only', ', '.join(split['uncompensated']), '{}')}, and only "
         f"reid-nahon reproduces {report.fact('structure_reid_nahon_only', ', '.join(split['reid-nahon']), '{}')}. "
         "No single wiring reproduces every figure, so the settings files keep reid-nahon and say so, and "
-        "`--structure uncompensated` reproduces the amplitude study.")
+        "`--structure uncompensated` reproduces the amplitude study."
+    )
 
 
 def build_criteria(report, quick=False, progress=None):
@@ -153,10 +239,15 @@ def build_criteria(report, quick=False, progress=None):
     regions = load_regions()
     for name in ("paper", "srs_reference"):
         points = criteria(load_washout(name), regions=regions)
-        report.figure(f"criteria_{name}.png", lambda p, pts=points: plots.plot_criteria(pts, regions, p),
-                      f"Reference Fig. 2-12: the direct tests of the '{name}' settings at 1 rad/s. The region "
-                      "boundaries are approximate (see models/sinacori_schroeder.toml).")
+        report.figure(
+            f"criteria_{name}.png",
+            lambda p, pts=points: plots.plot_criteria(pts, regions, p),
+            f"Reference Fig. 2-12: the direct tests of the '{name}' settings at 1 rad/s. The region "
+            "boundaries are approximate (see models/sinacori_schroeder.toml).",
+        )
         report.table(f"criteria_{name}.csv", points, ["test", "axis_kind", "gain", "phase_deg", "fidelity"])
     pitch = next(p for p in criteria(load_washout("paper"), regions=regions) if p["test"] == 1)
-    report.text(f"Test 1 of the paper settings reads {report.fact('test1_gain_1rad', pitch['gain'], '{:.3f}')} at "
-                f"{report.fact('test1_phase_1rad', pitch['phase_deg'], '{:.1f}')} deg: {pitch['fidelity']} fidelity.")
+    report.text(
+        f"Test 1 of the paper settings reads {report.fact('test1_gain_1rad', pitch['gain'], '{:.3f}')} at "
+        f"{report.fact('test1_phase_1rad', pitch['phase_deg'], '{:.1f}')} deg: {pitch['fidelity']} fidelity."
+    )

@@ -6,8 +6,8 @@ from .. import plots
 from ..cueing.parameters import load_washout
 from ..heli.helicopter import helicopter
 from ..mte.flight import fly
-from ..omct.sweep import run_sweep
 from ..omct.definitions import load_signal_table
+from ..omct.sweep import run_sweep
 from ..omct.tailored import imu_limits, imu_noise
 from ..omct.tailored_analysis import tailored_omct
 from ..omct.tailored_inputs import estimate_inputs
@@ -18,11 +18,12 @@ def build(report, quick=False, progress=None):
     """Tailored OMCT for both tasks, the hover over several seeds."""
     model, washout = helicopter(), load_washout("paper")
     seeds = (1, 2) if quick else tuple(range(1, 11))
-    report.text("The tailored OMCT drives pitch, surge and heave together with the amplitudes and relative "
-                "phases of the helicopter's own spectra (least-squares quadratic spline, reference §5-2), "
-                "with the paper's washout (Table 2).")
-    traces = {"takeoff-abort": [fly(model, "takeoff-abort")],
-              "hover": [fly(model, "hover", seed=s) for s in seeds]}
+    report.text(
+        "The tailored OMCT drives pitch, surge and heave together with the amplitudes and relative "
+        "phases of the helicopter's own spectra (least-squares quadratic spline, reference §5-2), "
+        "with the paper's washout (Table 2)."
+    )
+    traces = {"takeoff-abort": [fly(model, "takeoff-abort")], "hover": [fly(model, "hover", seed=s) for s in seeds]}
     results = {task: tailored_omct(washout, tr, method="analytic" if quick else "both") for task, tr in traces.items()}
     if progress:
         progress()
@@ -32,22 +33,41 @@ def build(report, quick=False, progress=None):
     high = [r for r in first if r["omega_rad_s"] >= 1.0]
     phase_gap = float(np.mean([abs((r["surge_phase_deg"] - 180 + 180) % 360 - 180) for r in high]))
     for task, result in results.items():
-        report.figure(f"inputs_{task}.png", lambda p, r=result: plots.plot_tailored_inputs(r, imu_limits(), p),
-                      f"Reference Fig. 11, 5-4, 5-5, 5-8: tailored inputs from the {task} with twice the Xsens "
-                      f"MTi-10 noise; {len([f for f in result['imu'] if f.get('run', 0) == 0])} point(s) of the "
-                      "first run fall below it.")
-        report.figure(f"tailored_{task}.png", lambda p, r=result: plots.plot_tailored(r, p),
-                      f"Reference Fig. 12: tailored ({task}) against the original tests 1, 6 and 10.")
-        report.table(f"inputs_{task}.csv", result["inputs"],
-                     ["omega_rad_s", "pitch_acceleration_amp", "surge_amp", "surge_phase_deg", "heave_amp",
-                      "heave_phase_deg", "missing_reason"] + (["run"] if len(traces[task]) > 1 else []))
+        report.figure(
+            f"inputs_{task}.png",
+            lambda p, r=result: plots.plot_tailored_inputs(r, imu_limits(), p),
+            f"Reference Fig. 11, 5-4, 5-5, 5-8: tailored inputs from the {task} with twice the Xsens "
+            f"MTi-10 noise; {len([f for f in result['imu'] if f.get('run', 0) == 0])} point(s) of the "
+            "first run fall below it.",
+        )
+        report.figure(
+            f"tailored_{task}.png",
+            lambda p, r=result: plots.plot_tailored(r, p),
+            f"Reference Fig. 12: tailored ({task}) against the original tests 1, 6 and 10.",
+        )
+        report.table(
+            f"inputs_{task}.csv",
+            result["inputs"],
+            [
+                "omega_rad_s",
+                "pitch_acceleration_amp",
+                "surge_amp",
+                "surge_phase_deg",
+                "heave_amp",
+                "heave_phase_deg",
+                "missing_reason",
+            ]
+            + (["run"] if len(traces[task]) > 1 else []),
+        )
         for note in result["notes"][:3]:
             report.text(f"- {note}")
-    report.text(f"The hover's largest tailored surge amplitude is {report.fact('hover_peak_surge_amp', peak, '{:.3f}')} "
-                "m/s^2, far below the OMCT's 1 m/s^2 (the reference: about 50 times smaller); above 1 rad/s "
-                f"surge sits on average {report.fact('hover_surge_phase_gap_deg', phase_gap, '{:.1f}')} deg from "
-                "anti-phase with pitch, the reference's 180 deg finding (a nose-up pitch acceleration comes with "
-                "a backward thrust tilt).")
+    report.text(
+        f"The hover's largest tailored surge amplitude is {report.fact('hover_peak_surge_amp', peak, '{:.3f}')} "
+        "m/s^2, far below the OMCT's 1 m/s^2 (the reference: about 50 times smaller); above 1 rad/s "
+        f"surge sits on average {report.fact('hover_surge_phase_gap_deg', phase_gap, '{:.1f}')} deg from "
+        "anti-phase with pitch, the reference's 180 deg finding (a nose-up pitch acceleration comes with "
+        "a backward thrust tilt)."
+    )
     sigma = imu_noise(highest_frequency=float(load_signal_table().frequencies[-1]))
     report.text(
         f"The IMU check samples every {report.fact('imu_dt_s', sigma['dt'], '{:g}')} s (Nyquist "
@@ -55,31 +75,49 @@ def build(report, quick=False, progress=None):
         "From the Xsens MTi-10 noise densities, one-sided and band-limited at Nyquist, sigma = N0 / sqrt(2 dt): "
         f"{report.fact('imu_sigma_rate_deg_s', np.degrees(sigma['rate']), '{:.4f}')} deg/s and "
         f"{report.fact('imu_sigma_acc_m_s2', sigma['acceleration'], '{:.5f}')} m/s^2 (the reference's eq. 5-2, "
-        "N0 / sqrt(dt) at 0.3 s, gives 0.055 deg/s and 0.0014 m/s^2).")
+        "N0 / sqrt(dt) at 0.3 s, gives 0.055 deg/s and 0.0014 m/s^2)."
+    )
     if "mean" in hover:
         mean = [r for r in hover["mean"]["frf"] if r["method"] == "analytic"]
         std = {(r["axis"], r["omega_rad_s"]): r for r in hover["std"]["frf"] if r["method"] == "analytic"}
-        rows = [{**m, "gain_std": std[(m["axis"], m["omega_rad_s"])]["gain"],
-                 "phase_std": std[(m["axis"], m["omega_rad_s"])]["phase_deg"]} for m in mean]
-        report.table("hover_statistics.csv", rows, ["axis", "omega_rad_s", "count", "gain", "gain_std",
-                                                    "phase_deg", "phase_std"],
-                     f"Reference App. L, M: mean and standard deviation over {len(seeds)} turbulence seeds; phases "
-                     "by circular mean and circular standard deviation (rotorcue.phase).")
+        rows = [
+            {
+                **m,
+                "gain_std": std[(m["axis"], m["omega_rad_s"])]["gain"],
+                "phase_std": std[(m["axis"], m["omega_rad_s"])]["phase_deg"],
+            }
+            for m in mean
+        ]
+        report.table(
+            "hover_statistics.csv",
+            rows,
+            ["axis", "omega_rad_s", "count", "gain", "gain_std", "phase_deg", "phase_std"],
+            f"Reference App. L, M: mean and standard deviation over {len(seeds)} turbulence seeds; phases "
+            "by circular mean and circular standard deviation (rotorcue.phase).",
+        )
         surge10 = next((r for r in rows if r["axis"] == "surge" and r["omega_rad_s"] == 10.0), None)
         if surge10 and surge10["phase_std"] is not None:
-            report.text(f"Surge at 10 rad/s reads {report.fact('hover_surge10_phase_mean_deg', surge10['phase_deg'], '{:.1f}')} "
-                        f"+/- {report.fact('hover_surge10_phase_std_deg', surge10['phase_std'], '{:.1f}')} deg over the "
-                        f"seeds ({wrap(surge10['phase_deg']):.1f} deg on the principal branch; the curve's branch "
-                        "follows rotorcue's rule, continuous from its largest gain at 0.4 rad/s): phases straddling "
-                        "+/-180 deg are averaged as angles, not as numbers.")
+            report.text(
+                f"Surge at 10 rad/s reads {report.fact('hover_surge10_phase_mean_deg', surge10['phase_deg'], '{:.1f}')} "
+                f"+/- {report.fact('hover_surge10_phase_std_deg', surge10['phase_std'], '{:.1f}')} deg over the "
+                f"seeds ({wrap(surge10['phase_deg']):.1f} deg on the principal branch; the curve's branch "
+                "follows rotorcue's rule, continuous from its largest gain at 0.4 rad/s): phases straddling "
+                "+/-180 deg are averaged as angles, not as numbers."
+            )
     inputs, _ = estimate_inputs(traces["hover"][0], "spline")
-    for param, values, figure in (("surge.omega_lp", (0.5, 1.0, 2.0, 3.0), "Fig. 13 / 5-10b"),
-                                  ("pitch.omega_n", (0.5, 0.8, 1.2, 1.5), "Fig. 14 / App. I")):
+    for param, values, figure in (
+        ("surge.omega_lp", (0.5, 1.0, 2.0, 3.0), "Fig. 13 / 5-10b"),
+        ("pitch.omega_n", (0.5, 0.8, 1.2, 1.5), "Fig. 14 / App. I"),
+    ):
         values = values[::2] if quick else values
-        rows = run_sweep(washout, param, values, kind="tailored", inputs=inputs, method="analytic",
-                         progress=False, workers=1)
-        report.figure(f"sensitivity_{param.replace('.', '_')}.png", lambda p, r=rows, q=param: plots.plot_sweep(r, q, p),
-                      f"Reference {figure}: tailored (hover) OMCT for {param} = {', '.join(f'{v:g}' for v in values)}.")
+        rows = run_sweep(
+            washout, param, values, kind="tailored", inputs=inputs, method="analytic", progress=False, workers=1
+        )
+        report.figure(
+            f"sensitivity_{param.replace('.', '_')}.png",
+            lambda p, r=rows, q=param: plots.plot_sweep(r, q, p),
+            f"Reference {figure}: tailored (hover) OMCT for {param} = {', '.join(f'{v:g}' for v in values)}.",
+        )
         if progress:
             progress()
     _six_axis(report, quick)
@@ -92,52 +130,70 @@ def _six_axis(report, quick):
     from ..heli.helicopter import helicopter
     from ..omct.run import run_omct
     from ..omct.tailored_six import run_tailored_six, tailored_six_omct
+
     model, washout = helicopter("lynx-6dof"), load_washout("paper")
     seeds = (1, 2) if quick else tuple(range(1, 6))
-    report.text("## Six axes: the 6-DOF Lynx\n\n"
-                "The six-axis tailored OMCT (`rotorcue.omct.tailored_six`) drives all six washout inputs at "
-                "their own spectra, phases relative to the axis of most input power; for each of the ten OMCT "
-                "tests the test's output over its input axis with the other five at their measured amplitude "
-                "ratio and relative phase (the paper's washout, as above).")
+    report.text(
+        "## Six axes: the 6-DOF Lynx\n\n"
+        "The six-axis tailored OMCT (`rotorcue.omct.tailored_six`) drives all six washout inputs at "
+        "their own spectra, phases relative to the axis of most input power; for each of the ten OMCT "
+        "tests the test's output over its input axis with the other five at their measured amplitude "
+        "ratio and relative phase (the paper's washout, as above)."
+    )
     original = run_omct(washout, method="analytic")
-    hover = tailored_six_omct(washout, [fly(model, "hover", seed=s) for s in seeds],
-                              method="analytic")
-    reposition = tailored_six_omct(washout, [fly(model, "lateral-reposition")],
-                                   method="analytic" if quick else "both")
+    hover = tailored_six_omct(washout, [fly(model, "hover", seed=s) for s in seeds], method="analytic")
+    reposition = tailored_six_omct(washout, [fly(model, "lateral-reposition")], method="analytic" if quick else "both")
     for task, result in (("hover_6dof", hover), ("lateral_reposition", reposition)):
         rows = result.get("mean", {}).get("frf") or result["frf"]
         first = [r for r in rows if r.get("run", 0) == 0]
-        report.figure(f"tailored_{task}_tests.png", lambda p, r=first: plots.plot_tailored_vs_original(r, original, p),
-                      f"Tailored ({task.replace('_', ' ')}{', mean over %d seeds' % len(seeds) if 'mean' in result else ''}) "
-                      "against the original OMCT, all ten tests, analytic.")
-        report.figure(f"inputs_{task}.png", lambda p, r=result: plots.plot_tailored_inputs_six(r, imu_limits(), p),
-                      f"Six-axis tailored inputs of the {task.replace('_', ' ')} with the IMU check's limit; "
-                      f"{len([f for f in result['imu'] if f.get('run', 0) == 0])} point(s) of the first run fall "
-                      "below it.")
+        report.figure(
+            f"tailored_{task}_tests.png",
+            lambda p, r=first: plots.plot_tailored_vs_original(r, original, p),
+            f"Tailored ({task.replace('_', ' ')}{', mean over %d seeds' % len(seeds) if 'mean' in result else ''}) "
+            "against the original OMCT, all ten tests, analytic.",
+        )
+        report.figure(
+            f"inputs_{task}.png",
+            lambda p, r=result: plots.plot_tailored_inputs_six(r, imu_limits(), p),
+            f"Six-axis tailored inputs of the {task.replace('_', ' ')} with the IMU check's limit; "
+            f"{len([f for f in result['imu'] if f.get('run', 0) == 0])} point(s) of the first run fall "
+            "below it.",
+        )
     direct = [r for r in reposition["frf"] if r["test"] is None and r["method"] == "analytic"]
     peak = max((r for r in direct if r["axis"] == "sway"), key=lambda r: r["gain"])
     at_peak = [dict(r, roll_amp=0.0) for r in reposition["inputs"] if r["omega_rad_s"] == peak["omega_rad_s"]]
-    without_roll = next(r for r in run_tailored_six(washout, at_peak, method="analytic")
-                        if r["axis"] == "sway" and r["test"] is None)
-    text = (f"The lateral reposition's direct sway cue (simulator f_y over aircraft f_y, all six axes driven) peaks at a "
-            f"gain of {report.fact('reposition_sway_peak_gain', peak['gain'], '{:.2f}')} at "
-            f"{report.fact('reposition_sway_peak_omega', peak['omega_rad_s'], '{:.3g}')} rad/s; with the roll input "
-            f"removed it is {report.fact('reposition_sway_without_roll', without_roll['gain'], '{:.3f}')}. The "
-            "aircraft's side force is small in its coordinated manoeuvre, while the simulator's roll, high-passed "
-            "without the lateral acceleration that coordinates it, tilts gravity into f_y: the false cue of OMCT "
-            "test 4, here larger than the cue itself.")
+    without_roll = next(
+        r for r in run_tailored_six(washout, at_peak, method="analytic") if r["axis"] == "sway" and r["test"] is None
+    )
+    text = (
+        f"The lateral reposition's direct sway cue (simulator f_y over aircraft f_y, all six axes driven) peaks at a "
+        f"gain of {report.fact('reposition_sway_peak_gain', peak['gain'], '{:.2f}')} at "
+        f"{report.fact('reposition_sway_peak_omega', peak['omega_rad_s'], '{:.3g}')} rad/s; with the roll input "
+        f"removed it is {report.fact('reposition_sway_without_roll', without_roll['gain'], '{:.3f}')}. The "
+        "aircraft's side force is small in its coordinated manoeuvre, while the simulator's roll, high-passed "
+        "without the lateral acceleration that coordinates it, tilts gravity into f_y: the false cue of OMCT "
+        "test 4, here larger than the cue itself."
+    )
     timed = {(r["axis"], r["omega_rad_s"]): r for r in reposition["frf"] if r["test"] is None and r["method"] == "time"}
     if timed:
-        errors = [(abs(timed[(r["axis"], r["omega_rad_s"])]["gain"] / r["gain"] - 1), r) for r in direct
-                  if (r["axis"], r["omega_rad_s"]) in timed]
+        errors = [
+            (abs(timed[(r["axis"], r["omega_rad_s"])]["gain"] / r["gain"] - 1), r)
+            for r in direct
+            if (r["axis"], r["omega_rad_s"]) in timed
+        ]
         strong = max(e for e, r in errors if r["gain"] >= 0.1)
         worst, row = max(errors, key=lambda item: item[0])
-        text += (f" The time domain agrees with the closed form within "
-                 f"{report.fact('reposition_time_vs_analytic_percent', 100 * strong, '{:.2f}')} % on the direct gains "
-                 f"of 0.1 and above; the largest difference, {100 * worst:.1f} %, is {row['axis']} at "
-                 f"{row['omega_rad_s']:g} rad/s, a cue of {row['gain']:.3f} of its input (the engine's second-order "
-                 "cross terms).")
+        text += (
+            f" The time domain agrees with the closed form within "
+            f"{report.fact('reposition_time_vs_analytic_percent', 100 * strong, '{:.2f}')} % on the direct gains "
+            f"of 0.1 and above; the largest difference, {100 * worst:.1f} %, is {row['axis']} at "
+            f"{row['omega_rad_s']:g} rad/s, a cue of {row['gain']:.3f} of its input (the engine's second-order "
+            "cross terms)."
+        )
     report.text(text)
-    report.table("tailored_six_hover_statistics.csv", hover["mean"]["frf"],
-                 ["axis", "test", "omega_rad_s", "count", "gain", "phase_deg"],
-                 f"6-DOF hover: mean over {len(seeds)} turbulence seeds of every six-axis row (circular phases).")
+    report.table(
+        "tailored_six_hover_statistics.csv",
+        hover["mean"]["frf"],
+        ["axis", "test", "omega_rad_s", "count", "gain", "phase_deg"],
+        f"6-DOF hover: mean over {len(seeds)} turbulence seeds of every six-axis row (circular phases).",
+    )

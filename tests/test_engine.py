@@ -19,6 +19,7 @@ def paper():
     return load_washout()
 
 
+@pytest.mark.slow  # python-control's input_output_response as the reference: about 40 s each
 @pytest.mark.parametrize("structure", ["reid-nahon", "uncompensated"])
 def test_engine_matches_input_output_response_with_rate_limiter_active(paper, structure):
     """20 s, all six inputs, tilt demand ~1.4x the rate limit: every output within 1e-3 of its amplitude,

@@ -25,6 +25,7 @@ def _random_setting(rng, structure):
     return base.with_overrides(overrides)
 
 
+@pytest.mark.slow  # 200 python-control interconnections: about 9 s each
 @pytest.mark.parametrize("structure", STRUCTURES)
 def test_closed_form_equals_the_interconnection(structure):
     """A hundred random settings per structure (two hundred in all), the three variants the

@@ -17,6 +17,8 @@ from rotorcue.mte.tasks import fly_task
 from rotorcue.omct.run import run_omct
 from rotorcue.reports import REPORTS
 
+pytestmark = pytest.mark.slow  # builds every report once (about a minute and a half on two cores)
+
 NOTEBOOKS = sorted((Path(__file__).parents[1] / "reports" / "notebooks").glob("*.py"))
 
 

@@ -16,11 +16,22 @@ exists (``washout_system`` an interconnection, ``linearise`` a ``StateSpace``,
 ``OmctResult.frd`` a ``FrequencyResponseData``), plain rows for tables and files.
 """
 
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .heli.helicopter import Helicopter, Trim
 from .mte.flight import Trace
+
+if TYPE_CHECKING:  # annotations only: the command line need not import python-control at start
+    import control as ct
+
+    from .cueing.parameters import WashoutParameters
 
 __all__ = [
     "load_washout",
@@ -37,7 +48,9 @@ __all__ = [
 ]
 
 
-def load_washout(name="paper", overrides=None, structure=None):
+def load_washout(
+    name: str | os.PathLike = "paper", overrides: Mapping[str, float] | None = None, structure: str | None = None
+) -> WashoutParameters:
     """Washout settings from a packaged set or a file.
 
     Parameters
@@ -63,7 +76,7 @@ def load_washout(name="paper", overrides=None, structure=None):
     return _load(name, overrides, structure=structure)
 
 
-def washout_system(washout, linear=False):
+def washout_system(washout: WashoutParameters, linear: bool = False) -> ct.InterconnectedSystem:
     """The washout as a python-control interconnection of named blocks.
 
     Parameters
@@ -108,25 +121,25 @@ class OmctResult:
         The tailored OMCT's inputs, notes and IMU check; empty for the original OMCT.
     """
 
-    rows: list
+    rows: list[dict]
     key: str = "test"
-    extra: dict = field(default_factory=dict)
+    extra: dict[str, Any] = field(default_factory=dict)
 
     @staticmethod
-    def _label(row):
+    def _label(row: dict) -> int | str:
         return row["test"] if row.get("test") is not None else row["axis"]
 
     @property
-    def labels(self):
+    def labels(self) -> list[int | str]:
         """The curves' labels present, in order: test numbers and tailored axis names."""
         return list(dict.fromkeys(self._label(r) for r in self.rows))
 
     @property
-    def tests(self):
+    def tests(self) -> list[int | str]:
         """The tests (or tailored axes) present, in order (list of int or str); as :attr:`labels`."""
         return self.labels
 
-    def to_rows(self):
+    def to_rows(self) -> list[dict]:
         """The rows, as the command line prints and writes them.
 
         Returns
@@ -136,7 +149,7 @@ class OmctResult:
         """
         return [dict(r) for r in self.rows]
 
-    def curve(self, label, method="analytic", run=None):
+    def curve(self, label: int | str, method: str = "analytic", run: int | None = None) -> list[dict]:
         """The rows of one curve (one label, method and run), sorted by frequency.
 
         Parameters
@@ -168,7 +181,7 @@ class OmctResult:
             rows = [r for r in rows if r.get("run") == run]
         return sorted(rows, key=lambda r: r["omega_rad_s"])
 
-    def frd(self, label, method="analytic", run=None):
+    def frd(self, label: int | str, method: str = "analytic", run: int | None = None) -> ct.FrequencyResponseData:
         """One curve as ``control.FrequencyResponseData`` (sorted, unique frequencies).
 
         Parameters
@@ -192,7 +205,7 @@ class OmctResult:
         name = f"{'test' if isinstance(label, int) else 'axis'} {label} ({method})"
         return ct.frd(response, omega, name=name)
 
-    def plot(self, ax=None):
+    def plot(self, ax: np.ndarray | None = None) -> np.ndarray:
         """Bode figure of every test (or axis): gain on log axes, phase in degrees.
 
         Parameters
@@ -215,7 +228,9 @@ class OmctResult:
         return draw_bode_rows(rows, "curve", ax)
 
 
-def omct(washout, tests=None, method="analytic", **options):
+def omct(
+    washout: WashoutParameters, tests: Sequence[int] | None = None, method: str = "analytic", **options: Any
+) -> OmctResult:
     """The Objective Motion Cueing Test.
 
     Parameters
@@ -238,7 +253,13 @@ def omct(washout, tests=None, method="analytic", **options):
     return OmctResult(run_omct(washout, tests=tests, method=method, **options))
 
 
-def omct_batch(washouts, tests=None, stroke=False, workers=1, **options):
+def omct_batch(
+    washouts: Sequence[WashoutParameters],
+    tests: Sequence[int] | None = None,
+    stroke: bool = False,
+    workers: int | None = 1,
+    **options: Any,
+) -> dict[str, Any]:
     """The analytic OMCT of many washout settings at once (the millisecond path).
 
     Vectorised over settings (about 0.7 ms per setting for the ten tests in one process) and
@@ -278,7 +299,7 @@ def omct_batch(washouts, tests=None, stroke=False, workers=1, **options):
     )
 
 
-def helicopter(name="lynx", hub_stiffness=False):
+def helicopter(name: str | os.PathLike = "lynx", hub_stiffness: bool = False) -> Helicopter:
     """A helicopter model: the one factory (:func:`rotorcue.heli.helicopter.helicopter`).
 
     Parameters
@@ -304,7 +325,7 @@ def helicopter(name="lynx", hub_stiffness=False):
     return _helicopter(name, hub_stiffness=hub_stiffness)
 
 
-def trim(model, speed=0.0, **options):
+def trim(model: Helicopter, speed: float = 0.0, **options: Any) -> Trim:
     """Straight flight trim at ``speed`` (m/s): ``model.trim(speed, **options)``.
 
     Parameters
@@ -323,7 +344,7 @@ def trim(model, speed=0.0, **options):
     return _model(model).trim(speed, **options)
 
 
-def linearise(model, point):
+def linearise(model: Helicopter, point: Trim) -> ct.StateSpace:
     """Exact linearisation at a trim point: ``model.linearise(point)``.
 
     Parameters
@@ -341,7 +362,7 @@ def linearise(model, point):
     return _model(model).linearise(point)
 
 
-def _model(model):
+def _model(model: object) -> Helicopter:
     from .errors import out_of_range
     from .heli.helicopter import Helicopter
 
@@ -350,7 +371,13 @@ def _model(model):
     return model
 
 
-def fly(task, seed=0, model=None, turbulence=None, washout=None):
+def fly(
+    task: str,
+    seed: int = 0,
+    model: Helicopter | None = None,
+    turbulence: bool | None = None,
+    washout: WashoutParameters | None = None,
+) -> Trace:
     """Fly and score a mission task element with any model and cue it on the SRS.
 
     Parameters
@@ -383,7 +410,13 @@ def fly(task, seed=0, model=None, turbulence=None, washout=None):
     )
 
 
-def tailored_omct(trace, washout, method="analytic", fit="spline", **options):
+def tailored_omct(
+    trace: Mapping[str, np.ndarray],
+    washout: WashoutParameters,
+    method: str = "analytic",
+    fit: str = "spline",
+    **options: Any,
+) -> OmctResult:
     """The tailored OMCT of one flown or recorded trace.
 
     Parameters

@@ -186,23 +186,19 @@ def washout_toml(params, sources, default_source, header=""):
     str
         Loads back with :func:`load_washout` to the same settings.
     """
-    import json
+    import tomli_w
 
     def entry(key, value, unit):
-        return (
-            f"{key.rpartition('.')[2]} = {{ value = {json.dumps(value)}, unit = {json.dumps(unit)}, "
-            f"source = {json.dumps(sources.get(key, default_source))} }}"
-        )
+        return {"value": value, "unit": unit, "source": sources.get(key, default_source)}
 
-    lines = [f"# {line}" for line in header.splitlines()] + [""]
-    lines.append(entry("structure", params.structure, "-"))
+    document = {"structure": entry("structure", params.structure, "-")}
     for axis in AXES:
-        lines += ["", f"[{axis}]"]
-        lines += [entry(f"{axis}.{key}", float(value), _UNITS[key]) for key, value in params.axes[axis].items()]
-    lines += [
-        "",
-        "[tilt]",
-        entry("tilt.rate_limit", math.degrees(params.rate_limit), "deg/s"),
-        entry("tilt.gravity", params.gravity, "m/s^2"),
-    ]
-    return "\n".join(lines) + "\n"
+        document[axis] = {
+            key: entry(f"{axis}.{key}", float(value), _UNITS[key]) for key, value in params.axes[axis].items()
+        }
+    document["tilt"] = {
+        "rate_limit": entry("tilt.rate_limit", math.degrees(params.rate_limit), "deg/s"),
+        "gravity": entry("tilt.gravity", params.gravity, "m/s^2"),
+    }
+    comments = "".join(f"# {line}\n" for line in header.splitlines())
+    return comments + ("\n" if comments else "") + tomli_w.dumps(document)

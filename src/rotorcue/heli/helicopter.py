@@ -16,7 +16,12 @@ property of the model (``states``, ``controls``, ``axes``), never a module name 
 :func:`helicopter` is the one factory: a packaged name (:data:`PACKAGED`) or a model file.
 """
 
+from __future__ import annotations
+
+import os
 from abc import ABC, abstractmethod
+
+import numpy as np
 
 from ..errors import RotorcueError, out_of_range
 
@@ -32,9 +37,11 @@ class Trim(ABC):
     the model's ``states`` and ``controls`` order, SI and rad), ``as_dict()`` for tables and JSON."""
 
     speed_m_s: float
+    state: np.ndarray
+    controls: np.ndarray
 
     @abstractmethod
-    def as_dict(self):
+    def as_dict(self) -> dict:
         """Plain-float dict for JSON and tables."""
 
 
@@ -45,8 +52,8 @@ class Helicopter(ABC):
     name: str
     #: A label for tables and figures, e.g. "3-DOF Lynx".
     label: str
-    states: tuple
-    controls: tuple
+    states: tuple[str, ...]
+    controls: tuple[str, ...]
     #: Names of the outputs ``dynamics`` returns beside x_dot.
     outputs: tuple
     #: Which flight (controller and course engine) flies this model: a key of
@@ -82,7 +89,7 @@ class Helicopter(ABC):
     def figure_reports(self, figure):
         """The data the ``plot`` figure ``figure`` (a key of :attr:`figures`) draws."""
 
-    def check_trim(self, point):
+    def check_trim(self, point: object) -> None:
         """Refuse a trim of another model (by its type and state size) with the argument named."""
         if not isinstance(point, Trim) or len(point.state) != len(self.states):
             raise out_of_range(
@@ -91,12 +98,12 @@ class Helicopter(ABC):
                 f"a trim of this model ({self.label}): model.trim(speed) or rc.trim(model, speed)",
             )
 
-    def check_figure(self, figure):
+    def check_figure(self, figure: str) -> None:
         if figure not in self.figures:
             raise out_of_range("figure", figure, f"{' | '.join(self.figures)} for {self.label} (--model {self.name})")
 
 
-def helicopter(name="lynx", hub_stiffness=False):
+def helicopter(name: str | os.PathLike | None = "lynx", hub_stiffness: bool = False) -> Helicopter:
     """The model named by a packaged name (:data:`PACKAGED`) or a model file.
 
     A model file is the 6-DOF kind when it has the 6-DOF model's keys (``roll_inertia``), else

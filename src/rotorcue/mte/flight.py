@@ -14,7 +14,13 @@ samples with a control at its limit; None for a controller without limits), ``ad
 score), and ``simulator`` once cued (:func:`rotorcue.pipeline.fly_and_cue`).
 """
 
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from pathlib import Path
+from types import MappingProxyType
 
 import numpy as np
 
@@ -46,16 +52,16 @@ class Trace(dict):
         :data:`SUMMARY_KEYS` (and ``simulator`` once cued); empty for a recorded trace.
     """
 
-    def __init__(self, columns=(), summary=None):
+    def __init__(self, columns: Mapping[str, np.ndarray] = MappingProxyType({}), summary: dict | None = None) -> None:
         super().__init__(columns)
         self.summary = dict(summary or {})
 
     @property
-    def task(self):
+    def task(self) -> str | None:
         """The task flown (None for a recorded trace)."""
         return self.summary.get("task")
 
-    def to_csv(self, path):
+    def to_csv(self, path: str | os.PathLike) -> Path:
         """Write the trace's sample columns as CSV (whole or absent).
 
         Parameters
@@ -79,13 +85,13 @@ class Flight:
     :class:`~rotorcue.mte.courses.Course` each task follows. Both flights are a controller on the
     one engine (:mod:`rotorcue.mte.engine`)."""
 
-    tasks: tuple
-    run: object
+    tasks: tuple[str, ...]
+    run: Callable[..., tuple[dict, dict]]
     plot: str
-    course: object
+    course: Callable[[str], object]
 
 
-def flight_of(model):
+def flight_of(model: object) -> Flight:
     """The :class:`Flight` that flies a model (its ``flight`` names it)."""
     if not isinstance(model, Helicopter):
         raise out_of_range(
@@ -138,12 +144,12 @@ FLIGHTS = {
 }
 
 
-def all_tasks():
+def all_tasks() -> tuple[str, ...]:
     """Every task some model flies (in :data:`~rotorcue.mte.TASKS` order)."""
     return TASKS
 
 
-def check_task(model, task, argument="task"):
+def check_task(model: Helicopter, task: str, argument: str = "task") -> str:
     """Refuse a task the model does not fly, naming the argument, its valid values and the fix."""
     tasks = flight_of(model).tasks
     if task not in tasks:
@@ -153,13 +159,13 @@ def check_task(model, task, argument="task"):
     return task
 
 
-def check_seed(seed, argument="seed"):
+def check_seed(seed: object, argument: str = "seed") -> int:
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= MAX_SEED:
         raise out_of_range(argument, seed, f"an integer 0 <= {argument} <= {MAX_SEED}")
     return int(seed)
 
 
-def fly(model, task, seed=0, turbulence=None):
+def fly(model: Helicopter, task: str, seed: int = 0, turbulence: bool | None = None) -> Trace:
     """Fly and score a task with any model (not cued: :func:`rotorcue.pipeline.fly_and_cue`).
 
     Parameters

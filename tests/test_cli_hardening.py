@@ -241,14 +241,14 @@ def test_failing_or_interrupted_command_removes_what_it_wrote(tmp_path, monkeypa
     def broken(*args, **kwargs):
         raise RotorcueError("figure failed")
 
-    monkeypatch.setattr(plots, "plot_mte", broken)
+    monkeypatch.setattr(plots, "draw_mte", broken)
     assert main(["mte", "takeoff-abort", "--out", "trace.csv", "--plot", "trace.png"]) == 2
     assert os.listdir(tmp_path) == []
 
     def interrupt(*args, **kwargs):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(plots, "plot_mte", interrupt)
+    monkeypatch.setattr(plots, "draw_mte", interrupt)
     assert main(["mte", "takeoff-abort", "--out", "trace.csv", "--plot", "trace.png"]) == 130
     assert os.listdir(tmp_path) == []
     assert "interrupted" in capsys.readouterr().err

@@ -344,3 +344,37 @@ def test_the_vocabulary_is_the_packaged_tables():
     for axis, test in DIRECT_TEST.items():  # the direct test measures the axis' own signal
         assert table.tests[test].input == axis and table.tests[test].output == AXIS_INPUTS[axis]
     assert rest_values(9.81) == {name: (-9.81 if name == "specific_force_z" else 0.0) for name in WASHOUT_INPUTS}
+
+
+def test_the_command_lines_draws_return_axes_into_given_axes(tmp_path):
+    """The draw_* only the command line uses (the reports' are checked in tests/test_reports.py):
+    each returns the axes it drew on, draws into axes it is given (python-control's ax=), refuses
+    axes of the wrong layout naming ax, and writes nothing."""
+    import matplotlib.pyplot as plt
+    from matplotlib.axes import Axes
+
+    import rotorcue.plots as plots
+    from rotorcue.cueing.hexapod import load_geometry
+    from rotorcue.omct.tuning import tuning_view
+
+    washout = rc.load_washout("srs_reference")
+    rows = rc.omct(washout, tests=[1, 6], method="analytic").rows
+    trace = fly(rc.helicopter("lynx"), "takeoff-abort")
+    view = tuning_view(washout, "surge.omega_n", [0.5, 1.0], 6, trace)
+    calls = {
+        "draw_bode_rows": ((rows, "test"), (2, 2)),
+        "draw_motion_space": ((load_geometry(),), (2,)),
+        "draw_tuning": ((view,), (2, 1)),
+    }
+    for name, (args, shape) in calls.items():
+        axes = getattr(plots, name)(*args)
+        assert all(isinstance(a, Axes) for a in np.ravel(axes)) and np.shape(axes) == shape, name
+        _, given = plt.subplots(*shape, squeeze=False)
+        given = given.reshape(shape)
+        assert getattr(plots, name)(*args, ax=given) is given, name
+        with pytest.raises(ValueError, match="ax"):
+            getattr(plots, name)(*args, ax=plt.subplots(3, 3)[1])
+        plt.close("all")
+    assert list(tmp_path.iterdir()) == []
+    path = plots.save(plots.draw_bode_rows(rows), tmp_path / "bode.png")
+    assert path.stat().st_size > 10_000 and plt.get_fignums() == []

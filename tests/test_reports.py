@@ -22,11 +22,49 @@ pytestmark = pytest.mark.slow  # builds every report once (about a minute and a 
 NOTEBOOKS = sorted((Path(__file__).parents[1] / "reports" / "notebooks").glob("*.py"))
 
 
+DRAWN = []  # (draw_* name, what it returned, the files it wrote): recorded while the reports build
+
+
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
+    """Every report built once (quick), every ``draw_*`` call watched: it must return its axes
+    and write nothing (the file is ``plots.save``'s, the caller's separate step)."""
+    import rotorcue.plots as plots
+
     out = tmp_path_factory.mktemp("reports")
-    assert main(["report", "all", "--quick", "--out", str(out)]) == 0
+
+    def watched(name, draw):
+        def call(*args, **kwargs):
+            before = set(out.rglob("*"))
+            result = draw(*args, **kwargs)
+            DRAWN.append((name, result, set(out.rglob("*")) - before))
+            return result
+
+        return call
+
+    with pytest.MonkeyPatch.context() as patch:
+        for name in dir(plots):
+            if name.startswith("draw_"):
+                patch.setattr(plots, name, watched(name, getattr(plots, name)))
+        assert main(["report", "all", "--quick", "--out", str(out)]) == 0
     return out
+
+
+def test_every_draw_returns_its_axes_and_writes_nothing(built):
+    """python-control's plotting convention: draw_*(data, ax=None) returns the axes it drew on
+    and writes no file; every draw_* the reports use is checked here, and draw_bode_rows,
+    draw_motion_space and draw_tuning (the command line's) in tests/test_one_interface.py."""
+    from matplotlib.axes import Axes
+
+    import rotorcue.plots as plots
+
+    assert DRAWN
+    for name, result, written in DRAWN:
+        assert all(isinstance(a, Axes) for a in np.ravel(result)), name
+        assert written == set(), (name, written)
+    drawn = {name for name, _, _ in DRAWN}
+    every = {name for name in dir(plots) if name.startswith("draw_")}
+    assert every - drawn == {"draw_bode_rows", "draw_motion_space", "draw_tuning"}
 
 
 def test_every_report_and_figure_exists(built):
@@ -146,9 +184,10 @@ def test_figures_have_legends_units_and_uncut_curves(tmp_path, monkeypatch):
     import rotorcue.plots as plots
     from rotorcue.reports import build_reports
 
-    problems, save = [], plots._save
+    problems, save = [], plots.save
 
-    def check(fig, path):
+    def check(axes, path):
+        fig = np.ravel(axes)[0].figure
         fig.canvas.draw()
         for ax in fig.axes:
             lines = [line for line in ax.get_lines() if len(line.get_xdata()) > 2]
@@ -169,8 +208,8 @@ def test_figures_have_legends_units_and_uncut_curves(tmp_path, monkeypatch):
                 y = y[np.isfinite(y) & ((y > 0) if ax.get_yscale() == "log" else True)]
                 if y.size and (y.min() < low or y.max() > high):
                     problems.append((path.name, ax.get_ylabel(), "cut"))
-        return save(fig, path)
+        return save(axes, path)
 
-    monkeypatch.setattr(plots, "_save", check)
+    monkeypatch.setattr(plots, "save", check)
     build_reports(["tailored-omct", "mte", "mte-6dof"], tmp_path, quick=True)
     assert problems == []

@@ -87,7 +87,7 @@ def _plot(args):
         return _plot_motion_space(args)
     model = _model(args)
     model.check_figure(args.figure)
-    getattr(plots, model.figures[args.figure])(*model.figure_reports(args.figure), args.out)
+    plots.save(getattr(plots, model.figures[args.figure])(*model.figure_reports(args.figure)), args.out)
     return _wrote(args, [args.out])
 
 
@@ -155,9 +155,9 @@ def _mca_simulate(args):
 
 def _plot_motion_space(args):
     from .cueing.hexapod import load_geometry
-    from .plots import plot_motion_space
+    from .plots import draw_motion_space, save
 
-    plot_motion_space(load_geometry(args.geometry), args.out)
+    save(draw_motion_space(load_geometry(args.geometry)), args.out)
     return _wrote(args, [args.out])
 
 
@@ -186,18 +186,20 @@ def _omct(args):
     from .omct.curves import omct_curves
     from .omct.definitions import load_signal_table
     from .omct.run import run_omct
-    from .plots import plot_omct
+    from .plots import draw_omct, save
 
     washout = _washout(args)
     table = load_signal_table()
     rows = run_omct(washout, table=table, **_options(args))
     if args.plot:
         tests = sorted({r["test"] for r in rows})
-        plot_omct(
-            rows,
-            omct_curves(washout, table, tests, args.amplitude_scale, args.test1_surge, args.cross_output),
+        save(
+            draw_omct(
+                rows,
+                omct_curves(washout, table, tests, args.amplitude_scale, args.test1_surge, args.cross_output),
+                table.frequencies,
+            ),
             args.plot,
-            table.frequencies,
         )
     if args.json:
         return json.dumps(rows, indent=1)
@@ -212,7 +214,7 @@ def _omct(args):
 
 def _sweep(args):
     from .omct.sweep import run_sweep
-    from .plots import plot_sweep
+    from .plots import draw_sweep, save
 
     washout = _washout(args)
     options = _options(args)
@@ -222,7 +224,7 @@ def _sweep(args):
         options = tailored_options(_fly(args, args.tailored, "--tailored"), washout.gravity, args.fit, args.method)
     rows = run_sweep(washout, args.param, args.values, dask=args.dask, workers=args.workers, **options)
     if args.plot:
-        plot_sweep(rows, args.param, args.plot)
+        save(draw_sweep(rows, args.param), args.plot)
     if args.json:
         return json.dumps(rows, indent=1)
     if args.tailored:
@@ -255,13 +257,13 @@ def _fly(args, task, argument="--mte", seed=None):
 
 def _tune(args):
     from .omct.tuning import tuning_view
-    from .plots import plot_tuning
+    from .plots import draw_tuning, save
 
     washout = _washout(args)
     trace = _read_trace(args, args.trace, _rest(washout)) if args.trace else _fly(args, args.mte)
     view = tuning_view(washout, args.param, args.values, args.test, trace)
     if args.plot:
-        plot_tuning(view, args.plot)
+        save(draw_tuning(view), args.plot)
     summary = [
         {
             "value": v,
@@ -304,9 +306,9 @@ def _optimise(args):
             progress=lambda done, total: bar.update(),
         )
     if args.pareto:
-        from .plots import plot_pareto
+        from .plots import draw_pareto, save
 
-        plot_pareto(result, args.pareto)
+        save(draw_pareto(result), args.pareto)
     if args.save:
         date = datetime.date.today().isoformat()
         line = (
@@ -383,13 +385,13 @@ def _explore(args):
 
 def _criteria(args):
     from .omct.criteria import criteria, load_regions
-    from .plots import plot_criteria
+    from .plots import draw_criteria, save
     from .tables import format_table
 
     regions = load_regions()
     points = criteria(_washout(args), method=args.method, regions=regions)
     if args.plot:
-        plot_criteria(points, regions, args.plot)
+        save(draw_criteria(points, regions), args.plot)
     if args.json:
         return json.dumps(points, indent=1)
     note = (
@@ -431,7 +433,7 @@ def _mte(args):
     if args.out:
         write_trace(args.out, trace)
     if args.plot:
-        getattr(plots, flight_of(model).plot)(trace, summary, args.plot)
+        plots.save(getattr(plots, flight_of(model).plot)(trace, summary), args.plot)
     if args.json:
         return json.dumps(summary, indent=1)
     return format_mte_summary(summary)
@@ -439,11 +441,11 @@ def _mte(args):
 
 def _spectrum(args):
     from .mte.spectra import trace_spectra
-    from .plots import plot_spectra
+    from .plots import draw_spectra, save
 
     spectra = trace_spectra(_read_trace(args, args.trace), window=args.window)
     if args.plot:
-        plot_spectra(spectra, args.plot)
+        save(draw_spectra(spectra), args.plot)
     if args.json:
         return json.dumps(
             {
@@ -515,7 +517,7 @@ def _tailored(args):
         result["notes"] += ["six-axis trace (roll, yaw or sway moves): every axis at its own spectrum"]
         if args.plot:
             rows = result.get("mean", {}).get("frf") or result["frf"]
-            plots.save_axes(
+            plots.save(
                 plots.draw_bode_rows([r for r in rows if r["test"] is None and r.get("run", 0) == 0], "axis"), args.plot
             )
     else:
@@ -529,7 +531,7 @@ def _tailored(args):
             stroke_limit=args.stroke_limit,
         )
         if args.plot:
-            plots.plot_tailored(result, args.plot)
+            plots.save(plots.draw_tailored(result), args.plot)
         result.pop("direct_curves", None)
     result["notes"] += args.notes
     if args.json:

@@ -1,9 +1,11 @@
 """Figures. Field conventions: Bode gain linear on log axes, phase in degrees,
 frequency in rad/s with the 12 OMCT frequencies marked; angles in degrees.
 
-No backend is chosen here: in a notebook or a script the figures use the user's backend; the
-command line, which only writes files, selects the non-interactive Agg for its own process
-(:func:`rotorcue.cli.main`)."""
+Every ``draw_*`` follows python-control's plotting API: it takes the data and ``ax=None`` (axes to
+draw into, or a new figure), draws, and returns the axes; it never writes a file. :func:`save` is
+the one place a figure becomes a file. No backend is chosen here: in a notebook or a script the
+figures use the user's backend; the command line, which only writes files, selects the
+non-interactive Agg for its own process (:func:`rotorcue.cli.main`)."""
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -13,19 +15,50 @@ from .phase import nearest_branch, response_phase
 from .vocabulary import OMCT_FREQUENCIES
 
 
-def _save(fig, path):
+def save(axes, path):
+    """Write the figure that ``axes`` (from any ``draw_*``) belong to, whole or absent
+    (:mod:`rotorcue.outputs`), and close it: the one place a figure becomes a file.
+
+    Parameters
+    ----------
+    axes : matplotlib Axes or array of them
+    path : str or path-like
+        Any format matplotlib writes (by the suffix).
+
+    Returns
+    -------
+    path
+    """
+    fig = np.ravel(axes)[0].figure
     fig.tight_layout()
     try:
-        with atomic_path(path) as temporary:  # whole or absent (rotorcue.outputs)
+        with atomic_path(path) as temporary:
             fig.savefig(temporary, dpi=120)
     finally:
         plt.close(fig)
     return path
 
 
-def plot_trim(analytic, numeric, path):
+def _subplots(ax, nrows=1, ncols=1, **options):
+    """A new figure's axes, or the caller's ``ax`` checked against the layout a ``draw_*``
+    needs (python-control's ``ax=`` convention): (figure, axes) either way."""
+    if ax is None:
+        return plt.subplots(nrows, ncols, **options)
+    axes = np.asarray(ax, dtype=object)
+    single = nrows == ncols == 1 and options.get("squeeze", True)
+    expected = (
+        ()
+        if single
+        else ((nrows, ncols) if not options.get("squeeze", True) or (nrows > 1 and ncols > 1) else (max(nrows, ncols),))
+    )
+    if axes.shape != expected:
+        raise ValueError(f"ax has shape {axes.shape}; valid: axes of shape {expected or 'one Axes'} for this figure")
+    return np.ravel(axes)[0].figure, (axes.item() if single else axes)
+
+
+def draw_trim(analytic, numeric, ax=None):
     """Trim controls, pitch and a1 against mu, both methods (reference Fig. 3-7)."""
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    fig, axes = _subplots(ax, 1, 2, figsize=(10, 4))
     for points, style in ((analytic, "--"), (numeric, "-")):
         mu = [p.mu for p in points]
         label = points[0].method
@@ -39,16 +72,16 @@ def plot_trim(analytic, numeric, path):
         ax.set_title(title)
         ax.grid(True)
         ax.legend(fontsize=8)
-    return _save(fig, path)
+    return axes
 
 
-def plot_padfield_derivatives(reports, path):
+def draw_padfield_derivatives(reports, ax=None):
     """The 6-DOF model's principal derivatives against speed (lines) with Padfield's (markers),
     one panel each (kt on x, SI units per unit mass or inertia)."""
     names = list(reports[0]["principal"])
     columns = 6
     rows = -(-len(names) // columns)
-    fig, axes = plt.subplots(rows, columns, figsize=(3.0 * columns, 2.4 * rows), sharex=True, squeeze=False)
+    fig, axes = _subplots(ax, rows, columns, figsize=(3.0 * columns, 2.4 * rows), sharex=True, squeeze=False)
     kt = [r["speed_kt"] for r in reports]
     for ax, name in zip(axes.ravel(), names):
         ax.plot(kt, [r["principal"][name] for r in reports], "C0-", label="rotorcue 6-DOF")
@@ -66,16 +99,16 @@ def plot_padfield_derivatives(reports, path):
         "X, Y, Z per m [1/s or m/s^2/rad], L', M, N' per inertia [1/(m s) or 1/s^2 per rad]",
         fontsize=9,
     )
-    return _save(fig, path)
+    return axes
 
 
-def plot_error_heatmap(reports, path):
+def draw_error_heatmap(reports, ax=None):
     """Relative error |ours - Padfield| / |Padfield| of each principal derivative at each speed."""
     names = list(reports[0]["principal"])
     error = np.array(
         [[r["principal_error"][n] if r["principal_error"][n] is not None else np.nan for r in reports] for n in names]
     )
-    fig, ax = plt.subplots(figsize=(7, 7))
+    fig, ax = _subplots(ax, figsize=(7, 7))
     image = ax.imshow(np.minimum(error * 100, 100), cmap="RdYlGn_r", vmin=0, vmax=100, aspect="auto")
     ax.set_xticks(range(len(reports)), [f"{r['speed_kt']}" for r in reports])
     ax.set_yticks(range(len(names)), names)
@@ -86,12 +119,12 @@ def plot_error_heatmap(reports, path):
                 ax.text(j, i, f"{100 * error[i, j]:.0f}", ha="center", va="center", fontsize=6)
     fig.colorbar(image, ax=ax, label="relative error [%] (capped at 100)")
     ax.set_title("6-DOF Lynx against Padfield: |error| / |Padfield| [%]")
-    return _save(fig, path)
+    return ax
 
 
-def plot_eigenvalues_6dof(reports, path):
+def draw_eigenvalues_6dof(reports, ax=None):
     """Roots of the 6-DOF model and of Padfield's matrices over speed, in the complex plane."""
-    fig, ax = plt.subplots(figsize=(7, 5))
+    fig, ax = _subplots(ax, figsize=(7, 5))
     cmap = plt.get_cmap("viridis")
     top = max(r["speed_kt"] for r in reports) or 1
     for r in reports:
@@ -108,12 +141,12 @@ def plot_eigenvalues_6dof(reports, path):
     ax.set_title(f"Eigenvalues 0-{top} kt (dark to light)")
     ax.grid(True, alpha=0.3)
     ax.legend()
-    return _save(fig, path)
+    return ax
 
 
-def plot_trim_residual(rows, path, threshold=0.05):
+def draw_trim_residual(rows, threshold=0.05, ax=None):
     """Accelerations the analytic trim leaves in the nonlinear model against mu (reference Fig. 3-8)."""
-    fig, ax = plt.subplots(figsize=(6, 4))
+    fig, ax = _subplots(ax, figsize=(6, 4))
     mu = [r["mu"] for r in rows]
     for key, label in (("u_dot", "du/dt [m/s^2]"), ("w_dot", "dw/dt [m/s^2]"), ("q_dot", "dq/dt [rad/s^2]")):
         ax.plot(mu, np.abs([r[key] for r in rows]), "o-", label=label)
@@ -123,12 +156,12 @@ def plot_trim_residual(rows, path, threshold=0.05):
     ax.set_ylabel("|residual| [m/s^2 or rad/s^2]")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
-    return _save(fig, path)
+    return ax
 
 
-def plot_eigenvalues(results, path):
+def draw_eigenvalues(results, ax=None):
     """Eigenvalues against speed in the complex plane (reference Fig. 3-10)."""
-    fig, ax = plt.subplots(figsize=(6, 5))
+    fig, ax = _subplots(ax, figsize=(6, 5))
     speeds = [r["speed_m_s"] for r in results]
     cmap = plt.get_cmap("viridis")
     markers = {"phugoid": "o", "pitch subsidence": "s", "heave subsidence": "^"}
@@ -146,12 +179,12 @@ def plot_eigenvalues(results, path):
     ax.set_title(f"Eigenvalues, {min(speeds):g}-{max(speeds):g} m/s (dark to light)")
     ax.grid(True)
     ax.legend()
-    return _save(fig, path)
+    return ax
 
 
-def plot_cyclic_block(response, path):
+def draw_cyclic_block(response, ax=None):
     """Linear vs nonlinear response to a cyclic block from hover (reference Fig. 3-11)."""
-    fig, axes = plt.subplots(3, 1, figsize=(7, 7), sharex=True)
+    fig, axes = _subplots(ax, 3, 1, figsize=(7, 7), sharex=True)
     t = response["time"]
     axes[0].plot(t, np.degrees(response["theta1c"]), label="cyclic block (input)")
     axes[0].set_ylabel("theta1c [deg]")
@@ -164,10 +197,10 @@ def plot_cyclic_block(response, path):
     for ax in axes:
         ax.grid(True)
         ax.legend(fontsize=8)
-    return _save(fig, path)
+    return axes
 
 
-def plot_motion_space(geometry, path, points=161):
+def draw_motion_space(geometry, points=161, ax=None):
     """Operational motion space in the surge-heave and surge-pitch planes (reference Fig. 4-6)."""
     from .cueing.hexapod import actuator_lengths
 
@@ -180,7 +213,7 @@ def plot_motion_space(geometry, path, points=161):
     surge = np.linspace(-1.5, 1.5, points)
     heave = np.linspace(-1.0, 1.0, points)
     pitch = np.radians(np.linspace(-40, 40, points))
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4.5))
+    fig, axes = _subplots(ax, 1, 2, figsize=(10, 4.5))
     for ax, other, label, index, scale in (
         (axes[0], heave, "heave z [m] (down +)", 2, 1.0),
         (axes[1], pitch, "pitch [deg]", 4, 180 / np.pi),
@@ -195,7 +228,7 @@ def plot_motion_space(geometry, path, points=161):
         ax.grid(True)
     axes[0].set_title("Surge-heave, operational stroke")
     axes[1].set_title("Surge-pitch, operational stroke")
-    return _save(fig, path)
+    return axes
 
 
 def _mark_omct_frequencies(axes, frequencies):
@@ -211,8 +244,8 @@ def _label_bode(axes, j, title, gain_unit="-"):
     axes[0, j].legend(fontsize=7)
 
 
-def _bode_axes(count):
-    fig, axes = plt.subplots(2, count, figsize=(max(6.0, 4.2 * count), 6), sharex=True, squeeze=False)
+def _bode_axes(count, ax=None):
+    fig, axes = _subplots(ax, 2, count, figsize=(max(6.0, 4.2 * count), 6), sharex=True, squeeze=False)
     for j in range(count):
         axes[0, j].set_xscale("log")
         axes[0, j].set_yscale("log")
@@ -222,12 +255,11 @@ def _bode_axes(count):
     return fig, axes
 
 
-def draw_bode_rows(rows, key="test", axes=None, frequencies=OMCT_FREQUENCIES):
+def draw_bode_rows(rows, key="test", ax=None, frequencies=OMCT_FREQUENCIES):
     """Bode panels of OMCT rows (one column per test or axis): gain on log axes, phase in degrees,
     one style per method, OMCT frequencies marked; returns the axes (no file)."""
     groups = list(dict.fromkeys(r[key] for r in rows))
-    if axes is None:
-        _, axes = _bode_axes(len(groups))
+    _, axes = _bode_axes(len(groups), ax)
     styles = {"analytic": "C0o-", "time": "C3s", "direct": "C2^"}
     for j, group in enumerate(groups):
         for method, style in styles.items():
@@ -242,7 +274,7 @@ def draw_bode_rows(rows, key="test", axes=None, frequencies=OMCT_FREQUENCIES):
     return axes
 
 
-def plot_omct(rows, curves, path, frequencies=OMCT_FREQUENCIES):
+def draw_omct(rows, curves, frequencies=OMCT_FREQUENCIES, ax=None):
     """OMCT Bode figure: per test a gain (linear value, log axes) and phase (deg) panel pair.
 
     Parameters
@@ -253,7 +285,7 @@ def plot_omct(rows, curves, path, frequencies=OMCT_FREQUENCIES):
         ``{test: (omega array, complex response array)}`` smooth analytic curves.
     """
     tests = sorted({r["test"] for r in rows})
-    fig, axes = _bode_axes(len(tests))
+    fig, axes = _bode_axes(len(tests), ax)
     for j, test in enumerate(tests):
         if test in curves:
             omega, response = curves[test]
@@ -276,16 +308,16 @@ def plot_omct(rows, curves, path, frequencies=OMCT_FREQUENCIES):
                 axes[1, j].plot(w, [r["phase_deg"] for r in points], style, mfc="none")
         _label_bode(axes, j, f"test {test}", next(r["gain_unit"] for r in rows if r["test"] == test))
     _mark_omct_frequencies(axes.ravel(), frequencies)
-    return _save(fig, path)
+    return axes
 
 
-def plot_sweep(rows, param, path, frequencies=OMCT_FREQUENCIES):
+def draw_sweep(rows, param, frequencies=OMCT_FREQUENCIES, ax=None):
     """One curve per swept value and test (or tailored axis); segments touching a point out of
     stroke are dotted."""
     key = "test" if "test" in rows[0] else "axis"
     tests = sorted({r[key] for r in rows}, key=str)
     values = sorted({r["value"] for r in rows})
-    fig, axes = _bode_axes(len(tests))
+    fig, axes = _bode_axes(len(tests), ax)
     cmap = plt.get_cmap("viridis")
     for j, test in enumerate(tests):
         for i, value in enumerate(values):
@@ -316,12 +348,12 @@ def plot_sweep(rows, param, path, frequencies=OMCT_FREQUENCIES):
                     axes[1, j].plot(w[k : k + 2], phase[k : k + 2], style, color=colour)
         _label_bode(axes, j, f"{key} {test} (dotted: out of stroke)")
     _mark_omct_frequencies(axes.ravel(), frequencies)
-    return _save(fig, path)
+    return axes
 
 
-def plot_criteria(points, regions, path):
+def draw_criteria(points, regions, ax=None):
     """Direct tests at 1 rad/s on the Sinacori-Schroeder gain / phase-distortion plane."""
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4.5))
+    fig, axes = _subplots(ax, 1, 2, figsize=(10, 4.5))
     for ax, kind in zip(axes, ("rotational", "translational")):
         for level, colour in (("medium", "#f3e3a0"), ("high", "#a8dba8")):
             box = regions[kind][level]
@@ -352,14 +384,14 @@ def plot_criteria(points, regions, path):
         ax.set_title(title)
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
-    return _save(fig, path)
+    return axes
 
 
-def plot_mte(trace, summary, path):
+def draw_mte(trace, summary, ax=None):
     """Task trace: speed and distance vs reference, altitude, controls, aircraft vs simulator
     specific forces and pitch acceleration, actuator lengths (reference Fig. 3-14 ... 3-21)."""
     t = trace["t"]
-    fig, axes = plt.subplots(4, 2, figsize=(12, 11), sharex=True)
+    fig, axes = _subplots(ax, 4, 2, figsize=(12, 11), sharex=True)
     axes[0, 0].plot(t, trace["ground_speed"], label="ground speed")
     axes[0, 0].plot(t, trace["u_ref"], "--", label="reference")
     axes[0, 0].set_ylabel("speed [m/s]")
@@ -393,14 +425,14 @@ def plot_mte(trace, summary, path):
     for ax in axes[-1]:
         ax.set_xlabel("time [s]")
     fig.suptitle(f"{summary['task']}: ADS-33 level {summary['ads33']['level']}")
-    return _save(fig, path)
+    return axes
 
 
-def plot_mte_sixdof(trace, summary, path):
+def draw_mte_sixdof(trace, summary, ax=None):
     """A 6-DOF task: ground track (north up, east right) and height against their references,
     Euler angles, the four controls, aircraft against simulator for the six washout inputs."""
     t = trace["t"]
-    fig, axes = plt.subplots(3, 3, figsize=(14, 10))
+    fig, axes = _subplots(ax, 3, 3, figsize=(14, 10))
     ax = axes[0, 0]
     ax.plot(trace["y"], trace["x"], label="aircraft")
     ax.plot(trace["y_ref"], trace["x_ref"], "--", label="reference")
@@ -440,7 +472,7 @@ def plot_mte_sixdof(trace, summary, path):
         ax.legend(fontsize=7)
     verified = "" if summary["ads33"].get("verified", True) else " (standards not verified)"
     fig.suptitle(f"{summary['task']} (lynx-6dof): ADS-33 level {summary['ads33']['level']}{verified}")
-    return _save(fig, path)
+    return axes
 
 
 SIGNAL_UNITS = {
@@ -465,10 +497,10 @@ def _label_spectrum(axes, j, title, unit, phase_label, legend_loc="best"):
         ax.legend(fontsize=7, loc=legend_loc)
 
 
-def plot_spectra(spectra, path, frequencies=OMCT_FREQUENCIES):
+def draw_spectra(spectra, frequencies=OMCT_FREQUENCIES, ax=None):
     """Amplitude (log axes) and phase (deg) spectra per signal against rad/s, OMCT frequencies marked;
     phases of bins below 1 % of the peak amplitude (noise) are grey."""
-    fig, axes = plt.subplots(2, len(spectra), figsize=(4.5 * len(spectra), 6), sharex=True, squeeze=False)
+    fig, axes = _subplots(ax, 2, len(spectra), figsize=(4.5 * len(spectra), 6), sharex=True, squeeze=False)
     for j, (name, (omega, amplitude, phase)) in enumerate(spectra.items()):
         keep = omega > 0
         axes[0, j].loglog(omega[keep], amplitude[keep], lw=0.8, label="amplitude")
@@ -485,10 +517,10 @@ def plot_spectra(spectra, path, frequencies=OMCT_FREQUENCIES):
         )
         _label_spectrum(axes, j, name, SIGNAL_UNITS.get(name, "-"), "phase [deg]", legend_loc="lower left")
     _mark_omct_frequencies(axes.ravel(), frequencies)
-    return _save(fig, path)
+    return axes
 
 
-def plot_tailored(result, path, frequencies=OMCT_FREQUENCIES):
+def draw_tailored(result, frequencies=OMCT_FREQUENCIES, ax=None):
     """Tailored vs original OMCT per axis (reference Fig. 12): pitch vs test 1, surge vs test 6,
     heave vs test 10; direct FRF as a thin line when present.
 
@@ -497,7 +529,7 @@ def plot_tailored(result, path, frequencies=OMCT_FREQUENCIES):
     the IMU noise drawn grey. The original test is a wide pale dashed line under the tailored
     markers, so a tailored curve equal to it stays visible."""
     axes_order = (("pitch", 1), ("surge", 6), ("heave", 10))
-    fig, axes = _bode_axes(3)
+    fig, axes = _bode_axes(3, ax)
     runs = sorted({r.get("run", 0) for r in result["frf"]}) or [0]
     several = len(runs) > 1
     noisy = {(f["omega_rad_s"], f["axis"], f.get("run", 0)) for f in result.get("imu", [])}
@@ -566,7 +598,7 @@ def plot_tailored(result, path, frequencies=OMCT_FREQUENCIES):
         )
         _label_bode(axes, j, f"{axis} (tailored) vs test {test}")
     _mark_omct_frequencies(axes.ravel(), frequencies)
-    return _save(fig, path)
+    return axes
 
 
 def _mean_band(pair, mean, std):
@@ -591,10 +623,10 @@ def _mean_band(pair, mean, std):
             )
 
 
-def plot_tailored_inputs(result, imu_limits, path, frequencies=OMCT_FREQUENCIES):
+def draw_tailored_inputs(result, imu_limits, frequencies=OMCT_FREQUENCIES, ax=None):
     """Tailored amplitudes and relative phases (reference Fig. 11) with twice the IMU noise (Fig. 5-8);
     one colour per run (several runs: marker size falls with the run, so equal points stay visible)."""
-    fig, axes = plt.subplots(2, 3, figsize=(13, 6), sharex=True)
+    fig, axes = _subplots(ax, 2, 3, figsize=(13, 6), sharex=True)
     keys = (
         ("pitch", "pitch_acceleration_amp", None),
         ("surge", "surge_amp", "surge_phase_deg"),
@@ -622,13 +654,13 @@ def plot_tailored_inputs(result, imu_limits, path, frequencies=OMCT_FREQUENCIES)
             ax.grid(True, which="both", alpha=0.3)
             ax.legend(fontsize=6, ncol=2 if len(runs) > 4 else 1)
     _mark_omct_frequencies(axes.ravel(), frequencies)
-    return _save(fig, path)
+    return axes
 
 
-def plot_tuning(view, path, frequencies=OMCT_FREQUENCIES):
+def draw_tuning(view, frequencies=OMCT_FREQUENCIES, ax=None):
     """Tuning view (reference Fig. 4-7, App. G): gain and phase per setting, dotted where the
     task leaves the stroke, the task's normalised spectrum (eq. 4-10) on a second axis."""
-    fig, axes = _bode_axes(1)
+    fig, axes = _bode_axes(1, ax)
     gain_ax, phase_ax = axes[0, 0], axes[1, 0]
     cmap = plt.get_cmap("viridis")
     for i, value in enumerate(view["values"]):
@@ -647,14 +679,14 @@ def plot_tuning(view, path, frequencies=OMCT_FREQUENCIES):
     phase_ax.set_ylabel("phase [deg]")
     gain_ax.legend(fontsize=7)
     _mark_omct_frequencies(axes.ravel(), frequencies)
-    return _save(fig, path)
+    return axes
 
 
-def plot_pareto(result, path):
+def draw_pareto(result, ax=None):
     """Fidelity objective against the predicted stroke used for every setting the search
     evaluated, the Pareto front, the baseline and the best point (time-domain stroke)."""
     front = result.front
-    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    fig, ax = _subplots(ax, figsize=(6.4, 4.4))
     ax.plot(
         [p["stroke_used"] for p in front],
         [p["objective"] for p in front],
@@ -675,10 +707,10 @@ def plot_pareto(result, path):
     ax.set_ylabel("fidelity objective (-, 0 = perfect, 1 = no cue)")
     ax.grid(True, alpha=0.3)
     ax.legend()
-    _save(fig, path)
+    return ax
 
 
-def plot_frf_comparison(curves, path, frequencies=OMCT_FREQUENCIES):
+def draw_frf_comparison(curves, frequencies=OMCT_FREQUENCIES, ax=None):
     """Bode panels per axis of several settings' FRFs (e.g. the reference's against an optimum).
 
     Parameters
@@ -687,7 +719,7 @@ def plot_frf_comparison(curves, path, frequencies=OMCT_FREQUENCIES):
         ``{label: rows}``, each rows a list of ``axis, omega_rad_s, gain, phase_deg`` dicts.
     """
     axes_names = list(dict.fromkeys(r["axis"] for rows in curves.values() for r in rows))
-    fig, axes = _bode_axes(len(axes_names))
+    fig, axes = _bode_axes(len(axes_names), ax)
     for colour, (label, rows) in enumerate(curves.items()):
         for j, axis in enumerate(axes_names):
             pts = sorted((r for r in rows if r["axis"] == axis), key=lambda r: r["omega_rad_s"])
@@ -697,10 +729,10 @@ def plot_frf_comparison(curves, path, frequencies=OMCT_FREQUENCIES):
     for j, axis in enumerate(axes_names):
         _label_bode(axes, j, f"{axis} (tailored OMCT)", "-")
     _mark_omct_frequencies(axes.ravel(), frequencies)
-    _save(fig, path)
+    return axes
 
 
-def plot_tailored_vs_original(tailored, original, path, frequencies=OMCT_FREQUENCIES):
+def draw_tailored_vs_original(tailored, original, frequencies=OMCT_FREQUENCIES, ax=None):
     """The ten OMCT tests, tailored (the six-axis drive at the helicopter's spectra) against the
     original (the ICAO signal table), analytic: gain on log axes and phase in degrees per test,
     tests 1-5 above 6-10, the OMCT frequencies marked. Each tailored phase is drawn on the branch
@@ -713,7 +745,7 @@ def plot_tailored_vs_original(tailored, original, path, frequencies=OMCT_FREQUEN
     original : list of dict
         :func:`rotorcue.omct.run.run_omct` rows.
     """
-    fig, axes = plt.subplots(4, 5, figsize=(19, 12), sharex=True)
+    fig, axes = _subplots(ax, 4, 5, figsize=(19, 12), sharex=True)
     for test in range(1, 11):
         row, col = 2 * ((test - 1) // 5), (test - 1) % 5
         gain_ax, phase_ax = axes[row, col], axes[row + 1, col]
@@ -746,15 +778,15 @@ def plot_tailored_vs_original(tailored, original, path, frequencies=OMCT_FREQUEN
             if ax.get_legend_handles_labels()[0]:
                 ax.legend(fontsize=7)
     _mark_omct_frequencies(axes.ravel(), frequencies)
-    return _save(fig, path)
+    return axes
 
 
-def plot_tailored_inputs_six(result, imu_limits, path, frequencies=OMCT_FREQUENCIES):
+def draw_tailored_inputs_six(result, imu_limits, frequencies=OMCT_FREQUENCIES, ax=None):
     """Six-axis tailored inputs: amplitude (log axes, with the IMU check's limit) and phase
     relative to the reference axis (deg) per axis; one colour per run."""
     from .omct.tailored_six import AXIS_INPUTS, INPUT_UNITS
 
-    fig, axes = plt.subplots(2, 6, figsize=(22, 6), sharex=True)
+    fig, axes = _subplots(ax, 2, 6, figsize=(22, 6), sharex=True)
     rows = [r for r in result["inputs"] if r["missing_reason"] is None]
     runs = sorted({r.get("run", 0) for r in rows}) or [0]
     w_all = np.array(sorted({r["omega_rad_s"] for r in rows}))
@@ -773,9 +805,4 @@ def plot_tailored_inputs_six(result, imu_limits, path, frequencies=OMCT_FREQUENC
             axes[0, j].loglog(w_all, imu_limits[axis](w_all), "r:", label="IMU check limit")
         _label_spectrum(axes, j, axis, INPUT_UNITS[axis], "phase relative to the reference axis [deg]")
     _mark_omct_frequencies(axes.ravel(), frequencies)
-    return _save(fig, path)
-
-
-def save_axes(axes, path):
-    """Save the figure of axes drawn by a ``draw_*`` function (whole or absent)."""
-    _save(np.ravel(axes)[0].figure, path)
+    return axes

@@ -61,7 +61,8 @@ class Helicopter(ABC):
     flight: str
     #: Washout axes the model's motion moves (:data:`rotorcue.vocabulary.AXES` order).
     axes: tuple
-    #: The ``plot`` figures this model draws: figure name -> what it shows.
+    #: The ``plot`` figures this model draws: figure name -> the :mod:`rotorcue.plots` ``draw_*``
+    #: that draws it from :meth:`figure_reports`.
     figures: dict
 
     @abstractmethod

@@ -78,7 +78,7 @@ class HelicopterModel(Helicopter):
     outputs = OUTPUTS
     flight = "longitudinal"
     axes = LONGITUDINAL_AXES
-    figures = {"trim": "plot_trim", "eigenvalues": "plot_eigenvalues", "phugoid": "plot_cyclic_block"}
+    figures = {"trim": "draw_trim", "eigenvalues": "draw_eigenvalues", "phugoid": "draw_cyclic_block"}
 
     @property
     def label(self):

@@ -84,7 +84,7 @@ class SixDofModel(Helicopter):
     outputs = OUTPUTS
     flight = "sixdof"
     axes = AXES
-    figures = {"padfield": "plot_padfield_derivatives", "eigenvalues": "plot_eigenvalues_6dof"}
+    figures = {"padfield": "draw_padfield_derivatives", "eigenvalues": "draw_eigenvalues_6dof"}
 
     @classmethod
     def from_parameters(cls, params, name="lynx-6dof"):

@@ -81,7 +81,7 @@ class Trace(dict):
 class Flight:
     """How one kind of model flies: the tasks it flies, ``run(model, task, seed, turbulence)
     -> (summary, columns)`` (summary without ``model``, which :func:`fly` adds), the name of
-    the :mod:`rotorcue.plots` function that draws its cued trace, and ``course(task)``, the
+    the :mod:`rotorcue.plots` ``draw_*`` that draws its cued trace, and ``course(task)``, the
     :class:`~rotorcue.mte.courses.Course` each task follows. Both flights are a controller on the
     one engine (:mod:`rotorcue.mte.engine`)."""
 
@@ -139,8 +139,8 @@ def _ranges(columns, controls):
 #: The flights, by the name a model's ``flight`` gives: the 3-DOF cascaded controller along the
 #: reference's courses (``models/mte.toml``), the 6-DOF controller along its courses.
 FLIGHTS = {
-    "longitudinal": Flight(TASKS[:2], _fly_longitudinal, "plot_mte", load_longitudinal_course),
-    "sixdof": Flight(TASKS, _fly_sixdof, "plot_mte_sixdof", load_course),
+    "longitudinal": Flight(TASKS[:2], _fly_longitudinal, "draw_mte", load_longitudinal_course),
+    "sixdof": Flight(TASKS, _fly_sixdof, "draw_mte_sixdof", load_course),
 }
 
 

@@ -61,7 +61,7 @@ def build(report, quick=False, progress=None):
     )
     report.figure(
         "trim.png",
-        lambda p: plots.plot_trim(analytic, numeric, p),
+        lambda p: plots.save(plots.draw_trim(analytic, numeric), p),
         "Reference Fig. 3-7: trimmed controls, flapping and pitch against mu, the reference's analytic "
         "trim (dashed) and rotorcue's exact trim (solid). They agree below mu = 0.1 and part beyond "
         f"0.2, as the reference notes: at mu = 0.2 theta1c is {report.fact('theta1c_numeric_mu02', np.degrees(at_02[0].theta1c_rad), '{:.2f}')} deg exact and "
@@ -77,7 +77,7 @@ def build(report, quick=False, progress=None):
     residual = analytic_trim_residual(model, speeds)
     report.figure(
         "trim_residual.png",
-        lambda p: plots.plot_trim_residual(residual, p),
+        lambda p: plots.save(plots.draw_trim_residual(residual), p),
         "Reference Fig. 3-8: what the analytic trim leaves unbalanced in the nonlinear model, against "
         "the 0.05 m/s^2 otolith threshold. It stays below it up to mu = "
         f"{report.fact('analytic_trim_valid_mu', _valid_mu(residual), '{:.2f}')} "
@@ -150,7 +150,7 @@ def build(report, quick=False, progress=None):
     phugoid0 = next(m for m in eig[0]["modes"] if m["mode"] == "phugoid")
     report.figure(
         "eigenvalues.png",
-        lambda p: plots.plot_eigenvalues(eig, p),
+        lambda p: plots.save(plots.draw_eigenvalues(eig), p),
         "Reference Fig. 3-10: eigenvalues from hover to 60 m/s. The phugoid stays unstable (hover: "
         f"{report.fact('phugoid_real_hover', phugoid0['eigenvalue'][0])} "
         f"+/- {report.fact('phugoid_imag_hover', phugoid0['eigenvalue'][1])}j 1/s, period "
@@ -209,7 +209,7 @@ def build(report, quick=False, progress=None):
     )
     report.figure(
         "phugoid.png",
-        lambda p: plots.plot_cyclic_block(response, p),
+        lambda p: plots.save(plots.draw_cyclic_block(response), p),
         "Reference Fig. 3-11: a 0.5 deg, 1 s forward-cyclic block from hover, linear (dashed) and "
         "nonlinear (solid). They agree while the motion is small and part as the pitch grows past "
         "20 deg, as the reference found: the largest nonlinear pitch in 30 s is "
@@ -271,17 +271,17 @@ def _sixdof_section(report, progress=None):
     )
     report.figure(
         "sixdof_derivatives.png",
-        lambda p: plots.plot_padfield_derivatives(reports, p),
+        lambda p: plots.save(plots.draw_padfield_derivatives(reports), p),
         "The principal derivatives against speed: rotorcue's 6-DOF Lynx (lines) and Padfield's Helisim (markers).",
     )
     report.figure(
         "sixdof_error_heatmap.png",
-        lambda p: plots.plot_error_heatmap(reports, p),
+        lambda p: plots.save(plots.draw_error_heatmap(reports), p),
         "Relative error of each principal derivative at each of Padfield's speeds, %.",
     )
     report.figure(
         "sixdof_eigenvalues.png",
-        lambda p: plots.plot_eigenvalues_6dof(reports, p),
+        lambda p: plots.save(plots.draw_eigenvalues_6dof(reports), p),
         "Eigenvalues of both models over 0-140 kt (dark to light).",
     )
     goals = goal_summary(reports)

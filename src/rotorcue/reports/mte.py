@@ -44,7 +44,7 @@ def build(report, quick=False, progress=None):
             )
         report.figure(
             f"{task}.png",
-            lambda p, t=trace, s=summary: plots.plot_mte(t, s, p),
+            lambda p, t=trace, s=summary: plots.save(plots.draw_mte(t, s), p),
             f"Reference {figure}: {task}: {detail}. ADS-33 level: {score['level']}. Actuators "
             f"{summary['simulator']['actuator_min_m']:.3f}-{summary['simulator']['actuator_max_m']:.3f} m, "
             f"{'inside' if summary['simulator']['in_stroke'] else 'outside'} the operational stroke.",
@@ -58,7 +58,7 @@ def build(report, quick=False, progress=None):
         spectra = trace_spectra(trace)
         report.figure(
             f"{task}_spectra.png",
-            lambda p, s=spectra: plots.plot_spectra(s, p),
+            lambda p, s=spectra: plots.save(plots.draw_spectra(s), p),
             f"Reference Fig. 3-22, 3-23: amplitude and phase spectra of the {task} (no window).",
         )
         if progress:

@@ -82,7 +82,7 @@ def _task(report, model, washout, task):
     )
     report.figure(
         f"{task}.png",
-        lambda p: plots.plot_mte_sixdof(trace, summary, p),
+        lambda p: plots.save(plots.draw_mte_sixdof(trace, summary), p),
         f"{task} ({'Dryden turbulence, seed %d' % HOVER_SEED if summary['turbulence'] else 'still air'}): "
         f"ground track and height against the course, attitudes, controls, aircraft against simulator "
         f"cues. ADS-33 level {report.fact(f'{key}_level', score['level'], '{}')}; actuators "
@@ -109,6 +109,6 @@ def _task(report, model, washout, task):
     spectra = trace_spectra(trace)
     report.figure(
         f"{task}_spectra.png",
-        lambda p: plots.plot_spectra(spectra, p),
+        lambda p: plots.save(plots.draw_spectra(spectra), p),
         f"Amplitude and phase spectra of the six washout inputs of the {task} (no window).",
     )

@@ -42,7 +42,7 @@ def build_verification(report, quick=False, progress=None):
         curves = omct_curves(washout, table, group)
         report.figure(
             f"tests_{group[0]}_{group[-1]}.png",
-            lambda p, s=subset, c=curves: plots.plot_omct(s, c, p),
+            lambda p, s=subset, c=curves: plots.save(plots.draw_omct(s, c), p),
             f"Reference App. D: tests {group[0]}-{group[-1]}, analytic lines, time-domain markers. "
             "The reference compared with SRS measurements not included in its text.",
         )
@@ -134,7 +134,7 @@ def build_sensitivity(report, quick=False, progress=None):
         name = param.replace(".", "_")
         report.figure(
             f"{name}.png",
-            lambda p, r=rows, q=param: plots.plot_sweep(r, q, p),
+            lambda p, r=rows, q=param: plots.save(plots.draw_sweep(r, q), p),
             f"Reference {source}: {param} = {', '.join(f'{v:g}' for v in values)}.",
         )
         report.table(f"{name}.csv", rows, ["value"] + COLUMNS[:-1])
@@ -148,7 +148,7 @@ def build_sensitivity(report, quick=False, progress=None):
     merged = [dict(r, test=f"1 ({v})") for v, rows_ in variants.items() for r in rows_]
     report.figure(
         "test1_surge_variants.png",
-        lambda p: plots.plot_omct(merged, {}, p),
+        lambda p: plots.save(plots.draw_omct(merged, {}), p),
         "Reference Fig. 5: test 1 with f_x = g sin(theta) (the OMCT), 0 (coordinated) and "
         f"-g sin(theta). At 0.1 rad/s the gains are {report.fact('test1_gravity_low', variants['gravity'][0]['gain'], '{:.3f}')}, "
         f"{report.fact('test1_zero_low', variants['zero'][0]['gain'], '{:.3f}')} and "
@@ -172,7 +172,7 @@ def _amplitude_section(report, washout, table, quick):
     report.text("## Input amplitude and the washout structure (reference Fig. 7 / 4-8, App. H)")
     report.figure(
         "amplitude_test6.png",
-        lambda p: plots.plot_sweep(rows, "amplitude [m/s^2]", p),
+        lambda p: plots.save(plots.draw_sweep(rows, "amplitude [m/s^2]"), p),
         "Reference Fig. 7 / 4-8: test 6 against input amplitude in both washout structures, describing "
         "function (lines) and nonlinear time domain (markers), 3 deg/s tilt-rate limit. reid-nahon "
         "rotates the scaled specific force with the whole simulator attitude (the tilt included), "
@@ -241,7 +241,7 @@ def build_criteria(report, quick=False, progress=None):
         points = criteria(load_washout(name), regions=regions)
         report.figure(
             f"criteria_{name}.png",
-            lambda p, pts=points: plots.plot_criteria(pts, regions, p),
+            lambda p, pts=points: plots.save(plots.draw_criteria(pts, regions), p),
             f"Reference Fig. 2-12: the direct tests of the '{name}' settings at 1 rad/s. The region "
             "boundaries are approximate (see models/sinacori_schroeder.toml).",
         )

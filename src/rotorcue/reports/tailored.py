@@ -35,14 +35,14 @@ def build(report, quick=False, progress=None):
     for task, result in results.items():
         report.figure(
             f"inputs_{task}.png",
-            lambda p, r=result: plots.plot_tailored_inputs(r, imu_limits(), p),
+            lambda p, r=result: plots.save(plots.draw_tailored_inputs(r, imu_limits()), p),
             f"Reference Fig. 11, 5-4, 5-5, 5-8: tailored inputs from the {task} with twice the Xsens "
             f"MTi-10 noise; {len([f for f in result['imu'] if f.get('run', 0) == 0])} point(s) of the "
             "first run fall below it.",
         )
         report.figure(
             f"tailored_{task}.png",
-            lambda p, r=result: plots.plot_tailored(r, p),
+            lambda p, r=result: plots.save(plots.draw_tailored(r), p),
             f"Reference Fig. 12: tailored ({task}) against the original tests 1, 6 and 10.",
         )
         report.table(
@@ -115,7 +115,7 @@ def build(report, quick=False, progress=None):
         )
         report.figure(
             f"sensitivity_{param.replace('.', '_')}.png",
-            lambda p, r=rows, q=param: plots.plot_sweep(r, q, p),
+            lambda p, r=rows, q=param: plots.save(plots.draw_sweep(r, q), p),
             f"Reference {figure}: tailored (hover) OMCT for {param} = {', '.join(f'{v:g}' for v in values)}.",
         )
         if progress:
@@ -148,13 +148,13 @@ def _six_axis(report, quick):
         first = [r for r in rows if r.get("run", 0) == 0]
         report.figure(
             f"tailored_{task}_tests.png",
-            lambda p, r=first: plots.plot_tailored_vs_original(r, original, p),
+            lambda p, r=first: plots.save(plots.draw_tailored_vs_original(r, original), p),
             f"Tailored ({task.replace('_', ' ')}{', mean over %d seeds' % len(seeds) if 'mean' in result else ''}) "
             "against the original OMCT, all ten tests, analytic.",
         )
         report.figure(
             f"inputs_{task}.png",
-            lambda p, r=result: plots.plot_tailored_inputs_six(r, imu_limits(), p),
+            lambda p, r=result: plots.save(plots.draw_tailored_inputs_six(r, imu_limits()), p),
             f"Six-axis tailored inputs of the {task.replace('_', ' ')} with the IMU check's limit; "
             f"{len([f for f in result['imu'] if f.get('run', 0) == 0])} point(s) of the first run fall "
             "below it.",

@@ -46,7 +46,7 @@ def build(report, quick=False, progress=None):
         )
         report.figure(
             f"{key}_pareto.png",
-            lambda p, r=result: plots.plot_pareto(r, p),
+            lambda p, r=result: plots.save(plots.draw_pareto(r), p),
             f"{task}: fidelity objective against the predicted stroke used for every setting the search "
             "evaluated (Pareto front), with the reference's settings and the optimum at their "
             "time-domain stroke.",
@@ -57,7 +57,7 @@ def build(report, quick=False, progress=None):
         }
         report.figure(
             f"{key}_tailored.png",
-            lambda p, c=frf: plots.plot_frf_comparison(c, p),
+            lambda p, c=frf: plots.save(plots.draw_frf_comparison(c), p),
             f"{task}: tailored OMCT (analytic) of the reference's settings and of the optimum.",
         )
         rows = [{"quantity": k, "reference": base["settings"][k], "optimum": best["settings"][k]} for k in bounds]

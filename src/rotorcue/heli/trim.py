@@ -51,8 +51,8 @@ class TrimPoint(Trim):
         return -self.theta1s_rad
 
     def as_dict(self):
-        """Plain-float dict for JSON."""
-        return {k: (float(v) if not isinstance(v, str) else v) for k, v in asdict(self).items()}
+        """Plain-float dict for JSON (a negative zero, as -theta1c of a hover's 0, reads 0)."""
+        return {k: (float(v) + 0.0 if not isinstance(v, str) else v) for k, v in asdict(self).items()}
 
 
 def _check_speed(model, speed):

@@ -1,0 +1,69 @@
+"""rotorcue: how faithfully does a flight simulator's motion system cue helicopter motion?
+
+Model the Lynx helicopter (trim, derivatives against Padfield), fly ADS-33 tasks, cue them
+through a classical washout on the SIMONA hexapod, and measure the cueing with the Objective
+Motion Cueing Test (ICAO 9625), analytic and time-domain, original and tailored to the
+helicopter's own spectra. Every command prints a readable table; --json gives the same numbers
+for machines. Bad input: one line naming the option, its value and the valid range, exit 2.
+"""
+
+import argparse
+import os
+import sys
+
+from ..cliargs import Parser, check_outputs, check_unique, version_line
+from ..errors import RotorcueError
+from ..outputs import command_outputs
+from . import heli, mca, omct, report, tasks
+from .common import LIST_OPTIONS, OUTPUT_OPTIONS
+
+
+def build_parser():
+    """The ``rotorcue`` argument parser."""
+    parser = Parser(prog="rotorcue", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=version_line())
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=Parser)
+
+    def command(name, helptext, run, parent=sub):
+        p = parent.add_parser(
+            name, help=helptext, description=helptext, formatter_class=argparse.RawDescriptionHelpFormatter
+        )
+        p.set_defaults(run=run, parser=p)
+        return p
+
+    for group in (heli, omct, tasks, mca, report):
+        group.add_commands(command)
+    return parser
+
+
+def main(argv=None):
+    """Entry point; returns the exit status: 0, 2 for bad input (one message line, no traceback),
+    130 when interrupted (Ctrl-C). A command that fails removes the files it wrote."""
+    if "matplotlib" not in sys.modules:  # the command line only writes figures: Agg, for this process
+        os.environ["MPLBACKEND"] = "Agg"
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    args.notes = []
+    check_unique(args.parser, args, LIST_OPTIONS)
+    if getattr(args, "resample", None) and getattr(args, "mte", None):
+        args.parser.error("argument --resample: resamples a --trace file; a flown --mte task is evenly sampled")
+    if args.command == "report" and not args.out.strip():
+        args.parser.error("argument --out: '' is empty; valid: a folder name")
+    check_outputs(args.parser, args, OUTPUT_OPTIONS if args.command != "report" else ("plot",))
+    name = f"rotorcue {args.command}" + (f" {args.mca_command}" if args.command == "mca" else "")
+    try:
+        with command_outputs():
+            print(args.run(args))
+    except RotorcueError as exc:
+        print(f"{name}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"{name}: interrupted; no partial output left", file=sys.stderr)
+        return 130
+    except BrokenPipeError:  # output piped into e.g. `head`: stop quietly
+        sys.stderr.close()
+        return 0
+    except OSError as exc:  # an output file or folder that cannot be written
+        print(f"{name}: error: {exc.strerror or exc}: {exc.filename!r}", file=sys.stderr)
+        return 2
+    return 0

@@ -1,0 +1,85 @@
+"""Washout commands: mca show, mca simulate."""
+
+import json
+
+import numpy as np
+
+from ..cliargs import (
+    Parser,
+    csv_file,
+    finite_float,
+)
+from .common import output_options, read_trace, resample_option, washout_of, washout_options
+
+
+def _mca_show(args):
+    from ..cueing.washout import describe_washout, washout_description
+
+    washout = washout_of(args)
+    return json.dumps(washout_description(washout), indent=1) if args.json else describe_washout(washout)
+
+
+def _mca_simulate(args):
+    from ..cueing.hexapod import load_geometry
+    from ..cueing.motion import simulate_motion
+    from ..tables import format_table
+    from ..traces import write_trace
+    from ..vocabulary import WASHOUT_INPUTS
+
+    trace = read_trace(args, args.input, allowed=("t",) + WASHOUT_INPUTS)
+    time = trace.pop("t")
+    outputs, stroke = simulate_motion(
+        washout_of(args), load_geometry(), time, trace, stroke_limit=args.stroke_limit, pilot_offset=args.pilot_offset
+    )
+    columns = {"t": time, **{k: v for k, v in outputs.items() if np.shape(v) == np.shape(time)}}
+    write_trace(args.out, columns)
+    result = {
+        "out": args.out,
+        "samples": int(len(time)),
+        "rate_limited": bool(outputs["rate_limited"]),
+        "stroke": stroke,
+        "notes": args.notes,
+    }
+    if args.json:
+        return json.dumps(result, indent=1)
+    summary = [
+        {
+            "out": args.out,
+            "samples": len(time),
+            "rate_limited": result["rate_limited"],
+            **{k: v for k, v in stroke.items() if not isinstance(v, (list, dict))},
+        }
+    ]
+    return "\n".join([format_table(summary, list(summary[0]))] + [f"note: {n}" for n in args.notes])
+
+
+def add_commands(command):
+    """Declare this group's commands (``command(name, help, run[, parent])`` makes one)."""
+    mca = command("mca", "the classical washout motion cueing algorithm", None).add_subparsers(
+        dest="mca_command", required=True, metavar="SUBCOMMAND", parser_class=Parser
+    )
+    p = command("show", "print the interconnection: blocks, signals, settings", _mca_show, mca)
+    washout_options(p)
+    output_options(p, plot=False)
+    p = command("simulate", "run recorded aircraft motion through the washout and the hexapod", _mca_simulate, mca)
+    washout_options(p)
+    p.add_argument(
+        "--input",
+        required=True,
+        metavar="CSV",
+        help="CSV: t (s) and any of specific_force_x/y/z (m/s^2), roll/pitch/yaw_acceleration (rad/s^2)",
+    )
+    resample_option(p)
+    p.add_argument(
+        "--out", required=True, type=csv_file, metavar="CSV", help="CSV of simulator motion and actuator lengths"
+    )
+    p.add_argument("--stroke-limit", action="store_true", help="clip actuators to the operational stroke")
+    p.add_argument(
+        "--pilot-offset",
+        type=finite_float,
+        nargs=3,
+        default=(0.0, 0.0, 0.0),
+        metavar=("X", "Y", "Z"),
+        help="pilot eye from the upper-gimbal centroid, body axes, m, z down (default: 0 0 0)",
+    )
+    output_options(p, plot=False)

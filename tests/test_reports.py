@@ -213,3 +213,18 @@ def test_figures_have_legends_units_and_uncut_curves(tmp_path, monkeypatch):
     monkeypatch.setattr(plots, "save", check)
     build_reports(["tailored-omct", "mte", "mte-6dof"], tmp_path, quick=True)
     assert problems == []
+
+
+def test_reports_regenerate_byte_for_byte(built, tmp_path):
+    """Built again, a report's files (CSV tables, PNG figures, markdown, facts) are the same
+    bytes: no wall time or other run-dependent value in a committed file, and the figures equal
+    pixel for pixel (the draw_*/save split changed none of them)."""
+    from rotorcue.reports import build_reports
+
+    names = ["criteria", "mte", "tuning"]
+    build_reports(names, tmp_path, quick=True)
+    for name in names:
+        files = sorted(p.relative_to(built / name) for p in (built / name).rglob("*") if p.is_file())
+        assert files and files == sorted(p.relative_to(tmp_path / name) for p in (tmp_path / name).rglob("*"))
+        for f in files:
+            assert (built / name / f).read_bytes() == (tmp_path / name / f).read_bytes(), (name, f)

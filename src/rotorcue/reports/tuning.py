@@ -41,7 +41,7 @@ def build(report, quick=False, progress=None):
             f"at the optimum ({report.fact(f'{key}_improvement_percent', 100 * better, '{:.0f}')} % better); "
             f"stroke used in the time domain {report.fact(f'{key}_baseline_stroke', base['stroke_used'], '{:.3f}')} "
             f"and {report.fact(f'{key}_best_stroke', best['stroke_used'], '{:.3f}')} of the operational "
-            f"stroke ({result.evaluations} settings evaluated in {result.seconds:.0f} s, "
+            f"stroke ({result.evaluations} settings evaluated, "
             f"{len(best['rounds'])} search round(s))."
         )
         report.figure(

@@ -24,6 +24,7 @@ LAYERS = {
     "tables": 0,
     "models": 0,
     "vocabulary": 0,
+    "validation": 0,
     "integrate": 0,
     "outputs": 0,
     "compiled": 0,

@@ -378,3 +378,39 @@ def test_the_command_lines_draws_return_axes_into_given_axes(tmp_path):
     assert list(tmp_path.iterdir()) == []
     path = plots.save(plots.draw_bode_rows(rows), tmp_path / "bode.png")
     assert path.stat().st_size > 10_000 and plt.get_fignums() == []
+
+
+# Each bad value and how a TOML file writes it (None: TOML cannot write it).
+BAD_NUMBERS = [
+    (True, "true"),
+    (False, "false"),
+    (float("nan"), "nan"),
+    (float("inf"), "inf"),
+    ("1.0", '"1.0"'),
+    (None, None),
+    (-1.0, "-1.0"),
+]
+
+
+@pytest.mark.parametrize("value, toml", BAD_NUMBERS)
+def test_one_rule_for_numbers_everywhere(value, toml, tmp_path):
+    """The one rule (rotorcue.validation): a number is a finite int or float, never a bool or a
+    string, in range. The same value is refused, naming its key, by a washout override, a 3-DOF
+    and a 6-DOF model file, the explorer and the rule itself (-1 because a rotor speed and a
+    break frequency must be > 0)."""
+    from rotorcue.explore.state import Explorer
+    from rotorcue.validation import POSITIVE
+
+    with pytest.raises(RotorcueError, match="surge.omega_n"):
+        rc.load_washout("paper", overrides={"surge.omega_n": value})
+    for packaged in ("lynx.toml", "lynx_6dof.toml") if toml else ():
+        bad = tmp_path / f"bad_{packaged}"
+        text = (MODELS / packaged).read_text()
+        bad.write_text(text.replace("[rotor_speed]\nvalue = 35.63", f"[rotor_speed]\nvalue = {toml}"))
+        with pytest.raises(RotorcueError, match="rotor_speed"):
+            rc.helicopter(str(bad))
+    if not isinstance(value, str):  # the explorer reads typed text; a number's text is a number
+        with pytest.raises(RotorcueError, match="surge.omega_n"):
+            Explorer(rc.load_washout("srs_reference")).set("surge.omega_n", value)
+    with pytest.raises(RotorcueError, match="x"):
+        POSITIVE.check("x", value)

@@ -2,10 +2,10 @@
 with one line naming the option, the value and the valid range, and exit status 2."""
 
 import argparse
-import math
 import sys
 
 from .outputs import check_output_path, figure_formats
+from .validation import Rule
 
 
 class Parser(argparse.ArgumentParser):
@@ -16,11 +16,10 @@ class Parser(argparse.ArgumentParser):
 
 
 def _number(kind, low=None, high=None, strict_low=False, what=None, strict_high=False):
-    """A type function: ``kind`` (int or float), finite, within [low, high] (strict ends as asked)."""
-    if what is None:
-        bound = [] if low is None else [f"{'>' if strict_low else '>='} {low:g}"]
-        bound += [] if high is None else [f"{'<' if strict_high else '<='} {high:g}"]
-        what = f"{'an integer' if kind is int else 'a finite number'}{' ' + ' and '.join(bound) if bound else ''}"
+    """A type function: text read as ``kind`` (int or float) and checked by the one rule for
+    numbers (:class:`rotorcue.validation.Rule`: finite, within [low, high], strict ends as asked)."""
+    rule = Rule(low, high, low_open=strict_low, high_open=strict_high, integer=kind is int)
+    what = what or rule.describe()
 
     def convert(text):
         try:
@@ -29,11 +28,7 @@ def _number(kind, low=None, high=None, strict_low=False, what=None, strict_high=
             raise argparse.ArgumentTypeError(
                 f"{text!r} is not {'an integer' if kind is int else 'a number'}; valid: {what}"
             ) from None
-        if (
-            (kind is float and not math.isfinite(value))
-            or (low is not None and (value < low or (strict_low and value == low)))
-            or (high is not None and (value > high or (strict_high and value == high)))
-        ):
+        if not rule.accepts(value):
             raise argparse.ArgumentTypeError(f"{text!r} is out of range; valid: {what}")
         return value
 

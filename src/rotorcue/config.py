@@ -140,8 +140,27 @@ def load_values(path, default_name, optional=()):
         expected = unit_table(reference)
         known = {k: v for k, v in table_values(reference).items() if k in values or k not in optional}
         _check_keys(values, known, str(source), default_name)
+        _check_types(values, known, str(source))
         _convert(values, unit_table(table), expected, str(source))
     return values
+
+
+def _is_number(value):
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def _check_types(values, reference, path, prefix=""):
+    """The packaged file is the schema: where it has a number (or a list of numbers) the user's
+    file must too. A bool is not a number (TOML's ``true`` is not 1.0), nor is a string."""
+    for key, value in values.items():
+        want, name = reference.get(key), f"{prefix}{key}"
+        if isinstance(value, dict) and isinstance(want, dict):
+            _check_types(value, want, path, f"{name}.")
+        elif _is_number(want) and not _is_number(value):
+            raise RotorcueError(f"{path}: {name} = {value!r} is out of range; valid: a finite number")
+        elif isinstance(want, list) and all(map(_is_number, want)):
+            if not (isinstance(value, list) and value and all(map(_is_number, value))):
+                raise RotorcueError(f"{path}: {name} = {value!r} is out of range; valid: a list of numbers")
 
 
 def _check_keys(values, reference, path, default_name, prefix=""):

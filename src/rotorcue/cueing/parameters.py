@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 from ..config import default_path, load_toml, load_values, table_values
 from ..errors import RotorcueError, out_of_range
+from ..validation import ANY, rule_of
 from ..vocabulary import AXES, ROTATIONAL_AXES, TRANSLATIONAL_AXES  # noqa: F401 (the washout's channels)
 
 TILT_AXES = ("surge", "sway")  # axes with a tilt-coordination low-pass
@@ -63,10 +64,7 @@ class WashoutParameters:
             known = (axis in AXES and name in table[axis]) or (axis == "tilt" and name in _GLOBAL_KEYS)
             if not known:
                 raise RotorcueError(f"unknown washout parameter {key!r}; valid: {sorted(valid_keys(self))}")
-            try:
-                table[axis][name] = float(value)
-            except (TypeError, ValueError):
-                raise out_of_range(key, value, "a number") from None
+            table[axis][name] = ANY.check(key, value)  # a number, never a bool (rotorcue.validation)
         return from_table(table)
 
     def as_table(self):
@@ -84,10 +82,7 @@ def valid_keys(params):
 
 
 def _check(key, value, rule):
-    if not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise out_of_range(key, value, "a finite number")
-    if rule.startswith(">= 0") and value < 0 or rule.startswith("> 0") and value <= 0:
-        raise out_of_range(key, value, rule)
+    rule_of(rule).check(key, value)  # the one rule for numbers (rotorcue.validation)
 
 
 def _section(name, entries, allowed):

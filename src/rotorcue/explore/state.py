@@ -39,6 +39,7 @@ from ..omct.run import analytic_batch, max_amplitude_scale, run_omct
 from ..omct.sweep import TAILORED_KINDS, tailored_options
 from ..omct.tailored_inputs import present_axes
 from ..outputs import atomic_path
+from ..validation import ANY, Rule
 from ..vocabulary import DIRECT_TEST, ROTATIONAL_AXES, WASHOUT_INPUTS
 
 CURVE_POINTS = 100
@@ -152,9 +153,7 @@ class Explorer:
             spec = next((s for s in self.settings() if s["key"] == key), None)
             if spec is None:
                 raise out_of_range("setting", key, ", ".join(s["key"] for s in self.settings()))
-            number = _number(key, value)
-            if not spec["low"] <= number <= spec["high"]:
-                raise out_of_range(key, value, f"{spec['low']:g} <= value <= {spec['high']:g} {spec['unit']}")
+            number = Rule(spec["low"], spec["high"], unit=spec["unit"]).check(key, _number(key, value))
             self.washout = self.washout.with_overrides({key: number})
         return self
 
@@ -338,15 +337,13 @@ class Explorer:
 
 
 def _number(key, value):
-    if isinstance(value, bool):
-        raise out_of_range(key, value, "a number")
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        raise out_of_range(key, value, "a number") from None
-    if not math.isfinite(number):
-        raise out_of_range(key, value, "a finite number")
-    return number
+    """A typed field's text (or a number) as a number, checked by the one rule (finite, not a bool)."""
+    if isinstance(value, str):
+        try:
+            value = float(value)
+        except ValueError:
+            raise out_of_range(key, value, "a number") from None
+    return ANY.check(key, value)
 
 
 __all__ = ["Explorer", "safe_name", "RANGES", "RotorcueError"]

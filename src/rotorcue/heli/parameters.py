@@ -4,7 +4,8 @@ import math
 from dataclasses import dataclass, fields, replace
 
 from ..config import default_path, load_values
-from ..errors import RotorcueError, out_of_range
+from ..errors import RotorcueError
+from ..validation import ANY, NON_NEGATIVE, POSITIVE, Rule
 
 
 @dataclass(frozen=True)
@@ -66,17 +67,12 @@ _NON_NEGATIVE = {"hub_height", "hub_stiffness", "drag_coefficient", "drag_area"}
 
 
 def validate(params):
-    """Check every parameter is finite and in range; return ``params``."""
+    """Check every parameter by the one rule for numbers (:mod:`rotorcue.validation`: finite, not
+    a bool, in range); return ``params``."""
     for field in fields(params):
-        value = getattr(params, field.name)
-        if not isinstance(value, (int, float)) or not math.isfinite(value):
-            raise out_of_range(field.name, value, "a finite number")
-        if field.name in _POSITIVE and value <= 0:
-            raise out_of_range(field.name, value, "> 0")
-        if field.name in _NON_NEGATIVE and value < 0:
-            raise out_of_range(field.name, value, ">= 0")
-    if params.blade_count < 1 or int(params.blade_count) != params.blade_count:
-        raise out_of_range("blade_count", params.blade_count, "an integer >= 1")
+        rule = POSITIVE if field.name in _POSITIVE else NON_NEGATIVE if field.name in _NON_NEGATIVE else ANY
+        rule.check(field.name, getattr(params, field.name))
+    Rule(1, integer=True).check("blade_count", params.blade_count)
     return params
 
 

@@ -16,6 +16,7 @@ import numpy as np
 
 from ..config import load_values
 from ..errors import RotorcueError, out_of_range
+from ..validation import ANY, POSITIVE
 from ..vocabulary import AXES
 from .helicopter import Helicopter, Trim
 from .sixdof_equations import CONTROLS, GUSTS, OUTPUTS, PARAMETERS, ROTOR_UNKNOWNS, STATES, sixdof_equations
@@ -55,11 +56,8 @@ def load_sixdof_parameters(path=None):
         ``{name: value}`` in SI units, plus the switches ``tail_on`` and ``spring_on`` (1.0).
     """
     values = load_values(path, MODEL_FILE)
-    for name, value in values.items():
-        if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
-            raise out_of_range(name, value, "a finite number")
-        if name in _POSITIVE and value <= 0:
-            raise out_of_range(name, value, "> 0")
+    for name, value in values.items():  # the one rule for numbers (rotorcue.validation)
+        (POSITIVE if name in _POSITIVE else ANY).check(name, value)
     if values["roll_inertia"] * values["yaw_inertia"] <= values["product_of_inertia"] ** 2:
         raise out_of_range(
             "product_of_inertia", values["product_of_inertia"], "|I_xz| < sqrt(I_xx I_zz) (a positive-definite inertia)"

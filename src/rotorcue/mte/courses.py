@@ -28,6 +28,7 @@ import numpy as np
 
 from ..config import load_values
 from ..errors import out_of_range
+from ..validation import NON_NEGATIVE, POSITIVE
 from . import TASKS
 from .sixdof_control import REFERENCE
 from .tasks import KNOT, load_mte_settings
@@ -244,12 +245,13 @@ def load_longitudinal_course(task):
 
 def _check(c, key):
     """Each course value in its range, named as the file names it."""
-    for name in ("distance_ft", "peak_speed_kt", "radius_ft", "lap_s", "ramp_s", "duration_s", "height_ft"):
-        if name in c and not (isinstance(c[name], (int, float)) and math.isfinite(c[name]) and c[name] > 0):
-            raise out_of_range(f"courses.{key}.{name}", c[name], "a finite number > 0")
-    for name in ("start_s", "hold_s"):
-        if name in c and not (isinstance(c[name], (int, float)) and math.isfinite(c[name]) and c[name] >= 0):
-            raise out_of_range(f"courses.{key}.{name}", c[name], "a finite number >= 0")
+    for rule, names in (
+        (POSITIVE, ("distance_ft", "peak_speed_kt", "radius_ft", "lap_s", "ramp_s", "duration_s", "height_ft")),
+        (NON_NEGATIVE, ("start_s", "hold_s")),
+    ):
+        for name in names:
+            if name in c:
+                rule.check(f"courses.{key}.{name}", c[name])
     if "direction" in c and c["direction"] not in (1.0, -1.0):
         raise out_of_range(f"courses.{key}.direction", c["direction"], "1 | -1")
     if "lap_s" in c and c["lap_s"] <= 2 * c["ramp_s"]:

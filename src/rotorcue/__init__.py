@@ -15,25 +15,13 @@ Layers (data flows one way): ``rotorcue.heli`` (helicopter models) -> ``rotorcue
 """
 
 __version__ = "0.1.0"
-__all__ = [
-    "load_washout",
-    "washout_system",
-    "omct",
-    "omct_batch",
-    "OmctResult",
-    "helicopter",
-    "trim",
-    "linearise",
-    "fly",
-    "Trace",
-    "tailored_omct",
-]
 
 
 # The package rotorcue.omct is loaded here, once, so that the function rc.omct below is what the
 # name means: the import system binds a subpackage to its parent only when it first loads it.
 from . import omct as _omct_package  # noqa: E402,F401
-from .api import omct  # noqa: E402
+from .api import __all__  # noqa: E402 (the public names are the API's)
+from .api import omct as omct
 
 
 def __getattr__(name):

@@ -414,3 +414,56 @@ def test_one_rule_for_numbers_everywhere(value, toml, tmp_path):
             Explorer(rc.load_washout("srs_reference")).set("surge.omega_n", value)
     with pytest.raises(RotorcueError, match="x"):
         POSITIVE.check("x", value)
+
+
+def test_each_default_is_loaded_once_per_call(monkeypatch, reposition):
+    """Defaults are loaded once at the top of a call and passed down, never reloaded deeper: each
+    packaged file's loader runs at most once per library call (counted by wrapping every loader
+    where the package holds it), and not at all when the explorer redraws."""
+    import collections
+    import functools
+    import importlib
+    import sys
+
+    from rotorcue.explore.state import Explorer
+    from rotorcue.omct.optimise import optimise, parse_bounds
+
+    loaders = [
+        ("rotorcue.omct.definitions", "load_signal_table"),
+        ("rotorcue.cueing.hexapod", "load_geometry"),
+        ("rotorcue.omct.criteria", "load_regions"),
+        ("rotorcue.omct.tailored", "load_imu"),
+        ("rotorcue.mte.scoring", "load_standards"),
+        ("rotorcue.mte.tasks", "load_mte_settings"),
+    ]
+    counts = collections.Counter()
+    for module, name in loaders:
+        original = getattr(importlib.import_module(module), name)
+
+        @functools.wraps(original)
+        def counted(*args, _original=original, _name=name, **kwargs):
+            counts[_name] += 1
+            return _original(*args, **kwargs)
+
+        for loaded in [m for n, m in sys.modules.items() if n.startswith("rotorcue")]:
+            if getattr(loaded, name, None) is original:
+                monkeypatch.setattr(loaded, name, counted)
+    washout = rc.load_washout("srs_reference")
+    trace = fly(rc.helicopter("lynx"), "hover", seed=1)
+    explorer = Explorer(washout, trace, "hover", ".")
+    calls = {
+        "omct": lambda: rc.omct(washout, tests=[6], method="both"),
+        "tailored, three axes": lambda: rc.tailored_omct(trace, washout, method="analytic"),
+        "tailored, six axes": lambda: rc.tailored_omct(reposition, washout, method="analytic"),
+        "fly": lambda: rc.fly("hover", seed=1),
+        "optimise": lambda: optimise(
+            washout, trace, parse_bounds(washout, ["surge.omega_n=0.1:3"]), maxiter=1, popsize=4
+        ),
+    }
+    for label, call in calls.items():
+        counts.clear()
+        call()
+        assert counts and max(counts.values()) == 1, (label, dict(counts))
+    counts.clear()
+    explorer.set("surge.omega_n", 0.7).views()
+    assert not counts

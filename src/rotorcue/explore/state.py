@@ -258,8 +258,10 @@ class Explorer:
         if self._tailored is None:
             return None
         options = dict(self._tailored)
-        rows = TAILORED_KINDS[options.pop("kind")](self.washout, table=self.table, **options)
-        original = run_omct(self.washout, tests=self._direct_tests, method="analytic", table=self.table)
+        rows = TAILORED_KINDS[options.pop("kind")](self.washout, table=self.table, geometry=self.geometry, **options)
+        original = run_omct(
+            self.washout, tests=self._direct_tests, method="analytic", table=self.table, geometry=self.geometry
+        )
         return {"tailored": [r for r in rows if r.get("test") is None], "original": original}
 
     def views(self):
@@ -297,6 +299,7 @@ class Explorer:
             method="time",
             amplitude_scale=self.amplitude_scale,
             table=self.table,
+            geometry=self.geometry,
             progress=progress,
         )
 

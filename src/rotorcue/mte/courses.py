@@ -156,7 +156,7 @@ class Course:
         return values
 
 
-def load_course(task, path=None):
+def load_course(task, path=None, settings=None):
     """The course of a 6-DOF task from ``models/mte_6dof.toml`` (and ``models/mte.toml`` for the
     take-off & abort).
 
@@ -166,6 +166,8 @@ def load_course(task, path=None):
         One of :data:`TASKS`.
     path : str or path-like, optional
         A 6-DOF task file with the packaged file's keys and units.
+    settings : dict, optional
+        ``models/mte.toml`` loaded already (the caller's).
 
     Returns
     -------
@@ -174,7 +176,7 @@ def load_course(task, path=None):
     if task not in TASKS:
         raise out_of_range("task", task, " | ".join(TASKS))
     if task == "takeoff-abort":
-        c = load_mte_settings()["takeoff_abort"]["trajectory"]
+        c = (settings or load_mte_settings())["takeoff_abort"]["trajectory"]
         speed = c["peak_speed_kt"] * KNOT
         return Course(
             task, c["duration_s"], c["start_s"], c["altitude_ft"] * FOOT, speed, c["distance_ft"] * FOOT / speed, 0.0
@@ -211,7 +213,7 @@ def load_course(task, path=None):
     )
 
 
-def load_longitudinal_course(task):
+def load_longitudinal_course(task, settings=None):
     """The course of a task the 3-DOF Lynx flies, from ``models/mte.toml`` (the reference's
     tasks): the take-off & abort as the 6-DOF model flies it; the hover an approach at
     ``start_speed_kt`` decelerating (cos^2 over ``deceleration_s``) into a hover held
@@ -226,10 +228,10 @@ def load_longitudinal_course(task):
     Course
     """
     if task == "takeoff-abort":
-        return load_course(task)
+        return load_course(task, settings=settings)
     if task != "hover":
         raise out_of_range("task", task, "hover | takeoff-abort")
-    c = load_mte_settings()["hover"]["trajectory"]
+    c = (settings or load_mte_settings())["hover"]["trajectory"]
     duration = c["start_s"] + c["deceleration_s"] + c["hold_s"] + c["margin_s"]
     return Course(
         task,

@@ -128,7 +128,7 @@ def fly_task(model, task, seed=0, turbulence=None, settings=None, course=None):
     if task not in LONGITUDINAL_TASKS:
         raise out_of_range("task", task, " | ".join(LONGITUDINAL_TASKS))
     settings = settings or load_mte_settings()
-    course = course or load_longitudinal_course(task)
+    course = course or load_longitudinal_course(task, settings)
     key = task.replace("-", "_")
     gains, limits = settings[key]["controller"], settings["limits"]
     turbulence = (task == "hover") if turbulence is None else turbulence

@@ -358,7 +358,7 @@ class OptimisationResult:
     stroke_margin: float = 0.0
 
 
-def _summary(washout, keys, spectrum, geometry):
+def _summary(washout, keys, spectrum, geometry, regions, table):
     prediction = predict([washout], spectrum, geometry)
     check = time_domain_check(washout, spectrum, geometry)
     return {
@@ -366,7 +366,7 @@ def _summary(washout, keys, spectrum, geometry):
         "objective": float(prediction.fidelity[0]),
         "axis_errors": {a: float(v[0]) for a, v in prediction.axis_errors.items()},
         "false_cue": float(prediction.false_cue[0]),
-        "criteria_distance": float(criteria_distance([washout])[0]),
+        "criteria_distance": float(criteria_distance([washout], regions, table)[0]),
         "predicted_stroke_used": float(prediction.stroke_used[0]),
         **check,
     }
@@ -412,8 +412,9 @@ def optimise(
     """
     if not (isinstance(stroke_margin, (int, float)) and 0 <= stroke_margin < 1):
         raise out_of_range("stroke_margin", stroke_margin, "0 <= margin < 1")
-    geometry = geometry or load_geometry()
-    spectrum = task_spectrum(trace, washout.gravity)
+    geometry = geometry or load_geometry()  # the defaults, once, passed down
+    table, regions = load_signal_table(), load_regions()
+    spectrum = task_spectrum(trace, washout.gravity, table)
     keys = list(bounds)
     seen = {"objective": [], "used": [], "x": [], "tilt_ok": []}
 
@@ -467,7 +468,7 @@ def optimise(
             constraints=NonlinearConstraint(constraints, -np.inf, [allowed, 1.0]),
         )
         best = washout.with_overrides(dict(zip(keys, result.x)))
-        best_summary = _summary(best, keys, spectrum, geometry)
+        best_summary = _summary(best, keys, spectrum, geometry, regions, table)
         rounds.append(
             {
                 "allowed_predicted_stroke": allowed,
@@ -481,7 +482,7 @@ def optimise(
         # prediction: scale the predicted limit by the ratio seen at this optimum and search again.
         allowed *= (1.0 - stroke_margin) / best_summary["stroke_used"]
     best_summary["rounds"] = rounds
-    baseline_summary = _summary(washout, keys, spectrum, geometry)
+    baseline_summary = _summary(washout, keys, spectrum, geometry, regions, table)
     seconds = clock.perf_counter() - start
     # The front: settings whose tilt stays within the rate limit (where the prediction holds).
     valid = np.flatnonzero(seen["tilt_ok"])

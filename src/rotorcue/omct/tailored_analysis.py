@@ -12,9 +12,9 @@ from .tailored_six import run_tailored
 INPUT_KEYS = ("pitch_acceleration_amp", "surge_amp", "surge_phase_deg", "heave_amp", "heave_phase_deg")
 
 
-def _simulator_response(washout, trace):
+def _simulator_response(washout, trace, geometry):
     inputs = {name: trace[name] for name, _ in AXES.values()}
-    outputs, _ = simulate_motion(washout, load_geometry(), trace["t"], inputs)
+    outputs, _ = simulate_motion(washout, geometry, trace["t"], inputs)
     return {name: outputs[f"simulator_{name}"] for name, _ in AXES.values()}
 
 
@@ -41,13 +41,13 @@ def tailored_omct(
         traces, ``mean`` and ``std`` (each ``{"inputs": [...], "frf": [...]}``; phases
         circular, see :func:`rotorcue.omct.tailored.statistics`).
     """
-    table = table or load_signal_table()
+    table, geometry = table or load_signal_table(), load_geometry()  # the defaults, once, passed down
     all_inputs, all_frf, imu, notes, curves = [], [], [], [], []
     for run, trace in enumerate(traces):
         inputs, run_notes = estimate_inputs(trace, fit, sections, window, table)
-        frf = run_tailored(washout, inputs, method, table, stroke_limit=stroke_limit)
+        frf = run_tailored(washout, inputs, method, table, geometry, stroke_limit=stroke_limit)
         if fit == "direct":
-            rows, curve = direct_frf(trace, _simulator_response(washout, trace), table, window)
+            rows, curve = direct_frf(trace, _simulator_response(washout, trace, geometry), table, window)
             frf += rows
             curves.append(curve)
         flagged = imu_check(inputs, table=table)
@@ -64,7 +64,9 @@ def tailored_omct(
         "frf": [r for rows in all_frf for r in rows],
         "imu": imu,
         "notes": notes,
-        "original": run_omct(washout, tests=list(ORIGINAL_TEST.values()), method="analytic", table=table),
+        "original": run_omct(
+            washout, tests=list(ORIGINAL_TEST.values()), method="analytic", table=table, geometry=geometry
+        ),
     }
     if curves:
         result["direct_curves"] = curves

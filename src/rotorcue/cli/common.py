@@ -5,6 +5,7 @@ import json
 
 from ..cliargs import (
     figure_file,
+    finite_float,
     nonnegative_float,
     nonnegative_int,
     positive_float,
@@ -155,6 +156,18 @@ def resample_option(p):
         metavar="HZ",
         help="first resample the trace to this rate, Hz (cubic spline), for uneven sample times "
         "(default: the trace's own times, which must be even within 5 %% of the interval)",
+    )
+
+
+def values_option(p):
+    """``--values``: the values a sweep or tuning view takes ``--param`` through."""
+    p.add_argument(
+        "--values",
+        type=finite_float,
+        nargs="+",
+        required=True,
+        metavar="VALUE",
+        help="values of --param, in the settings file's units",
     )
 
 

@@ -3,7 +3,6 @@
 import json
 
 from ..cliargs import (
-    finite_float,
     nonnegative_int,
     positive_float,
     positive_int,
@@ -16,28 +15,17 @@ from .common import (
     omct_options,
     omct_run_options,
     output_options,
+    values_option,
     washout_of,
     washout_options,
 )
 
-_OMCT_COLUMNS = [
-    "test",
-    "method",
-    "omega_rad_s",
-    "gain",
-    "phase_deg",
-    "gain_unit",
-    "rate_limited",
-    "actuator_min_m",
-    "actuator_max_m",
-    "in_stroke",
-]
-
 
 def _omct_table(rows, extra=()):
+    from ..omct.run import ROW_COLUMNS
     from ..tables import format_table
 
-    columns = list(extra) + _OMCT_COLUMNS + (["methods_disagree"] if rows and "methods_disagree" in rows[0] else [])
+    columns = list(extra) + [c for c in ROW_COLUMNS if c != "methods_disagree" or (rows and c in rows[0])]
     return format_table(rows, columns)
 
 
@@ -148,14 +136,7 @@ def add_commands(command):
         help="setting to sweep, e.g. surge.omega_n (rad/s), tilt.rate_limit "
         "(deg/s), or 'amplitude' (the amplitude scale)",
     )
-    p.add_argument(
-        "--values",
-        type=finite_float,
-        nargs="+",
-        required=True,
-        metavar="VALUE",
-        help="values of --param, in the settings file's units",
-    )
+    values_option(p)
     p.add_argument(
         "--dask", metavar="ADDRESS", help="Dask scheduler, e.g. tcp://127.0.0.1:8786 (default: local processes)"
     )

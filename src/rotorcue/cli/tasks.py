@@ -8,7 +8,6 @@ from ..cliargs import (
     _number,
     csv_file,
     figure_file,
-    finite_float,
     fraction_below_one,
     nonnegative_int,
     output_file,
@@ -26,6 +25,7 @@ from .common import (
     rest_of,
     task_source,
     turbulence_options,
+    values_option,
     washout_of,
     washout_options,
 )
@@ -245,18 +245,19 @@ def _tailored(args):
 
     washout = washout_of(args)
     traces = _tailored_traces(args)
-    if any(is_six_axis(t, washout.gravity) for t in traces):
-        if args.fit not in FITS:
-            raise RotorcueError(f"--fit = {args.fit!r} for a six-axis trace; valid: {' | '.join(FITS)}")
-        result = tailored_six_omct(
-            washout,
-            traces,
-            fit=args.fit,
-            method=args.method,
-            sections=args.sections,
-            window=args.window,
-            stroke_limit=args.stroke_limit,
-        )
+    six = any(is_six_axis(t, washout.gravity) for t in traces)
+    if six and args.fit not in FITS:
+        raise RotorcueError(f"--fit = {args.fit!r} for a six-axis trace; valid: {' | '.join(FITS)}")
+    result = (tailored_six_omct if six else tailored_omct)(
+        washout,
+        traces,
+        fit=args.fit,
+        method=args.method,
+        sections=args.sections,
+        window=args.window,
+        stroke_limit=args.stroke_limit,
+    )
+    if six:
         result["notes"] += ["six-axis trace (roll, yaw or sway moves): every axis at its own spectrum"]
         if args.plot:
             rows = result.get("mean", {}).get("frf") or result["frf"]
@@ -264,15 +265,6 @@ def _tailored(args):
                 plots.draw_bode_rows([r for r in rows if r["test"] is None and r.get("run", 0) == 0], "axis"), args.plot
             )
     else:
-        result = tailored_omct(
-            washout,
-            traces,
-            fit=args.fit,
-            method=args.method,
-            sections=args.sections,
-            window=args.window,
-            stroke_limit=args.stroke_limit,
-        )
         if args.plot:
             plots.save(plots.draw_tailored(result), args.plot)
         result.pop("direct_curves", None)
@@ -291,19 +283,12 @@ def add_commands(command):
     )
     task_source(p)
     p.add_argument("--param", required=True, help="setting to sweep, e.g. surge.omega_n")
-    p.add_argument(
-        "--values",
-        type=finite_float,
-        nargs="+",
-        required=True,
-        metavar="VALUE",
-        help="values of --param, in the settings file's units",
-    )
+    values_option(p)
     p.add_argument(
         "--test",
         type=positive_int,
         default=6,
-        help="OMCT test driven by pitch, surge or heave (1, 2, 6, 7, 10; default: 6)",
+        help="OMCT test driven by an axis the task moves (the 3-DOF tasks: 1, 2, 6, 7, 10; default: 6)",
     )
     washout_options(p)
     output_options(p)

@@ -29,6 +29,22 @@ from .definitions import load_signal_table, surge_sign
 _METHOD_ORDER = {"analytic": 0, "time": 1}
 
 
+#: The columns of an OMCT row, in table order (``methods_disagree`` only with both methods).
+ROW_COLUMNS = (
+    "test",
+    "method",
+    "omega_rad_s",
+    "gain",
+    "phase_deg",
+    "gain_unit",
+    "rate_limited",
+    "actuator_min_m",
+    "actuator_max_m",
+    "in_stroke",
+    "methods_disagree",
+)
+
+
 def omct_excitations(washout, table, tests, amplitude_scale=1.0, test1_surge="gravity", cross_output="angle"):
     """One :class:`~.core.Excitation` per driven input axis, its tests as probes, at the table's
     frequencies and amplitudes (times ``amplitude_scale``)."""

@@ -8,23 +8,11 @@ from ..omct.amplitude import amplitude_study
 from ..omct.criteria import criteria, load_regions
 from ..omct.curves import omct_curves
 from ..omct.definitions import load_signal_table
-from ..omct.run import run_omct
+from ..omct.run import ROW_COLUMNS, run_omct
 from ..omct.structures import structure_evidence
 from ..omct.sweep import run_sweep
 
-COLUMNS = [
-    "test",
-    "method",
-    "omega_rad_s",
-    "gain",
-    "phase_deg",
-    "gain_unit",
-    "rate_limited",
-    "actuator_min_m",
-    "actuator_max_m",
-    "in_stroke",
-    "methods_disagree",
-]
+COLUMNS = list(ROW_COLUMNS)
 
 
 def build_verification(report, quick=False, progress=None):

@@ -362,6 +362,22 @@ def linearise(model: Helicopter, point: Trim) -> ct.StateSpace:
     return _model(model).linearise(point)
 
 
+def _check_trace(trace: object) -> None:
+    """A trace is a mapping of 1-D arrays of one length with an increasing time ``t``."""
+    from .errors import out_of_range
+
+    if not isinstance(trace, Mapping) or "t" not in trace:
+        raise out_of_range(
+            "trace", type(trace).__name__, "a mapping with 't' and washout input columns (rc.fly or a read CSV)"
+        )
+    time = np.asarray(trace["t"])
+    if time.ndim != 1 or time.size < 4 or not np.issubdtype(time.dtype, np.number) or np.any(np.diff(time) <= 0):
+        raise out_of_range("trace", f"t of shape {time.shape}", "an increasing 1-D time of at least 4 samples")
+    for name, values in trace.items():
+        if np.ndim(values) == 1 and np.shape(values) != time.shape:
+            raise out_of_range("trace", f"{name} of shape {np.shape(values)}", f"columns as long as t {time.shape}")
+
+
 def _model(model: object) -> Helicopter:
     from .errors import out_of_range
     from .heli.helicopter import Helicopter
@@ -438,8 +454,11 @@ def tailored_omct(
         tailored OMCT (:func:`rotorcue.omct.tailored_six.tailored_six_omct`): rows of all six
         axes, with ``test`` (1-10) on the per-test rows.
     """
+    from .omct.run import check_washout
     from .omct.tailored_six import is_six_axis, tailored_six_omct
 
+    check_washout(washout)
+    _check_trace(trace)
     if is_six_axis(trace, washout.gravity):
         rows_and_more = tailored_six_omct(washout, [trace], fit=fit, method=method, **options)
         return OmctResult(rows_and_more.pop("frf"), key="axis", extra=rows_and_more)

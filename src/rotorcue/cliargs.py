@@ -9,10 +9,80 @@ from .validation import Rule
 
 
 class Parser(argparse.ArgumentParser):
-    """``ArgumentParser`` whose errors are one line, ``rotorcue CMD: error: ...``, exit status 2."""
+    """``ArgumentParser`` whose errors are one line, ``rotorcue CMD: error: ...``, exit status 2;
+    a single-valued option given twice is refused (argparse lets the last one win), and every
+    option given is recorded in ``args.given`` (for :func:`check_applies`)."""
 
     def error(self, message):
         self.exit(2, f"{self.prog}: error: {message}\n")
+
+    def _add_action(self, action):
+        if action.option_strings and not isinstance(action, _REPEATABLE):
+            action.__class__ = _once(type(action))
+        elif action.option_strings and isinstance(action, (argparse._AppendAction, argparse._ExtendAction)):
+            action.__class__ = _recorded(type(action))
+        return super()._add_action(action)
+
+
+_REPEATABLE = (
+    argparse._HelpAction,
+    argparse._VersionAction,
+    argparse._SubParsersAction,
+    argparse._AppendAction,
+    argparse._ExtendAction,
+    argparse._CountAction,
+)
+
+
+def _given(namespace):
+    if not isinstance(getattr(namespace, "given", None), set):
+        namespace.given = set()
+    return namespace.given
+
+
+def _recorded(base):
+    """``base`` that records its ``dest`` in ``namespace.given``."""
+
+    class Recorded(base):
+        def __call__(self, parser, namespace, values, option_string=None):
+            _given(namespace).add(self.dest)
+            super().__call__(parser, namespace, values, option_string)
+
+    Recorded.__name__ = f"Recorded{base.__name__}"
+    return Recorded
+
+
+def _once(base):
+    """``base`` refusing a second use of the same option (or of another spelling of its dest)."""
+
+    class Once(base):
+        def __call__(self, parser, namespace, values, option_string=None):
+            given = _given(namespace)
+            if self.dest in given:
+                parser.error(
+                    f"argument {option_string or self.option_strings[0]}: given twice; valid: once "
+                    "(a single-valued option)"
+                )
+            given.add(self.dest)
+            super().__call__(parser, namespace, values, option_string)
+
+    Once.__name__ = f"Once{base.__name__}"
+    return Once
+
+
+def applies(parser, **conditions):
+    """Declare options that only some paths of a command use: ``dest=(test(args), "valid: ...")``.
+    :func:`check_applies` refuses such an option, when given, on a path where ``test`` is false."""
+    known = dict(parser.get_default("conditions") or {})
+    known.update(conditions)
+    parser.set_defaults(conditions=known)
+
+
+def check_applies(parser, args):
+    """Refuse every option given (``args.given``) that the path the arguments take ignores."""
+    for dest, (test, valid) in (getattr(args, "conditions", None) or {}).items():
+        if dest in getattr(args, "given", ()) and not test(args):
+            parser.error(f"argument --{dest.replace('_', '-')}: ignored on this path; valid: {valid}")
 
 
 def _number(kind, low=None, high=None, strict_low=False, what=None, strict_high=False):
@@ -92,6 +162,30 @@ def check_outputs(parser, args, names):
                 check_output_path(value, f"--{name.replace('_', '-')}")
             except RotorcueError as exc:
                 parser.error(str(exc))
+
+
+def check_not_destroyed(parser, args, names, inputs):
+    """Refuse, before any work, an output that is an input, another output, a folder, a device, a
+    broken link, or (without ``--force``) a file rotorcue did not make."""
+    import os
+
+    from .errors import RotorcueError
+    from .outputs import check_replaceable
+
+    seen = {}
+    for name in names:
+        value = getattr(args, name, None)
+        if not value:
+            continue
+        option = f"--{name.replace('_', '-')}"
+        try:
+            written = check_replaceable(value, option, force=getattr(args, "force", False), inputs=inputs)
+        except RotorcueError as exc:
+            parser.error(str(exc))
+        key = os.path.abspath(written)
+        if key in seen:
+            parser.error(f"argument {option}: {value!r} is also {seen[key]}; valid: distinct output files")
+        seen[key] = option
 
 
 def version_line():

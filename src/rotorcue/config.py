@@ -42,10 +42,18 @@ def default_path(name):
 
 
 def _read_text(path):
+    """A packaged resource's text, or a user's file by :func:`rotorcue.readers.read_text` (gzip,
+    a byte-order mark and CRLF accepted; UTF-16 and binary refused in one line)."""
+    from .readers import read_text
+
+    if hasattr(path, "read_text") and not isinstance(path, Path):
+        return path.read_text()
     try:
-        return (path if hasattr(path, "read_text") else Path(path)).read_text()
-    except (FileNotFoundError, IsADirectoryError) as exc:
-        raise RotorcueError(f"model file {str(path)!r} not found") from exc
+        return read_text(path, "model file")
+    except RotorcueError as exc:
+        if "is a folder" in str(exc):
+            raise RotorcueError(f"model file {str(path)!r} not found (a folder)") from None
+        raise
 
 
 def load_toml(path):
@@ -78,6 +86,8 @@ def table_values(table, path="model file"):
             if required not in entry:
                 raise RotorcueError(f"{path}: entry {key!r} has no {required!r}")
         value = entry["value"]
+        if isinstance(value, bool):  # TOML's true is not 1.0 (no packaged value is a bool)
+            raise RotorcueError(f"{path}: {key} = {value!r} is out of range; valid: a finite number, not a boolean")
         if isinstance(value, float) and not math.isfinite(value):
             raise RotorcueError(f"{path}: {key} = {value!r} is not a finite number")
         values[key] = value
@@ -161,6 +171,18 @@ def _check_types(values, reference, path, prefix=""):
         elif isinstance(want, list) and all(map(_is_number, want)):
             if not (isinstance(value, list) and value and all(map(_is_number, value))):
                 raise RotorcueError(f"{path}: {name} = {value!r} is out of range; valid: a list of numbers")
+
+
+def load_checked(path, default_name):
+    """A raw TOML file (no value/unit/source entries) whose numbers are checked against the
+    packaged file ``default_name``: where that has a number the user's file must too (not a bool,
+    not a string). The packaged file itself when ``path`` is None."""
+    packaged = load_toml(default_path(default_name))
+    if path is None:
+        return packaged
+    data = load_toml(path)
+    _check_types(data, packaged, str(path))
+    return data
 
 
 def _check_keys(values, reference, path, default_name, prefix=""):

@@ -10,7 +10,7 @@ non-interactive Agg for its own process (:func:`rotorcue.cli.main`)."""
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .outputs import atomic_path
+from .outputs import atomic_path, figure_metadata
 from .phase import nearest_branch, response_phase
 from .vocabulary import OMCT_FREQUENCIES
 
@@ -33,7 +33,7 @@ def save(axes, path):
     fig.tight_layout()
     try:
         with atomic_path(path) as temporary:
-            fig.savefig(temporary, dpi=120)
+            fig.savefig(temporary, dpi=120, metadata=figure_metadata(path))
     finally:
         plt.close(fig)
     return path

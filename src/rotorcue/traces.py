@@ -14,6 +14,7 @@ import numpy as np
 from .errors import RotorcueError, out_of_range
 from .outputs import atomic_path
 from .progress import ProgressBar
+from .readers import open_text, reading
 
 CHUNK_ROWS = 100_000
 PROGRESS_BYTES = 20_000_000  # files larger than this show a progress bar on a terminal
@@ -48,14 +49,18 @@ def read_trace(path, allowed=None, required=("t",), progress=None):
     progress : bool or None
         Progress bar on stderr (None: on a terminal, for files over 20 MB).
     """
-    try:
-        size = os.path.getsize(path)
-        handle = open(path)
-    except FileNotFoundError:
-        raise RotorcueError(f"trace file {str(path)!r} not found") from None
-    except IsADirectoryError:
-        raise RotorcueError(f"trace file {str(path)!r} is a folder; valid: a CSV file") from None
-    with handle:
+    handle = open_text(path, "trace file")  # gzip, a byte-order mark, CRLF; UTF-16 or binary refused
+    size = text_size(path)
+    from . import budget
+
+    budget.check(
+        "trace file",
+        str(path),
+        memory=size * budget.TRACE_BYTES_PER_FILE_BYTE,
+        how=f"{size:.3g} bytes of text x {budget.TRACE_BYTES_PER_FILE_BYTE:g} at the peak of reading",
+        valid="a shorter record (split it, or decimate it first)",
+    )
+    with handle, reading(path, "trace file"):
         header = _header(path, handle)
         if allowed is not None:
             unknown = [name for name in header if name not in set(allowed)]
@@ -93,6 +98,20 @@ def read_trace(path, allowed=None, required=("t",), progress=None):
             f"trace file {str(path)!r} contains non-finite values (first: column {header[c]!r}, data row {r + 1})"
         )
     return {name: data[:, i] for i, name in enumerate(header)}
+
+
+def text_size(path):
+    """Bytes of text in ``path``: the file's size, or a gzip file's uncompressed size (its
+    trailer holds it modulo 4 GiB; a larger one is taken as at least the compressed size x 4)."""
+    from .readers import GZIP_MAGIC
+
+    size = os.path.getsize(path)
+    with open(path, "rb") as handle:
+        if handle.read(2) != GZIP_MAGIC or size < 18:
+            return size
+        handle.seek(-4, os.SEEK_END)
+        stated = int.from_bytes(handle.read(4), "little")
+    return max(stated, 4 * size) if stated < size else stated
 
 
 def with_defaults(trace, defaults):
@@ -135,6 +154,18 @@ def resample_trace(trace, rate):
     if not (isinstance(rate, (int, float)) and np.isfinite(rate) and rate > 0):
         raise out_of_range("--resample", rate, "a sample rate > 0 Hz")
     time = np.asarray(trace["t"], dtype=float)
+    from . import budget
+
+    samples = np.ptp(time) * rate + 1
+    budget.check(
+        "--resample",
+        rate,
+        memory=samples * len(trace) * budget.RESAMPLE_BYTES_PER_VALUE,
+        how=f"{samples:.3g} samples over the {np.ptp(time):.3g} s record x {len(trace)} columns x "
+        f"{budget.RESAMPLE_BYTES_PER_VALUE:g} B",
+        valid="a rate near the record's own (its median is "
+        f"{1 / np.median(np.diff(np.sort(time))) if len(time) > 1 else 0:.4g} Hz)",
+    )
     order = np.argsort(time, kind="stable")
     if np.any(np.diff(time[order]) <= 0):
         raise RotorcueError("--resample: the trace repeats a sample time; valid: distinct times")

@@ -11,11 +11,12 @@ import argparse
 import os
 import sys
 
-from ..cliargs import Parser, check_outputs, check_unique, version_line
+from ..cliargs import Parser, check_applies, check_not_destroyed, check_outputs, check_unique, version_line
 from ..errors import RotorcueError
+from ..interrupts import interrupts, signal_name, signal_of
 from ..outputs import command_outputs
 from . import heli, mca, omct, report, tasks
-from .common import LIST_OPTIONS, OUTPUT_OPTIONS
+from .common import LIST_OPTIONS, OUTPUT_OPTIONS, input_paths
 
 
 def build_parser():
@@ -37,33 +38,51 @@ def build_parser():
 
 
 def main(argv=None):
-    """Entry point; returns the exit status: 0, 2 for bad input (one message line, no traceback),
-    130 when interrupted (Ctrl-C). A command that fails removes the files it wrote."""
+    """Entry point; returns the exit status: 0; 2 for bad input or an output that cannot be
+    written (one message line, no traceback); 128 + the signal when interrupted (130 for
+    Ctrl-C, 143 for SIGTERM, 129 for SIGHUP). A command that fails or is interrupted leaves
+    every earlier output as it was and nothing of its own (:mod:`rotorcue.outputs`)."""
     if "matplotlib" not in sys.modules:  # the command line only writes figures: Agg, for this process
         os.environ["MPLBACKEND"] = "Agg"
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    name = "rotorcue"
+    with interrupts() as caught:
+        try:
+            parser = build_parser()
+            args = parser.parse_args(argv)
+            name = f"rotorcue {args.command}" + (f" {args.mca_command}" if args.command == "mca" else "")
+            check_arguments(args)
+            with command_outputs():
+                text = args.run(args)
+            print(text)
+        except RotorcueError as exc:
+            print(f"{name}: error: {exc}", file=sys.stderr)
+            return 2
+        except KeyboardInterrupt as exc:  # Ctrl-C, SIGTERM, SIGHUP (interrupts.Interrupted)
+            signum = signal_of(exc)
+            print(f"rotorcue: interrupted ({signal_name(signum)}); no partial output left", file=sys.stderr)
+            return 128 + signum
+        except BrokenPipeError:  # output piped into e.g. `head`: stop quietly
+            sys.stderr.close()
+            return 0
+        except OSError as exc:  # an output file or folder that cannot be written
+            print(f"{name}: error: {exc.strerror or exc}: {exc.filename!r}", file=sys.stderr)
+            return 2
+    if caught.signum is not None:  # a server that stopped on the signal instead of raising
+        print(f"rotorcue: interrupted ({signal_name(caught.signum)})", file=sys.stderr)
+        return 128 + caught.signum
+    return 0
+
+
+def check_arguments(args):
+    """The checks every command's arguments pass before any work (exit 2 on the first failure):
+    list options without repeats, no option the path ignores, outputs that destroy nothing."""
     args.notes = []
     check_unique(args.parser, args, LIST_OPTIONS)
+    check_applies(args.parser, args)
     if getattr(args, "resample", None) and getattr(args, "mte", None):
         args.parser.error("argument --resample: resamples a --trace file; a flown --mte task is evenly sampled")
     if args.command == "report" and not args.out.strip():
         args.parser.error("argument --out: '' is empty; valid: a folder name")
-    check_outputs(args.parser, args, OUTPUT_OPTIONS if args.command != "report" else ("plot",))
-    name = f"rotorcue {args.command}" + (f" {args.mca_command}" if args.command == "mca" else "")
-    try:
-        with command_outputs():
-            print(args.run(args))
-    except RotorcueError as exc:
-        print(f"{name}: error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print(f"{name}: interrupted; no partial output left", file=sys.stderr)
-        return 130
-    except BrokenPipeError:  # output piped into e.g. `head`: stop quietly
-        sys.stderr.close()
-        return 0
-    except OSError as exc:  # an output file or folder that cannot be written
-        print(f"{name}: error: {exc.strerror or exc}: {exc.filename!r}", file=sys.stderr)
-        return 2
-    return 0
+    names = OUTPUT_OPTIONS if args.command != "report" else ("plot",)
+    check_outputs(args.parser, args, names)
+    check_not_destroyed(args.parser, args, names, input_paths(args))

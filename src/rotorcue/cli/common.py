@@ -4,6 +4,7 @@ options declared once for every command that has them."""
 import json
 
 from ..cliargs import (
+    applies,
     figure_file,
     finite_float,
     nonnegative_float,
@@ -74,6 +75,36 @@ def fly_task_of(args, task, argument="--mte", seed=None):
     )
 
 
+INPUT_OPTIONS = ("trace", "input", "mca", "model", "geometry")  # options naming files a command reads
+
+
+def input_paths(args):
+    """The existing files the command reads (a --trace folder: its CSV files)."""
+    from pathlib import Path
+
+    paths = []
+    for name in INPUT_OPTIONS:
+        values = getattr(args, name, None)
+        for value in values if isinstance(values, list) else [values]:
+            if isinstance(value, str) and value.strip():
+                path = Path(value)
+                paths += sorted(path.glob("*.csv")) if path.is_dir() else [path] if path.is_file() else []
+    return paths
+
+
+def force_option(p):
+    """``--force``: replace an existing output that rotorcue did not make."""
+    p.add_argument(
+        "--force",
+        action="store_true",
+        help="replace an existing output file that rotorcue did not make (never an input)",
+    )
+    applies(
+        p,
+        force=(lambda args: any(getattr(args, n, None) for n in OUTPUT_OPTIONS), "with an output (--plot, --out, ...)"),
+    )
+
+
 LIST_OPTIONS = ("speed", "tests", "values", "seed", "amplitudes", "trace", "names", "set")
 
 OUTPUT_OPTIONS = ("out", "plot", "pareto", "save")
@@ -101,10 +132,14 @@ def washout_options(p, default="paper"):
     )
 
 
-def output_options(p, plot=True):
+def output_options(p, plot=True, force=None):
+    """``--json``, and ``--plot FILE`` (with ``plot``); ``--force`` where the command writes a file
+    (default: with ``plot``)."""
     p.add_argument("--json", action="store_true", help="machine-readable output (default: a readable table)")
     if plot:
         p.add_argument("--plot", type=figure_file, metavar="FILE", help="also draw a figure (.png, .pdf, .svg, ...)")
+    if plot if force is None else force:
+        force_option(p)
 
 
 def model_option(p, purpose=""):
@@ -127,6 +162,8 @@ def task_source(p, required=True, purpose=""):
     resample_option(p)
     p.add_argument("--seed", type=nonnegative_int, default=0, help="turbulence seed for --mte (default: 0)")
     model_option(p)
+    flown = (lambda args: bool(args.mte), "with --mte TASK (a --trace was recorded by its own aircraft)")
+    applies(p, seed=flown, model=flown)
 
 
 def turbulence_options(p, purpose=""):
@@ -209,6 +246,8 @@ def omct_options(p):
         help="time domain: transient discarded before the 10 analysed periods, s (default: 10)",
     )
     output_options(p)
+    time_domain = (lambda args: args.method != "analytic", "--method time or both (the time domain)")
+    applies(p, settle_time=time_domain, stroke_limit=time_domain)
 
 
 def omct_run_options(args):

@@ -117,4 +117,4 @@ def add_commands(command):
         metavar="FILE",
         help="hexapod geometry file for motion-space (default: the SRS, models/srs_geometry.toml)",
     )
-    output_options(p, plot=False)
+    output_options(p, plot=False, force=True)

@@ -6,8 +6,8 @@ import numpy as np
 
 from ..cliargs import (
     Parser,
+    _number,
     csv_file,
-    finite_float,
 )
 from .common import output_options, read_trace, resample_option, washout_of, washout_options
 
@@ -76,10 +76,10 @@ def add_commands(command):
     p.add_argument("--stroke-limit", action="store_true", help="clip actuators to the operational stroke")
     p.add_argument(
         "--pilot-offset",
-        type=finite_float,
+        type=_number(float, -10.0, 10.0),
         nargs=3,
         default=(0.0, 0.0, 0.0),
         metavar=("X", "Y", "Z"),
-        help="pilot eye from the upper-gimbal centroid, body axes, m, z down (default: 0 0 0)",
+        help="pilot eye from the upper-gimbal centroid, body axes, m, z down, each within +-10 m (default: 0 0 0)",
     )
-    output_options(p, plot=False)
+    output_options(p, plot=False, force=True)

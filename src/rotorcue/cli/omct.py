@@ -3,6 +3,7 @@
 import json
 
 from ..cliargs import (
+    applies,
     nonnegative_int,
     positive_float,
     positive_int,
@@ -151,6 +152,21 @@ def add_commands(command):
         "--fit", choices=("spline", "nearest"), default="spline", help="input fit for --tailored (default: spline)"
     )
     model_option(p, " for --tailored")
+    tailored = (lambda args: bool(args.tailored), "with --tailored TASK")
+    original = (lambda args: not args.tailored, "without --tailored (its inputs come from the task's spectra)")
+    time_domain = (lambda args: not args.tailored and args.method != "analytic", "--method time or both, no --tailored")
+    applies(
+        p,
+        seed=tailored,
+        fit=tailored,
+        model=tailored,
+        tests=original,
+        amplitude_scale=original,
+        test1_surge=original,
+        cross_output=original,
+        settle_time=time_domain,
+        stroke_limit=time_domain,
+    )
 
     p = command("criteria", "Sinacori-Schroeder placement of the direct tests at 1 rad/s", _criteria)
     washout_options(p)

@@ -19,5 +19,7 @@ def add_commands(command):
         action="store_true",
         help="fewer points: a smoke run (refuses to replace a full build unless --force)",
     )
-    p.add_argument("--force", action="store_true", help="let --quick replace a full build")
+    p.add_argument(
+        "--force", action="store_true", help="let --quick replace a full build, and replace what rotorcue did not make"
+    )
     output_options(p, plot=False)

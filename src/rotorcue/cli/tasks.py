@@ -6,6 +6,7 @@ import numpy as np
 
 from ..cliargs import (
     _number,
+    applies,
     csv_file,
     figure_file,
     fraction_below_one,
@@ -60,12 +61,13 @@ def _optimise(args):
     import datetime
 
     from ..cueing.parameters import washout_toml
-    from ..omct.optimise import optimise, parse_bounds
+    from ..omct.optimise import check_search, optimise, parse_bounds
     from ..outputs import atomic_path
     from ..progress import ProgressBar
 
     washout = washout_of(args, default="srs_reference")
     bounds = parse_bounds(washout, args.param)  # before flying: bad bounds cost nothing
+    check_search(bounds, args.maxiter, args.popsize)
     if args.trace:
         trace, task = read_trace(args, args.trace, rest_of(washout)), f"trace {args.trace}"
     else:
@@ -226,6 +228,16 @@ def _tailored_traces(args):
                 )
             paths += found
         return [read_trace(args, path, rest_of(washout_of(args))) for path in paths]
+    from .. import budget
+
+    budget.check(
+        "--seed",
+        f"{len(args.seed)} seeds",
+        memory=len(args.seed) * budget.FLIGHT_BYTES,
+        seconds=len(args.seed) * budget.FLIGHT_SECONDS,
+        how=f"{len(args.seed)} flights x {budget.FLIGHT_BYTES / 1e6:g} MB and {budget.FLIGHT_SECONDS:g} s each",
+        valid="fewer seeds (the statistics settle within a few dozen)",
+    )
     turbulence = (args.mte == "hover") if args.turbulence is None else args.turbulence == "on"
     if len(args.seed) > 1 and not turbulence:
         args.notes.append(
@@ -325,7 +337,7 @@ def add_commands(command):
         help="write the best settings as a washout file with its provenance",
     )
     washout_options(p, default="srs_reference")
-    output_options(p, plot=False)
+    output_options(p, plot=False, force=True)
 
     p = command("explore", "the interactive OMCT explorer in the browser (needs rotorcue[explore])", _explore)
     task_source(p, required=False, purpose=" for the task views (default: no task)")
@@ -394,3 +406,11 @@ def add_commands(command):
     p.add_argument("--method", choices=("analytic", "time", "both"), default="both", help="(default: both)")
     p.add_argument("--stroke-limit", action="store_true", help="time domain through the stroke-limited hexapod")
     output_options(p)
+    flown = (lambda args: bool(args.mte), "with --mte TASK (a --trace was recorded by its own aircraft)")
+    applies(
+        p,
+        seed=flown,
+        model=flown,
+        sections=(lambda args: args.fit == "spline", "with --fit spline"),
+        stroke_limit=(lambda args: args.method != "analytic", "--method time or both (the time domain)"),
+    )

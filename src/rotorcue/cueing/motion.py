@@ -2,11 +2,15 @@
 
 import numpy as np
 
-from ..errors import RotorcueError
+from ..errors import RotorcueError, out_of_range
 from ..signals import sample_interval
+from ..validation import Rule
 from .engine import MIN_SAMPLE_RATE, WashoutEngine
 from .hexapod import actuator_lengths, stroke_limited_pose, stroke_report
 from .rotations import to_body, to_inertial
+
+# The pilot's eye sits in the cab, within a few metres of the upper-gimbal centroid.
+PILOT_OFFSET = Rule(-10.0, 10.0, unit="m")
 
 _POSE = ("simulator_x", "simulator_y", "simulator_z", "simulator_roll", "simulator_pitch", "simulator_yaw")
 
@@ -47,6 +51,13 @@ def simulate_motion(
     stroke : dict
         :func:`rotorcue.cueing.hexapod.stroke_report` of the commanded lengths.
     """
+    offset = np.asarray(pilot_offset, dtype=float) if np.shape(pilot_offset) == (3,) else None
+    if (
+        offset is None
+        or not all(PILOT_OFFSET.accepts(float(v)) for v in offset)
+        or any(isinstance(v, bool) for v in pilot_offset)
+    ):
+        raise out_of_range("pilot_offset", pilot_offset, f"three numbers (x, y, z), each {PILOT_OFFSET.describe()}")
     dt = sample_interval(time, max_interval=1 / MIN_SAMPLE_RATE)
     inputs = inputs or {"pitch_acceleration": np.zeros(np.shape(time))}  # no signal column: all at rest
     for name, values in inputs.items():

@@ -16,6 +16,7 @@ from bokeh.plotting import figure
 
 from ..cueing.parameters import STRUCTURES
 from ..errors import RotorcueError
+from ..interrupts import SIGNALS, Interrupted
 from ..vocabulary import TEST_AXES
 
 # Axis -> (its tailored curve's colour, its original direct test's lighter colour): matplotlib's tab20 pairs.
@@ -388,7 +389,43 @@ def serve(make_explorer, host="127.0.0.1", port=0, show_address=print):
         with socket.socket() as probe:
             probe.bind((host, 0))
             port = probe.getsockname()[1]
-    server = pn.serve(
+    try:
+        server = _server(page, host, port)
+    except OSError as exc:
+        raise RotorcueError(
+            f"--port = {port}: cannot listen on {host}:{port} ({exc.strerror or exc}); valid: another port, "
+            "or 0 for a free one"
+        ) from None
+    server.start()
+    show_address(f"http://{host}:{server.port}/explore")
+    stopped = _stop_on_signals(server.io_loop)
+    server.io_loop.start()
+    if stopped:  # Ctrl-C or SIGTERM stopped the loop: the command's exit says so (130, 143)
+        raise Interrupted(stopped[0])
+
+
+def _stop_on_signals(loop):
+    """Stop ``loop`` on SIGINT/SIGTERM/SIGHUP (the server's own handlers would end it quietly);
+    returns the list the signal is recorded in."""
+    import signal
+    import threading
+
+    stopped = []
+    if threading.current_thread() is not threading.main_thread():
+        return stopped
+
+    def stop(signum, frame):
+        if not stopped:
+            stopped.append(signum)
+            loop.add_callback_from_signal(loop.stop)
+
+    for number in SIGNALS:
+        signal.signal(number, stop)
+    return stopped
+
+
+def _server(page, host, port):
+    return pn.serve(
         {"explore": page},
         address=host,
         port=port,
@@ -398,6 +435,3 @@ def serve(make_explorer, host="127.0.0.1", port=0, show_address=print):
         websocket_origin=[f"{host}:{port}", f"localhost:{port}"],
         threaded=False,
     )
-    server.start()
-    show_address(f"http://{host}:{server.port}/explore")
-    server.io_loop.start()

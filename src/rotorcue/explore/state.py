@@ -38,7 +38,7 @@ from ..omct.optimise import predict, stroke_fraction, task_spectrum
 from ..omct.run import analytic_batch, max_amplitude_scale, run_omct
 from ..omct.sweep import TAILORED_KINDS, tailored_options
 from ..omct.tailored_inputs import present_axes
-from ..outputs import atomic_path
+from ..outputs import atomic_path, transaction
 from ..validation import ANY, Rule
 from ..vocabulary import DIRECT_TEST, ROTATIONAL_AXES, WASHOUT_INPUTS
 
@@ -334,7 +334,7 @@ class Explorer:
             f"unchanged from {self.source}",
             f"Washout settings saved from the rotorcue OMCT explorer on {date}.",
         )
-        with atomic_path(path) as temporary:
+        with transaction(join=False), atomic_path(path) as temporary:  # in place now, not when the server stops
             temporary.write_text(text)
         return path
 

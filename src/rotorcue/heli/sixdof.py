@@ -16,7 +16,7 @@ import numpy as np
 
 from ..config import load_values
 from ..errors import RotorcueError, out_of_range
-from ..validation import ANY, POSITIVE
+from ..validation import ANY, POSITIVE, Rule
 from ..vocabulary import AXES
 from .helicopter import Helicopter, Trim
 from .sixdof_equations import CONTROLS, GUSTS, OUTPUTS, PARAMETERS, ROTOR_UNKNOWNS, STATES, sixdof_equations
@@ -297,11 +297,11 @@ def trim_sixdof(model, speed, initial=None, longitudinal=False, climb_rate=0.0, 
     RotorcueError
         Naming the speed and the largest unbalanced equation when Newton fails.
     """
-    if not (isinstance(speed, (int, float)) and math.isfinite(speed) and 0 <= speed <= 80.0):
+    if not Rule(0.0, 80.0).accepts(speed):
         raise out_of_range("speed", speed, "0 <= speed <= 80 m/s (156 kt)")
-    if not (math.isfinite(climb_rate) and abs(climb_rate) <= speed):
+    if not (Rule().accepts(climb_rate) and abs(climb_rate) <= speed):
         raise out_of_range("climb_rate", climb_rate, f"|climb_rate| <= speed = {speed:g} m/s")
-    if not (math.isfinite(sideslip) and abs(sideslip) <= math.pi / 2):
+    if not (Rule().accepts(sideslip) and abs(sideslip) <= math.pi / 2):
         raise out_of_range("sideslip", sideslip, "|sideslip| <= pi/2 rad")
     names = ("u", "w", "q") if longitudinal else ("u", "w", "q", "v", "p", "r")
     free = [0, 1, 4] if longitudinal else [0, 1, 2, 3, 4, 5]  # of (theta0, theta1s, theta1c, theta0T, theta, phi)

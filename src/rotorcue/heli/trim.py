@@ -56,7 +56,7 @@ class TrimPoint(Trim):
 
 
 def _check_speed(model, speed):
-    if not isinstance(speed, (int, float)) or not math.isfinite(speed):
+    if isinstance(speed, bool) or not isinstance(speed, (int, float)) or not math.isfinite(speed):
         raise out_of_range("speed", speed, "a finite number in m/s")
     limit = MAX_ADVANCE_RATIO * model.params.tip_speed
     if speed < 0 or speed > limit:

@@ -32,7 +32,7 @@ Every score carries ``verified``: false where ``models/ads33.toml`` marks its nu
 
 import numpy as np
 
-from ..config import default_path, load_toml
+from ..config import load_checked
 from .turbulence import FOOT
 
 KNOT = 0.514444
@@ -41,7 +41,7 @@ SETTLED_SPEED = 1.0 * KNOT
 
 def load_standards(path=None):
     """ADS-33 limits (``models/ads33.toml``)."""
-    return load_toml(default_path("ads33.toml") if path is None else path)
+    return load_checked(path, "ads33.toml")
 
 
 def _stays_from(condition):

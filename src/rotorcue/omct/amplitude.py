@@ -69,6 +69,15 @@ def amplitude_study(washout, amplitudes=(0.1, 0.25, 0.5, 1.0, 1.5, 2.0), structu
     matches : dict
         ``{structure: matching_rate_limit result}``.
     """
+    from .. import budget
+
+    budget.check(
+        "amplitudes",
+        f"{len(amplitudes)} amplitudes",
+        seconds=len(amplitudes) * len(structures) / 2 * budget.AMPLITUDE_SECONDS,
+        how=f"{len(amplitudes)} amplitudes x {budget.AMPLITUDE_SECONDS:g} s",
+        valid="fewer amplitudes",
+    )
     rows, matches = [], {}
     for structure in structures:
         setting = washout.with_overrides({"structure": structure})

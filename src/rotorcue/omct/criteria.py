@@ -2,7 +2,7 @@
 
 import math
 
-from ..config import default_path, load_toml
+from ..config import load_checked
 from ..vocabulary import ROTATIONAL_AXES
 from .definitions import load_signal_table
 from .run import run_omct
@@ -13,7 +13,7 @@ CRITERION_FREQUENCY = 1.0
 
 def load_regions(path=None):
     """Fidelity regions (``models/sinacori_schroeder.toml``)."""
-    return load_toml(default_path("sinacori_schroeder.toml") if path is None else path)
+    return load_checked(path, "sinacori_schroeder.toml")
 
 
 def classify(gain, phase_deg, regions):

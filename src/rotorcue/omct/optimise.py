@@ -58,6 +58,7 @@ from ..cueing.motion import simulate_motion
 from ..cueing.parameters import valid_keys
 from ..cueing.signal_flow import INPUTS, OUTPUTS
 from ..errors import RotorcueError, out_of_range
+from ..validation import Rule
 from ..vocabulary import AXES, AXIS_CUES, AXIS_INPUTS, ROTATIONAL_AXES
 from .criteria import CRITERION_FREQUENCY, DIRECT_TESTS, load_regions
 from .definitions import load_signal_table
@@ -383,6 +384,25 @@ def pareto_front(objective, used):
     return front
 
 
+def check_search(bounds, maxiter, popsize):
+    """Refuse, before any work, a search whose generations and population are not positive
+    integers or whose evaluations would take longer than the limit (:mod:`rotorcue.budget`)."""
+    from .. import budget
+
+    for name, value in (("maxiter", maxiter), ("popsize", popsize)):
+        if not Rule(1, integer=True).accepts(value):
+            raise out_of_range(name, value, "an integer >= 1")
+    evaluations = MAX_ROUNDS * (maxiter + 1) * popsize * len(bounds)
+    budget.check(
+        "maxiter",
+        maxiter,
+        seconds=evaluations * budget.OPTIMISE_SECONDS_PER_EVALUATION,
+        how=f"up to {evaluations:.3g} evaluations: {MAX_ROUNDS} rounds x (maxiter + 1) x popsize {popsize} x "
+        f"{len(bounds)} settings, {budget.OPTIMISE_SECONDS_PER_EVALUATION * 1e3:g} ms each",
+        valid="fewer generations or a smaller population (the defaults, 60 x 12, take about 20 s)",
+    )
+
+
 def optimise(
     washout, trace, bounds, stroke_margin=0.05, seed=0, maxiter=60, popsize=12, tol=1e-6, geometry=None, progress=None
 ):
@@ -410,8 +430,9 @@ def optimise(
     -------
     OptimisationResult
     """
-    if not (isinstance(stroke_margin, (int, float)) and 0 <= stroke_margin < 1):
+    if not Rule(0.0, 1.0, high_open=True).accepts(stroke_margin):
         raise out_of_range("stroke_margin", stroke_margin, "0 <= margin < 1")
+    check_search(bounds, maxiter, popsize)
     geometry = geometry or load_geometry()  # the defaults, once, passed down
     table, regions = load_signal_table(), load_regions()
     spectrum = task_spectrum(trace, washout.gravity, table)
@@ -437,9 +458,13 @@ def optimise(
         return cache[key]
 
     def objective(population):
+        if np.size(population) == 0:  # scipy evaluates only the feasible members: maybe none
+            return np.empty(0)
         return predicted(population).fidelity
 
     def constraints(population):
+        if np.size(population) == 0:
+            return np.empty((2, 0))
         p = predicted(population)
         return np.vstack([p.stroke_used, p.tilt_rate / p.rate_limit])
 

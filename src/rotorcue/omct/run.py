@@ -13,6 +13,7 @@ import numpy as np
 from ..cueing.hexapod import load_geometry
 from ..cueing.linear import WashoutBatch
 from ..errors import out_of_range
+from ..validation import Rule
 from .analytic import axis_excitation, test_probe
 from .core import (  # noqa: F401
     GAIN_TOLERANCE,
@@ -103,11 +104,34 @@ def _check_batch_tilt(settings, excitation, offset):
 
 
 def _check_tests(table, tests):
-    tests = sorted(table.tests) if tests is None else list(tests)
+    """The test numbers, each an integer of the table, each once (before any numpy)."""
+    if tests is None:
+        return sorted(table.tests)
+    if isinstance(tests, (str, bytes)) or not hasattr(tests, "__iter__"):
+        raise out_of_range("tests", tests, f"a list of OMCT test numbers {sorted(table.tests)}")
+    tests = list(tests)
+    if not tests:
+        raise out_of_range("tests", tests, f"one or more OMCT test numbers {sorted(table.tests)} (None: all)")
     for number in tests:
-        if number not in table.tests:
+        if isinstance(number, bool) or number not in table.tests:
             raise out_of_range("tests", number, f"OMCT test numbers {sorted(table.tests)}")
-    return tests
+        if tests.count(number) > 1:
+            raise out_of_range("tests", number, "each test once (it is given twice)")
+    return [int(n) for n in tests]
+
+
+def check_washout(washout, name="washout"):
+    """Refuse what is not a washout setting (a name, a dict) before any numpy."""
+    from ..cueing.parameters import WashoutParameters
+
+    if not isinstance(washout, WashoutParameters):
+        raise out_of_range(name, washout, "a washout setting: rc.load_washout(NAME or FILE)")
+    return washout
+
+
+def check_amplitude_scale(amplitude_scale):
+    if not Rule(0.0, low_open=True).accepts(amplitude_scale):
+        raise out_of_range("amplitude_scale", amplitude_scale, "a finite number > 0")
 
 
 def run_omct(
@@ -152,20 +176,24 @@ def run_omct(
     list of dict
         Rows as described in the module docstring, ordered by test, method, frequency.
     """
+    check_washout(washout)
     if method not in METHODS:
         raise out_of_range("method", method, " | ".join(METHODS))
-    if not (isinstance(amplitude_scale, (int, float)) and math.isfinite(amplitude_scale) and amplitude_scale > 0):
-        raise out_of_range("amplitude_scale", amplitude_scale, "> 0")
+    check_amplitude_scale(amplitude_scale)
     surge_sign(test1_surge)
+    if not isinstance(stroke_limit, bool):
+        raise out_of_range("stroke_limit", stroke_limit, "True | False")
     table = table or load_signal_table()
     if settle_time is not None:
-        if not (isinstance(settle_time, (int, float)) and math.isfinite(settle_time) and settle_time >= 0):
-            raise out_of_range("settle_time", settle_time, ">= 0 s")
+        if not Rule(0.0).accepts(settle_time):
+            raise out_of_range("settle_time", settle_time, "a finite number >= 0 s")
         table = replace(table, settle_time=float(settle_time))
     geometry = geometry or load_geometry()
     tests = _check_tests(table, tests)
     _check_tilt(washout, table, {table.tests[n].input for n in tests}, amplitude_scale, test1_surge)
     excitations = omct_excitations(washout, table, tests, amplitude_scale, test1_surge, cross_output)
+    if method != "analytic":
+        check_time_domain(table, len(excitations), "settle_time", table.settle_time)
     rows = measure(
         washout,
         excitations,
@@ -178,6 +206,33 @@ def run_omct(
     result = [{"test": row.pop("label"), **row} for row in rows]
     result.sort(key=lambda r: (r["test"], _METHOD_ORDER[r["method"]], r["omega_rad_s"]))
     return result
+
+
+def time_domain_samples(table):
+    """Samples of each frequency's time-domain record (reference eq. 4-1/4-2 at the table's rate)."""
+    from ..signals import record_length
+
+    return [
+        record_length(o, table.settle_time, table.analysed_periods)[0] * table.sample_rate for o in table.frequencies
+    ]
+
+
+def check_time_domain(table, excitations, option, value, runs=1):
+    """Refuse (:func:`rotorcue.budget.check`) a time-domain OMCT whose longest record does not
+    fit in memory or whose records (``runs`` x ``excitations`` x frequencies) take too long."""
+    from .. import budget
+
+    samples = time_domain_samples(table)
+    total = runs * excitations * sum(samples)
+    budget.check(
+        option,
+        value,
+        memory=max(samples) * budget.OMCT_BYTES_PER_SAMPLE,
+        seconds=total * budget.OMCT_SECONDS_PER_SAMPLE,
+        how=f"records of up to {max(samples):.3g} samples x {budget.OMCT_BYTES_PER_SAMPLE:g} B, {total:.3g} samples "
+        f"in all x {budget.OMCT_SECONDS_PER_SAMPLE * 1e6:g} us",
+        valid="a settle time of seconds to minutes (the signal table's is 10 s), fewer tests or values",
+    )
 
 
 def _per_frequency(progress, frequencies, excitations, method):
@@ -232,6 +287,9 @@ def analytic_batch(
     settings = list(settings)
     if not settings:
         raise out_of_range("settings", settings, "at least one washout setting")
+    for setting in settings:
+        check_washout(setting, "settings")
+    check_amplitude_scale(amplitude_scale)
     surge_sign(test1_surge)
     table = table or load_signal_table()
     tests = _check_tests(table, tests)

@@ -7,6 +7,7 @@ themselves, so the same job runs in local processes or on a Dask cluster.
 import math
 import os
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import replace
 
 from ..cueing.parameters import from_table, valid_keys
 from ..errors import RotorcueError, out_of_range
@@ -19,6 +20,8 @@ from .tailored_six import estimate_inputs_six, is_six_axis, run_tailored, run_ta
 AMPLITUDE = "amplitude"  # sweeps the input amplitude scale instead of an MCA setting
 #: Sweep kinds of the tailored OMCT: the three-axis (longitudinal) and six-axis measurement.
 TAILORED_KINDS = {"tailored": run_tailored, "tailored-six": run_tailored_six}
+
+MAX_WORKERS = 8 * (os.cpu_count() or 1)  # processes beyond this only queue for the CPUs
 
 
 def tailored_options(trace, gravity, fit="spline", method="both"):
@@ -51,6 +54,22 @@ def sweep_payloads(washout, param, values, options):
     """Job dicts for :func:`_job`; validates the parameter name and every value."""
     if param != AMPLITUDE and param not in valid_keys(washout):
         raise RotorcueError(f"unknown sweep parameter {param!r}; valid: {AMPLITUDE!r} or {sorted(valid_keys(washout))}")
+    values = list(values) if not isinstance(values, (str, bytes)) and hasattr(values, "__iter__") else [values]
+    if not values:
+        raise out_of_range("values", values, "one or more numbers")
+    repeated = sorted({v for v in values if isinstance(v, (int, float)) and values.count(v) > 1})
+    if repeated:
+        raise out_of_range("values", repeated[0], "distinct values (it is given twice)")
+    if options.get("kind", "omct") == "omct" and options.get("method", "both") != "analytic":
+        from .definitions import load_signal_table
+        from .run import check_time_domain
+
+        table = load_signal_table()
+        if options.get("settle_time") is not None:
+            table = replace(table, settle_time=float(options["settle_time"]))
+        check_time_domain(
+            table, len(options.get("tests") or table.tests), "values", f"{len(values)} values", len(values)
+        )
     payloads = []
     for index, value in enumerate(values):
         if not (isinstance(value, (int, float)) and math.isfinite(value)):
@@ -115,6 +134,10 @@ def run_sweep(washout, param, values, dask=None, workers=None, progress=None, **
     list of dict
         The OMCT rows with a ``value`` key, in value order.
     """
+    if workers is not None and not (
+        isinstance(workers, int) and not isinstance(workers, bool) and 1 <= workers <= MAX_WORKERS
+    ):
+        raise out_of_range("workers", workers, f"an integer 1-{MAX_WORKERS} (8 per CPU)")
     payloads = sweep_payloads(washout, param, values, options)
     results = {}
     with ProgressBar(len(payloads), f"sweep {param}", show=progress) as bar:
@@ -171,8 +194,12 @@ def analytic_sweep(settings, workers=None, chunk=512, progress=None, **options):
     import numpy as np
 
     settings = list(settings)
-    if not (isinstance(chunk, int) and chunk >= 1):
+    if not (isinstance(chunk, int) and not isinstance(chunk, bool) and chunk >= 1):
         raise out_of_range("chunk", chunk, "an integer >= 1")
+    if workers is not None and not (
+        isinstance(workers, int) and not isinstance(workers, bool) and 1 <= workers <= MAX_WORKERS
+    ):
+        raise out_of_range("workers", workers, f"an integer 1-{MAX_WORKERS} (8 per CPU), or None (one per CPU)")
     workers = workers or os.cpu_count() or 1
     if workers <= 1 or len(settings) <= chunk:
         return analytic_batch(settings, chunk=chunk, **options)

@@ -53,7 +53,9 @@ def _spline(omega, values, low, high, sections):
 
 def _sections_for(omega, low, high, requested):
     """Largest section count <= requested with at least 3 FFT points in every section."""
-    for sections in range(requested, 0, -1):
+    # More sections than FFT points / MIN_POINTS_PER_SECTION cannot hold: start there (bounded work).
+    inside = int(np.count_nonzero((omega >= low) & (omega <= high)))
+    for sections in range(min(requested, inside // MIN_POINTS_PER_SECTION), 0, -1):
         edges = np.linspace(low, high, sections + 1)
         counts = np.histogram(omega, bins=edges)[0]
         if counts.min() >= MIN_POINTS_PER_SECTION:

@@ -69,7 +69,7 @@ def load_json(path):
     return json.loads(_read_text(path))
 
 
-def table_values(table, path="model file"):
+def table_values(table, path="model file", prefix=""):
     """Reduce ``{name: {value, unit, source}}`` entries to ``{name: value}``.
 
     Nested tables without a ``value`` key are recursed into, giving nested dicts.
@@ -80,14 +80,16 @@ def table_values(table, path="model file"):
         if not isinstance(entry, dict):
             continue  # top-level scalars are file metadata (title, notes)
         if "value" not in entry:
-            values[key] = table_values(entry, path)
+            values[key] = table_values(entry, path, f"{prefix}{key}.")
             continue
         for required in ("unit", "source"):
             if required not in entry:
                 raise RotorcueError(f"{path}: entry {key!r} has no {required!r}")
         value = entry["value"]
         if isinstance(value, bool):  # TOML's true is not 1.0 (no packaged value is a bool)
-            raise RotorcueError(f"{path}: {key} = {value!r} is out of range; valid: a finite number, not a boolean")
+            raise RotorcueError(
+                f"{path}: {prefix}{key} = {value!r} is out of range; valid: a finite number, not a boolean"
+            )
         if isinstance(value, float) and not math.isfinite(value):
             raise RotorcueError(f"{path}: {key} = {value!r} is not a finite number")
         values[key] = value

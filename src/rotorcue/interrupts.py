@@ -37,7 +37,8 @@ class _Caught:
 @contextmanager
 def interrupts():
     """Turn the first of SIGINT/SIGTERM/SIGHUP into :class:`Interrupted`, later ones into
-    nothing, for the block; the old handlers are restored after it. Yields what was caught."""
+    nothing, for the block; the old handlers are restored after it (unless a signal came: then
+    the process is ending, and the signals stay ignored). Yields what was caught."""
     caught = _Caught()
     if threading.current_thread() is not threading.main_thread():
         yield caught
@@ -53,4 +54,5 @@ def interrupts():
         yield caught
     finally:
         for s, old in previous.items():
-            signal.signal(s, old)
+            # After a real signal the process is ending: later ones are ignored, not fatal.
+            signal.signal(s, signal.SIG_IGN if caught.signum is not None else old)

@@ -238,11 +238,11 @@ class Transaction:
         with _signals_deferred():
             aside, placed = [], []
             try:
-                for _, target in self.staged:
+                for temporary, target in self.staged:
                     if os.path.lexists(target):
                         holder = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".old", dir=target.parent))
                         aside.append((holder, target))
-                        _set_aside(target, holder / target.name)
+                        _set_aside(target, holder / target.name, link=temporary.is_file())
                 for temporary, target in self.staged:
                     os.replace(temporary, target)
                     placed.append(target)
@@ -282,10 +282,10 @@ def _same_target(a, b):
     return os.path.abspath(a) == os.path.abspath(b)
 
 
-def _set_aside(target, holder):
-    """Move ``target`` into its holder folder; a file is hard-linked there, so the target never
-    disappears before its replacement is renamed onto it."""
-    if target.is_file() and not target.is_symlink():
+def _set_aside(target, holder, link=True):
+    """Move ``target`` into its holder folder; a file replaced by a file is hard-linked there, so
+    the target never disappears before its replacement is renamed onto it."""
+    if link and target.is_file() and not target.is_symlink():
         try:
             os.link(target, holder)
             return

@@ -13,7 +13,7 @@ import sys
 
 from ..cliargs import Parser, check_applies, check_not_destroyed, check_outputs, check_unique, version_line
 from ..errors import RotorcueError
-from ..interrupts import interrupts, signal_name, signal_of
+from ..interrupts import Interrupted, interrupts, signal_name, signal_of
 from ..outputs import command_outputs
 from . import heli, mca, omct, report, tasks
 from .common import LIST_OPTIONS, OUTPUT_OPTIONS, input_paths
@@ -59,6 +59,8 @@ def main(argv=None):
             return 2
         except KeyboardInterrupt as exc:  # Ctrl-C, SIGTERM, SIGHUP (interrupts.Interrupted)
             signum = signal_of(exc)
+            if isinstance(exc, Interrupted):  # a real signal: the process ends, later ones are ignored
+                caught.signum = caught.signum or signum
             print(f"rotorcue: interrupted ({signal_name(signum)}); no partial output left", file=sys.stderr)
             return 128 + signum
         except BrokenPipeError:  # output piped into e.g. `head`: stop quietly

@@ -396,9 +396,9 @@ def serve(make_explorer, host="127.0.0.1", port=0, show_address=print):
             f"--port = {port}: cannot listen on {host}:{port} ({exc.strerror or exc}); valid: another port, "
             "or 0 for a free one"
         ) from None
+    stopped = _stop_on_signals(server.io_loop)  # before the address is shown: a signal from then on counts
     server.start()
     show_address(f"http://{host}:{server.port}/explore")
-    stopped = _stop_on_signals(server.io_loop)
     server.io_loop.start()
     if stopped:  # Ctrl-C or SIGTERM stopped the loop: the command's exit says so (130, 143)
         raise Interrupted(stopped[0])

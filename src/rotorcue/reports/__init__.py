@@ -24,7 +24,7 @@ BUILD_FILE = "build.json"  # {"quick": bool}: what kind of build a report folder
 
 
 def _build_kind(folder):
-    """"quick" or "full" from a report folder's ``build.json`` (None: none there)."""
+    """ "quick" or "full" from a report folder's ``build.json`` (None: none there)."""
     import json
 
     from ..errors import RotorcueError

@@ -228,3 +228,25 @@ def test_reports_regenerate_byte_for_byte(built, tmp_path):
         assert files and files == sorted(p.relative_to(tmp_path / name) for p in (tmp_path / name).rglob("*"))
         for f in files:
             assert (built / name / f).read_bytes() == (tmp_path / name / f).read_bytes(), (name, f)
+
+
+def test_bo105_trim_facts_are_the_library_results(built):
+    """heli-trim-derivatives: the Bo105's quoted trim misses recomputed from its trims and the
+    attitudes Padfield's A implies (theta-dot's r entry is -sin Phi_e; X_theta, Z_theta give Theta_e)."""
+    import math
+
+    import rotorcue as rc
+    from rotorcue.heli.padfield import KNOT
+
+    model = rc.helicopter("bo105")
+    data = model.reference_matrices()
+    phi_miss, theta_miss = [], {}
+    for kt in data["speeds_kt"]:
+        point, a = model.trim(kt * KNOT), np.array(data["A"][str(kt)])
+        phi_miss.append(abs(math.degrees(point.phi) + math.degrees(math.asin(a[3, 7]))))
+        theta_miss[kt] = abs(math.degrees(point.theta) - math.degrees(math.atan2(-a[1, 3], -a[0, 3])))
+    assert _fact(built, "heli-trim-derivatives", "bo105_phi_worst_deg") == pytest.approx(max(phi_miss), rel=1e-9)
+    assert _fact(built, "heli-trim-derivatives", "bo105_theta_140kt_deg") == pytest.approx(theta_miss[140], rel=1e-9)
+    assert _fact(built, "heli-trim-derivatives", "bo105_theta_worst_to_100kt_deg") == pytest.approx(
+        max(v for k, v in theta_miss.items() if k <= 100), rel=1e-9
+    )

@@ -95,7 +95,7 @@ def draw_padfield_derivatives(reports, ax=None):
     for ax in axes.ravel()[len(names) :]:
         ax.set_visible(False)
     fig.suptitle(
-        "Principal derivatives: rotorcue 6-DOF Lynx (lines) and Padfield's Helisim (markers); "
+        f"Principal derivatives: rotorcue {reports[0]['model']} (lines) and Padfield's Helisim (markers); "
         "X, Y, Z per m [1/s or m/s^2/rad], L', M, N' per inertia [1/(m s) or 1/s^2 per rad]",
         fontsize=9,
     )
@@ -118,7 +118,7 @@ def draw_error_heatmap(reports, ax=None):
             if np.isfinite(error[i, j]):
                 ax.text(j, i, f"{100 * error[i, j]:.0f}", ha="center", va="center", fontsize=6)
     fig.colorbar(image, ax=ax, label="relative error [%] (capped at 100)")
-    ax.set_title("6-DOF Lynx against Padfield: |error| / |Padfield| [%]")
+    ax.set_title(f"{reports[0]['model']} against Padfield: |error| / |Padfield| [%]")
     return ax
 
 
@@ -132,7 +132,7 @@ def draw_eigenvalues_6dof(reports, ax=None):
         ours, theirs = np.array(r["eigenvalues"]), np.array(r["padfield_eigenvalues"])
         ax.plot(ours[:, 0], ours[:, 1], "o", color=colour, ms=4)
         ax.plot(theirs[:, 0], theirs[:, 1], "x", color=colour, ms=5)
-    ax.plot([], [], "ko", ms=4, label="rotorcue 6-DOF")
+    ax.plot([], [], "ko", ms=4, label=f"rotorcue {reports[0]['model']}")
     ax.plot([], [], "kx", ms=5, label="Padfield (Helisim)")
     ax.axvline(0, color="k", lw=0.8)
     ax.set_xscale("symlog", linthresh=1.0)

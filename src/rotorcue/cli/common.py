@@ -146,7 +146,7 @@ def model_option(p, purpose=""):
     p.add_argument(
         "--model",
         metavar="NAME_OR_FILE",
-        help=f"helicopter{purpose}: 'lynx' (the reference's 3-DOF longitudinal Lynx), 'lynx-6dof' (six "
+        help=f"helicopter{purpose}: 'lynx' (the reference's 3-DOF longitudinal Lynx), 'lynx-6dof' or 'bo105' (six "
         "degrees of freedom) or a model file of either (default: lynx)",
     )
 

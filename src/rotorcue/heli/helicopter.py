@@ -29,6 +29,7 @@ from ..errors import RotorcueError, out_of_range
 PACKAGED = {
     "lynx": ("lynx.toml", "the reference's 3-DOF longitudinal Lynx"),
     "lynx-6dof": ("lynx_6dof.toml", "the 6-DOF Lynx at Helisim's level"),
+    "bo105": ("bo105.toml", "the 6-DOF Bo105, from Padfield's data alone"),
 }
 
 
@@ -135,7 +136,11 @@ def helicopter(name: str | os.PathLike | None = "lynx", hub_stiffness: bool = Fa
     path = None if key in PACKAGED else Path(key)
     if path is not None and not path.is_file():
         raise RotorcueError(f"model = {key!r}: file not found; valid: {' | '.join(PACKAGED)} or an existing model file")
-    sixdof = key == "lynx-6dof" or (path is not None and "roll_inertia" in load_toml(path))
+    if path is None:
+        from ..config import default_path
+
+        packaged = default_path(PACKAGED[key][0])
+    sixdof = "roll_inertia" in load_toml(path if path is not None else packaged)
     if sixdof:
         if hub_stiffness:
             raise RotorcueError(
@@ -144,7 +149,7 @@ def helicopter(name: str | os.PathLike | None = "lynx", hub_stiffness: bool = Fa
             )
         from .sixdof import build_sixdof
 
-        return build_sixdof(path, name=key)
+        return build_sixdof(path if path is not None else (None if key == "lynx-6dof" else packaged), name=key)
     from .model import HelicopterModel
     from .parameters import load_parameters
 

@@ -47,22 +47,80 @@ _POSITIVE = (
 _OPTIONS = ("tail_on", "spring_on")  # switches for the reduction to the 3-DOF physics (1 = on)
 
 
+ROTATIONS = {"anticlockwise": 1.0, "clockwise": -1.0}  # seen from above
+DESCRIPTION = ("aircraft", "reference_data")  # text keys: the aircraft's name, its comparison data
+# Physical ranges, checked at load (rotorcue.validation.Rule): what a helicopter can have.
+PHYSICAL = {
+    "lock_number": Rule(1.0, 20.0),
+    "tail_rotor_lock_number": Rule(0.1, 20.0),
+    "lift_curve_slope": Rule(2.0, 7.5, unit="1/rad"),
+    "tail_rotor_lift_curve_slope": Rule(2.0, 7.5, unit="1/rad"),
+    "tailplane_lift_curve_slope": Rule(0.5, 7.5, unit="1/rad"),
+    "fin_lift_curve_slope": Rule(0.5, 7.5, unit="1/rad"),
+    "flap_frequency_ratio_squared": Rule(1.0, 2.0),
+    "blade_count": Rule(2, 8, integer=True),
+    "tail_rotor_solidity": Rule(0.01, 0.4),
+    "tail_rotor_gearing": Rule(1.0, 10.0),
+    "tail_rotor_delta3": Rule(-1.4, 1.4, unit="rad"),
+    "fin_blockage": Rule(0.0, 1.0),
+    "blade_twist": Rule(-0.6, 0.2, unit="rad"),
+    "shaft_forward_tilt": Rule(-0.2, 0.3, unit="rad"),
+    "air_density": Rule(0.3, 1.5, unit="kg/m^3"),
+    "gravity": Rule(9.7, 9.9, unit="m/s^2"),
+}
+TIP_SPEED = Rule(150.0, 250.0, unit="m/s")  # Omega R of every helicopter flying
+FLAP_CONSISTENCY = 0.05  # lambda_beta^2 - 1 and K_beta gamma / (rho a c R^4 Omega^2) agree this well
+
+
 def load_sixdof_parameters(path=None):
-    """Parameters of ``models/lynx_6dof.toml`` (or a user file with its keys and units), validated.
+    """Parameters of ``models/lynx_6dof.toml`` (or a user file with its keys and units), validated:
+    the one rule for numbers, the physical ranges (:data:`PHYSICAL`, the tip speed, the flap
+    frequency against the hub spring, a positive-definite inertia).
 
     Returns
     -------
     dict
-        ``{name: value}`` in SI units, plus the switches ``tail_on`` and ``spring_on`` (1.0).
+        ``{name: value}`` in SI units (``rotation`` as +1 anticlockwise, -1 clockwise), plus the
+        switches ``tail_on`` and ``spring_on`` (1.0), and the text keys ``aircraft`` and
+        ``reference_data`` (None where a user's file leaves them out).
     """
-    values = load_values(path, MODEL_FILE)
+    values = load_values(path, MODEL_FILE, optional=DESCRIPTION)
+    source = str(path) if path is not None else f"models/{MODEL_FILE}"
+    text = {key: values.pop(key, None) for key in DESCRIPTION}
+    for key, value in text.items():
+        if value is not None and (not isinstance(value, str) or not value.strip()):
+            raise out_of_range(key, value, "a text")
+    rotation = values.get("rotation")
+    if rotation not in ROTATIONS:
+        raise out_of_range("rotation", rotation, f"{' | '.join(ROTATIONS)} (the main rotor seen from above)")
+    values["rotation"] = ROTATIONS[rotation]
     for name, value in values.items():  # the one rule for numbers (rotorcue.validation)
         (POSITIVE if name in _POSITIVE else ANY).check(name, value)
-    if values["roll_inertia"] * values["yaw_inertia"] <= values["product_of_inertia"] ** 2:
+        if name in PHYSICAL:
+            PHYSICAL[name].check(name, value)
+    tip = values["rotor_speed"] * values["rotor_radius"]
+    if not TIP_SPEED.accepts(tip):
+        raise out_of_range(
+            "rotor_speed", values["rotor_speed"], f"a tip speed Omega R {TIP_SPEED.describe()} ({source})"
+        )
+    inertia = values["air_density"] * values["lift_curve_slope"] * values["blade_chord"] * values["rotor_radius"] ** 4
+    implied = values["hub_stiffness"] * values["lock_number"] / (inertia * values["rotor_speed"] ** 2)
+    stated = values["flap_frequency_ratio_squared"] - 1.0
+    if abs(implied - stated) > FLAP_CONSISTENCY * max(stated, 0.01):
+        raise out_of_range(
+            "flap_frequency_ratio_squared",
+            values["flap_frequency_ratio_squared"],
+            f"1 + K_beta gamma / (rho a c R^4 Omega^2) = {1 + implied:.4g} within {FLAP_CONSISTENCY:.0%} "
+            f"(the hub spring, Lock number and blade say so; {source})",
+        )
+    ixx, iyy, izz = values["roll_inertia"], values["pitch_inertia"], values["yaw_inertia"]
+    if ixx * izz <= values["product_of_inertia"] ** 2:
         raise out_of_range(
             "product_of_inertia", values["product_of_inertia"], "|I_xz| < sqrt(I_xx I_zz) (a positive-definite inertia)"
         )
-    return {**{k: float(v) for k, v in values.items()}, "tail_on": 1.0, "spring_on": 1.0}
+    if max(ixx, iyy, izz) > 1.05 * (ixx + iyy + izz - max(ixx, iyy, izz)):
+        raise out_of_range("yaw_inertia", izz, "principal inertias obeying the triangle inequality I_a <= I_b + I_c")
+    return {**{k: float(v) for k, v in values.items()}, "tail_on": 1.0, "spring_on": 1.0, **text}
 
 
 @dataclass(frozen=True)
@@ -76,6 +134,8 @@ class SixDofModel(Helicopter):
 
     values: tuple  # ((name, value), ...) in PARAMETERS order
     name: str = field(default="lynx-6dof", compare=False)
+    aircraft: str = field(default="Lynx", compare=False)  # its name in labels
+    reference_data: str | None = field(default=None, compare=False)  # packaged comparison matrices
 
     states = STATES
     controls = CONTROLS
@@ -86,11 +146,16 @@ class SixDofModel(Helicopter):
 
     @classmethod
     def from_parameters(cls, params, name="lynx-6dof"):
-        return cls(tuple((name, float(params[name])) for name in PARAMETERS), name=name)
+        return cls(
+            tuple((key, float(params[key])) for key in PARAMETERS),
+            name=name,
+            aircraft=params.get("aircraft") or str(name),
+            reference_data=params.get("reference_data"),
+        )
 
     @property
     def label(self):
-        return "6-DOF Lynx" if self.name == "lynx-6dof" else f"6-DOF model {self.name}"
+        return f"6-DOF {self.aircraft}"
 
     def trim(self, speed, climb_rate=0.0, sideslip=0.0, method="numeric", initial=None, longitudinal=False):
         """:func:`trim_sixdof` (``method`` is "numeric": the closed-form trim is the 3-DOF model's)."""
@@ -111,11 +176,29 @@ class SixDofModel(Helicopter):
 
         if method != "numeric":
             raise out_of_range("method", method, f"numeric for {self.label} (the analytic trim is the 3-DOF model's)")
-        if compare_padfield:  # an untabulated speed is refused before any work
+        if compare_padfield:  # no reference data, or an untabulated speed, is refused before any work
             from .padfield import tabulated_speed_kt
 
-            tabulated_speed_kt(speed)
+            tabulated_speed_kt(speed, self.reference_matrices())
         return sixdof_report(self, speed, compare_padfield)
+
+    def reference_matrices(self):
+        """The aircraft's own comparison data (its file's ``reference_data``: Padfield's Helisim
+        A and B matrices for it), or an error saying the model has none."""
+        from ..config import default_path, load_json
+
+        if not self.reference_data:
+            raise RotorcueError(
+                f"--compare padfield: {self.label} ({self.name}) names no reference data; valid: a model "
+                "file with reference_data = 'padfield_lynx.json' or 'padfield_bo105.json' (Padfield's "
+                "matrices for that aircraft)"
+            )
+        try:
+            return load_json(default_path(self.reference_data))
+        except (OSError, RotorcueError, ValueError):
+            raise out_of_range(
+                "reference_data", self.reference_data, "'padfield_lynx.json' | 'padfield_bo105.json' (packaged)"
+            ) from None
 
     def format_derivatives(self, report):
         from ..tables import format_sixdof_report
@@ -127,7 +210,8 @@ class SixDofModel(Helicopter):
         from .sixdof_analysis import padfield_speeds_m_s, sixdof_report
 
         self.check_figure(figure)
-        return ([sixdof_report(self, s, compare_padfield=True) for s in padfield_speeds_m_s()],)
+        data = self.reference_matrices()
+        return ([sixdof_report(self, s, compare_padfield=True) for s in padfield_speeds_m_s(data)],)
 
     @property
     def params(self):
@@ -137,7 +221,9 @@ class SixDofModel(Helicopter):
         unknown = set(changes) - set(PARAMETERS)
         if unknown:
             raise RotorcueError(f"unknown 6-DOF parameter(s) {sorted(unknown)}")
-        return SixDofModel.from_parameters({**self.params, **changes}, name=self.name)
+        return SixDofModel.from_parameters(
+            {**self.params, **changes, "aircraft": self.aircraft, "reference_data": self.reference_data}, name=self.name
+        )
 
     @cached_property
     def _gusty_functions(self):
@@ -328,7 +414,40 @@ def trim_sixdof(model, speed, initial=None, longitudinal=False, climb_rate=0.0, 
             f"6-DOF trim at speed = {speed:g} m/s did not converge: {names[worst]}_dot "
             f"= {residual_vector[worst]:.3g} left unbalanced"
         )
-    return SixDofTrim(float(speed), solution[:4], float(solution[4]), float(solution[5]), state, outputs, residual)
+    trimmed = SixDofTrim(float(speed), solution[:4], float(solution[4]), float(solution[5]), state, outputs, residual)
+    check_plausible(trimmed)
+    return trimmed
+
+
+# A trim a helicopter can fly: controls, attitudes and flapping (deg). Beyond these the model
+# file is wrong (a rotor speed of 1 rad/s trims with theta0 = 41 rad), not the flight.
+PLAUSIBLE_DEG = {
+    "theta0": 35.0,
+    "theta1s": 25.0,
+    "theta1c": 25.0,
+    "theta0T": 45.0,
+    "theta": 30.0,
+    "phi": 30.0,
+    "beta0": 15.0,
+    "beta1c": 15.0,
+    "beta1s": 15.0,
+}
+
+
+def check_plausible(point):
+    """Refuse a trim outside :data:`PLAUSIBLE_DEG`, naming the speed and the quantity."""
+    values = {
+        **dict(zip(CONTROLS, point.controls)),
+        "theta": point.theta,
+        "phi": point.phi,
+        **{k: point.outputs[k] for k in ("beta0", "beta1c", "beta1s")},
+    }
+    for name, limit in PLAUSIBLE_DEG.items():
+        if not abs(math.degrees(values[name])) <= limit:
+            raise RotorcueError(
+                f"6-DOF trim at speed = {point.speed_m_s:g} m/s: {name} = {math.degrees(values[name]):.4g} deg is "
+                f"not a helicopter's (valid: |{name}| <= {limit:g} deg); check the model file's values"
+            )
 
 
 def linearise_sixdof(model, point, heading=False):

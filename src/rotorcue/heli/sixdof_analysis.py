@@ -96,7 +96,7 @@ def sixdof_report(model, speed, compare_padfield=False):
         "modes": name_modes_6dof(a),
     }
     if compare_padfield:
-        pa, pb, kt = padfield_matrices(speed)
+        pa, pb, kt = padfield_matrices(speed, model.reference_matrices())
         theirs = principal(pa, pb)
         report.update(
             speed_kt=kt,
@@ -188,7 +188,7 @@ def fit_unknowns(model, speed_kt=FIT_SPEED_KT, start=(13.0, 17.0, 4.0, 3.0)):
     """
     from scipy.optimize import root
 
-    pa, pb, _ = padfield_matrices(speed_kt * KNOT)
+    pa, pb, _ = padfield_matrices(speed_kt * KNOT, model.reference_matrices())
     target = principal(pa, pb)
 
     def errors(values):

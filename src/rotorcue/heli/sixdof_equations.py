@@ -9,9 +9,10 @@ Axes and signs
   (positive: the disc tilts left, roll-left moment), ``theta0T`` tail-rotor collective
   (positive: more thrust to the right, nose-left moment). The 3-DOF model's forward-positive
   ``theta1c`` is Padfield's ``-theta1s``.
-* Main rotor anticlockwise seen from above; blade azimuth psi_b from the tail, in the direction
-  of rotation (the advancing blade is on the right). Shaft axes: the body axes turned nose-down
-  by the forward shaft tilt gamma_s, hub at (x_h, 0, -h_R) from the c.g.
+* Main rotor anticlockwise seen from above (``rotation`` = 1; a clockwise rotor, -1, is the
+  mirror image, see :func:`sixdof_equations`); blade azimuth psi_b from the tail, in the direction
+  of rotation (the advancing blade is on the right for an anticlockwise rotor). Shaft axes: the
+  body axes turned nose-down by the forward shaft tilt gamma_s, hub at (x_h, 0, -h_R) from the c.g.
 * Blade pitch theta0 + theta_tw r/R + theta1s sin psi_b + theta1c cos psi_b; flapping
   beta0 + beta1c cos psi_b + beta1s sin psi_b, so beta1c > 0 tilts the disc forward and
   beta1s > 0 tilts it left (Padfield).
@@ -98,6 +99,8 @@ PARAMETERS = (
     "fuselage_pitch_volume",
     "air_density",
     "gravity",
+    "rotation",
+    "fin_blockage",
     "tail_on",
     "spring_on",
 )
@@ -225,14 +228,27 @@ def _main_rotor(p, velocity, rates, controls, unknowns):
     }
 
 
+def _mirror(vector, d):
+    """A body vector seen in the frame mirrored in the x-z plane when ``d`` = -1 (y -> -y); a
+    pseudovector (a rate or a moment) takes :func:`_mirror_rates` instead."""
+    return sp.Matrix([vector[0], d * vector[1], vector[2]])
+
+
+def _mirror_rates(vector, d):
+    return sp.Matrix([d * vector[0], vector[1], d * vector[2]])
+
+
 def _tail_rotor(p, velocity, rates, theta0t, lam0t):
     """Tail-rotor force and moment (body axes, about the c.g.) and its inflow residual."""
     omega_t = p["tail_rotor_gearing"] * p["rotor_speed"]
     tip = omega_t * p["tail_rotor_radius"]
     where = sp.Matrix([-p["tail_rotor_arm"], 0, -p["tail_rotor_height"]])
     local = (velocity + _cross(rates, where)) / tip
-    # The tail rotor's "down" (the way its wake goes) is -y: mu_z along -y, disc plane x-z.
-    mu_z = -local[1]
+    # The tail rotor pushes the tail against the main rotor's torque: +y for an anticlockwise
+    # main rotor (rotation d = +1), -y for a clockwise one; its wake goes the other way, and
+    # mu_z is the flow along the wake.
+    d = p["rotation"]
+    mu_z = -d * local[1]
     mu2 = local[0] ** 2 + local[2] ** 2
     a, s = p["tail_rotor_lift_curve_slope"], p["tail_rotor_solidity"]
     # Delta-3: the blades' pitch falls by -tan(delta_3) per radian of coning, theta* = theta0T +
@@ -245,9 +261,10 @@ def _tail_rotor(p, velocity, rates, theta0t, lam0t):
     ct = a * s / 2 * (pitch * (sp.Rational(1, 3) + mu2 / 2) + (mu_z - lam0t) / 2)
     glauert = 2 * lam0t * sp.sqrt(mu2 + (lam0t - mu_z) ** 2)
     thrust = p["tail_on"] * ct * p["air_density"] * tip**2 * sp.pi * p["tail_rotor_radius"] ** 2
-    # Helisim's fin blockage: the fin behind the tail rotor takes 3 S_fn / (4 pi R_T^2) of its force.
-    blockage = 1 - 3 * p["fin_area"] / (4 * sp.pi * p["tail_rotor_radius"] ** 2)
-    force = sp.Matrix([0, blockage * thrust, 0])
+    # Helisim's fin blockage: the fin in the tail rotor's wake takes 3 S_fn / (4 pi R_T^2) of its
+    # force, times the model file's fin_blockage (1: Helisim's factor, 0: none).
+    blockage = 1 - p["fin_blockage"] * 3 * p["fin_area"] / (4 * sp.pi * p["tail_rotor_radius"] ** 2)
+    force = sp.Matrix([0, d * blockage * thrust, 0])
     return {"force": force, "moment": _cross(where, force), "inflow": ct - glauert, "thrust": thrust}
 
 
@@ -309,9 +326,20 @@ def sixdof_equations():
     # Every aerodynamic part sees the air-relative velocity (body axes): the aircraft's minus the
     # gust's; the inertial and kinematic terms keep the aircraft's own.
     air = velocity - gust
+    # The main rotor is written for anticlockwise rotation (seen from above). A clockwise rotor
+    # (rotation d = -1) is that rotor in the frame mirrored in the x-z plane: the air velocity and
+    # rates mirrored in, lateral cyclic mirrored (it keeps its meaning, positive tilts the disc
+    # left), forces and moments mirrored out. Exact, so the mirrored aircraft has the mirrored
+    # derivatives (tests/test_sixdof.py). The flapping unknowns are the mirrored rotor's.
+    d = p["rotation"]
     main = _main_rotor(
-        p, air, rates, (u["theta0"], u["theta1s"], u["theta1c"]), (z["lambda0"], z["beta0"], z["beta1c"], z["beta1s"])
+        p,
+        _mirror(air, d),
+        _mirror_rates(rates, d),
+        (u["theta0"], u["theta1s"], d * u["theta1c"]),
+        (z["lambda0"], z["beta0"], z["beta1c"], z["beta1s"]),
     )
+    main["force"], main["moment"] = _mirror(main["force"], d), _mirror_rates(main["moment"], d)
     tail = _tail_rotor(p, air, rates, u["theta0T"], z["lambda0T"])
     f_surf, m_surf = _surfaces(p, air, rates, z["lambda0"])
     force = main["force"] + tail["force"] + f_surf
@@ -351,7 +379,7 @@ def sixdof_equations():
         z["lambda0"],
         z["beta0"],
         z["beta1c"],
-        z["beta1s"],
+        d * z["beta1s"],  # the real disc's lateral tilt (positive left)
         z["lambda0T"],
         specific[0],
         specific[1],

@@ -217,6 +217,7 @@ def build(report, quick=False, progress=None):
         f"the linear model's {report.fact('pitch_peak_linear', np.degrees(np.max(np.abs(response['linear']['theta']))), '{:.1f}')} deg.",
     )
     _sixdof_section(report, progress)
+    _bo105_section(report, progress)
 
 
 # Why the largest remaining disagreements remain: the physical term responsible, measured by the
@@ -253,7 +254,7 @@ def _sixdof_section(report, progress=None):
     )
 
     model = helicopter("lynx-6dof")
-    reports = [sixdof_report(model, s, compare_padfield=True) for s in padfield_speeds_m_s()]
+    reports = [sixdof_report(model, s, compare_padfield=True) for s in padfield_speeds_m_s(model.reference_matrices())]
     if progress:
         progress()
     hover, fast = reports[0], reports[-1]
@@ -334,6 +335,156 @@ def _sixdof_section(report, progress=None):
             f"- {name}, more than 25 % off at {', '.join(str(r['speed_kt']) for r in off)} kt (worst "
             f"{worst['speed_kt']} kt: rotorcue {worst['principal'][name]:.4g}, Padfield "
             f"{worst['padfield_principal'][name]:.4g}): {_CAUSES.get(name, 'not yet traced to one term')}."
+        )
+
+
+_BO105_CAUSES = {
+    "Mw": "the fuselage's pitching moment: rotorcue takes Padfield's fuselage slope dM_f/dalpha = 12752 N m/rad "
+    "as its linear term (K_M = 22.4 m^3), and nothing in the model offsets it as much as Helisim's total M_w "
+    "says something does (the fuselage in the rotor wake, its cubic terms, the tailplane's downwash)",
+    "Mu": "the same fuselage pitching moment, through the trim angle of attack it sets",
+    "Xw": "the fuselage's X force with angle of attack: rotorcue's fuselage is a drag area only, without "
+    "Padfield's lift (dZ_f/dalpha = -1202 N/rad is twice the drag area's) and cubic terms",
+    "Lr": "the roll moment from yaw rate, which in Helisim grows with speed: it needs a side force acting above "
+    "the roll axis that grows with speed (the fin, in the rotor wake); the Bo105's fin height is a HEROES "
+    "value (0.86 m), not Padfield's, and the fin sees no rotor wake in rotorcue",
+    "Lv": _CAUSES["Lv"],
+    "Nv": "at 0 and 20 kt N_v is the tail rotor's thrust change with sideslip (the fin and the fuselage see "
+    "almost no air); rotorcue's is nearly zero in hover for both aircraft (the Lynx misses here too), not yet "
+    "traced to one term. At speed Padfield's fuselage yaw moment dN_f/dbeta = -10028 N m/rad, which has no "
+    "key yet, would enter",
+    "Zu": _CAUSES["Zu"],
+    "N_theta0": "the yaw moment per collective, the main rotor's torque change less the tail rotor's "
+    "response; not yet split between the two",
+    "M_theta0": "the collective's pitching moment near the hover, a small number sensitive to the hub's fore "
+    "and aft offset (x_cg read as for the Lynx)",
+}
+
+
+def _trim_attitudes(reports):
+    """Trim Theta_e and Phi_e of rotorcue and those Padfield's A implies (X_theta = -g cos Theta_e,
+    Z_theta = -g sin Theta_e cos Phi_e, theta-dot's r entry -sin Phi_e), deg, per speed."""
+    rows = []
+    for r in reports:
+        pa = np.array(r["padfield_A"])
+        rows.append(
+            {
+                "speed_kt": r["speed_kt"],
+                "theta_deg": np.degrees(r["trim"]["theta_rad"]),
+                "padfield_theta_deg": np.degrees(np.arctan2(-pa[1, 3], -pa[0, 3])),
+                "phi_deg": np.degrees(r["trim"]["phi_rad"]),
+                "padfield_phi_deg": np.degrees(-np.arcsin(pa[3, 7])),
+            }
+        )
+    return rows
+
+
+def _bo105_section(report, progress=None):
+    """The Bo105 from Padfield's data alone, beside the Lynx, 0-140 kt."""
+    import matplotlib.pyplot as plt
+
+    from ..heli.helicopter import helicopter
+    from ..heli.sixdof_analysis import goal_summary, padfield_speeds_m_s, sixdof_report
+
+    aircraft = {}
+    for name in ("lynx-6dof", "bo105"):
+        model = helicopter(name)
+        aircraft[name] = [
+            sixdof_report(model, s, compare_padfield=True) for s in padfield_speeds_m_s(model.reference_matrices())
+        ]
+    if progress:
+        progress()
+    bo105 = aircraft["bo105"]
+    report.text("## The Bo105 from Padfield's data alone, beside the Lynx")
+    report.text(
+        "`--model bo105` (`models/bo105.toml`) is the same physics with the Bo105's data: Padfield's "
+        "Appendix 4B as a public toolbox transcribes it, the Lock number and flap frequency derived from his "
+        "blade data, the fuselage areas and pitching volume derived from his fuselage polynomials' linear "
+        "terms. Nothing in it is fitted to his Helisim matrices, which are the comparison "
+        "(`models/padfield_bo105.json`). Both aircraft turn anticlockwise (his hover roll attitudes are "
+        "negative for both), so the rotation key is the same; a clockwise rotor is the exact mirror image."
+    )
+    goals = {name: goal_summary(reports) for name, reports in aircraft.items()}
+
+    def mean(name, key):
+        return float(np.mean([g[key] for g in goals[name]]))
+
+    report.text(
+        "Averaged over the eight speeds, rotor-dominated derivatives within 10 %: Bo105 "
+        f"{report.fact('bo105_rotor_within_10pct', mean('bo105', 'rotor_within_10pct'), '{:.2f}')}, Lynx "
+        f"{report.fact('lynx_rotor_within_10pct', mean('lynx-6dof', 'rotor_within_10pct'), '{:.2f}')}; all "
+        f"principal derivatives within 25 %: Bo105 {report.fact('bo105_all_within_25pct', mean('bo105', 'all_within_25pct'), '{:.2f}')}, "
+        f"Lynx {report.fact('lynx_all_within_25pct', mean('lynx-6dof', 'all_within_25pct'), '{:.2f}')}; modes "
+        f"within 15 %: Bo105 {report.fact('bo105_modes_within_15pct', mean('bo105', 'modes_within_15pct'), '{:.2f}')}, "
+        f"Lynx {report.fact('lynx_modes_within_15pct', mean('lynx-6dof', 'modes_within_15pct'), '{:.2f}')}. "
+        "The rotor carries over (the hub spring's damping and the cyclic moments); what misses is the "
+        "airframe, whose data enter only through linear terms."
+    )
+
+    def heat_maps(path):
+        fig, axes = plt.subplots(1, 2, figsize=(13, 7))
+        for ax, name in zip(axes, aircraft):
+            plots.draw_error_heatmap(aircraft[name], ax=ax)
+        plots.save(axes, path)
+
+    report.figure(
+        "bo105_lynx_heatmaps.png",
+        heat_maps,
+        "Relative error of each principal derivative at each of Padfield's speeds, %: the Lynx (left) and "
+        "the Bo105 from data alone (right).",
+    )
+    report.figure(
+        "bo105_derivatives.png",
+        lambda p: plots.save(plots.draw_padfield_derivatives(bo105), p),
+        "The Bo105's principal derivatives against speed: rotorcue (lines) and Padfield's Helisim (markers).",
+    )
+    report.figure(
+        "bo105_eigenvalues.png",
+        lambda p: plots.save(plots.draw_eigenvalues_6dof(bo105), p),
+        "Eigenvalues of the Bo105, rotorcue and Padfield, over 0-140 kt (dark to light).",
+    )
+    report.table(
+        "bo105_goals.csv",
+        goals["bo105"],
+        [
+            "speed_kt",
+            "rotor_within_10pct",
+            "all_within_25pct",
+            "modes_within_15pct",
+            "rotor_misses",
+            "all_misses",
+            "mode_misses",
+        ],
+        "The Bo105's goals per speed (as for the Lynx above) and what misses.",
+        fmt="{:.2f}",
+    )
+    attitudes = _trim_attitudes(bo105)
+    worst = max(attitudes[:6], key=lambda r: abs(r["theta_deg"] - r["padfield_theta_deg"]))
+    report.table(
+        "bo105_trim_attitudes.csv",
+        attitudes,
+        ["speed_kt", "theta_deg", "padfield_theta_deg", "phi_deg", "padfield_phi_deg"],
+        "The Bo105's trim attitudes against those Padfield's A implies, deg.",
+        fmt="{:.2f}",
+    )
+    report.text(
+        "Trim attitudes: roll within "
+        f"{report.fact('bo105_phi_worst_deg', max(abs(r['phi_deg'] - r['padfield_phi_deg']) for r in attitudes), '{:.2f}')} "
+        "deg at every speed; pitch within "
+        f"{report.fact('bo105_theta_worst_to_100kt_deg', abs(worst['theta_deg'] - worst['padfield_theta_deg']), '{:.2f}')} "
+        "deg to 100 kt and "
+        f"{report.fact('bo105_theta_140kt_deg', abs(attitudes[-1]['theta_deg'] - attitudes[-1]['padfield_theta_deg']), '{:.2f}')} "
+        "deg off at 140 kt, where the fuselage's pitching moment (below) sets the attitude."
+    )
+    misses = sorted({name for g in goals["bo105"] for name in g["all_misses"].split(", ") if name})
+    report.text("Where the Bo105 falls short, and why:")
+    for name in misses:
+        off = [r for r in bo105 if r["principal_error"][name] is None or r["principal_error"][name] > 0.25]
+        worst = max(off, key=lambda r: r["principal_error"][name] or np.inf)
+        report.text(
+            f"- {name}, more than 25 % off at {', '.join(str(r['speed_kt']) for r in off)} kt (worst "
+            f"{worst['speed_kt']} kt: rotorcue {worst['principal'][name]:.4g}, Padfield "
+            f"{worst['padfield_principal'][name]:.4g}): {_BO105_CAUSES.get(name, 'not yet traced to one term')}."
         )
 
 

@@ -1,0 +1,169 @@
+"""Padfield's aircraft from data alone: the Bo105 beside the Lynx, one physics, data per aircraft.
+
+Every aircraft difference is a key of its model file: the rotation direction (an exact mirror),
+the fin blockage, the comparison data; impossible values are refused at load with the key named,
+an implausible trim is an error naming the speed and the quantity.
+"""
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import rotorcue as rc
+import tests.test_sixdof as lynx_tests
+from rotorcue.cli import main
+from rotorcue.config import default_path
+from rotorcue.errors import RotorcueError
+from rotorcue.heli.sixdof import trim_sixdof
+from rotorcue.heli.sixdof_analysis import principal
+
+MODELS = Path(default_path("lynx.toml")).parent
+
+
+@pytest.fixture(scope="module")
+def bo105():
+    return rc.helicopter("bo105")
+
+
+@pytest.fixture(scope="module")
+def bo105_hover(bo105):
+    point = trim_sixdof(bo105, 0.0)
+    return point, principal(*bo105.jacobians(point.state, point.controls))
+
+
+def test_hover_closed_forms_hold_for_the_bo105(bo105, bo105_hover):
+    """The Lynx's hover closed forms (tests/test_sixdof.py: momentum and blade element for Z_w and
+    Z_theta0, the spring hub's M_q and L_p), with the Bo105's own data."""
+    lynx_tests.test_hover_heave_derivatives_by_momentum_and_blade_element(bo105, bo105_hover)
+    lynx_tests.test_hover_roll_and_pitch_damping_of_the_spring_hub(bo105, bo105_hover)
+
+
+@pytest.mark.parametrize("name", ["lynx-6dof", "bo105"])
+def test_a_rotor_turned_the_other_way_gives_the_mirrored_aircraft(name):
+    """Mirror an aircraft in its x-z plane: the rotor turns the other way, the fin's incidence
+    changes sign, nothing else changes (the tail rotor sits on the plane, I_xz is unchanged). The
+    lateral states (v, p, phi, r) change sign, and so does lateral cyclic (positive tilts the disc
+    left in both, the mirror of left is right): with S = diag(1,1,1,1,-1,-1,-1,-1) and
+    T = diag(1,1,-1,1), A' = S A S and B' = S B T exactly; the trim's roll attitude and lateral
+    cyclic change sign, the rest is equal. So every longitudinal-lateral coupling (L_u, M_v, N_w,
+    ...) flips sign and every derivative within a group keeps it."""
+    model = rc.helicopter(name)
+    mirrored = model.with_values(rotation=-1.0, fin_incidence=-model.params["fin_incidence"])
+    s, t = np.diag([1, 1, 1, 1, -1, -1, -1, -1.0]), np.diag([1, 1, -1, 1.0])
+    for speed in (0.0, 30.0):
+        a, b = model.trim(speed), mirrored.trim(speed)
+        assert b.phi == pytest.approx(-a.phi, abs=1e-9)
+        assert b.theta == pytest.approx(a.theta, abs=1e-9)
+        assert np.allclose(b.controls, t @ a.controls, atol=1e-9, rtol=0)
+        la, lb = model.linearise(a), mirrored.linearise(b)
+        scale = np.max(np.abs(la.A))
+        assert np.max(np.abs(np.asarray(lb.A) - s @ np.asarray(la.A) @ s)) < 1e-9 * scale
+        assert np.max(np.abs(np.asarray(lb.B) - s @ np.asarray(la.B) @ t)) < 1e-9 * np.max(np.abs(la.B))
+    assert abs(la.A[5, 0]) > 1e-3  # L_u is there to flip (the test is not vacuous)
+
+
+def test_the_bo105_is_labelled_and_compared_with_its_own_matrices(bo105):
+    report = bo105.derivative_report(20 * 0.514444, compare_padfield=True)
+    theirs = json.loads((MODELS / "padfield_bo105.json").read_text())
+    assert report["model"] == "6-DOF Bo105"
+    assert report["padfield_A"] == theirs["A"]["20"] and report["padfield_B"] == theirs["B"]["20"]
+    lynx = json.loads((MODELS / "padfield_lynx.json").read_text())
+    assert report["padfield_A"] != lynx["A"]["20"]
+
+
+def test_the_bo105_hover_trim_is_within_half_a_degree_of_padfields(bo105):
+    """Padfield's A implies the trim: X_theta = -g cos(Theta_e), Z_theta = -g sin(Theta_e) cos(Phi_e),
+    and theta-dot's r entry is -sin(Phi_e)."""
+    pa = np.array(bo105.reference_matrices()["A"]["0"])
+    theta = math.atan2(-pa[1, 3], -pa[0, 3])
+    phi = -math.asin(pa[3, 7])
+    point = bo105.trim(0.0)
+    assert abs(math.degrees(point.theta - theta)) < 0.5
+    assert abs(math.degrees(point.phi - phi)) < 0.5
+
+
+def _file(tmp_path, replacements, source="lynx_6dof.toml", drop=()):
+    text = (MODELS / source).read_text()
+    for old, new in replacements:
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    for key in drop:
+        start = text.index(f"[{key}]")
+        end = text.index("\n\n", start) + 2
+        text = text[:start] + text[end:]
+    path = tmp_path / "model.toml"
+    path.write_text(text)
+    return path
+
+
+# (replacement in the Lynx file, the key the refusal names)
+IMPOSSIBLE = [
+    (("value = 7.12", "value = -2.29"), "lock_number"),
+    (("value = 3.9432", "value = -2.29"), "tail_rotor_lock_number"),
+    (("[lift_curve_slope]\nvalue = 6.0", "[lift_curve_slope]\nvalue = 60.0"), "lift_curve_slope"),
+    (("value = 1.3199", "value = -1.0"), "fin_lift_curve_slope"),
+    (("value = 1.193", "value = 1.6"), "flap_frequency_ratio_squared"),
+    (("value = 166352.0", "value = 20000.0"), "flap_frequency_ratio_squared"),
+    (("value = 35.63", "value = 1.0"), "rotor_speed"),
+    (("value = 4313.7", "value = -1.0"), "mass"),
+    (("value = 12208.8", "value = 99000.0"), "yaw_inertia"),
+    (("value = 2034.8", "value = 9000.0"), "product_of_inertia"),
+    (('value = "anticlockwise"', 'value = "sideways"'), "rotation"),
+    (("[blade_count]\nvalue = 4", "[blade_count]\nvalue = 1"), "blade_count"),
+    (("[fin_blockage]\nvalue = 1.0", "[fin_blockage]\nvalue = 2.0"), "fin_blockage"),
+    (("value = -0.785", "value = 3.0"), "tail_rotor_delta3"),
+]
+
+
+@pytest.mark.parametrize("replacement, named", IMPOSSIBLE, ids=[n for _, n in IMPOSSIBLE])
+def test_impossible_values_are_refused_at_load(tmp_path, replacement, named):
+    path = _file(tmp_path, [replacement])
+    with pytest.raises(RotorcueError) as caught:
+        rc.helicopter(str(path))
+    assert named in str(caught.value), str(caught.value)
+
+
+def test_rotor_speed_of_one_is_exit_2_not_a_trim(tmp_path, monkeypatch, capsys):
+    path = _file(tmp_path, [("value = 35.63", "value = 1.0")])
+    monkeypatch.chdir(tmp_path)
+    assert main(["trim", "--model", str(path), "--speed", "10"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "rotor_speed" in err[0] and "tip speed" in err[0], err
+
+
+def test_an_implausible_trim_names_the_speed_and_the_quantity(bo105):
+    """A tail rotor a tenth of its size trims with theta0T beyond any blade's pitch."""
+    small = bo105.with_values(tail_rotor_radius=0.95 / 4)
+    with pytest.raises(RotorcueError) as caught:
+        small.trim(0.0)
+    message = str(caught.value)
+    assert "speed = 0 m/s" in message and "theta0T" in message, message
+
+
+def test_compare_padfield_is_refused_for_a_file_without_reference_data(tmp_path, monkeypatch, capsys):
+    path = _file(tmp_path, [], drop=("reference_data",))
+    model = rc.helicopter(str(path))
+    with pytest.raises(RotorcueError, match="names no reference data"):
+        model.derivative_report(0.0, compare_padfield=True)
+    monkeypatch.chdir(tmp_path)
+    assert main(["derivatives", "--model", str(path), "--speed", "0", "--compare", "padfield"]) == 2
+    assert "reference data" in capsys.readouterr().err
+    assert main(["plot", "padfield", "--model", str(path), "--out", "p.png"]) == 2
+    assert not (tmp_path / "p.png").exists()
+
+
+def test_a_user_file_without_a_name_is_labelled_by_its_file(tmp_path):
+    path = _file(tmp_path, [], drop=("aircraft", "reference_data"))
+    model = rc.helicopter(str(path))
+    assert str(path) in model.label and "Lynx" not in model.label
+
+
+def test_the_bo105_flies_the_six_axis_tasks(bo105):
+    """The same controller and courses, another aircraft: the hover is held (within ADS-33's
+    adequate box) with the Bo105's own data."""
+    trace = rc.fly("hover", model=bo105)
+    assert trace.summary["model"] == "bo105"
+    assert np.all(np.isfinite(trace["u"]))

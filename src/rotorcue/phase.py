@@ -16,7 +16,6 @@ scipy's ``circmean``/``circstd``): the mean of 179 deg and -179 deg is 180 deg, 
 """
 
 import numpy as np
-from scipy.stats import circmean, circstd
 
 
 def wrap(phase_deg):
@@ -65,6 +64,8 @@ def response_phase(response):
 
 def circular_mean(phases_deg):
     """Circular mean (deg, in (-180, 180]) of phases on any branches."""
+    from scipy.stats import circmean  # scipy.stats costs ~0.3 s to import: loaded when used
+
     return wrap(np.degrees(circmean(np.radians(np.asarray(phases_deg, dtype=float)), high=np.pi, low=-np.pi)))
 
 
@@ -74,4 +75,6 @@ def circular_std(phases_deg):
     For phases spread little it equals the ordinary standard deviation to first order
     (ddof 0); it does not depend on the branch any phase is given on.
     """
+    from scipy.stats import circstd
+
     return float(np.degrees(circstd(np.radians(np.asarray(phases_deg, dtype=float)), high=np.pi, low=-np.pi)))

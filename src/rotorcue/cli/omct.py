@@ -34,12 +34,13 @@ def _omct(args):
     from ..omct.curves import omct_curves
     from ..omct.definitions import load_signal_table
     from ..omct.run import run_omct
-    from ..plots import draw_omct, save
 
     washout = washout_of(args)
     table = load_signal_table()
     rows = run_omct(washout, table=table, **omct_run_options(args))
     if args.plot:
+        from ..plots import draw_omct, save  # matplotlib only when a figure is asked for
+
         tests = sorted({r["test"] for r in rows})
         save(
             draw_omct(

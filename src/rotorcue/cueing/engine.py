@@ -14,7 +14,6 @@ the solver tolerance and the rate limiter's discretisation.
 from functools import lru_cache
 
 import numpy as np
-from scipy.signal import cont2discrete, lfilter
 
 from ..errors import RotorcueError, out_of_range
 from .filters import highpass, lowpass
@@ -34,6 +33,8 @@ def discretise(num, den, dt):
 @lru_cache(maxsize=512)
 def _discretise(num, den, dt):
     # Sweeps rebuild engines with the same filters many times; the discretisation is pure.
+    from scipy.signal import cont2discrete  # scipy.signal costs ~0.5 s to import: the time domain's only
+
     b, a, _ = cont2discrete((np.array(num), np.array(den)), dt, method="foh")
     return np.ravel(b), np.ravel(a)
 
@@ -66,6 +67,8 @@ class WashoutEngine:
         if not np.any(signal):
             return np.zeros(np.shape(signal))  # a channel at rest stays at rest (zero initial state)
         b, a = discretise(num, den, self.dt)
+        from scipy.signal import lfilter
+
         return lfilter(b, a, signal, axis=-1)
 
     def _value(self, signal):

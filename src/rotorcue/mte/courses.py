@@ -30,11 +30,24 @@ from ..config import load_values
 from ..errors import out_of_range
 from ..validation import NON_NEGATIVE, POSITIVE
 from . import TASKS
-from .sixdof_control import REFERENCE
 from .tasks import KNOT, load_mte_settings
 from .turbulence import FOOT
 
 __all__ = ["TASKS", "Course", "load_course", "speed_profile"]
+
+#: The course's reference signals the 6-DOF controller follows, in this order (course.reference(t) rows).
+REFERENCE = (
+    "north",
+    "east",
+    "height",
+    "psi",
+    "north_rate",
+    "east_rate",
+    "height_rate",
+    "psi_rate",
+    "north_acceleration",
+    "east_acceleration",
+)
 
 
 def speed_profile(tau, speed, ramp, cruise, arriving=False):

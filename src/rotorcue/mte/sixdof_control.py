@@ -33,21 +33,10 @@ import numpy as np
 from ..config import load_values
 from ..vocabulary import PADFIELD_CONTROLS as CONTROLS
 from ..vocabulary import PADFIELD_STATES as STATES
+from .courses import REFERENCE
 from .engine import stage_references
 
 AUGMENTED = STATES + ("psi", "north", "east", "height")
-REFERENCE = (
-    "north",
-    "east",
-    "height",
-    "psi",
-    "north_rate",
-    "east_rate",
-    "height_rate",
-    "psi_rate",
-    "north_acceleration",
-    "east_acceleration",
-)
 LOOPS = ("theta0", "theta1s", "theta1c", "theta0T", "theta_command", "phi_command")
 
 

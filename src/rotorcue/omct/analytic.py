@@ -10,12 +10,14 @@ where H_no_*_tilt is the same interconnection with that tilt angle set to zero.
 import numpy as np
 
 from ..cueing.linear import linear_responses
-from ..cueing.washout import INPUTS, OUTPUTS, build_washout, static_gain
+from ..cueing.signal_flow import INPUTS, OUTPUTS
 from .core import Excitation, Probe, analytic
 from .definitions import linear_input_coefficients, output_signal, time_inputs
 
 
 def _tilt_block(params, pitch=True, roll=True):
+    from ..cueing.washout import static_gain  # python-control: only for the reference path
+
     g = params.gravity
     return static_gain(
         [[1 / g if pitch else 0.0, 0.0], [0.0, -1 / g if roll else 0.0]],
@@ -67,6 +69,8 @@ def interconnection_responses(params, omega, describing_function=True):
     dict
         As :func:`responses_at`.
     """
+    from ..cueing.washout import build_washout  # python-control: only for the reference path
+
     variants = {"full": None}
     if describing_function:
         variants.update(no_pitch_tilt=_tilt_block(params, pitch=False), no_roll_tilt=_tilt_block(params, roll=False))

@@ -44,17 +44,14 @@ def test_hover_closed_forms_hold_for_the_bo105(bo105, bo105_hover):
 @pytest.mark.parametrize("name", ["lynx-6dof", "bo105"])
 def test_a_rotor_turned_the_other_way_gives_the_mirrored_aircraft(name):
     """Mirror an aircraft in its x-z plane: the rotor turns the other way, the fin's incidence
-    changes sign, and so do the even terms of the fuselage's side force and yaw moment (the mirror
-    of Y(beta) is -Y(-beta)); nothing else changes (the tail rotor sits on the plane, I_xz is
-    unchanged). The
+    changes sign, nothing else changes (the tail rotor sits on the plane, I_xz is unchanged). The
     lateral states (v, p, phi, r) change sign, and so does lateral cyclic (positive tilts the disc
     left in both, the mirror of left is right): with S = diag(1,1,1,1,-1,-1,-1,-1) and
     T = diag(1,1,-1,1), A' = S A S and B' = S B T exactly; the trim's roll attitude and lateral
     cyclic change sign, the rest is equal. So every longitudinal-lateral coupling (L_u, M_v, N_w,
     ...) flips sign and every derivative within a group keeps it."""
     model = rc.helicopter(name)
-    odd = {f"fuselage_{load}_{k}" for load in ("y", "n") for k in (0, 2)} | {"fin_incidence"}
-    mirrored = model.with_values(rotation=-1.0, **{name: -model.params[name] for name in odd})
+    mirrored = model.with_values(rotation=-1.0, fin_incidence=-model.params["fin_incidence"])
     s, t = np.diag([1, 1, 1, 1, -1, -1, -1, -1.0]), np.diag([1, 1, -1, 1.0])
     for speed in (0.0, 30.0):
         a, b = model.trim(speed), mirrored.trim(speed)

@@ -19,16 +19,7 @@ from ..errors import RotorcueError, out_of_range
 from ..validation import ANY, POSITIVE, Rule
 from ..vocabulary import AXES
 from .helicopter import Helicopter, Trim
-from .sixdof_equations import (
-    CONTROLS,
-    FUSELAGE_LOADS,
-    GUSTS,
-    OUTPUTS,
-    PARAMETERS,
-    ROTOR_UNKNOWNS,
-    STATES,
-    sixdof_equations,
-)
+from .sixdof_equations import CONTROLS, GUSTS, OUTPUTS, PARAMETERS, ROTOR_UNKNOWNS, STATES, sixdof_equations
 from .symbolic import to_casadi
 
 MODEL_FILE = "lynx_6dof.toml"
@@ -72,7 +63,6 @@ PHYSICAL = {
     "tail_rotor_gearing": Rule(1.0, 10.0),
     "tail_rotor_delta3": Rule(-1.4, 1.4, unit="rad"),
     "fin_blockage": Rule(0.0, 1.0),
-    "fuselage_reference_speed": Rule(5.0, 100.0, unit="m/s"),
     "blade_twist": Rule(-0.6, 0.2, unit="rad"),
     "shaft_forward_tilt": Rule(-0.2, 0.3, unit="rad"),
     "air_density": Rule(0.3, 1.5, unit="kg/m^3"),
@@ -104,12 +94,6 @@ def load_sixdof_parameters(path=None):
     if rotation not in ROTATIONS:
         raise out_of_range("rotation", rotation, f"{' | '.join(ROTATIONS)} (the main rotor seen from above)")
     values["rotation"] = ROTATIONS[rotation]
-    for load in FUSELAGE_LOADS:  # Padfield's cubics, [c0, c1, c2, c3], as four scalars each
-        coefficients = values.pop(f"fuselage_{load}")
-        if not (isinstance(coefficients, list) and len(coefficients) == 4):
-            raise out_of_range(f"fuselage_{load}", coefficients, "four numbers [c0, c1, c2, c3] (a cubic)")
-        for k, c in enumerate(coefficients):
-            values[f"fuselage_{load}_{k}"] = ANY.check(f"fuselage_{load}[{k}]", c)
     for name, value in values.items():  # the one rule for numbers (rotorcue.validation)
         (POSITIVE if name in _POSITIVE else ANY).check(name, value)
         if name in PHYSICAL:

@@ -12,7 +12,7 @@ from ..errors import RotorcueError
 from .modes import name_modes_6dof
 from .padfield import KNOT, load_padfield, tabulated_speed_kt
 from .sixdof import linearise_sixdof, trim_sixdof
-from .sixdof_equations import CONTROLS, FUSELAGE_COEFFICIENTS, STATES
+from .sixdof_equations import CONTROLS, STATES
 
 # Padfield's principal derivatives: name -> (matrix, row state, column state or control).
 PRINCIPAL = {
@@ -169,20 +169,17 @@ def goal_summary(reports):
 FIT_SPEED_KT = 100  # the one speed the unknowns are fitted at
 # Unknowns Padfield's table does not give, each fitted to the one derivative it governs most.
 FITTED = {
-    "fuselage_y_1": "Yv",
-    "fuselage_m_1": "Mw",
+    "fuselage_side_area": "Yv",
+    "fuselage_pitch_volume": "Mw",
     "tail_rotor_lock_number": "N_theta0T",
     "fin_lift_curve_slope": "Nv",
 }
 
 
-def fit_unknowns(model, speed_kt=FIT_SPEED_KT, start=None):
-    """The fuselage's side-force and pitching-moment slopes (the linear terms of its Y and M
-    cubics), the tail-rotor Lock number and the fin lift slope that make Y_v, M_w, N_theta0T and
-    N_v equal Padfield's at one speed (scipy's ``root`` on the four relative errors, each unknown
-    scaled by its starting value, default the model's own). Every other derivative, speed and mode
-    is a prediction. For an aircraft whose file gives these from Padfield's data (the Bo105) there
-    is nothing to fit; for the Lynx he publishes none of them.
+def fit_unknowns(model, speed_kt=FIT_SPEED_KT, start=(13.0, 17.0, 4.0, 3.0)):
+    """Fuselage side area, fuselage pitching-moment volume, tail-rotor Lock number and fin lift
+    slope that make Y_v, M_w, N_theta0T and N_v equal Padfield's at one speed (scipy's ``root``
+    on the four relative errors). Every other derivative, speed and mode is a prediction.
 
     Returns
     -------
@@ -194,18 +191,16 @@ def fit_unknowns(model, speed_kt=FIT_SPEED_KT, start=None):
     pa, pb, _ = padfield_matrices(speed_kt * KNOT, model.reference_matrices())
     target = principal(pa, pb)
 
-    start = [model.params[name] for name in FITTED] if start is None else list(start)
-
-    def errors(scaled):
-        trial = model.with_values(**{name: x * s for name, x, s in zip(FITTED, scaled, start)})
+    def errors(values):
+        trial = model.with_values(**dict(zip(FITTED, values)))
         point = trim_sixdof(trial, speed_kt * KNOT)
         ours = principal(*trial.jacobians(point.state, point.controls))
         return [(ours[d] - target[d]) / abs(target[d]) for d in FITTED.values()]
 
-    solution = root(errors, [1.0] * len(FITTED), method="hybr", options={"xtol": 1e-12})
+    solution = root(errors, list(start), method="hybr", options={"xtol": 1e-10})
     if not solution.success:
         raise RotorcueError(f"fit of {list(FITTED)} at {speed_kt} kt did not converge: {solution.message}")
-    return {name: float(x * s) for name, x, s in zip(FITTED, solution.x, start)}
+    return {name: float(value) for name, value in zip(FITTED, solution.x)}
 
 
 def reduced_to_3dof_physics(model):
@@ -221,5 +216,7 @@ def reduced_to_3dof_physics(model):
         flap_frequency_ratio_squared=1.0,
         profile_drag_delta0=0.0,
         profile_drag_delta2=0.0,
-        **{name: 0.0 for name in FUSELAGE_COEFFICIENTS},
+        fuselage_drag_area=0.0,
+        fuselage_side_area=0.0,
+        fuselage_pitch_volume=0.0,
     )

@@ -36,8 +36,8 @@ Physics
   1 - 3 S_fn / (4 pi R_T^2) (Padfield ch. 3), with delta-3 acting through the quasi-steady
   coning (its Lock number fitted, see the model file).
 * Tailplane and fin: lift slope times the local flow angle (smooth small-angle form, zero in
-  hover), the tailplane in K lambda_0 Omega R of rotor downwash; the fuselage's X, Y, Z, M, N as
-  Padfield tabulates them, cubics in incidence and sideslip scaled by (V / V_ref)^2 (:func:`_fuselage`).
+  hover), the tailplane in K lambda_0 Omega R of rotor downwash; fuselage drag
+  -(1/2) rho f V (u, v, w), side force -(1/2) rho S_y V v and pitching moment (1/2) rho K_M u w.
 * Rigid body: Euler's equations with I_xz; Euler-angle kinematics.
 
 The rotor's internal unknowns (lambda_0, beta0, beta1c, beta1s, lambda_0T) are the roots of
@@ -55,11 +55,6 @@ STATES = PADFIELD_STATES  # Padfield's order
 CONTROLS = PADFIELD_CONTROLS
 ROTOR_UNKNOWNS = ("lambda0", "beta0", "beta1c", "beta1s", "lambda0T")
 GUSTS = ("gust_u", "gust_v", "gust_w")  # body-axis gust velocities (m/s); the air moves at (u, v, w) - gust
-#: Fuselage loads as Padfield tabulates them: cubics in the fuselage incidence alpha_f (X, Z, M) or
-#: sideslip beta_f (Y, N), N or N m at the reference speed; a model file gives each as a list
-#: ``fuselage_x = [c0, c1, c2, c3]``, held here as the scalars ``fuselage_x_0`` ... ``fuselage_x_3``.
-FUSELAGE_LOADS = {"x": "alpha", "z": "alpha", "m": "alpha", "y": "beta", "n": "beta"}
-FUSELAGE_COEFFICIENTS = tuple(f"fuselage_{load}_{k}" for load in FUSELAGE_LOADS for k in range(4))
 PARAMETERS = (
     "mass",
     "roll_inertia",
@@ -99,8 +94,9 @@ PARAMETERS = (
     "fin_incidence",
     "fin_lift_curve_slope",
     "fin_height",
-    "fuselage_reference_speed",
-    *FUSELAGE_COEFFICIENTS,
+    "fuselage_drag_area",
+    "fuselage_side_area",
+    "fuselage_pitch_volume",
     "air_density",
     "gravity",
     "rotation",
@@ -298,34 +294,15 @@ def _surfaces(p, velocity, rates, lam0):
         * (p["fin_incidence"] * v_fn[0] ** 2 + v_fn[0] * v_fn[1])
     )
     f_fn = sp.Matrix([0, y_fn, 0])
-    f_fus, m_fus = _fuselage(p, velocity)
+    speed = sp.sqrt(velocity.dot(velocity) + sp.Float(1e-18))
+    f_fus = -half_rho * p["fuselage_drag_area"] * speed * velocity
+    f_fus[1] += -half_rho * p["fuselage_side_area"] * speed * velocity[1]
+    # Fuselage pitching moment: the simplest unstable (Munk-like) form, 1/2 rho K_M u w (K_M a
+    # volume, m^3): nose-up with the angle of attack, zero in hover.
+    m_fus = sp.Matrix([0, half_rho * p["fuselage_pitch_volume"] * velocity[0] * velocity[2], 0])
     force = f_tp + f_fn + f_fus
     moment = _cross(tp, f_tp) + _cross(fn, f_fn) + m_fus
     return force, moment
-
-
-def _fuselage(p, velocity):
-    """Fuselage forces and moments (body axes, about the c.g.) from Padfield's cubics.
-
-    Each load is (V / V_ref)^2 (c0 + c1 a + c2 a^2 + c3 a^3) with V_ref the file's
-    ``fuselage_reference_speed`` (Padfield's tables: 30.48 m/s, sea level) and a the incidence
-    alpha_f = asin(w / sqrt(u^2 + w^2)) (X, Z, M) or the sideslip beta_f = asin(v / V) (Y, N),
-    each taken to third order, a = s + s^3 / 6 with s its sine: within 0.11 % of the angle up to
-    Padfield's 20 deg, smooth and bounded through the hover and vertical flight (where V^2 -> 0).
-    """
-    tiny = sp.Float(1e-18)
-    u, v, w = velocity
-    square = velocity.dot(velocity) + tiny
-    s_alpha = w / sp.sqrt(u**2 + w**2 + tiny)
-    s_beta = v / sp.sqrt(square)
-    angle = {"alpha": s_alpha + s_alpha**3 / 6, "beta": s_beta + s_beta**3 / 6}
-    scale = square / p["fuselage_reference_speed"] ** 2
-
-    def load(name):
-        a = angle[FUSELAGE_LOADS[name]]
-        return scale * sum(p[f"fuselage_{name}_{k}"] * a**k for k in range(4))
-
-    return sp.Matrix([load("x"), load("y"), load("z")]), sp.Matrix([0, load("m"), load("n")])
 
 
 @lru_cache(maxsize=1)

@@ -339,19 +339,20 @@ def _sixdof_section(report, progress=None):
 
 
 _BO105_CAUSES = {
-    "Mw": "the fuselage's pitching moment: Padfield's fuselage slope dM_f/dalpha = 12752 N m/rad, and nothing in "
-    "rotorcue offsets it as much as his Helisim's total M_w says something does (the fuselage and the tailplane "
-    "in the rotor wake, which rotorcue's tailplane sees only as lambda_0 Omega R and its fuselage not at all)",
+    "Mw": "the fuselage's pitching moment: rotorcue takes Padfield's fuselage slope dM_f/dalpha = 12752 N m/rad "
+    "as its linear term (K_M = 22.4 m^3), and nothing in the model offsets it as much as Helisim's total M_w "
+    "says something does (the fuselage in the rotor wake, its cubic terms, the tailplane's downwash)",
     "Mu": "the same fuselage pitching moment, through the trim angle of attack it sets",
-    "Xw": "the X force with angle of attack, which Padfield's fuselage cubic (dX_f/dalpha = -454 N/rad) does not "
-    "make up; in Helisim the rotor's H force with w, not yet traced further",
+    "Xw": "the fuselage's X force with angle of attack: rotorcue's fuselage is a drag area only, without "
+    "Padfield's lift (dZ_f/dalpha = -1202 N/rad is twice the drag area's) and cubic terms",
     "Lr": "the roll moment from yaw rate, which in Helisim grows with speed: it needs a side force acting above "
     "the roll axis that grows with speed (the fin, in the rotor wake); the Bo105's fin height is a HEROES "
     "value (0.86 m), not Padfield's, and the fin sees no rotor wake in rotorcue",
     "Lv": _CAUSES["Lv"],
-    "Nv": "at speed, Padfield's fuselage yaw moment dN_f/dbeta = -10028 N m/rad (without it N_v is within a few "
-    "% of his, the table above); at 0 and 20 kt N_v is the tail rotor's thrust change with sideslip (the fin "
-    "and the fuselage see almost no air), nearly zero in rotorcue for both aircraft (the Lynx misses here too)",
+    "Nv": "at 0 and 20 kt N_v is the tail rotor's thrust change with sideslip (the fin and the fuselage see "
+    "almost no air); rotorcue's is nearly zero in hover for both aircraft (the Lynx misses here too), not yet "
+    "traced to one term. At speed Padfield's fuselage yaw moment dN_f/dbeta = -10028 N m/rad, which has no "
+    "key yet, would enter",
     "Zu": _CAUSES["Zu"],
     "N_theta0": "the yaw moment per collective, the main rotor's torque change less the tail rotor's "
     "response; not yet split between the two",
@@ -398,8 +399,8 @@ def _bo105_section(report, progress=None):
     report.text(
         "`--model bo105` (`models/bo105.toml`) is the same physics with the Bo105's data: Padfield's "
         "Appendix 4B as a public toolbox transcribes it, the Lock number and flap frequency derived from his "
-        "blade data, the fuselage's X, Y, Z, M and N his cubics in incidence and sideslip as written there. "
-        "Nothing in it is fitted to his Helisim matrices, which are the comparison "
+        "blade data, the fuselage areas and pitching volume derived from his fuselage polynomials' linear "
+        "terms. Nothing in it is fitted to his Helisim matrices, which are the comparison "
         "(`models/padfield_bo105.json`). Both aircraft turn anticlockwise (his hover roll attitudes are "
         "negative for both), so the rotation key is the same; a clockwise rotor is the exact mirror image."
     )
@@ -417,40 +418,7 @@ def _bo105_section(report, progress=None):
         f"within 15 %: Bo105 {report.fact('bo105_modes_within_15pct', mean('bo105', 'modes_within_15pct'), '{:.2f}')}, "
         f"Lynx {report.fact('lynx_modes_within_15pct', mean('lynx-6dof', 'modes_within_15pct'), '{:.2f}')}. "
         "The rotor carries over (the hub spring's damping and the cyclic moments); what misses is the "
-        "airframe."
-    )
-    variants = {
-        "Padfield's fuselage cubics (the file)": {},
-        "without the fuselage yaw moment N_f": {"fuselage_n_1": 0.0},
-        "the cubics' linear terms only": {
-            f"fuselage_{load}_{k}": 0.0 for load in ("x", "z", "m", "y", "n") for k in range(4) if k != 1 or load == "n"
-        }
-        | {"fuselage_x_0": helicopter("bo105").params["fuselage_x_0"]},
-    }
-    rows = []
-    for label, changes in variants.items():
-        model = helicopter("bo105").with_values(**changes)
-        summary = goal_summary(
-            [sixdof_report(model, s, compare_padfield=True) for s in padfield_speeds_m_s(model.reference_matrices())]
-        )
-        rows.append(
-            {
-                "fuselage": label,
-                **{
-                    k: float(np.mean([g[k] for g in summary]))
-                    for k in ("rotor_within_10pct", "all_within_25pct", "modes_within_15pct")
-                },
-            }
-        )
-    report.table(
-        "bo105_fuselage_terms.csv",
-        rows,
-        ["fuselage", "rotor_within_10pct", "all_within_25pct", "modes_within_15pct"],
-        "What each part of Padfield's fuselage data changes, the goals averaged over the eight speeds. His "
-        "fuselage yaw moment N_f = -10028 beta_f N m/rad (as the transcription has it) takes N_v far from his "
-        "own Helisim N_v, which the airframe without it nearly reproduces: his Helisim either leaves that "
-        "moment out or offsets it by a term rotorcue has not (the fuselage and fin in the rotor wake).",
-        fmt="{:.2f}",
+        "airframe, whose data enter only through linear terms."
     )
 
     def heat_maps(path):

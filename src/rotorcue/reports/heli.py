@@ -216,8 +216,7 @@ def build(report, quick=False, progress=None):
         f"{report.fact('pitch_peak_nonlinear', np.degrees(np.max(np.abs(response['nonlinear']['theta']))), '{:.1f}')} deg, "
         f"the linear model's {report.fact('pitch_peak_linear', np.degrees(np.max(np.abs(response['linear']['theta']))), '{:.1f}')} deg.",
     )
-    _sixdof_section(report, progress)
-    _bo105_section(report, progress)
+    _bo105_section(report, _sixdof_section(report, progress), progress)
 
 
 # Why the largest remaining disagreements remain: the physical term responsible, measured by the
@@ -242,7 +241,7 @@ _CAUSES = {
 
 
 def _sixdof_section(report, progress=None):
-    """The 6-DOF Lynx against Padfield's Helisim matrices, 0-140 kt."""
+    """The 6-DOF Lynx against Padfield's Helisim matrices, 0-140 kt; returns the reports (per speed)."""
     from ..heli.helicopter import helicopter
     from ..heli.sixdof_analysis import (
         FIT_SPEED_KT,
@@ -336,6 +335,7 @@ def _sixdof_section(report, progress=None):
             f"{worst['speed_kt']} kt: rotorcue {worst['principal'][name]:.4g}, Padfield "
             f"{worst['padfield_principal'][name]:.4g}): {_CAUSES.get(name, 'not yet traced to one term')}."
         )
+    return reports
 
 
 _BO105_CAUSES = {
@@ -379,19 +379,20 @@ def _trim_attitudes(reports):
     return rows
 
 
-def _bo105_section(report, progress=None):
-    """The Bo105 from Padfield's data alone, beside the Lynx, 0-140 kt."""
+def _bo105_section(report, lynx, progress=None):
+    """The Bo105 from Padfield's data alone, beside the Lynx (``lynx``: its reports), 0-140 kt."""
     import matplotlib.pyplot as plt
 
     from ..heli.helicopter import helicopter
     from ..heli.sixdof_analysis import goal_summary, padfield_speeds_m_s, sixdof_report
 
-    aircraft = {}
-    for name in ("lynx-6dof", "bo105"):
-        model = helicopter(name)
-        aircraft[name] = [
+    model = helicopter("bo105")
+    aircraft = {
+        "lynx-6dof": lynx,
+        "bo105": [
             sixdof_report(model, s, compare_padfield=True) for s in padfield_speeds_m_s(model.reference_matrices())
-        ]
+        ],
+    }
     if progress:
         progress()
     bo105 = aircraft["bo105"]

@@ -288,15 +288,7 @@ def _sixdof_section(report, progress=None):
     report.table(
         "sixdof_goals.csv",
         goals,
-        [
-            "speed_kt",
-            "rotor_within_10pct",
-            "all_within_25pct",
-            "modes_within_15pct",
-            "rotor_misses",
-            "all_misses",
-            "mode_misses",
-        ],
+        GOAL_COLUMNS,
         "The goals per speed: fraction of the rotor-dominated derivatives (Zw, Z_theta0, Mq, M_theta1s, "
         "Lp, L_theta1c, X_theta1s) within 10 %, of all 22 principal derivatives within 25 %, of the six "
         "modes within 15 % (|lambda - lambda_P| / |lambda_P|), and what misses.",
@@ -325,16 +317,7 @@ def _sixdof_section(report, progress=None):
         )
     report.table("sixdof_errors.csv", rows, list(rows[0]), "Every relative error, % (full table as CSV).", fmt="{:.1f}")
     _reduction(report)
-    misses = sorted({name for g in goals for name in g["all_misses"].split(", ") if name})
-    report.text("Where the model falls short, and why:")
-    for name in misses:
-        off = [r for r in reports if r["principal_error"][name] is None or r["principal_error"][name] > 0.25]
-        worst = max(off, key=lambda r: r["principal_error"][name] or np.inf)
-        report.text(
-            f"- {name}, more than 25 % off at {', '.join(str(r['speed_kt']) for r in off)} kt (worst "
-            f"{worst['speed_kt']} kt: rotorcue {worst['principal'][name]:.4g}, Padfield "
-            f"{worst['padfield_principal'][name]:.4g}): {_CAUSES.get(name, 'not yet traced to one term')}."
-        )
+    _misses(report, "the model", reports, goals, _CAUSES)
     return reports
 
 
@@ -359,6 +342,31 @@ _BO105_CAUSES = {
     "M_theta0": "the collective's pitching moment near the hover, a small number sensitive to the hub's fore "
     "and aft offset (x_cg read as for the Lynx)",
 }
+
+
+GOAL_COLUMNS = [
+    "speed_kt",
+    "rotor_within_10pct",
+    "all_within_25pct",
+    "modes_within_15pct",
+    "rotor_misses",
+    "all_misses",
+    "mode_misses",
+]
+
+
+def _misses(report, who, reports, goals, causes):
+    """Each principal derivative more than 25 % off somewhere: where, its worst speed, its cause."""
+    misses = sorted({name for g in goals for name in g["all_misses"].split(", ") if name})
+    report.text(f"Where {who} falls short, and why:")
+    for name in misses:
+        off = [r for r in reports if r["principal_error"][name] is None or r["principal_error"][name] > 0.25]
+        worst = max(off, key=lambda r: r["principal_error"][name] or np.inf)
+        report.text(
+            f"- {name}, more than 25 % off at {', '.join(str(r['speed_kt']) for r in off)} kt (worst "
+            f"{worst['speed_kt']} kt: rotorcue {worst['principal'][name]:.4g}, Padfield "
+            f"{worst['padfield_principal'][name]:.4g}): {causes.get(name, 'not yet traced to one term')}."
+        )
 
 
 def _trim_attitudes(reports):
@@ -447,15 +455,7 @@ def _bo105_section(report, lynx, progress=None):
     report.table(
         "bo105_goals.csv",
         goals["bo105"],
-        [
-            "speed_kt",
-            "rotor_within_10pct",
-            "all_within_25pct",
-            "modes_within_15pct",
-            "rotor_misses",
-            "all_misses",
-            "mode_misses",
-        ],
+        GOAL_COLUMNS,
         "The Bo105's goals per speed (as for the Lynx above) and what misses.",
         fmt="{:.2f}",
     )
@@ -477,16 +477,7 @@ def _bo105_section(report, lynx, progress=None):
         f"{report.fact('bo105_theta_140kt_deg', abs(attitudes[-1]['theta_deg'] - attitudes[-1]['padfield_theta_deg']), '{:.2f}')} "
         "deg off at 140 kt, where the fuselage's pitching moment (below) sets the attitude."
     )
-    misses = sorted({name for g in goals["bo105"] for name in g["all_misses"].split(", ") if name})
-    report.text("Where the Bo105 falls short, and why:")
-    for name in misses:
-        off = [r for r in bo105 if r["principal_error"][name] is None or r["principal_error"][name] > 0.25]
-        worst = max(off, key=lambda r: r["principal_error"][name] or np.inf)
-        report.text(
-            f"- {name}, more than 25 % off at {', '.join(str(r['speed_kt']) for r in off)} kt (worst "
-            f"{worst['speed_kt']} kt: rotorcue {worst['principal'][name]:.4g}, Padfield "
-            f"{worst['padfield_principal'][name]:.4g}): {_BO105_CAUSES.get(name, 'not yet traced to one term')}."
-        )
+    _misses(report, "the Bo105", bo105, goals["bo105"], _BO105_CAUSES)
 
 
 def _reduction(report):

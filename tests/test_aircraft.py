@@ -11,9 +11,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import test_sixdof as lynx_tests  # tests/ is on the path (pytest, rootdir without __init__)
 
 import rotorcue as rc
-import tests.test_sixdof as lynx_tests
 from rotorcue.cli import main
 from rotorcue.config import default_path
 from rotorcue.errors import RotorcueError

@@ -167,3 +167,30 @@ def test_the_bo105_flies_the_six_axis_tasks(bo105):
     trace = rc.fly("hover", model=bo105)
     assert trace.summary["model"] == "bo105"
     assert np.all(np.isfinite(trace["u"]))
+
+
+def test_the_fit_reruns_from_the_command_line(tmp_path, monkeypatch, capsys):
+    """`rotorcue fit` reruns the Lynx's fit: the file's four fitted values come back (to the four
+    decimals written, relative 1e-4) with Padfield's targets at 100 kt; a model with nothing fitted
+    (the 3-DOF Lynx, the Bo105 from data alone) and an untabulated speed are refused in one line."""
+    monkeypatch.chdir(tmp_path)
+    assert main(["fit", "--model", "lynx-6dof", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert [r["parameter"] for r in rows] == [
+        "fuselage_side_area",
+        "fuselage_pitch_volume",
+        "tail_rotor_lock_number",
+        "fin_lift_curve_slope",
+    ]
+    for row in rows:
+        assert row["fitted"] == pytest.approx(row["file"], rel=1e-4), row
+        assert row["speed_kt"] == 100
+    refused = (
+        (["fit"], "no fitted values"),  # the 3-DOF model
+        (["fit", "--model", "bo105"], "no fitted values"),  # from data alone
+        (["fit", "--model", "lynx-6dof", "--at-kt", "55"], "speed"),
+    )
+    for argv, named in refused:
+        assert main(argv) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and named in err[0], err

@@ -32,6 +32,15 @@ def _derivatives(args):
     return "\n\n".join(model.format_derivatives(r) for r in reports)
 
 
+def _fit(args):
+    from ..tables import format_table
+
+    rows = model_of(args).refit(args.at_kt)
+    if args.json:
+        return json.dumps(rows, indent=1)
+    return format_table(rows, ["parameter", "file", "fitted", "derivative", "target", "speed_kt"])
+
+
 def _plot(args):
     from .. import plots
 
@@ -100,7 +109,22 @@ def add_commands(command):
         action="store_true",
         help="add the hingeless-hub moment (default: off, the reference's spring-less hinge)",
     )
-    p.add_argument("--compare", choices=("padfield",), help="side by side with Padfield's Helisim Lynx")
+    p.add_argument("--compare", choices=("padfield",), help="side by side with Padfield's Helisim matrices of the model's aircraft (its file's reference_data)")
+
+    p = command(
+        "fit",
+        "rerun the fit of the values a 6-DOF model file says are fitted, each to the one derivative of "
+        "its comparison data it governs",
+        _fit,
+    )
+    model_option(p)
+    p.add_argument(
+        "--at-kt",
+        type=finite_float,
+        metavar="KT",
+        help="the speed to fit at, kt, one the comparison data tabulate (default: 100, the file's)",
+    )
+    output_options(p, plot=False)
 
     p = command("plot", "helicopter and hexapod figures", _plot)
     model_option(p)

@@ -100,6 +100,12 @@ class Helicopter(ABC):
                 f"a trim of this model ({self.label}): model.trim(speed) or rc.trim(model, speed)",
             )
 
+    def refit(self, speed_kt=None):
+        """Rerun the fit of the values the model file says are fitted, against the model's
+        comparison data: ``[{parameter, file, fitted, derivative, target}]``. A model with nothing
+        fitted says so."""
+        raise RotorcueError(f"{self.label} has no fitted values (every value of its file is from data)")
+
     def check_figure(self, figure: str) -> None:
         if figure not in self.figures:
             raise out_of_range("figure", figure, f"{' | '.join(self.figures)} for {self.label} (--model {self.name})")

@@ -120,7 +120,11 @@ def load_sixdof_parameters(path=None):
         )
     if max(ixx, iyy, izz) > 1.05 * (ixx + iyy + izz - max(ixx, iyy, izz)):
         raise out_of_range("yaw_inertia", izz, "principal inertias obeying the triangle inequality I_a <= I_b + I_c")
-    return {**{k: float(v) for k, v in values.items()}, "tail_on": 1.0, "spring_on": 1.0, **text}
+    from ..config import default_path, load_toml
+
+    table = load_toml(default_path(MODEL_FILE) if path is None else path)
+    fitted = tuple(k for k, e in table.items() if isinstance(e, dict) and str(e.get("source", "")).startswith("fitted"))
+    return {**{k: float(v) for k, v in values.items()}, "tail_on": 1.0, "spring_on": 1.0, **text, "fitted": fitted}
 
 
 @dataclass(frozen=True)
@@ -136,6 +140,7 @@ class SixDofModel(Helicopter):
     name: str = field(default="lynx-6dof", compare=False)
     aircraft: str = field(default="Lynx", compare=False)  # its name in labels
     reference_data: str | None = field(default=None, compare=False)  # packaged comparison matrices
+    fitted: tuple = field(default=(), compare=False)  # keys whose source line says "fitted"
 
     states = STATES
     controls = CONTROLS
@@ -151,6 +156,7 @@ class SixDofModel(Helicopter):
             name=name,
             aircraft=params.get("aircraft") or str(name),
             reference_data=params.get("reference_data"),
+            fitted=tuple(params.get("fitted", ())),
         )
 
     @property
@@ -181,6 +187,31 @@ class SixDofModel(Helicopter):
 
             tabulated_speed_kt(speed, self.reference_matrices())
         return sixdof_report(self, speed, compare_padfield)
+
+    def refit(self, speed_kt=None):
+        """:func:`rotorcue.heli.sixdof_analysis.fit_unknowns` at ``speed_kt`` (default: the file's
+        fit speed, 100 kt), beside the file's values and Padfield's targets."""
+        from .padfield import KNOT
+        from .sixdof_analysis import FIT_SPEED_KT, FITTED, fit_unknowns, padfield_matrices, principal
+
+        if not self.fitted:
+            return super().refit(speed_kt)
+        speed_kt = FIT_SPEED_KT if speed_kt is None else speed_kt
+        data = self.reference_matrices()
+        pa, pb, kt = padfield_matrices(speed_kt * KNOT, data)  # an untabulated speed is refused here
+        target = principal(pa, pb)
+        found = fit_unknowns(self, kt)
+        return [
+            {
+                "parameter": name,
+                "file": self.params[name],
+                "fitted": found[name],
+                "derivative": derivative,
+                "target": target[derivative],
+                "speed_kt": kt,
+            }
+            for name, derivative in FITTED.items()
+        ]
 
     def reference_matrices(self):
         """The aircraft's own comparison data (its file's ``reference_data``: Padfield's Helisim
@@ -222,7 +253,14 @@ class SixDofModel(Helicopter):
         if unknown:
             raise RotorcueError(f"unknown 6-DOF parameter(s) {sorted(unknown)}")
         return SixDofModel.from_parameters(
-            {**self.params, **changes, "aircraft": self.aircraft, "reference_data": self.reference_data}, name=self.name
+            {
+                **self.params,
+                **changes,
+                "aircraft": self.aircraft,
+                "reference_data": self.reference_data,
+                "fitted": self.fitted,
+            },
+            name=self.name,
         )
 
     @cached_property

@@ -109,7 +109,11 @@ def add_commands(command):
         action="store_true",
         help="add the hingeless-hub moment (default: off, the reference's spring-less hinge)",
     )
-    p.add_argument("--compare", choices=("padfield",), help="side by side with Padfield's Helisim matrices of the model's aircraft (its file's reference_data)")
+    p.add_argument(
+        "--compare",
+        choices=("padfield",),
+        help="side by side with Padfield's Helisim matrices of the model's aircraft (its file's reference_data)",
+    )
 
     p = command(
         "fit",

@@ -314,6 +314,12 @@ CASES = [
     ("tune --trace t.csv --seed 2 --param surge.omega_n --values 1", 2, "--seed", None),
     ("optimise --trace t.csv --model lynx-6dof --param surge.omega_n=0.1:3", 2, "--model", None),
     ("tailored --mte hover --model lynx-6dof --window bogus --method analytic", 2, "window", None),
+    ("omct --tests 6 --cross-output acceleration --method analytic", 2, "--cross-output", None),
+    ("omct --tests 6 --test1-surge zero --method analytic", 2, "--test1-surge", None),
+    ("mte takeoff-abort --seed 3", 2, "--seed", None),
+    ("plot trim --out fig.png --geometry notes.toml", 2, "--geometry", None),
+    ("plot motion-space --out fig.png --model lynx-6dof", 2, "--model", None),
+    ("sweep --param surge.omega_n --values 1 --dask tcp://127.0.0.1:1 --workers 2 --tests 6", 2, "--workers", None),
     ("optimise --mte hover --param surge.omega_n=0.1:3 --stroke-margin 1.5", 2, "--stroke-margin", None),
     # 7. messages give the real reason and the fix
     ("mte pirouette", 2, "--model lynx-6dof", None),

@@ -247,7 +247,18 @@ def omct_options(p):
     )
     output_options(p)
     time_domain = (lambda args: args.method != "analytic", "--method time or both (the time domain)")
-    applies(p, settle_time=time_domain, stroke_limit=time_domain)
+    applies(
+        p,
+        settle_time=time_domain,
+        stroke_limit=time_domain,
+        test1_surge=(lambda args: runs_any(args, (1, 2)), "with test 1 or 2 among --tests (their surge input)"),
+        cross_output=(lambda args: runs_any(args, (7, 9)), "with test 7 or 9 among --tests (their output)"),
+    )
+
+
+def runs_any(args, tests):
+    """Whether the OMCT of ``args`` runs any of ``tests`` (no --tests: all ten)."""
+    return args.tests is None or any(t in args.tests for t in tests)
 
 
 def omct_run_options(args):

@@ -5,6 +5,7 @@ import json
 import numpy as np
 
 from ..cliargs import (
+    applies,
     figure_file,
     finite_float,
 )
@@ -146,3 +147,8 @@ def add_commands(command):
         help="hexapod geometry file for motion-space (default: the SRS, models/srs_geometry.toml)",
     )
     output_options(p, plot=False, force=True)
+    applies(
+        p,
+        geometry=(lambda args: args.figure == "motion-space", "with the motion-space figure"),
+        model=(lambda args: args.figure != "motion-space", "with a helicopter figure (motion-space is the hexapod's)"),
+    )

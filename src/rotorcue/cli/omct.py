@@ -16,6 +16,7 @@ from .common import (
     omct_options,
     omct_run_options,
     output_options,
+    runs_any,
     values_option,
     washout_of,
     washout_options,
@@ -154,6 +155,7 @@ def add_commands(command):
     )
     model_option(p, " for --tailored")
     tailored = (lambda args: bool(args.tailored), "with --tailored TASK")
+    local = (lambda args: not args.dask, "without --dask (the cluster has its own workers)")
     original = (lambda args: not args.tailored, "without --tailored (its inputs come from the task's spectra)")
     time_domain = (lambda args: not args.tailored and args.method != "analytic", "--method time or both, no --tailored")
     applies(
@@ -163,8 +165,15 @@ def add_commands(command):
         model=tailored,
         tests=original,
         amplitude_scale=original,
-        test1_surge=original,
-        cross_output=original,
+        test1_surge=(
+            lambda args: not args.tailored and runs_any(args, (1, 2)),
+            "test 1 or 2 among --tests, no --tailored",
+        ),
+        cross_output=(
+            lambda args: not args.tailored and runs_any(args, (7, 9)),
+            "test 7 or 9 among --tests, no --tailored",
+        ),
+        workers=local,
         settle_time=time_domain,
         stroke_limit=time_domain,
     )

@@ -364,6 +364,13 @@ def add_commands(command):
     washout_options(p, "srs_reference")
     p.add_argument("--out", type=csv_file, metavar="CSV", help="write the trace CSV")
     output_options(p)
+    applies(
+        p,
+        seed=(
+            lambda args: args.turbulence == "on" or (args.turbulence is None and args.task == "hover"),
+            "in turbulence (the hover, or --turbulence): in still air every seed flies the same",
+        ),
+    )
 
     p = command("spectrum", "amplitude and phase spectra of the signals in a trace CSV", _spectrum)
     p.add_argument("trace", help="trace CSV with t and any of specific_force_x, specific_force_z, pitch_acceleration")

@@ -225,7 +225,9 @@ def test_page_in_a_real_browser(page):
     name.send_keys("../my settings", Keys.ENTER)
     button = _wait(lambda: driver.execute_script(_DEEP, "save", "button"))
     button.click()
-    saved = _wait(lambda: list(folder.glob("*.toml")))
+    # The save is whole or absent: its hidden temporary may be seen while it is written, never kept.
+    saved = _wait(lambda: [p for p in folder.glob("*.toml") if not p.name.startswith(".")])
     assert [p.name for p in saved] == ["my_settings.toml"]
+    assert _wait(lambda: not [p for p in folder.iterdir() if p.name.startswith(".")])  # nothing hidden left
     assert main(["mca", "show", "--mca", str(saved[0])]) == 0
     assert load_washout(saved[0]).value("surge.omega_n") == 0.01

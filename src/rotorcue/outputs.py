@@ -230,8 +230,8 @@ class Transaction:
             missing.append(path)
             path = path.parent
         for folder in reversed(missing):
+            self.made.append(folder)  # first: a signal right after mkdir still finds it to remove
             folder.mkdir()
-            self.made.append(folder)
 
     def commit(self):
         """Put every staged output in place, or (on any failure) none and the old ones back."""

@@ -48,12 +48,9 @@ def _read_text(path):
 
     if hasattr(path, "read_text") and not isinstance(path, Path):
         return path.read_text()
-    try:
-        return read_text(path, "model file")
-    except RotorcueError as exc:
-        if "is a folder" in str(exc):
-            raise RotorcueError(f"model file {str(path)!r} not found (a folder)") from None
-        raise
+    if Path(path).is_dir():
+        raise RotorcueError(f"model file {str(path)!r} not found (a folder)")
+    return read_text(path, "model file")
 
 
 def load_toml(path):

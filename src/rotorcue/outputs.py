@@ -36,6 +36,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from .errors import RotorcueError
+from .interrupts import SIGNALS
 
 STAMP = "rotorcue"  # in the metadata of every figure and the first line of every washout file
 FIGURE_METADATA = {  # the metadata key matplotlib writes for each format that has one
@@ -46,7 +47,6 @@ FIGURE_METADATA = {  # the metadata key matplotlib writes for each format that h
     "eps": "Creator",
 }
 _TRACE_HEADER = re.compile(rb"^(\xef\xbb\xbf)?t(,[A-Za-z_][A-Za-z0-9_.]*)*\r?$")
-_SIGNALS = tuple(getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name))
 
 
 def figure_formats():
@@ -312,7 +312,7 @@ def _signals_deferred():
     if not hasattr(signal, "pthread_sigmask") or threading.current_thread() is not threading.main_thread():
         yield
         return
-    previous = signal.pthread_sigmask(signal.SIG_BLOCK, _SIGNALS)
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, SIGNALS)
     try:
         yield
     finally:

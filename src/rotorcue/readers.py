@@ -57,7 +57,10 @@ def open_text(path, what="file"):
     try:
         zipped = raw.read(2) == GZIP_MAGIC
         raw.seek(0)
-        buffered = io.BufferedReader(gzip.GzipFile(fileobj=raw)) if zipped else raw
+        if zipped:  # GzipFile(fileobj=...) would not close the file: let gzip own it
+            raw.close()
+            raw = gzip.open(path, "rb")
+        buffered = io.BufferedReader(raw) if zipped else raw
         head = buffered.peek(65536)[:65536]
     except (OSError, EOFError, zlib.error) as exc:
         raw.close()

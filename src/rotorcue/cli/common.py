@@ -105,6 +105,10 @@ def force_option(p):
     )
 
 
+# Conditions of cliargs.applies that several commands share: (test(args), what makes it apply).
+FLOWN = (lambda args: bool(args.mte), "with --mte TASK (a --trace was recorded by its own aircraft)")
+TIME_DOMAIN = (lambda args: args.method != "analytic", "--method time or both (the time domain)")
+
 LIST_OPTIONS = ("speed", "tests", "values", "seed", "amplitudes", "trace", "names", "set")
 
 OUTPUT_OPTIONS = ("out", "plot", "pareto", "save")
@@ -162,8 +166,7 @@ def task_source(p, required=True, purpose=""):
     resample_option(p)
     p.add_argument("--seed", type=nonnegative_int, default=0, help="turbulence seed for --mte (default: 0)")
     model_option(p)
-    flown = (lambda args: bool(args.mte), "with --mte TASK (a --trace was recorded by its own aircraft)")
-    applies(p, seed=flown, model=flown)
+    applies(p, seed=FLOWN, model=FLOWN)
 
 
 def turbulence_options(p, purpose=""):
@@ -246,11 +249,10 @@ def omct_options(p):
         help="time domain: transient discarded before the 10 analysed periods, s (default: 10)",
     )
     output_options(p)
-    time_domain = (lambda args: args.method != "analytic", "--method time or both (the time domain)")
     applies(
         p,
-        settle_time=time_domain,
-        stroke_limit=time_domain,
+        settle_time=TIME_DOMAIN,
+        stroke_limit=TIME_DOMAIN,
         test1_surge=(lambda args: runs_any(args, (1, 2)), "with test 1 or 2 among --tests (their surge input)"),
         cross_output=(lambda args: runs_any(args, (7, 9)), "with test 7 or 9 among --tests (their output)"),
     )

@@ -17,6 +17,8 @@ from ..cliargs import (
 from ..errors import RotorcueError
 from ..mte import TASKS
 from .common import (
+    FLOWN,
+    TIME_DOMAIN,
     fly_task_of,
     model_of,
     model_option,
@@ -413,11 +415,10 @@ def add_commands(command):
     p.add_argument("--method", choices=("analytic", "time", "both"), default="both", help="(default: both)")
     p.add_argument("--stroke-limit", action="store_true", help="time domain through the stroke-limited hexapod")
     output_options(p)
-    flown = (lambda args: bool(args.mte), "with --mte TASK (a --trace was recorded by its own aircraft)")
     applies(
         p,
-        seed=flown,
-        model=flown,
+        seed=FLOWN,
+        model=FLOWN,
         sections=(lambda args: args.fit == "spline", "with --fit spline"),
-        stroke_limit=(lambda args: args.method != "analytic", "--method time or both (the time domain)"),
+        stroke_limit=TIME_DOMAIN,
     )

@@ -155,7 +155,7 @@ def helicopter(name: str | os.PathLike | None = "lynx", hub_stiffness: bool = Fa
             )
         from .sixdof import build_sixdof
 
-        return build_sixdof(path if path is not None else (None if key == "lynx-6dof" else packaged), name=key)
+        return build_sixdof(path if path is not None else packaged, name=key)
     from .model import HelicopterModel
     from .parameters import load_parameters
 

@@ -67,6 +67,59 @@ def test_hover_roll_and_pitch_damping_of_the_spring_hub(lynx6, hover):
     assert d["Lp"] == pytest.approx(-damping * izz / (ixx * izz - ixz**2), rel=0.05)
 
 
+def test_hover_side_force_per_roll_rate_is_the_blade_elements(lynx6):
+    """The rotor's side force per roll rate in hover, by hand (articulated: lambda_beta = 1, no
+    spring, twist, profile drag, hub offset or shaft tilt; tail off; pbar = p / Omega).
+
+    In the hub frame U_T = x + x beta0 pbar cos, U_P = lambda + x (beta' - pbar sin). The flap
+    equation's cos harmonic, -2 pbar - (gamma/2) int x dL = 0 with dL = dU_T (2 x theta - lambda)
+    - x dU_P, gives beta1s = A pbar, A = 16/gamma + 2 beta0 theta - (4/3) lambda beta0, and its sin
+    harmonic beta1c + pbar = 0 to first order, so dU_P = A pbar x cos. The side force is the lift
+    along the blade normal (up - beta e_r) and the in-plane force -(U_P U_T theta - U_P^2) e_t,
+    e_t = (sin, cos, 0), averaged over the azimuth and the span (x in [0, 1]):
+    Y / (rho (Omega R)^2 pi R^2 a s / 2) = -(A pbar / 2)(2 theta / 3 - 3 lambda / 2)
+    - lambda beta0 theta pbar / 4. The first half is the disc's tilt acting on the thrust
+    (T = ... (theta / 3 - lambda / 2)); the in-plane half is nearly nothing in hover, because the
+    wake's inflow angle tilts the lift back as much as the flapping tilts it forward. So the rotor
+    force is not perpendicular to the tip-path plane under a rate: here 0.55 of -T dbeta1s/dp,
+    which Helisim's Y_p follows (docs/design.md section 11b). Also beta0 = (gamma/2)(theta/4 -
+    lambda/3). To 1e-7 (central differences)."""
+    m = lynx6.with_values(
+        flap_frequency_ratio_squared=1.0,
+        spring_on=0.0,
+        blade_twist=0.0,
+        profile_drag_delta0=0.0,
+        profile_drag_delta2=0.0,
+        hub_height=0.0,
+        hub_forward_offset=0.0,
+        shaft_forward_tilt=0.0,
+        tail_on=0.0,
+    )
+    p = m.params
+    theta, h = 0.2, 1e-4
+    controls = np.array([theta, 0.0, 0.0, 0.0])
+
+    def outputs(rate):
+        x = np.zeros(len(STATES))
+        x[STATES.index("p")] = rate
+        return m.evaluate(x, controls)[1]
+
+    still, plus, minus = outputs(0.0), outputs(h), outputs(-h)
+    lam, beta0, gamma, omega = still["lambda0"], still["beta0"], p["lock_number"], p["rotor_speed"]
+    assert beta0 == pytest.approx(gamma / 2 * (theta / 4 - lam / 3), rel=1e-9)
+    a = 16 / gamma + 2 * beta0 * theta - 4 / 3 * lam * beta0
+    assert (plus["beta1s"] - minus["beta1s"]) / (2 * h) * omega == pytest.approx(a, rel=1e-7)
+    solidity = p["blade_count"] * p["blade_chord"] / (math.pi * p["rotor_radius"])
+    scale = p["air_density"] * (omega * p["rotor_radius"]) ** 2 * math.pi * p["rotor_radius"] ** 2
+    scale *= p["lift_curve_slope"] * solidity / 2
+    assert still["thrust"] == pytest.approx(scale * (theta / 3 - lam / 2), rel=1e-9)
+    y_p = scale / omega * (-(a / 2) * (2 * theta / 3 - 1.5 * lam) - lam * beta0 * theta / 4)
+    dy = (plus["specific_force_y"] - minus["specific_force_y"]) * p["mass"] / (2 * h)
+    assert dy == pytest.approx(y_p, rel=1e-7)
+    tilted_thrust = -still["thrust"] * a / omega
+    assert 0.5 < dy / tilted_thrust < 0.6
+
+
 def test_hover_trim_attitudes_are_padfields(hover):
     """Padfield's hover A matrix holds Theta_e (gravity column: -g cos Theta_e) and Phi_e
     (theta_dot row: -sin Phi_e in the r column); the trim reproduces both to 0.05 deg."""

@@ -43,8 +43,9 @@ from .signal_flow import (  # noqa: F401
 )
 
 # The continuous reference approximates the ideal rate limiter by high-gain tracking:
-# d(tilt)/dt = clip((command - tilt) / tau, -R, R). tau = 1 ms keeps its lag (tau*omega)
-# below 1e-3 rad of phase at the OMCT's tilt frequencies while staying integrable.
+# d(tilt)/dt = clip((command - tilt) / tau, -R, R). tau = 1 ms keeps it integrable; its lag,
+# atan(tau omega), is 1e-4 rad at 0.1 rad/s but 0.016 rad (0.91 deg) at the OMCT's top frequency,
+# 15.85 rad/s, which the python-control comparisons of the tilt tests (test 7) allow for.
 TRACKING_TIME_CONSTANT = 1e-3
 
 

@@ -38,6 +38,8 @@ __all__ = [
     "washout_system",
     "omct",
     "omct_batch",
+    "omct_signals",
+    "omct_measured",
     "OmctResult",
     "helicopter",
     "trim",
@@ -297,6 +299,66 @@ def omct_batch(
     return analytic_sweep(
         washouts, workers=workers, tests=tests, geometry=load_geometry() if stroke else None, **options
     )
+
+
+def omct_signals(tests: Sequence[int] | None = None, rate: float = 100.0, **options: Any) -> Any:
+    """The OMCT's test signals for a real simulator (one record per input axis and frequency).
+
+    Parameters
+    ----------
+    tests : list of int, optional
+        1-10 (default all ten).
+    rate : float
+        Sample rate, Hz (100-1000).
+    **options
+        ``amplitude_scale``, ``settle_time``, ``test1_surge``, ``cross_output``, ``gravity``
+        (see :func:`rotorcue.omct.recorded.omct_signals`).
+
+    Returns
+    -------
+    rotorcue.omct.recorded.SignalSet
+        ``runs`` (what each record is), ``record(run)`` (its columns: ``t`` and the six washout
+        inputs) and ``as_json()`` (the manifest).
+
+    Examples
+    --------
+    >>> signals = omct_signals(tests=[6])
+    >>> len(signals.runs), signals.runs[0].file, signals.runs[0].tests
+    (12, 'surge_01.csv', (6,))
+    """
+    from .omct.recorded import omct_signals as build
+
+    return build(tests=tests, rate=rate, **options)
+
+
+def omct_measured(signals: Any, responses: Any, form: str = "pose", **options: Any) -> OmctResult:
+    """The OMCT from a simulator's recorded responses to :func:`omct_signals`.
+
+    Parameters
+    ----------
+    signals : SignalSet or path-like
+        The signals, or their ``manifest.json``.
+    responses : path-like or dict
+        A folder with one recording per record (same file name), or ``{file name: {column: samples}}``.
+    form : {"pose", "actuators", "imu"}
+        What was recorded (:mod:`rotorcue.omct.recorded`).
+    **options
+        ``geometry``, ``imu_location``, ``time_offset``.
+
+    Returns
+    -------
+    OmctResult
+        Rows with ``method`` "measured" (gain, phase, ``snr_db``, ``harmonic_2/3``,
+        ``gain_uncertainty``, ``phase_uncertainty_deg``, ``supported``); ``extra["notes"]`` says how
+        each recording was aligned.
+    """
+    from .omct.recorded import SignalSet, read_signal_set
+    from .omct.recorded import omct_measured as analyse
+
+    if not isinstance(signals, SignalSet):
+        signals = read_signal_set(signals)
+    rows, notes = analyse(signals, responses, form=form, **options)
+    return OmctResult(rows, extra={"notes": notes})
 
 
 def helicopter(name: str | os.PathLike = "lynx", hub_stiffness: bool = False) -> Helicopter:

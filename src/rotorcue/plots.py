@@ -260,7 +260,7 @@ def draw_bode_rows(rows, key="test", ax=None, frequencies=OMCT_FREQUENCIES):
     one style per method, OMCT frequencies marked; returns the axes (no file)."""
     groups = list(dict.fromkeys(r[key] for r in rows))
     _, axes = _bode_axes(len(groups), ax)
-    styles = {"analytic": "C0o-", "time": "C3s", "direct": "C2^"}
+    styles = {"analytic": "C0o-", "time": "C3s", "direct": "C2^", "measured": "C1D"}
     for j, group in enumerate(groups):
         for method, style in styles.items():
             pts = [r for r in rows if r[key] == group and r["method"] == method]

@@ -49,7 +49,8 @@ def main(argv=None):
         try:
             parser = build_parser()
             args = parser.parse_args(argv)
-            name = f"rotorcue {args.command}" + (f" {args.mca_command}" if args.command == "mca" else "")
+            sub = getattr(args, "mca_command", None) or getattr(args, "omct_command", None)
+            name = f"rotorcue {args.command}" + (f" {sub}" if sub else "")
             check_arguments(args)
             with command_outputs():
                 text = args.run(args)

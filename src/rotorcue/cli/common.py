@@ -75,7 +75,16 @@ def fly_task_of(args, task, argument="--mte", seed=None):
     )
 
 
-INPUT_OPTIONS = ("trace", "input", "mca", "model", "geometry")  # options naming files a command reads
+INPUT_OPTIONS = (
+    "trace",
+    "input",
+    "mca",
+    "model",
+    "geometry",
+    "manifest",
+    "responses",
+    "compare_mca",
+)  # options naming files a command reads
 
 
 def input_paths(args):

@@ -7,7 +7,9 @@ import numpy as np
 from ..cliargs import (
     Parser,
     _number,
+    applies,
     csv_file,
+    nonnegative_int,
 )
 from .common import output_options, read_trace, resample_option, washout_of, washout_options
 
@@ -32,6 +34,27 @@ def _mca_simulate(args):
         washout_of(args), load_geometry(), time, trace, stroke_limit=args.stroke_limit, pilot_offset=args.pilot_offset
     )
     columns = {"t": time, **{k: v for k, v in outputs.items() if np.shape(v) == np.shape(time)}}
+    dt = float(time[1] - time[0])
+    if args.imu is not None:
+        from ..cueing.motion import imu_record
+
+        noise = None
+        if args.imu_noise:
+            from ..omct.tailored import imu_noise, load_imu
+
+            noise = imu_noise({**load_imu(), "output_interval": dt})
+            args.notes.append(
+                f"IMU noise (the packaged Xsens MTi figures at {1 / dt:g} Hz): {noise['rate']:.3g} rad/s, "
+                f"{noise['acceleration']:.3g} m/s^2 per sample, seed {args.seed}"
+            )
+        columns.update(imu_record(columns, dt, args.imu, noise=noise, seed=args.seed))
+    if args.delay:
+        from ..cueing.motion import delayed
+
+        rest = columns.pop("t")
+        columns, samples = delayed(columns, dt, args.delay)
+        columns = {"t": rest, **columns}
+        args.notes.append(f"outputs delayed by {samples} samples ({samples * dt:.6g} s; asked {args.delay:g} s)")
     write_trace(args.out, columns)
     result = {
         "out": args.out,
@@ -82,4 +105,28 @@ def add_commands(command):
         metavar=("X", "Y", "Z"),
         help="pilot eye from the upper-gimbal centroid, body axes, m, z down, each within +-10 m (default: 0 0 0)",
     )
+    p.add_argument(
+        "--imu",
+        type=_number(float, -10.0, 10.0),
+        nargs=3,
+        metavar=("X", "Y", "Z"),
+        help="also write what an IMU at this point records (imu_specific_force_x/y/z, imu_roll/pitch/yaw_rate): "
+        "m from the pilot reference point, body axes, z down, each within +-10 m",
+    )
+    p.add_argument(
+        "--imu-noise", action="store_true", help="add the packaged IMU's white noise (models/imu_xsens_mti10.toml)"
+    )
+    p.add_argument("--seed", type=nonnegative_int, default=0, help="noise seed for --imu-noise (default: 0)")
+    p.add_argument(
+        "--delay",
+        type=_number(float, 0.0, 1.0),
+        default=0.0,
+        metavar="SECONDS",
+        help="transport delay of every output, 0-1 s, rounded to whole samples (default: 0)",
+    )
     output_options(p, plot=False, force=True)
+    applies(
+        p,
+        imu_noise=(lambda args: args.imu is not None, "with --imu X Y Z"),
+        seed=(lambda args: bool(args.imu_noise), "with --imu-noise"),
+    )

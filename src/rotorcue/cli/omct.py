@@ -10,6 +10,7 @@ from ..cliargs import (
 )
 from ..cueing.parameters import STRUCTURES
 from ..mte import TASKS
+from . import recorded
 from .common import (
     fly_task_of,
     model_option,
@@ -130,6 +131,7 @@ def add_commands(command):
     """Declare this group's commands (``command(name, help, run[, parent])`` makes one)."""
     p = command("omct", "Objective Motion Cueing Test, analytic and time-domain", _omct)
     omct_options(p)
+    recorded.add_subcommands(command, p)
 
     p = command("sweep", "OMCT sensitivity to one washout setting or the input amplitude", _sweep)
     omct_options(p)

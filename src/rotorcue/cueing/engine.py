@@ -18,7 +18,7 @@ import numpy as np
 from ..errors import RotorcueError, out_of_range
 from .filters import highpass, lowpass
 from .rate_limiter import rate_limit
-from .rotations import body_from_inertial, to_body, to_inertial
+from .rotations import body_from_inertial, body_rates, to_body, to_inertial
 from .signal_flow import ATTITUDE, INPUTS, OUTPUTS, TILT, signal_flow
 
 MIN_SAMPLE_RATE = 100.0  # Hz
@@ -196,15 +196,7 @@ class WashoutEngine:
         p = phi' - psi' sin(theta), q = theta' cos(phi) + psi' sin(phi) cos(theta),
         r = -theta' sin(phi) + psi' cos(phi) cos(theta)."""
         d = lambda x: np.gradient(x, self.dt, axis=-1)  # noqa: E731
-        droll, dpitch, dyaw = d(roll), d(pitch), d(yaw)
-        rates = np.stack(
-            [
-                droll - dyaw * np.sin(pitch),
-                dpitch * np.cos(roll) + dyaw * np.sin(roll) * np.cos(pitch),
-                -dpitch * np.sin(roll) + dyaw * np.cos(roll) * np.cos(pitch),
-            ],
-            axis=-1,
-        )
+        rates = np.moveaxis(body_rates(roll, pitch, d(roll), d(pitch), d(yaw)), 0, -1)
         accelerations = np.gradient(rates, self.dt, axis=-2)
         r = np.broadcast_to(self.pilot_offset, rates.shape)
         return np.cross(accelerations, r) + np.cross(rates, np.cross(rates, r))

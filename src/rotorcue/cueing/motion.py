@@ -94,3 +94,59 @@ def simulate_motion(
             out[f"actuator_{i + 1}"] = lengths[:, i]
     out["stroke_clipped"] = clipped
     return out, stroke
+
+
+def imu_record(outputs, dt, location, noise=None, seed=0):
+    """What an IMU on the platform records: ``imu_specific_force_x/y/z`` (m/s^2) and
+    ``imu_roll/pitch/yaw_rate`` (rad/s), body axes, at ``location`` (m from the pilot reference
+    point, body axes, z down).
+
+    The rates are the body rates of the simulator attitude (five-point derivatives of the Euler
+    angles, :func:`rotorcue.cueing.rotations.body_rates`); the specific force is the pilot's plus
+    alpha x r + omega x (omega x r). ``noise`` (``{"rate": rad/s, "acceleration": m/s^2}``, white,
+    standard deviations per sample; e.g. :func:`rotorcue.omct.tailored.imu_noise`) is added from
+    ``numpy.random.default_rng(seed)``. The two samples at each end, where the derivatives are
+    not defined, repeat their neighbours'.
+    """
+    from ..signals import five_point_derivative
+    from .rotations import body_rates
+
+    angles = np.stack([outputs[f"simulator_{a}"] for a in ("roll", "pitch", "yaw")])
+    rates = body_rates(angles[0], angles[1], *five_point_derivative(angles, dt))
+    rates = _fill_ends(rates)
+    alpha = _fill_ends(five_point_derivative(rates, dt))
+    r = np.broadcast_to(np.asarray(location, dtype=float)[:, None], rates.shape)
+    force = np.stack([outputs[f"simulator_specific_force_{c}"] for c in "xyz"])
+    force = force + np.cross(alpha, r, axis=0) + np.cross(rates, np.cross(rates, r, axis=0), axis=0)
+    if noise:
+        rng = np.random.default_rng(seed)
+        force = force + rng.normal(0.0, noise["acceleration"], force.shape)
+        rates = rates + rng.normal(0.0, noise["rate"], rates.shape)
+    names = [f"imu_specific_force_{c}" for c in "xyz"] + [f"imu_{a}_rate" for a in ("roll", "pitch", "yaw")]
+    return dict(zip(names, [*force, *rates]))
+
+
+def _fill_ends(values):
+    values = values.copy()
+    values[..., :2] = values[..., 2:3]
+    values[..., -2:] = values[..., -3:-2]
+    return values
+
+
+def delayed(columns, dt, delay):
+    """Every column delayed by ``delay`` s, rounded to whole samples (the first value held before).
+
+    Returns
+    -------
+    columns : dict
+    samples : int
+        The delay in samples.
+    """
+    samples = int(round(delay / dt))
+    if samples == 0:
+        return dict(columns), 0
+    shifted = {}
+    for name, values in columns.items():
+        values = np.asarray(values)
+        shifted[name] = np.concatenate([np.repeat(values[:1], samples), values[:-samples]]) if values.ndim else values
+    return shifted, samples

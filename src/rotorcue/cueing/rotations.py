@@ -47,3 +47,23 @@ def to_body(vector, roll=None, pitch=None, yaw=None, matrix=None):
 def to_inertial(vector, roll=None, pitch=None, yaw=None, matrix=None):
     """L_IS v = L_SI^T v for vectors of shape (..., 3); ``matrix`` as in :func:`to_body`."""
     return _apply(body_from_inertial(roll, pitch, yaw) if matrix is None else matrix, vector, transpose=True)
+
+
+def body_rates(roll, pitch, roll_rate, pitch_rate, yaw_rate):
+    """Body rates (p, q, r) from the Euler angles and their rates (3-2-1), stacked on a new first axis:
+    p = phi' - psi' sin(theta), q = theta' cos(phi) + psi' sin(phi) cos(theta),
+    r = -theta' sin(phi) + psi' cos(phi) cos(theta). A pure pitch rate theta' at phi = 0 is q."""
+    sr, cr, sp, cp = np.sin(roll), np.cos(roll), np.sin(pitch), np.cos(pitch)
+    return np.stack(
+        [
+            roll_rate - yaw_rate * sp,
+            pitch_rate * cr + yaw_rate * sr * cp,
+            -pitch_rate * sr + yaw_rate * cr * cp,
+        ]
+    )
+
+
+def euler_rates(roll, pitch, p, q, r):
+    """The inverse of :func:`body_rates`: (phi', theta', psi') from body rates, stacked on a new first axis."""
+    sr, cr, tp = np.sin(roll), np.cos(roll), np.tan(pitch)
+    return np.stack([p + (q * sr + r * cr) * tp, q * cr - r * sr, (q * sr + r * cr) / np.cos(pitch)])

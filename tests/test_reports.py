@@ -52,8 +52,8 @@ def built(tmp_path_factory):
 
 def test_every_draw_returns_its_axes_and_writes_nothing(built):
     """python-control's plotting convention: draw_*(data, ax=None) returns the axes it drew on
-    and writes no file; every draw_* the reports use is checked here, and draw_bode_rows,
-    draw_motion_space and draw_tuning (the command line's) in tests/test_one_interface.py."""
+    and writes no file; every draw_* the reports use is checked here, and draw_motion_space and
+    draw_tuning (the command line's) in tests/test_one_interface.py."""
     from matplotlib.axes import Axes
 
     import rotorcue.plots as plots
@@ -64,7 +64,7 @@ def test_every_draw_returns_its_axes_and_writes_nothing(built):
         assert written == set(), (name, written)
     drawn = {name for name, _, _ in DRAWN}
     every = {name for name in dir(plots) if name.startswith("draw_")}
-    assert every - drawn == {"draw_bode_rows", "draw_motion_space", "draw_tuning"}
+    assert every - drawn == {"draw_motion_space", "draw_tuning"}
 
 
 def test_every_report_and_figure_exists(built):
@@ -109,6 +109,11 @@ def test_quoted_numbers_are_the_library_results(built, lynx, lynx_hub):
     assert _fact(built, "omct-sensitivity", "test6_2ms2_uncompensated") == pytest.approx(at_one["gain"], rel=1e-12)
     # Linear limit K |HP(j) + LP(j)| = 0.7 |j/2 + 4/(3 + 4j)| = 0.7 * 0.5 (0.1 m/s^2 leaves the limiter idle).
     assert _fact(built, "omct-sensitivity", "test6_low_amplitude_uncompensated") == pytest.approx(0.35, rel=1e-9)
+    # The simulator report: a whole-sample delay is exact; the fit leaves test 2's transient out, the DFT not.
+    assert _fact(built, "omct-simulator", "delay_phase_error_deg") < 0.01
+    assert _fact(built, "omct-simulator", "round_trip_gain_pct") < 0.5
+    assert _fact(built, "omct-simulator", "round_trip_phase_deg") < 0.5
+    assert _fact(built, "omct-simulator", "leak_fit_deg") < 0.2 < 1.0 < _fact(built, "omct-simulator", "leak_dft_deg")
     tip = lynx.params.tip_speed
     assert _fact(built, "heli-trim-derivatives", "theta1c_numeric_mu03") == pytest.approx(
         np.degrees(numeric_trim(lynx, 0.3 * tip).theta1c_rad), rel=1e-9

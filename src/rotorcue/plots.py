@@ -806,3 +806,49 @@ def draw_tailored_inputs_six(result, imu_limits, frequencies=OMCT_FREQUENCIES, a
         _label_spectrum(axes, j, axis, INPUT_UNITS[axis], "phase relative to the reference axis [deg]")
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return axes
+
+
+def draw_delay(curves, delay_s, frequencies=OMCT_FREQUENCIES, ax=None):
+    """Measured phase lag against frequency beside a pure delay's -omega tau (deg).
+
+    Parameters
+    ----------
+    curves : dict
+        ``{label: (omega, lag_deg)}``: a measurement's phase minus the same system's without the delay.
+    delay_s : float
+    """
+    fig, ax = _subplots(ax, figsize=(6.4, 4))
+    omega = np.geomspace(min(frequencies), max(frequencies), 200)
+    ax.plot(omega, -np.degrees(omega * delay_s), "k-", lw=1, label=f"-omega tau, tau = {delay_s:g} s")
+    for (label, (w, lag)), marker in zip(curves.items(), "osD^v"):
+        ax.plot(w, lag, marker, mfc="none", ms=6, label=label)
+    ax.set_xscale("log")
+    ax.set_xlabel("frequency [rad/s]")
+    ax.set_ylabel("phase lag [deg]")
+    ax.grid(True, which="both", alpha=0.3)
+    _mark_omct_frequencies([ax], frequencies)
+    ax.legend(fontsize=8, loc="lower left")
+    return ax
+
+
+def draw_snr(curves, threshold_db, frequencies=OMCT_FREQUENCIES, ax=None):
+    """Signal-to-noise ratio of measured OMCT points against frequency, with the level below which
+    the measurement cannot support the OMCT's 1 % / 1 deg.
+
+    Parameters
+    ----------
+    curves : dict
+        ``{label: (omega, snr_db)}``.
+    threshold_db : float
+    """
+    fig, ax = _subplots(ax, figsize=(6.4, 4))
+    for (label, (w, snr)), style in zip(curves.items(), ("C0o-", "C1s-", "C3D-", "C2^-")):
+        ax.plot(w, snr, style, mfc="none", ms=5, label=label)
+    ax.axhline(threshold_db, color="k", ls="--", lw=1, label=f"{threshold_db:.0f} dB: 2 sigma = 1 %")
+    ax.set_xscale("log")
+    ax.set_xlabel("frequency [rad/s]")
+    ax.set_ylabel("signal-to-noise [dB]")
+    ax.grid(True, which="both", alpha=0.3)
+    _mark_omct_frequencies([ax], frequencies)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    return ax

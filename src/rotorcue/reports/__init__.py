@@ -1,7 +1,7 @@
 """Regenerable reports: ``rotorcue report [NAME ...|all] [--out reports/] [--quick]``."""
 
 from ..progress import ProgressBar
-from . import heli, mte, mte_sixdof, omct, tailored, tuning
+from . import heli, mte, mte_sixdof, omct, simulator, tailored, tuning
 from .builder import ReportBuilder
 
 REPORTS = {
@@ -16,6 +16,7 @@ REPORTS = {
     ),
     "tailored-omct": ("The tailored OMCT", tailored.build, 4),
     "criteria": ("Sinacori-Schroeder criteria", omct.build_criteria, 0),
+    "omct-simulator": ("Running the OMCT on your simulator: signals, recordings, delay and noise", simulator.build, 3),
     "tuning": ("Washout tuning by optimisation", tuning.build, 2),
 }
 

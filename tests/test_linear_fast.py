@@ -94,3 +94,23 @@ def test_vectorised_omct_equals_the_rows_and_the_interconnection():
                 for name, c in linear_combination(test.output, w, setting.gravity).items()
             )
             np.testing.assert_allclose(linear["gain"][k, j], np.abs(expected), rtol=1e-9)
+
+
+def test_the_coarse_phase_guide_gives_the_dense_guides_branches(monkeypatch):
+    """The branch rule read on the dense 241-point curve (what a batch of fewer than COARSE_FROM
+    settings does) and on the coarse curve refined where it steps fast or where the anchor is in
+    doubt (a larger batch): the same phases, for 600 random settings of both structures in one
+    batch (every setting of all six axes drawn, the filters' damping down to 0.3, notches of test 6
+    and 8 anywhere) and the packaged ones."""
+    from rotorcue.omct import core
+    from rotorcue.omct.run import analytic_batch
+
+    rng = np.random.default_rng(5)
+    settings = [load_washout(n, structure=s) for n in ("paper", "srs_reference") for s in STRUCTURES]
+    settings += [_random_setting(rng, STRUCTURES[k % 2]) for k in range(600)]
+    settings += [s.with_overrides({"tilt.rate_limit": rng.uniform(1.0, 10.0)}) for s in settings[4:104]]
+    coarse = analytic_batch(settings)
+    monkeypatch.setattr(core, "COARSE_FROM", len(settings) + 1)
+    dense = analytic_batch(settings)
+    np.testing.assert_array_equal(coarse["gain"], dense["gain"])
+    np.testing.assert_allclose(coarse["phase_deg"], dense["phase_deg"], rtol=0, atol=1e-9)

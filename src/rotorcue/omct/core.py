@@ -30,10 +30,10 @@ from typing import Callable, Optional
 import numpy as np
 
 from ..cueing.hexapod import actuator_lengths
-from ..cueing.linear import as_batch, linear_responses, lowpass_response, tilt_variants
+from ..cueing.linear import WashoutBatch, as_batch, linear_responses, lowpass_response, tilt_variants
 from ..cueing.motion import simulate_motion
 from ..cueing.signal_flow import INPUTS, OUTPUTS
-from ..phase import branch_curve, nearest_branch, response_phase
+from ..phase import branch_curve, nearest_branch
 from ..signals import single_bin_dft
 from .definitions import record
 from .describing import rate_limiter_df
@@ -43,7 +43,11 @@ METHODS = ("analytic", "time", "both")
 GAIN_TOLERANCE, PHASE_TOLERANCE_DEG = 0.01, 1.0
 POSE = ("simulator_x", "simulator_y", "simulator_z", "simulator_roll", "simulator_pitch", "simulator_yaw")
 STROKE_PHASES = 72  # 5 deg steps over a period for the predicted stroke extremes
-GUIDE_POINTS = 241  # the dense linear curve the phase branches are read on
+GUIDE_POINTS = 241  # the dense linear curve the phase branches are read on (where the coarse one steps fast)
+COARSE_STEPS = 4  # steps of the coarse guide between consecutive OMCT frequencies (divides the dense grid's 20)
+COARSE_FROM = 32  # settings from which the coarse grid and its refinement are cheaper (benchmarks/bench_analytic.py)
+ANCHOR_TIE = 0.9  # coarse local maxima above this fraction of the largest gain are anchor candidates
+COARSE_STEP_DEG = 45.0  # a coarse step above this (or an anchor this near +-180 deg) reads the dense curve
 _PHASES = np.linspace(0, 2 * np.pi, STROKE_PHASES + 1)[:-1]
 
 
@@ -200,22 +204,87 @@ def predicted_stroke(geometry, pose):
 
 
 def analytic_phases(settings, excitation, values):
-    """Phases (deg, shape (S, F)) of each probe's analytic values by the branch rule: on the
-    dense linear curve (:data:`GUIDE_POINTS` points) where the excitation has a unit drive,
-    else along its own points."""
+    """Phases (deg, shape (S, F)) of each probe's analytic values by the branch rule, continuous
+    along the linear curve where the excitation has a unit drive (else along its own points) and
+    anchored at the largest gain among the excitation's frequencies.
+
+    A few settings (fewer than :data:`COARSE_FROM`) are read on the dense grid in one pass that
+    every excitation shares. Many are unwrapped on a coarse grid (:data:`COARSE_STEPS` steps between OMCT frequencies,
+    every fifth point of the :data:`GUIDE_POINTS`-point dense grid), and on the dense grid only
+    within the coarse intervals where some setting's phase steps by more than
+    :data:`COARSE_STEP_DEG`. That is the dense grid's unwrapping wherever the phase's net change
+    over a coarse interval is below 180 deg: a lightly damped zero pair that the coarse grid steps
+    over shows as a step of about 180 deg and is refined. The anchor, the dense grid's largest
+    gain, lies beside one of the coarse curve's local maxima near the largest (above
+    :data:`ANCHOR_TIE` of it); where those disagree on the branch, or a steep interval lies
+    between them, or one is within a step of +-180 deg, they are read densely too
+    (``tests/test_linear_fast.py`` checks the two grids against each other)."""
     settings = as_batch(settings)
     omega = np.asarray(excitation.omega, dtype=float)
     raw = {p.label: np.degrees(np.angle(values[p.label])) for p in excitation.probes}
     if excitation.unit_drive is None or omega.size < 2:
         return {p.label: branch_curve(raw[p.label], np.abs(values[p.label])) for p in excitation.probes}
-    grid = np.union1d(np.logspace(np.log10(omega[0]), np.log10(omega[-1]), GUIDE_POINTS), omega)
-    at = np.searchsorted(grid, omega)
-    per_output = linear_responses(settings, grid, drive=excitation.unit_drive(grid))
-    phases = {}
-    for p in excitation.probes:
-        guide = response_phase(_combine(per_output, p.output, grid, settings.settings[0].gravity))
-        phases[p.label] = nearest_branch(raw[p.label], guide[..., at])
-    return phases
+    dense = np.logspace(np.log10(omega[0]), np.log10(omega[-1]), GUIDE_POINTS)
+    if len(settings) < COARSE_FROM:  # few settings: one dense pass, which every excitation shares
+        grid = np.union1d(dense, omega)
+        responses, at = _probe_responses(settings, excitation, grid), np.searchsorted(grid, omega)
+        return {
+            p.label: nearest_branch(raw[p.label], branch_curve(_continuous(r), np.abs(r))[:, at])
+            for p, r in zip(excitation.probes, responses.values())
+        }
+    coarse = np.union1d(dense[:: (GUIDE_POINTS - 1) // (COARSE_STEPS * (omega.size - 1))], omega)
+    responses = _probe_responses(settings, excitation, coarse)
+    refine = np.zeros(coarse.size - 1, dtype=bool)  # coarse intervals read on the dense grid
+    flagged = np.zeros(len(settings), dtype=bool)  # settings that need them
+    for response in responses.values():
+        continuous = _continuous(response)
+        steep = np.abs(np.diff(continuous, axis=-1)) > COARSE_STEP_DEG
+        refine |= np.any(steep, axis=0)
+        # The anchor: the dense grid's largest gain lies beside one of the coarse curve's local
+        # maxima that come near the largest. Where those sit on different branches, or one lies
+        # within a step of +-180 deg, read the intervals beside each of them densely.
+        gain = np.abs(response)
+        padded = np.pad(gain, ((0, 0), (1, 1)), constant_values=-1.0)
+        peaks = (gain >= padded[:, :-2]) & (gain >= padded[:, 2:]) & (gain >= ANCHOR_TIE * gain.max(-1, keepdims=True))
+        shift = np.ceil((continuous - 180.0) / 360.0)
+        edge = np.abs(np.mod(continuous + 180.0, 360.0) - 180.0) > 180.0 - COARSE_STEP_DEG
+        first = np.argmax(peaks, axis=-1)
+        last = peaks.shape[-1] - 1 - np.argmax(peaks[:, ::-1], axis=-1)
+        between = np.arange(steep.shape[-1]) >= first[:, None]
+        between &= np.arange(steep.shape[-1]) < last[:, None]
+        uncertain = np.any(steep & between, axis=-1)  # the coarse curve's continuity between them is not known
+        on_first = np.take_along_axis(shift, first[:, None], axis=-1)
+        near = np.any(peaks & (edge | (shift != on_first)), axis=-1) | uncertain
+        for k in np.unique(np.nonzero(peaks[near])[1]):
+            refine[max(k - 1, 0) : k + 1] = True
+        flagged |= np.any(steep, axis=-1) | near
+    at = np.searchsorted(coarse, omega)
+    guides = {label: branch_curve(_continuous(r), np.abs(r))[:, at] for label, r in responses.items()}
+    if np.any(flagged):  # those settings again on the coarse grid plus the dense grid's points in the intervals
+        low, high = coarse[:-1][refine], coarse[1:][refine]
+        extra = dense[np.any((dense[:, None] > low) & (dense[:, None] < high), axis=1)]
+        members = np.flatnonzero(flagged)
+        part = settings if members.size == len(settings) else WashoutBatch([settings.settings[k] for k in members])
+        more = _probe_responses(part, excitation, extra, reuse=False)  # this excitation's grid alone
+        grid = np.concatenate([coarse, extra])
+        order = np.argsort(grid, kind="stable")
+        at = np.searchsorted(grid[order], omega)
+        for label, response in more.items():
+            merged = np.concatenate([responses[label][members], response], axis=-1)[:, order]
+            guides[label][members] = branch_curve(_continuous(merged), np.abs(merged))[:, at]
+    return {p.label: nearest_branch(raw[p.label], guides[p.label]) for p in excitation.probes}
+
+
+def _continuous(response):
+    """Phase (deg) of responses along their last axis, unwrapped (no anchor)."""
+    return np.degrees(np.unwrap(np.angle(response), axis=-1))
+
+
+def _probe_responses(settings, excitation, grid, reuse=True):
+    """``{probe label: linear response on grid, shape (S, G)}`` for the excitation's unit drive."""
+    per_output = linear_responses(settings, grid, drive=excitation.unit_drive(grid), reuse=reuse)
+    gravity = settings.settings[0].gravity
+    return {p.label: _combine(per_output, p.output, grid, gravity) for p in excitation.probes}
 
 
 def _row(probe, method, omega, gain, phase, limited, low, high, geometry):
@@ -294,7 +363,7 @@ def measure(washout, excitations, method, table, geometry, stroke_limit=False, p
         actuator_min_m, actuator_max_m, in_stroke`` and, with both methods,
         ``methods_disagree``; per probe: analytic rows then time rows, by frequency.
     """
-    settings = [washout]
+    settings = as_batch([washout])  # one batch: the excitations share its cached passes
     total = sum(len(e.omega) for e in excitations) if method != "analytic" else len(excitations)
     done, rows = 0, []
     for excitation in excitations:

@@ -6,7 +6,10 @@ grid run_omct uses); the ratio is printed. Then the analytic ten-test OMCT per s
 setting with rows (run_omct), vectorised over settings (analytic_batch, with and without the
 stroke prediction), and a 10,000-setting sweep on the machine's cores (analytic_sweep), each as
 a ratio to the interconnection path (the interconnection's three variants on the grid, which
-the analytic OMCT of one setting needed before the closed form).
+the analytic OMCT of one setting needed before the closed form). Last, the batch against its
+arithmetic floor (:func:`floor`: the block transfer functions at the 12 frequencies, the ten
+tests' products and sums, the describing function, in bare numpy), both timed by CPU time
+(``time.process_time``, best of several: this machine's wall clock varies by 2x between runs).
 Run: python benchmarks/bench_analytic.py
 """
 
@@ -20,6 +23,48 @@ from rotorcue.omct.analytic import interconnection_responses, responses_at
 from rotorcue.omct.definitions import load_signal_table
 from rotorcue.omct.run import analytic_batch, run_omct
 from rotorcue.omct.sweep import analytic_sweep
+
+
+def floor(batch, omega, gravity=9.81):
+    """What the arithmetic of the analytic OMCT needs, in bare numpy: the six high-passes and two
+    tilt low-passes at the 12 frequencies, the ten tests' products and sums, the rate limiter's
+    describing function (its partly limited branch's closed form aside), gains and phases."""
+    w = omega[None, :]
+    hp = {}
+    for axis in ("roll", "pitch", "yaw", "surge", "sway", "heave"):
+        a = batch.axes[axis]
+        hp[axis] = -(w**2) / ((a["omega_n"] ** 2 - w**2) + 1j * (2 * a["zeta"] * a["omega_n"]) * w)
+    lp = {}
+    for axis in ("surge", "sway"):
+        a = batch.axes[axis]
+        lp[axis] = a["omega_lp"] ** 2 / ((a["omega_lp"] ** 2 - w**2) + 1j * 2 * a["zeta_lp"] * a["omega_lp"] * w)
+    k = {axis: batch.axes[axis]["gain"] for axis in hp}
+    tests = [
+        k["pitch"] * hp["pitch"],
+        k["pitch"] * hp["pitch"] * gravity / w**2 + k["surge"] * lp["surge"],
+        k["roll"] * hp["roll"],
+        k["roll"] * hp["roll"] * gravity / w**2 + k["sway"] * lp["sway"],
+        k["yaw"] * hp["yaw"],
+        k["surge"] * (hp["surge"] + (1 - hp["surge"]) * lp["surge"]),
+        k["surge"] * lp["surge"] / gravity,
+        k["sway"] * (hp["sway"] + (1 - hp["sway"]) * lp["sway"]),
+        k["sway"] * lp["sway"] / gravity,
+        k["heave"] * hp["heave"],
+    ]
+    tilt = np.abs(k["surge"] * lp["surge"]) / gravity
+    rho = np.minimum(batch.rate_limit / (w * tilt + 1e-12), 1.0)
+    df = 4 * rho / np.pi * np.exp(-1j * (np.pi / 2 - np.arcsin(np.minimum(rho * np.pi / 2, 1.0))))
+    return [np.abs(t * df) for t in tests], [np.degrees(np.angle(t)) for t in tests]
+
+
+def cpu_timed(call, repeat):
+    """Best CPU time of ``repeat`` calls (s)."""
+    best = float("inf")
+    for _ in range(repeat):
+        start = time.process_time()
+        call()
+        best = min(best, time.process_time() - start)
+    return best
 
 
 def timed(call, repeat):
@@ -70,6 +115,17 @@ def main():
         f"with the stroke prediction {stroke * 1e3:.2f} ms"
     )
     print(f"10,000 settings on {__import__('os').cpu_count()} cores (analytic_sweep): {sweep:.1f} s")
+    from rotorcue.cueing.linear import WashoutBatch
+
+    big = WashoutBatch(settings)
+    bare = cpu_timed(lambda: floor(big, table.frequencies), 5) / len(settings)
+    many = cpu_timed(lambda: analytic_batch(settings, table=table), 3) / len(settings)
+    one = cpu_timed(lambda: analytic_batch(settings[:1], table=table), 20)
+    print(
+        f"against the floor (CPU time): bare numpy {bare * 1e6:.1f} us per setting; analytic_batch of 10,000 "
+        f"{many * 1e6:.0f} us per setting, {many / bare:.0f}x the floor; one setting {one * 1e3:.2f} ms "
+        f"({one / 1e-3:.1f}x the 1 ms goal)"
+    )
 
 
 if __name__ == "__main__":

@@ -111,109 +111,94 @@ def lowpass_response(axis, s):
     return wl2 / ((wl2 - w**2) + 1j * (2 * axis["zeta_lp"] * axis["omega_lp"]) * w)
 
 
-def _scaled(signal, factor):
-    return {i: factor * x for i, x in signal.items()}
-
-
-def _combined(terms):
-    """sum of c * signal over ``(c, signal)`` pairs, per input."""
-    out = {}
-    for c, signal in terms:
-        if not np.isscalar(c) or c != 0:
-            for i, x in signal.items():
-                out[i] = out[i] + c * x if i in out else c * x
+def _sum(terms):
+    """sum of c * x over ``(c, x)`` pairs, None (a signal known to be zero) left out."""
+    out = None
+    for c, x in terms:
+        if x is not None:
+            out = c * x if out is None else out + c * x
     return out
 
 
-def _evaluate(block, u, batch, omega):
-    """Outputs of one block (each a signal: ``{input index: response array}``) for inputs ``u``."""
+def _evaluate(block, u, batch, omega, s):
+    """Outputs (arrays [width, setting, frequency], or None where zero) of one block for inputs ``u``.
+
+    The operations are those of the dense evaluation in the same order; a signal known to be
+    zero is None and the operations on it are skipped (x + 0 = x exactly), so a drive's pass
+    touches only the channels it reaches and the results are the dense ones to the last bit."""
     kind, axes, g = block.kind, batch.axes, batch.gravity
     if kind in ("scale", "scale_force"):
-        return [_scaled(x, axes[a]["gain"]) for a, x in zip(block.axes, u)]
+        return [None if x is None else axes[a]["gain"] * x for a, x in zip(block.axes, u)]
     if kind in ("highpass", "lowpass"):
-        return [_scaled(u[0], batch.filter_response(kind, block.axes[0], omega))]
+        return [None if u[0] is None else batch.filter_response(kind, block.axes[0], omega) * u[0]]
     if kind == "double_integral":
-        return [_scaled(u[0], -1.0 / omega[None, :] ** 2)]  # 1 / s^2 = -1 / omega^2
+        return [None if u[0] is None else u[0] * (-1.0 / s.imag**2)]  # 1 / s^2 = -1 / omega^2
     if kind == "tilt":
-        return [_scaled(x, sign / g) for sign, x in zip(block.signs, u)]
+        return [None if x is None else sign * x / g for sign, x in zip(block.signs, u)]
     if kind == "rate_limit":
         return list(u)
     if kind == "sum":
-        return [_combined(zip(row, u)) for row in block.matrix]
+        return [_sum((c, x) for c, x in zip(row, u) if c) for row in block.matrix]
     if kind in ("to_inertial", "to_simulator"):
         sign = 1.0 if kind == "to_inertial" else -1.0
-        return [_combined([(1.0, u[0]), (-sign * g, u[4])]), _combined([(1.0, u[1]), (sign * g, u[3])]), u[2]]
+        return [_difference(u[0], sign * g, u[4]), _sum_scaled(u[1], sign * g, u[3]), u[2]]
     raise ValueError(f"block {block.name}: unknown kind {kind!r}")
 
 
-def input_responses(batch, omega, zero=(), inputs=None):
-    """Every output's response to each washout input it depends on, for a batch of one structure.
-
-    One pass over the flow with each signal held only for the inputs it depends on (the flow's
-    structure is sparse: the roll channel never sees the surge input), so a pass for all six inputs
-    costs about what one input's dense pass did. Cached on the batch per frequency grid and zeroed
-    signals: the OMCT's excitations of one chunk share it.
-
-    Parameters
-    ----------
-    batch : WashoutBatch
-        Settings of one structure.
-    omega : ndarray, shape (F,)
-    zero : tuple of str
-        Signals held at zero (e.g. ``("tilt_pitch",)``).
-    inputs : tuple of int, optional
-        Only these inputs' responses (indices into :data:`INPUTS`; default all six).
-
-    Returns
-    -------
-    dict
-        ``{output: {input index: ndarray of complex, shape (S, F)}}`` (:data:`OUTPUTS`, :data:`INPUTS`
-        indices; an input missing from an output's dict does not reach it).
-    """
-    cache = batch.__dict__.setdefault("_responses", {})
-    inputs = tuple(range(len(INPUTS))) if inputs is None else tuple(inputs)
-    key = (omega.tobytes(), tuple(sorted(zero)), inputs)
-    if key not in cache:
-        shape = (len(batch), omega.size)
-        signals = {name: ({i: 1.0} if i in inputs else {}) for i, name in enumerate(INPUTS)}
-        for block in signal_flow(batch.settings[0].structure):
-            for name, value in zip(block.outputs, _evaluate(block, [signals[n] for n in block.inputs], batch, omega)):
-                signals[name] = {} if name in zero else value
-        cache[key] = {
-            name: {i: np.broadcast_to(np.asarray(x, dtype=complex), shape) for i, x in signals[name].items()}
-            for name in OUTPUTS
-        }
-    return cache[key]
+def _difference(a, c, b):
+    """a - c b with None as zero."""
+    if b is None:
+        return a
+    return -(c * b) if a is None else a - c * b
 
 
-def _evaluate_batch(params, omega, zero, drive, reuse=True):
-    """``[output, input, setting, frequency]`` (drive None) or ``[output, setting, frequency]`` for
-    the drive (6, n) or (6, S, n), every structure's settings by their own flow."""
+def _sum_scaled(a, c, b):
+    """a + c b with None as zero."""
+    if b is None:
+        return a
+    return c * b if a is None else a + c * b
+
+
+def _responses(batch, omega, zero, drive, width):
+    """One pass over the flow for a batch of one structure; leading axis ``width``."""
+    structure = batch.settings[0].structure
+    s = 1j * omega[None, :]
+    shape = (width, len(batch), omega.size)
+    if drive is None:  # every input's response: leading axis = input
+        signals = {}
+        for i, name in enumerate(INPUTS):
+            signals[name] = np.zeros(shape, dtype=complex)
+            signals[name][i] = 1.0
+    else:  # one drive applied, repeated along the leading axis; an undriven input is zero
+        signals = {name: np.broadcast_to(d, shape) if np.any(d) else None for name, d in zip(INPUTS, drive)}
+    for block in signal_flow(structure):
+        for name, value in zip(block.outputs, _evaluate(block, [signals[n] for n in block.inputs], batch, omega, s)):
+            if value is not None:
+                value = np.broadcast_to(value, shape)
+                if name in zero:
+                    value = value.copy()
+                    value[zero[name]] = 0.0
+            signals[name] = value
+    return np.stack([np.zeros(shape, dtype=complex) if signals[n] is None else signals[n] for n in OUTPUTS])
+
+
+def _evaluate_batch(params, omega, zero, drive, width):
     batch = as_batch(params)
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
-    if drive is None:
-        result = np.zeros((len(OUTPUTS), len(INPUTS), len(batch), omega.size), dtype=complex)
-    else:
+    if drive is not None:
         drive = np.asarray(drive, dtype=complex)
         drive = drive[:, None] if drive.ndim == 2 else drive
-        result = np.zeros((len(OUTPUTS), len(batch), omega.size), dtype=complex)
+    result = np.empty((len(OUTPUTS), width, len(batch), omega.size), dtype=complex)
     for members in batch.members.values():
         if not members:
             continue
         part = batch if len(members) == len(batch) else batch.subset(members)
         d = None if drive is None else drive[:, members if drive.shape[1] > 1 else slice(None)]
-        active = None if d is None or reuse else tuple(i for i in range(len(INPUTS)) if np.any(d[i]))
-        responses = input_responses(part, omega, zero, active)
-        for o, name in enumerate(OUTPUTS):
-            for i, x in responses[name].items():
-                if d is None:
-                    result[o, i, members] = x
-                else:
-                    result[o, members] += x * d[i]
+        result[:, :, members] = _responses(part, omega, zero, d, width)
     return result
 
 
-def linear_responses(params, omega, pitch_tilt=True, roll_tilt=True, drive=None, reuse=True):
+def linear_responses(params, omega, pitch_tilt=True, roll_tilt=True, drive=None):
     """Complex responses ``[output, input, frequency]`` (:data:`OUTPUTS` x :data:`INPUTS`).
 
     Parameters
@@ -228,20 +213,17 @@ def linear_responses(params, omega, pitch_tilt=True, roll_tilt=True, drive=None,
         Input amplitudes, shape (6, n) or (6, S, n) (:data:`INPUTS` order): the outputs for that
         drive, ``[output, frequency]`` or ``[output, setting, frequency]`` (six times cheaper
         than every input's response when only one drive is wanted).
-    reuse : bool
-        Compute every input's response once per grid and keep it on the batch for the next drive
-        on that grid (the OMCT's excitations share their grids); False computes only the driven
-        inputs' (a grid used once).
 
     Returns
     -------
     ndarray of complex, shape (9, 6, n) or (9, 6, S, n); without the input axis given a drive
     """
     single = not isinstance(params, (list, tuple, WashoutBatch))
-    zero = tuple(name for name, keep in (("tilt_pitch", pitch_tilt), ("tilt_roll", roll_tilt)) if not keep)
-    result = _evaluate_batch(params, omega, zero, drive, reuse)
+    zero = {name: slice(None) for name, keep in (("tilt_pitch", pitch_tilt), ("tilt_roll", roll_tilt)) if not keep}
     if drive is None:
+        result = _evaluate_batch(params, omega, zero, None, len(INPUTS))
         return result[:, :, 0] if single else result
+    result = _evaluate_batch(params, omega, zero, drive, 1)[:, 0]
     return result[:, 0] if single else result
 
 
@@ -260,4 +242,5 @@ def tilt_variants(params, omega, drive):
     -------
     ndarray of complex
     """
-    return np.stack([_evaluate_batch(params, omega, zero, drive) for zero in ((), ("tilt_pitch",), ("tilt_roll",))])
+    result = _evaluate_batch(params, omega, {"tilt_pitch": 1, "tilt_roll": 2}, drive, 3)
+    return np.moveaxis(result, 1, 0)

@@ -208,8 +208,8 @@ def analytic_phases(settings, excitation, values):
     along the linear curve where the excitation has a unit drive (else along its own points) and
     anchored at the largest gain among the excitation's frequencies.
 
-    A few settings (fewer than :data:`COARSE_FROM`) are read on the dense grid in one pass that
-    every excitation shares. Many are unwrapped on a coarse grid (:data:`COARSE_STEPS` steps between OMCT frequencies,
+    A few settings (fewer than :data:`COARSE_FROM`) are read on the dense grid in one pass. Many
+    are unwrapped on a coarse grid (:data:`COARSE_STEPS` steps between OMCT frequencies,
     every fifth point of the :data:`GUIDE_POINTS`-point dense grid), and on the dense grid only
     within the coarse intervals where some setting's phase steps by more than
     :data:`COARSE_STEP_DEG`. That is the dense grid's unwrapping wherever the phase's net change
@@ -225,7 +225,7 @@ def analytic_phases(settings, excitation, values):
     if excitation.unit_drive is None or omega.size < 2:
         return {p.label: branch_curve(raw[p.label], np.abs(values[p.label])) for p in excitation.probes}
     dense = np.logspace(np.log10(omega[0]), np.log10(omega[-1]), GUIDE_POINTS)
-    if len(settings) < COARSE_FROM:  # few settings: one dense pass, which every excitation shares
+    if len(settings) < COARSE_FROM:  # few settings: one dense pass
         grid = np.union1d(dense, omega)
         responses, at = _probe_responses(settings, excitation, grid), np.searchsorted(grid, omega)
         return {
@@ -265,7 +265,7 @@ def analytic_phases(settings, excitation, values):
         extra = dense[np.any((dense[:, None] > low) & (dense[:, None] < high), axis=1)]
         members = np.flatnonzero(flagged)
         part = settings if members.size == len(settings) else WashoutBatch([settings.settings[k] for k in members])
-        more = _probe_responses(part, excitation, extra, reuse=False)  # this excitation's grid alone
+        more = _probe_responses(part, excitation, extra)
         grid = np.concatenate([coarse, extra])
         order = np.argsort(grid, kind="stable")
         at = np.searchsorted(grid[order], omega)
@@ -280,9 +280,9 @@ def _continuous(response):
     return np.degrees(np.unwrap(np.angle(response), axis=-1))
 
 
-def _probe_responses(settings, excitation, grid, reuse=True):
+def _probe_responses(settings, excitation, grid):
     """``{probe label: linear response on grid, shape (S, G)}`` for the excitation's unit drive."""
-    per_output = linear_responses(settings, grid, drive=excitation.unit_drive(grid), reuse=reuse)
+    per_output = linear_responses(settings, grid, drive=excitation.unit_drive(grid))
     gravity = settings.settings[0].gravity
     return {p.label: _combine(per_output, p.output, grid, gravity) for p in excitation.probes}
 
@@ -363,7 +363,7 @@ def measure(washout, excitations, method, table, geometry, stroke_limit=False, p
         actuator_min_m, actuator_max_m, in_stroke`` and, with both methods,
         ``methods_disagree``; per probe: analytic rows then time rows, by frequency.
     """
-    settings = as_batch([washout])  # one batch: the excitations share its cached passes
+    settings = as_batch([washout])  # one batch: the excitations share its filter responses
     total = sum(len(e.omega) for e in excitations) if method != "analytic" else len(excitations)
     done, rows = 0, []
     for excitation in excitations:

@@ -21,8 +21,7 @@ import math
 import numpy as np
 
 FULLY_LIMITED_RHO = 2 / math.sqrt(4 + math.pi**2)
-_BISECTIONS = 12  # halves the rejoin bracket (< pi) to below 8e-4 rad
-_NEWTON_STEPS = 4  # then squares the error: 8e-4 -> 6e-7 -> 4e-13 -> below 1e-16 rad
+_BISECTIONS = 64  # halves the rejoin bracket (< pi) to below 1e-16 rad
 
 
 def _sine_segment(a, b):
@@ -42,27 +41,14 @@ def _ramp_segment(a, b, value_at_a, slope):
 
 
 def _rejoin(rho, depart):
-    """phi_m in (0, pi + phi_d) with sin phi_m = sin phi_d + rho (phi_m - phi_d), vectorised: the
-    function is positive at 0 and negative at pi + phi_d; :data:`_BISECTIONS` halvings of the
-    bracket, then Newton's steps (slope cos phi - rho < 0 at the root), each kept in the bracket,
-    which square the error: 1e-16 rad after four."""
+    """phi_m in (0, pi + phi_d) with sin phi_m = sin phi_d + rho (phi_m - phi_d), by bisection
+    (vectorised; the function is positive at 0 and negative at pi + phi_d)."""
     low, high = np.zeros_like(rho), np.pi + depart
-    offset = np.sin(depart) - rho * depart
-
-    def f(phi):
-        return np.sin(phi) - rho * phi - offset
-
     for _ in range(_BISECTIONS):
         middle = 0.5 * (low + high)
-        positive = f(middle) > 0
+        positive = np.sin(middle) - np.sin(depart) - rho * (middle - depart) > 0
         low, high = np.where(positive, middle, low), np.where(positive, high, middle)
-    phi = 0.5 * (low + high)
-    for _ in range(_NEWTON_STEPS):
-        slope = np.cos(phi) - rho
-        with np.errstate(divide="ignore", invalid="ignore"):
-            step = np.where(slope < 0, phi - f(phi) / slope, phi)
-        phi = np.clip(np.where(np.isfinite(step), step, phi), low, high)
-    return phi
+    return 0.5 * (low + high)
 
 
 def _partly_limited(rho):

@@ -48,7 +48,13 @@ def branch_curve(phase_deg, gain):
     ndarray
         The continuous curve(s) whose phase at ``argmax(gain)`` lies in (-180, 180].
     """
-    phase = np.degrees(np.unwrap(np.radians(np.asarray(phase_deg, dtype=float)), axis=-1))
+    return anchored(np.degrees(np.unwrap(np.radians(np.asarray(phase_deg, dtype=float)), axis=-1)), gain)
+
+
+def anchored(continuous_deg, gain):
+    """Rule 2 alone: continuous curve(s) shifted by a multiple of 360 deg so that the phase at
+    ``argmax(gain)`` (along the last axis) lies in (-180, 180]."""
+    phase = np.asarray(continuous_deg, dtype=float)
     if phase.size == 0:
         return phase
     at = np.argmax(np.broadcast_to(np.asarray(gain, dtype=float), phase.shape), axis=-1)[..., None]

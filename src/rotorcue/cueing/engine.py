@@ -218,13 +218,24 @@ class _Chain:
     def after(cls, signal, num, den):
         """``signal`` followed by num/den, common factors s^k cancelled."""
         if isinstance(signal, _Chain):
-            num, den, source = np.polymul(signal.num, num), np.polymul(signal.den, den), signal.source
+            first, source = (tuple(signal.num), tuple(signal.den)), signal.source
         else:
-            source = signal
-        num, den = np.trim_zeros(np.asarray(num, float), "f"), np.trim_zeros(np.asarray(den, float), "f")
-        while len(num) > 1 and len(den) > 1 and num[-1] == 0 and den[-1] == 0:
-            num, den = num[:-1], den[:-1]
-        return cls(num, den, source)
+            first, source = None, signal
+        num, den = _composed(first, tuple(map(float, num)), tuple(map(float, den)))
+        return cls(np.array(num), np.array(den), source)
+
+
+@lru_cache(maxsize=1024)
+def _composed(first, num, den):
+    """(num, den) of ``first`` (a (num, den) pair or None) followed by num/den, leading zeros
+    trimmed and common factors s^k cancelled; pure, so cached (every run of a setting builds the
+    same chains)."""
+    if first is not None:
+        num, den = np.polymul(first[0], num), np.polymul(first[1], den)
+    num, den = np.trim_zeros(np.asarray(num, float), "f"), np.trim_zeros(np.asarray(den, float), "f")
+    while len(num) > 1 and len(den) > 1 and num[-1] == 0 and den[-1] == 0:
+        num, den = num[:-1], den[:-1]
+    return tuple(num.tolist()), tuple(den.tolist())
 
 
 def run_parameter_sets(parameter_sets, dt, inputs, rate_limiter=True):

@@ -24,6 +24,7 @@ def simulate_motion(
     rate_limiter=True,
     stroke_check_interval=None,
     pilot_offset=(0.0, 0.0, 0.0),
+    evenly_sampled=False,
 ):
     """Aircraft motion -> simulator motion and actuator lengths.
 
@@ -43,6 +44,8 @@ def simulate_motion(
         extremes of a smooth pose (the OMCT). Ignored with ``stroke_limit``.
     pilot_offset : array_like, shape (3,)
         Pilot eye from the upper-gimbal centroid (m, body axes); see :class:`WashoutEngine`.
+    evenly_sampled : bool
+        ``time`` was built evenly (e.g. ``numpy.arange``): its evenness check is skipped.
 
     Returns
     -------
@@ -58,7 +61,10 @@ def simulate_motion(
         or any(isinstance(v, bool) for v in pilot_offset)
     ):
         raise out_of_range("pilot_offset", pilot_offset, f"three numbers (x, y, z), each {PILOT_OFFSET.describe()}")
-    dt = sample_interval(time, max_interval=1 / MIN_SAMPLE_RATE)
+    if evenly_sampled:  # the caller built the times (np.arange): the interval sample_interval would give
+        dt = float(np.diff(time).mean())
+    else:
+        dt = sample_interval(time, max_interval=1 / MIN_SAMPLE_RATE)
     inputs = inputs or {"pitch_acceleration": np.zeros(np.shape(time))}  # no signal column: all at rest
     for name, values in inputs.items():
         if np.shape(values) != np.shape(time):

@@ -6,36 +6,35 @@ L_SI(beta) = R_x(phi) R_y(theta) R_z(psi) takes inertial components to simulator
 rest specific force (0, 0, -g) into body (g sin theta, 0, -g cos theta), i.e. a
 forward push, which is why tilt coordination pitches nose-up for forward acceleration.
 
-Matrices are stored entry-major, shape (3, 3, ...), so each entry is a contiguous
-array over samples (three times faster to apply than (..., 3, 3) on long records).
+Matrices are held entry-major, ``m[i][j]`` an array over samples, so each entry is contiguous
+(three times faster to apply than (..., 3, 3) on long records) and nothing is copied into a
+(3, 3, n) array.
 """
 
 import numpy as np
 
 
 def body_from_inertial(roll, pitch, yaw):
-    """L_SI for arrays of angles; shape (3, 3, ...) (entry-major)."""
+    """L_SI for arrays of angles: its nine entries as rows of arrays over samples, ``m[i][j]``
+    (entry-major, no (3, 3, n) copy)."""
     roll, pitch, yaw = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (roll, pitch, yaw)))
     cp, sp = np.cos(pitch), np.sin(pitch)
-    zero, one = np.zeros_like(pitch), np.ones_like(pitch)
     # Many records hold roll or yaw at exactly zero (single-axis tests): skip their trig.
-    cr, sr = (np.cos(roll), np.sin(roll)) if np.any(roll) else (one, zero)
-    cy, sy = (np.cos(yaw), np.sin(yaw)) if np.any(yaw) else (one, zero)
+    cr, sr = (np.cos(roll), np.sin(roll)) if np.any(roll) else (1.0, 0.0)
+    cy, sy = (np.cos(yaw), np.sin(yaw)) if np.any(yaw) else (1.0, 0.0)
     srsp, crsp = sr * sp, cr * sp
-    return np.array(
-        [
-            [cp * cy, cp * sy, -sp],
-            [srsp * cy - cr * sy, srsp * sy + cr * cy, sr * cp],
-            [crsp * cy + sr * sy, crsp * sy - sr * cy, cr * cp],
-        ]
+    return (
+        (cp * cy, cp * sy, -sp),
+        (srsp * cy - cr * sy, srsp * sy + cr * cy, sr * cp),
+        (crsp * cy + sr * sy, crsp * sy - sr * cy, cr * cp),
     )
 
 
 def _apply(matrix, vector, transpose):
     vector = np.asarray(vector, dtype=float)
-    m = matrix if not transpose else np.swapaxes(matrix, 0, 1)
+    m = matrix if not transpose else tuple(zip(*matrix))
     return np.stack(
-        [m[i, 0] * vector[..., 0] + m[i, 1] * vector[..., 1] + m[i, 2] * vector[..., 2] for i in range(3)], axis=-1
+        [m[i][0] * vector[..., 0] + m[i][1] * vector[..., 1] + m[i][2] * vector[..., 2] for i in range(3)], axis=-1
     )
 
 

@@ -33,7 +33,7 @@ from ..cueing.hexapod import actuator_lengths
 from ..cueing.linear import WashoutBatch, as_batch, linear_responses, lowpass_response, tilt_variants
 from ..cueing.motion import simulate_motion
 from ..cueing.signal_flow import INPUTS, OUTPUTS
-from ..phase import branch_curve, nearest_branch
+from ..phase import anchored, branch_curve, nearest_branch
 from ..signals import single_bin_dft
 from .definitions import record
 from .describing import rate_limiter_df
@@ -229,15 +229,16 @@ def analytic_phases(settings, excitation, values):
         grid = np.union1d(dense, omega)
         responses, at = _probe_responses(settings, excitation, grid), np.searchsorted(grid, omega)
         return {
-            p.label: nearest_branch(raw[p.label], branch_curve(_continuous(r), np.abs(r))[:, at])
+            p.label: nearest_branch(raw[p.label], anchored(_continuous(r), np.abs(r))[:, at])
             for p, r in zip(excitation.probes, responses.values())
         }
     coarse = np.union1d(dense[:: (GUIDE_POINTS - 1) // (COARSE_STEPS * (omega.size - 1))], omega)
     responses = _probe_responses(settings, excitation, coarse)
     refine = np.zeros(coarse.size - 1, dtype=bool)  # coarse intervals read on the dense grid
     flagged = np.zeros(len(settings), dtype=bool)  # settings that need them
-    for response in responses.values():
-        continuous = _continuous(response)
+    curves = {label: _continuous(r) for label, r in responses.items()}
+    for label, response in responses.items():
+        continuous = curves[label]
         steep = np.abs(np.diff(continuous, axis=-1)) > COARSE_STEP_DEG
         refine |= np.any(steep, axis=0)
         # The anchor: the dense grid's largest gain lies beside one of the coarse curve's local
@@ -259,7 +260,7 @@ def analytic_phases(settings, excitation, values):
             refine[max(k - 1, 0) : k + 1] = True
         flagged |= np.any(steep, axis=-1) | near
     at = np.searchsorted(coarse, omega)
-    guides = {label: branch_curve(_continuous(r), np.abs(r))[:, at] for label, r in responses.items()}
+    guides = {label: anchored(curves[label], np.abs(r))[:, at] for label, r in responses.items()}
     if np.any(flagged):  # those settings again on the coarse grid plus the dense grid's points in the intervals
         low, high = coarse[:-1][refine], coarse[1:][refine]
         extra = dense[np.any((dense[:, None] > low) & (dense[:, None] < high), axis=1)]
@@ -271,7 +272,7 @@ def analytic_phases(settings, excitation, values):
         at = np.searchsorted(grid[order], omega)
         for label, response in more.items():
             merged = np.concatenate([responses[label][members], response], axis=-1)[:, order]
-            guides[label][members] = branch_curve(_continuous(merged), np.abs(merged))[:, at]
+            guides[label][members] = anchored(_continuous(merged), np.abs(merged))[:, at]
     return {p.label: nearest_branch(raw[p.label], guides[p.label]) for p in excitation.probes}
 
 
@@ -328,6 +329,7 @@ def time_domain(washout, excitation, k, table, geometry, stroke_limit=False):
         inputs,
         stroke_limit=stroke_limit,
         stroke_check_interval=min(2 * math.pi / omega / 64, 0.05),
+        evenly_sampled=True,  # record() builds the times
     )
     names = sorted({p.reference for p in excitation.probes})
     measured = [nonlinear_signal(p.output, outputs, omega, washout.gravity) for p in excitation.probes]

@@ -18,7 +18,7 @@ import numpy as np
 from ..errors import RotorcueError, out_of_range
 from .filters import highpass, lowpass
 from .rate_limiter import rate_limit
-from .rotations import body_from_inertial, body_rates, to_body, to_inertial
+from .rotations import body_from_inertial, body_rates, rotate
 from .signal_flow import ATTITUDE, INPUTS, OUTPUTS, TILT, signal_flow
 
 MIN_SAMPLE_RATE = 100.0  # Hz
@@ -128,16 +128,22 @@ class WashoutEngine:
         if kind == "sum":
             return [sum(c * self._value(x) for c, x in zip(row, u) if c) for row in block.matrix]
         values = [self._value(x) for x in u]
-        matrix = body_from_inertial(*values[3:])
-        vector = np.stack(values[:3], axis=-1)
-        gravity = np.array([0.0, 0.0, g])
-        if kind == "to_inertial":
-            result = to_inertial(vector, matrix=matrix) + gravity  # a_I = L_IS f + g
-        elif kind == "to_simulator":
-            result = to_body(vector - gravity, matrix=matrix)  # f = L_SI (a - g)
-        else:
-            raise ValueError(f"block {block.name}: unknown kind {kind!r}")
-        return [result[..., i] for i in range(3)]
+        matrix = self._rotation(values[3:])
+        gravity = (0.0, 0.0, g)
+        if kind == "to_inertial":  # a_I = L_IS f + g
+            return [c + w for c, w in zip(rotate(matrix, values[:3], transpose=True), gravity)]
+        if kind == "to_simulator":  # f = L_SI (a - g)
+            return rotate(matrix, [c - w for c, w in zip(values[:3], gravity)])
+        raise ValueError(f"block {block.name}: unknown kind {kind!r}")
+
+    def _rotation(self, angles):
+        """L_SI of (roll, pitch, yaw) records, computed once per run for the same records (the
+        Reid-Nahon structure rotates by the whole attitude both ways)."""
+        cache = self.__dict__.setdefault("_rotations", {})
+        key = tuple(id(a) for a in angles)
+        if key not in cache:
+            cache[key] = (angles, body_from_inertial(*angles))  # the records kept, so their ids stay theirs
+        return cache[key][1]
 
     def run(self, inputs):
         """Simulate the washout.
@@ -163,6 +169,7 @@ class WashoutEngine:
             raise RotorcueError(f"unknown washout input(s) {sorted(unknown)}; valid: {list(INPUTS)}")
         shape = np.shape(next(iter(inputs.values())))
         rest = {"specific_force_z": -self.params.gravity}
+        self._rotations = {}  # this run's rotation matrices (:meth:`_rotation`)
         signals = {}
         for name in INPUTS:
             signal = np.broadcast_to(np.asarray(inputs.get(name, rest.get(name, 0.0)), dtype=float), shape)

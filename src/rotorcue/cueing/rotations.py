@@ -30,12 +30,17 @@ def body_from_inertial(roll, pitch, yaw):
     )
 
 
+def rotate(matrix, components, transpose=False):
+    """A matrix from :func:`body_from_inertial` (or its transpose) applied to a vector given as its
+    three component arrays; the three components of the result (no stacking)."""
+    m = matrix if not transpose else tuple(zip(*matrix))
+    x, y, z = components
+    return [m[i][0] * x + m[i][1] * y + m[i][2] * z for i in range(3)]
+
+
 def _apply(matrix, vector, transpose):
     vector = np.asarray(vector, dtype=float)
-    m = matrix if not transpose else tuple(zip(*matrix))
-    return np.stack(
-        [m[i][0] * vector[..., 0] + m[i][1] * vector[..., 1] + m[i][2] * vector[..., 2] for i in range(3)], axis=-1
-    )
+    return np.stack(rotate(matrix, (vector[..., 0], vector[..., 1], vector[..., 2]), transpose), axis=-1)
 
 
 def to_body(vector, roll=None, pitch=None, yaw=None, matrix=None):

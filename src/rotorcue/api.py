@@ -264,7 +264,7 @@ def omct_batch(
 ) -> dict[str, Any]:
     """The analytic OMCT of many washout settings at once (the millisecond path).
 
-    Vectorised over settings (about 0.7 ms per setting for the ten tests in one process) and
+    Vectorised over settings (about 0.3 ms per setting for the ten tests in one process) and
     spread over ``workers`` processes; the same core, describing function and phase branch
     rule as :func:`omct` with ``method="analytic"``.
 
@@ -274,7 +274,7 @@ def omct_batch(
     tests : list of int, optional
         1-10 (default all ten).
     stroke : bool
-        Also the predicted actuator length range of every point (about four times the cost).
+        Also the predicted actuator length range of every point (about 4 ms per setting, 14 times the cost).
     workers : int, optional
         Local processes (None: one per CPU).
     **options

@@ -150,3 +150,71 @@ def test_engine_rejects_slow_sampling_and_huge_tilt(paper):
         WashoutEngine(paper, 0.02)
     with pytest.raises(RotorcueError, match="below 1 g"):
         WashoutEngine(paper, 0.01).run({"specific_force_x": np.full(3000, 20.0)})
+
+
+def test_a_trace_that_starts_in_trim_starts_without_a_transient():
+    """The 6-DOF hover in still air, cued: its trim has f_x = 0.5 and f_y = 0.3 m/s^2 at the pilot
+    (4 deg nose up, 3 deg roll). Started settled (``initial="steady"``), the simulator's specific forces over
+    the first 2 s stay within 0.05 m/s^2 (here 1e-6) of the washout's steady output for the first
+    sample's inputs, found by a second method: 300 s of those inputs held, from rest. Started at
+    rest, the old transient shows (more than 0.1 m/s^2)."""
+    import rotorcue as rc
+    from rotorcue.cueing.hexapod import load_geometry
+    from rotorcue.cueing.motion import simulate_motion
+
+    trace = rc.fly("hover", model=rc.helicopter("lynx-6dof"), turbulence=False)
+    names = (
+        "specific_force_x",
+        "specific_force_y",
+        "specific_force_z",
+        "roll_acceleration",
+        "pitch_acceleration",
+        "yaw_acceleration",
+    )
+    inputs = {k: trace[k] for k in names}
+    time, washout, geometry = trace["t"], load_washout(), load_geometry()
+    first = time <= 2.0
+    held = np.arange(0.0, 300.0, 0.01)
+    settled, _ = simulate_motion(
+        washout, geometry, held, {k: np.full(held.shape, v[0]) for k, v in inputs.items()}, initial="rest"
+    )
+    steady, _ = simulate_motion(washout, geometry, time, inputs, initial="steady")
+    at_rest, _ = simulate_motion(washout, geometry, time, inputs)
+    for c in "xy":
+        name = f"simulator_specific_force_{c}"
+        target = settled[name][-1]
+        assert abs(target) > 0.25
+        assert np.max(np.abs(steady[name][first] - target)) < 0.05
+        assert np.max(np.abs(at_rest[name][first] - target)) > 0.1
+    np.testing.assert_array_equal(trace["simulator_specific_force_x"], at_rest["simulator_specific_force_x"])
+    assert np.max(np.abs(steady["simulator_x"][first])) < 1e-3  # the platform starts at neutral
+
+
+@pytest.mark.slow  # a python-control reference simulation: about a minute
+def test_the_settled_start_is_the_interconnections_settled_state():
+    """python-control's nonlinear interconnection started from its own settled state for the first
+    input (300 s of it held, :func:`settled_state`) against the engine's settled start: a held
+    f_x = 1 and f_y = -0.5 m/s^2 with a small surge sine on top, 20 s; the specific forces, the
+    attitude and the positions agree to 2e-3 (the interconnection's 1 ms limiter tracking)."""
+    import control as ct
+
+    from rotorcue.cueing.engine import WashoutEngine
+    from rotorcue.cueing.washout import build_washout, settled_state
+
+    washout = load_washout()
+    time = np.arange(0.0, 20.0, 0.01)
+    inputs = {
+        "specific_force_x": 1.0 + 0.05 * np.sin(0.7 * time),
+        "specific_force_y": np.full(time.shape, -0.5),
+        "specific_force_z": np.full(time.shape, -washout.gravity),
+    }
+    engine = WashoutEngine(washout, 0.01, initial="steady").run(inputs)
+    system = build_washout(washout)
+    u = np.array([inputs.get(n, np.zeros(time.shape)) for n in INPUTS])
+    x0 = settled_state(system, u[:, 0])
+    reference = ct.input_output_response(
+        system, time, u, X0=x0, solve_ivp_method="LSODA", solve_ivp_kwargs={"rtol": 1e-8, "atol": 1e-10}
+    )
+    out = dict(zip(system.output_labels, reference.outputs))
+    for name in OUTPUTS:
+        np.testing.assert_allclose(engine[name], out[name], atol=2e-3, err_msg=name)

@@ -31,7 +31,13 @@ def _mca_simulate(args):
     trace = read_trace(args, args.input, allowed=("t",) + WASHOUT_INPUTS)
     time = trace.pop("t")
     outputs, stroke = simulate_motion(
-        washout_of(args), load_geometry(), time, trace, stroke_limit=args.stroke_limit, pilot_offset=args.pilot_offset
+        washout_of(args),
+        load_geometry(),
+        time,
+        trace,
+        stroke_limit=args.stroke_limit,
+        pilot_offset=args.pilot_offset,
+        initial="rest" if args.start == "rest" else "steady",
     )
     columns = {"t": time, **{k: v for k, v in outputs.items() if np.shape(v) == np.shape(time)}}
     dt = float(time[1] - time[0])
@@ -97,6 +103,13 @@ def add_commands(command):
         "--out", required=True, type=csv_file, metavar="CSV", help="CSV of simulator motion and actuator lengths"
     )
     p.add_argument("--stroke-limit", action="store_true", help="clip actuators to the operational stroke")
+    p.add_argument(
+        "--start",
+        choices=("trim", "rest"),
+        default="rest",
+        help="every filter at rest, or the washout settled for the first sample's inputs (trim: a trace that "
+        "starts in steady flight starts without a transient, the platform at neutral) (default: rest)",
+    )
     p.add_argument(
         "--pilot-offset",
         type=_number(float, -10.0, 10.0),

@@ -23,11 +23,20 @@ from .signal_flow import ATTITUDE, INPUTS, OUTPUTS, TILT, signal_flow
 
 MIN_SAMPLE_RATE = 100.0  # Hz
 _XYZ = ("x", "y", "z")
+INITIAL_STATES = ("steady", "rest")
 
 
 def discretise(num, den, dt):
     """FOH discretisation of a continuous transfer function -> (b, a) for ``lfilter``."""
     return _discretise(tuple(np.asarray(num, float)), tuple(np.asarray(den, float)), float(dt))
+
+
+@lru_cache(maxsize=512)
+def _steady_state(b, a):
+    """``scipy.signal.lfilter_zi``: the state of the filter b/a settled at a unit constant input."""
+    from scipy.signal import lfilter_zi
+
+    return lfilter_zi(np.array(b), np.array(a))
 
 
 @lru_cache(maxsize=512)
@@ -53,29 +62,49 @@ class WashoutEngine:
         Pilot eye from the upper-gimbal centroid, simulator body axes (m, z down). The
         specific force there adds alpha x r + omega x (omega x r), with the body rates of
         the simulator attitude (time domain only; the analytic model is at the centroid).
+    initial : {"rest", "steady"}
+        Where the washout starts: at rest (every filter state zero; the default, which the
+        analytic predictions of the tailored OMCT and the optimiser assume) or settled for the
+        first sample's inputs held (``steady``, as a simulator engaged in trim: a trace that
+        starts in steady flight starts without a transient; positions and the rotational
+        channels' angles at neutral). The two are the same for inputs that start at rest, as the
+        OMCT's signals do. The tilt rate limiter starts settled either way.
     """
 
-    def __init__(self, params, dt, rate_limiter=True, pilot_offset=(0.0, 0.0, 0.0)):
+    def __init__(self, params, dt, rate_limiter=True, pilot_offset=(0.0, 0.0, 0.0), initial="rest"):
         if not (np.isfinite(dt) and 0 < dt <= (1 + 1e-9) / MIN_SAMPLE_RATE):
             raise out_of_range("dt", dt, f"0 < dt <= {1 / MIN_SAMPLE_RATE} s (>= {MIN_SAMPLE_RATE:g} Hz)")
         offset = np.asarray(pilot_offset, dtype=float)
         if offset.shape != (3,) or not np.all(np.isfinite(offset)):
             raise out_of_range("pilot_offset", pilot_offset, "three finite numbers (m)")
+        if initial not in INITIAL_STATES:
+            raise out_of_range("initial", initial, " | ".join(INITIAL_STATES))
         self.params, self.dt, self.rate_limiter, self.pilot_offset = params, float(dt), rate_limiter, offset
+        self.initial = initial
 
-    def _filter(self, num, den, signal):
+    def _filter(self, num, den, signal, integrated=False):
         if not np.any(signal):
             return np.zeros(np.shape(signal))  # a channel at rest stays at rest (zero initial state)
         b, a = discretise(num, den, self.dt)
         from scipy.signal import lfilter
 
+        first = signal[..., :1]
+        if self.initial == "steady" and np.any(first) and den[-1] != 0:
+            # Start settled for the first sample's input held (a simulator engaged in trim): the
+            # filter state whose output is constant for a constant input (its DC gain finite).
+            out = lfilter(b, a, signal, axis=-1, zi=_steady_state(tuple(b), tuple(a)) * first)[0]
+            if integrated:
+                # A high-pass then 1/s^2: settled, the high-pass passes nothing, so the double
+                # integral's constant is free; the platform starts at neutral (as an MCA resets).
+                out = out - np.sum(b) / np.sum(a) * first
+            return out
         return lfilter(b, a, signal, axis=-1)
 
     def _value(self, signal):
         """The samples of a signal, filtering a pending linear chain once."""
         if isinstance(signal, _Chain):
             if signal.value is None:
-                signal.value = self._filter(signal.num, signal.den, signal.source)
+                signal.value = self._filter(signal.num, signal.den, signal.source, signal.integrated)
             return signal.value
         return signal
 
@@ -119,7 +148,7 @@ class WashoutEngine:
                 num, den = [1.0], [1.0, 0.0, 0.0]
             else:
                 num, den = (highpass if kind == "highpass" else lowpass)(axes[block.axes[0]])
-            return [_Chain.after(u[0], num, den)]
+            return [_Chain.after(u[0], num, den, integrating=kind == "double_integral")]
         if kind == "tilt":
             return self._tilt(block, u)
         if kind == "rate_limit":
@@ -218,18 +247,19 @@ class _Chain:
     a proper, bounded filter rather than a discretised double integrator.
     """
 
-    def __init__(self, num, den, source):
+    def __init__(self, num, den, source, integrated=False):
         self.num, self.den, self.source, self.value = num, den, source, None
+        self.integrated = integrated  # passed a double integral (a position or an angle)
 
     @classmethod
-    def after(cls, signal, num, den):
+    def after(cls, signal, num, den, integrating=False):
         """``signal`` followed by num/den, common factors s^k cancelled."""
         if isinstance(signal, _Chain):
-            first, source = (tuple(signal.num), tuple(signal.den)), signal.source
+            first, source, integrated = (tuple(signal.num), tuple(signal.den)), signal.source, signal.integrated
         else:
-            first, source = None, signal
+            first, source, integrated = None, signal, False
         num, den = _composed(first, tuple(map(float, num)), tuple(map(float, den)))
-        return cls(np.array(num), np.array(den), source)
+        return cls(np.array(num), np.array(den), source, integrated or integrating)
 
 
 @lru_cache(maxsize=1024)

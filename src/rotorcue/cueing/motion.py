@@ -25,6 +25,7 @@ def simulate_motion(
     stroke_check_interval=None,
     pilot_offset=(0.0, 0.0, 0.0),
     evenly_sampled=False,
+    initial="rest",
 ):
     """Aircraft motion -> simulator motion and actuator lengths.
 
@@ -46,6 +47,8 @@ def simulate_motion(
         Pilot eye from the upper-gimbal centroid (m, body axes); see :class:`WashoutEngine`.
     evenly_sampled : bool
         ``time`` was built evenly (e.g. ``numpy.arange``): its evenness check is skipped.
+    initial : {"rest", "steady"}
+        The washout at rest, or settled for the first sample's inputs (:class:`WashoutEngine`).
 
     Returns
     -------
@@ -69,7 +72,7 @@ def simulate_motion(
     for name, values in inputs.items():
         if np.shape(values) != np.shape(time):
             raise RotorcueError(f"input {name} has {np.size(values)} samples, t has {len(time)}")
-    out = WashoutEngine(washout, dt, rate_limiter=rate_limiter, pilot_offset=pilot_offset).run(inputs)
+    out = WashoutEngine(washout, dt, rate_limiter=rate_limiter, pilot_offset=pilot_offset, initial=initial).run(inputs)
     pose = np.stack([out[k] for k in _POSE], axis=-1)
     stride = 1 if stroke_limit or not stroke_check_interval else max(1, int(stroke_check_interval / dt))
     lengths = actuator_lengths(geometry, pose[::stride])

@@ -232,3 +232,27 @@ def _flat_settings(params):
         if isinstance(entries, dict)
         for key, value in entries.items()
     }
+
+
+def settled_state(system, u0, duration=300.0):
+    """The interconnection's state settled for constant inputs ``u0`` (:data:`INPUTS` order), what
+    the engine's ``initial="steady"`` starts from: the final state of ``duration`` seconds of
+    those inputs held, from rest (stiff LSODA). ``control.find_operating_point`` cannot give it: the
+    double integrators after the high-passes have zero input at equilibrium, so their positions are
+    free there and its Jacobian is singular. Those positions (and the rotational channels' angles)
+    are set to zero, the platform at neutral, as the engine's settled start has them.
+
+    Returns
+    -------
+    ndarray
+        The state vector, for ``input_output_response(..., X0=...)``.
+    """
+    time = np.linspace(0.0, duration, 301)
+    u = np.repeat(np.asarray(u0, dtype=float)[:, None], time.size, axis=1)
+    response = ct.input_output_response(
+        system, time, u, solve_ivp_method="LSODA", solve_ivp_kwargs={"rtol": 1e-9, "atol": 1e-12}
+    )
+    state = np.asarray(response.states)[:, -1].copy()
+    # The double integrals' states are free at equilibrium: at rest, the platform at neutral.
+    state[[k for k, label in enumerate(system.state_labels) if label.startswith("integrate_")]] = 0.0
+    return state

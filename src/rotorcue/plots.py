@@ -524,40 +524,42 @@ def draw_tailored(result, frequencies=OMCT_FREQUENCIES, ax=None):
     """Tailored vs original OMCT per axis (reference Fig. 12): pitch vs test 1, surge vs test 6,
     heave vs test 10; direct FRF as a thin line when present.
 
-    One colour per run; with several runs the circular mean and a +/-1 standard-deviation band,
-    each run's phase drawn on the branch nearest the mean; points whose input lies below twice
-    the IMU noise drawn grey. The original test is a wide pale dashed line under the tailored
-    markers, so a tailored curve equal to it stays visible."""
+    One run: its analytic and time-domain points in colour. Several runs: each run thin and grey,
+    their circular mean in colour with a +/-1 standard-deviation band. Phases follow the branch
+    rule's third step: the tailored curve (the mean, or the one run) on the branch nearest the
+    original test at each frequency, each run nearest the mean. Points whose input lies below twice
+    the IMU noise are crossed. The original test is a wide pale dashed line under the tailored
+    curves, so a tailored curve equal to it stays visible. Legends sit below each column."""
     axes_order = (("pitch", 1), ("surge", 6), ("heave", 10))
     fig, axes = _bode_axes(3, ax)
     runs = sorted({r.get("run", 0) for r in result["frf"]}) or [0]
     several = len(runs) > 1
     noisy = {(f["omega_rad_s"], f["axis"], f.get("run", 0)) for f in result.get("imu", [])}
+    colours = {"analytic": "C0", "time": "C3", "direct": "C2"}
+    markers = {"analytic": "o-", "time": "s", "direct": "^"}
     for j, (axis, test) in enumerate(axes_order):
-        original = [r for r in result["original"] if r["test"] == test]
-        axes[0, j].plot(
-            [r["omega_rad_s"] for r in original],
-            [r["gain"] for r in original],
-            "--",
-            color="0.4",
-            lw=2.5,
-            alpha=0.5,
-            label=f"original test {test}",
-        )
-        axes[1, j].plot(
-            [r["omega_rad_s"] for r in original],
-            [r["phase_deg"] for r in original],
-            "--",
-            color="0.4",
-            lw=2.5,
-            alpha=0.5,
-        )
+        original = sorted((r for r in result["original"] if r["test"] == test), key=lambda r: r["omega_rad_s"])
+        w0 = np.array([r["omega_rad_s"] for r in original])
+        p0 = np.array([r["phase_deg"] for r in original])
+
+        def partner(w, w0=w0, p0=p0):
+            """The original test's phase at ``w`` (interpolated in log frequency)."""
+            return np.interp(np.log(w), np.log(w0), p0) if w0.size else np.zeros(np.shape(w))
+
+        style = {"color": "0.4", "lw": 2.5, "alpha": 0.5}
+        axes[0, j].plot(w0, [r["gain"] for r in original], "--", label=f"original test {test}", **style)
+        axes[1, j].plot(w0, p0, "--", **style)
         for curve in result.get("direct_curves", []):
             omega, frf = curve[axis]
             keep = (omega >= frequencies[0]) & (omega <= frequencies[-1])
             axes[0, j].plot(omega[keep], np.abs(frf[keep]), color="0.6", lw=0.6, label="direct FRF (trace)")
-        mean = {(r["omega_rad_s"], r["method"]): r for r in result.get("mean", {}).get("frf", []) if r["axis"] == axis}
-        for method, marker in (("analytic", "o-"), ("time", "s"), ("direct", "^")):
+        means = {}
+        for m in result.get("mean", {}).get("frf", []):
+            if m["axis"] == axis:
+                means[(m["omega_rad_s"], m["method"])] = float(
+                    nearest_branch(m["phase_deg"], partner(m["omega_rad_s"]))
+                )
+        for method in ("analytic", "time", "direct"):
             for i, run in enumerate(runs):
                 pts = [
                     r for r in result["frf"] if r["axis"] == axis and r["method"] == method and r.get("run", 0) == run
@@ -566,19 +568,19 @@ def draw_tailored(result, frequencies=OMCT_FREQUENCIES, ax=None):
                     continue
                 w = np.array([r["omega_rad_s"] for r in pts])
                 gain = np.array([r["gain"] for r in pts])
-                phase = np.array([r["phase_deg"] for r in pts])
+                reference = [means.get((x, method), partner(x)) for x in w]
+                phase = np.array([float(nearest_branch(r["phase_deg"], ref)) for r, ref in zip(pts, reference)])
                 if several and method != "direct":
-                    phase = np.array(
-                        [
-                            nearest_branch(p, mean[(x, method)]["phase_deg"]) if (x, method) in mean else p
-                            for p, x in zip(phase, w)
-                        ]
+                    label = f"each run, {method}" if i == 0 else "_run"
+                    thin = {"color": "0.65", "lw": 0.6, "ms": 2.5, "mfc": "none", "zorder": 1}
+                    axes[0, j].plot(w, gain, markers[method], label=label, **thin)
+                    axes[1, j].plot(w, phase, markers[method], **thin)
+                else:
+                    label = f"tailored, {method}"
+                    axes[0, j].plot(
+                        w, gain, markers[method], color=colours[method], mfc="none", ms=4, lw=0.9, label=label
                     )
-                colour = f"C{i % 10}" if several else {"analytic": "C0", "time": "C3", "direct": "C2"}[method]
-                label = f"run {run}, {method}" if several else f"tailored, {method}"
-                size = 4 + 2.5 * (len(runs) - 1 - i)  # concentric markers: equal runs stay visible
-                axes[0, j].plot(w, gain, marker, color=colour, mfc="none", ms=size, lw=0.9, label=label)
-                axes[1, j].plot(w, phase, marker, color=colour, mfc="none", ms=size, lw=0.9)
+                    axes[1, j].plot(w, phase, markers[method], color=colours[method], mfc="none", ms=4, lw=0.9)
                 grey = np.array([(x, axis, run) in noisy for x in w])
                 if grey.any():
                     first = "input below 2 x IMU noise" not in axes[0, j].get_legend_handles_labels()[1]
@@ -586,24 +588,35 @@ def draw_tailored(result, frequencies=OMCT_FREQUENCIES, ax=None):
                         w[grey],
                         gain[grey],
                         "x",
-                        color="0.6",
-                        ms=6,
+                        color="0.45",
+                        ms=5,
                         label="input below 2 x IMU noise" if first else "_noise",
                     )
-                    axes[1, j].plot(w[grey], phase[grey], "x", color="0.6", ms=6)
+                    axes[1, j].plot(w[grey], phase[grey], "x", color="0.45", ms=5)
         _mean_band(
             axes[:, j],
-            [m for m in result.get("mean", {}).get("frf", []) if m["axis"] == axis],
+            [
+                {**m, "phase_deg": means[(m["omega_rad_s"], m["method"])]}
+                for m in result.get("mean", {}).get("frf", [])
+                if m["axis"] == axis
+            ],
             {(r["method"], r["omega_rad_s"]): r for r in result.get("std", {}).get("frf", []) if r["axis"] == axis},
+            colours,
         )
-        _label_bode(axes, j, f"{axis} (tailored) vs test {test}")
+        axes[0, j].set_title(f"{axis} (tailored) vs test {test}")
+        axes[0, j].set_ylabel("gain [-]")
+        axes[1, j].set_ylabel("phase [deg]")
+        handles, labels = axes[0, j].get_legend_handles_labels()
+        axes[1, j].legend(handles, labels, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=2)
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return axes
 
 
-def _mean_band(pair, mean, std):
-    """Mean over runs (black) and a +/-1 standard-deviation band, gain and phase."""
+def _mean_band(pair, mean, std, colours=None):
+    """Mean over runs and a +/-1 standard-deviation band, gain and phase (black, or ``colours``
+    by method)."""
     for method in sorted({m["method"] for m in mean}):
+        colour = (colours or {}).get(method, "k")
         rows = sorted((m for m in mean if m["method"] == method), key=lambda m: m["omega_rad_s"])
         w = np.array([m["omega_rad_s"] for m in rows])
         spread = [std.get((method, x), {}) for x in w]
@@ -611,15 +624,15 @@ def _mean_band(pair, mean, std):
             centre = np.array([m[key] for m in rows], dtype=float)
             width = np.array([s.get(key) or 0.0 for s in spread], dtype=float)
             low = np.maximum(centre - width, centre * 0.05) if key == "gain" else centre - width
-            ax.plot(w, centre, "k-", lw=1.6, zorder=1, label=f"mean, {method}" if key == "gain" else None)
+            ax.plot(w, centre, "-", color=colour, lw=1.6, zorder=3, label=f"mean, {method}" if key == "gain" else None)
             ax.fill_between(
                 w,
                 low,
                 centre + width,
-                color="k",
-                alpha=0.12,
-                zorder=0,
-                label="+/-1 std over runs" if key == "gain" else None,
+                color=colour,
+                alpha=0.15,
+                zorder=2,
+                label=f"+/-1 std, {method}" if key == "gain" else None,
             )
 
 

@@ -408,3 +408,22 @@ def test_the_signal_table_and_the_records_agree():
             record["t"], record["specific_force_x"], run.omega_rad_s, run.analysis_start_s, run.analysis_end_s
         )
         assert fit.amplitude == pytest.approx(-1j * run.amplitude, rel=1e-9)
+
+
+def test_simulate_record_is_mca_simulate_and_checks_its_options(signals, recordings):
+    """rc.simulate_record drives the same engine as the recordings above (the same columns, bit for
+    bit), adds the IMU's columns on request, and refuses a bad start, delay or noise without an IMU."""
+    import rotorcue as rc
+
+    run = signals.runs[3]
+    result = rc.simulate_record(load_washout(), signals.record(run), imu=IMU_AT)
+    for name in ("simulator_x", "simulator_pitch", "actuator_1", "imu_pitch_rate"):
+        np.testing.assert_array_equal(result.columns[name], recordings[run.file][name])
+    assert result.notes == () and isinstance(result.rate_limited, bool)
+    for options, name in (
+        ({"start": "engaged"}, "start"),
+        ({"delay": 2.0}, "delay"),
+        ({"imu_noise": True}, "imu_noise"),
+    ):
+        with pytest.raises(RotorcueError, match=name):
+            rc.simulate_record(load_washout(), signals.record(run), **options)

@@ -24,8 +24,6 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import rotorcue as rc
-from rotorcue.cueing.hexapod import load_geometry
-from rotorcue.cueing.motion import delayed, simulate_motion
 
 # %% [markdown]
 # ## 1. The signals
@@ -58,16 +56,8 @@ plt.show()
 
 # %%
 washout = rc.load_washout("paper")
-geometry = load_geometry()
 secret_delay = 0.05
-recordings = {}
-for r in signals.runs:
-    columns = signals.record(r)
-    time = columns.pop("t")
-    motion, _ = simulate_motion(washout, geometry, time, columns)
-    motion = {k: v for k, v in motion.items() if np.shape(v) == time.shape}
-    late, _ = delayed(motion, time[1] - time[0], secret_delay)
-    recordings[r.file] = {"t": time, **late}
+recordings = {r.file: rc.simulate_record(washout, signals.record(r), delay=secret_delay).columns for r in signals.runs}
 
 # %% [markdown]
 # ## 3. The analysis

@@ -40,6 +40,7 @@ __all__ = [
     "omct_batch",
     "omct_signals",
     "omct_measured",
+    "simulate_record",
     "OmctResult",
     "helicopter",
     "trim",
@@ -359,6 +360,29 @@ def omct_measured(signals: Any, responses: Any, form: str = "pose", **options: A
         signals = read_signal_set(signals)
     rows, notes = analyse(signals, responses, form=form, **options)
     return OmctResult(rows, extra={"notes": notes})
+
+
+def simulate_record(washout: WashoutParameters, record: Mapping[str, Any], **options: Any) -> Any:
+    """The package's simulator (the washout on the SRS hexapod) driven by one record, standing in
+    for a real one: what ``rotorcue mca simulate`` writes.
+
+    Parameters
+    ----------
+    washout : WashoutParameters
+    record : mapping
+        ``t`` and any of the six washout inputs (e.g. ``omct_signals(...).record(run)``).
+    **options
+        ``stroke_limit``, ``pilot_offset``, ``start`` ("rest" or "trim"), ``imu`` (a location),
+        ``imu_noise``, ``seed``, ``delay`` (see :func:`rotorcue.omct.recorded.simulate_record`).
+
+    Returns
+    -------
+    rotorcue.omct.recorded.SimulatedRun
+        ``columns`` (the recorded outputs), ``stroke``, ``rate_limited``, ``notes``.
+    """
+    from .omct.recorded import simulate_record as run
+
+    return run(washout, dict(record), **options)
 
 
 def helicopter(name: str | os.PathLike = "lynx", hub_stiffness: bool = False) -> Helicopter:

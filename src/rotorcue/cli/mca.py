@@ -2,8 +2,6 @@
 
 import json
 
-import numpy as np
-
 from ..cliargs import (
     Parser,
     _number,
@@ -22,50 +20,31 @@ def _mca_show(args):
 
 
 def _mca_simulate(args):
-    from ..cueing.hexapod import load_geometry
-    from ..cueing.motion import simulate_motion
+    from ..omct.recorded import simulate_record
     from ..tables import format_table
     from ..traces import write_trace
     from ..vocabulary import WASHOUT_INPUTS
 
     trace = read_trace(args, args.input, allowed=("t",) + WASHOUT_INPUTS)
-    time = trace.pop("t")
-    outputs, stroke = simulate_motion(
+    time = trace["t"]
+    run = simulate_record(
         washout_of(args),
-        load_geometry(),
-        time,
         trace,
         stroke_limit=args.stroke_limit,
         pilot_offset=args.pilot_offset,
-        initial="rest" if args.start == "rest" else "steady",
+        start=args.start,
+        imu=args.imu,
+        imu_noise=args.imu_noise,
+        seed=args.seed,
+        delay=args.delay,
     )
-    columns = {"t": time, **{k: v for k, v in outputs.items() if np.shape(v) == np.shape(time)}}
-    dt = float(time[1] - time[0])
-    if args.imu is not None:
-        from ..cueing.motion import imu_record
-
-        noise = None
-        if args.imu_noise:
-            from ..omct.tailored import imu_noise, load_imu
-
-            noise = imu_noise({**load_imu(), "output_interval": dt})
-            args.notes.append(
-                f"IMU noise (the packaged Xsens MTi figures at {1 / dt:g} Hz): {noise['rate']:.3g} rad/s, "
-                f"{noise['acceleration']:.3g} m/s^2 per sample, seed {args.seed}"
-            )
-        columns.update(imu_record(columns, dt, args.imu, noise=noise, seed=args.seed))
-    if args.delay:
-        from ..cueing.motion import delayed
-
-        rest = columns.pop("t")
-        columns, samples = delayed(columns, dt, args.delay)
-        columns = {"t": rest, **columns}
-        args.notes.append(f"outputs delayed by {samples} samples ({samples * dt:.6g} s; asked {args.delay:g} s)")
+    args.notes.extend(run.notes)
+    columns, stroke = run.columns, run.stroke
     write_trace(args.out, columns)
     result = {
         "out": args.out,
         "samples": int(len(time)),
-        "rate_limited": bool(outputs["rate_limited"]),
+        "rate_limited": run.rate_limited,
         "stroke": stroke,
         "notes": args.notes,
     }

@@ -541,3 +541,108 @@ def _recording(responses, run, form):
         )
     trace = read_trace(path, required=required)
     return {k: trace[k] for k in required}
+
+
+@dataclass(frozen=True)
+class SimulatedRun:
+    """The package's simulator driven by one record (what ``mca simulate`` writes).
+
+    Attributes
+    ----------
+    columns : dict
+        ``t`` and the simulator's outputs (pose, specific forces, angular accelerations, actuator
+        lengths, and ``imu_*`` with an IMU), each an array over the samples.
+    stroke : dict
+        :func:`rotorcue.cueing.hexapod.stroke_report` of the commanded actuator lengths.
+    rate_limited : bool
+    notes : tuple of str
+        What was added (IMU noise, the delay as applied).
+    """
+
+    columns: dict
+    stroke: dict
+    rate_limited: bool
+    notes: tuple
+
+
+def simulate_record(
+    washout,
+    record,
+    geometry=None,
+    stroke_limit=False,
+    pilot_offset=(0.0, 0.0, 0.0),
+    start="rest",
+    imu=None,
+    imu_noise=False,
+    seed=0,
+    delay=0.0,
+):
+    """Drive the package's simulator (the washout on the hexapod) with a record, as a stand-in
+    for a real one: an IMU, its noise and a transport delay added on request.
+
+    Parameters
+    ----------
+    washout : WashoutParameters
+    record : dict
+        ``t`` (s, evenly spaced, >= 100 Hz) and any of the six washout inputs (e.g.
+        :meth:`SignalSet.record`).
+    geometry : HexapodGeometry, optional
+        Default: the SRS.
+    stroke_limit : bool
+        Clip the actuators to their operational stroke.
+    pilot_offset : sequence of 3 float
+        The pilot's eye from the upper-gimbal centroid, m, body axes.
+    start : {"rest", "trim"}
+        Every filter at rest, or settled for the first sample's inputs (the platform at neutral).
+    imu : sequence of 3 float, optional
+        Also what an IMU at this point records (m from the pilot reference point, body axes).
+    imu_noise : bool
+        Add the packaged IMU's white noise at the record's rate (:func:`rotorcue.omct.tailored.imu_noise`).
+    seed : int
+        The noise's seed.
+    delay : float
+        Transport delay of every output, s (0-1), rounded to whole samples.
+
+    Returns
+    -------
+    SimulatedRun
+    """
+    from ..cueing.hexapod import load_geometry
+    from ..cueing.motion import delayed, imu_record, simulate_motion
+
+    if start not in ("rest", "trim"):
+        raise out_of_range("start", start, "rest | trim")
+    if isinstance(delay, bool) or not Rule(0.0, 1.0).accepts(delay):
+        raise out_of_range("delay", delay, "a number of seconds, 0 <= value <= 1")
+    if imu_noise and imu is None:
+        raise out_of_range("imu_noise", imu_noise, "False without an imu location")
+    columns = dict(record)
+    time = np.asarray(columns.pop("t"), dtype=float)
+    outputs, stroke = simulate_motion(
+        washout,
+        geometry or load_geometry(),
+        time,
+        columns,
+        stroke_limit=stroke_limit,
+        pilot_offset=pilot_offset,
+        initial="steady" if start == "trim" else "rest",
+    )
+    out = {"t": time, **{k: v for k, v in outputs.items() if np.shape(v) == np.shape(time)}}
+    dt, notes = float(time[1] - time[0]), []
+    if imu is not None:
+        noise = None
+        if imu_noise:
+            from .tailored import imu_noise as noise_of
+            from .tailored import load_imu
+
+            noise = noise_of({**load_imu(), "output_interval": dt})
+            notes.append(
+                f"IMU noise (the packaged Xsens MTi figures at {1 / dt:g} Hz): {noise['rate']:.3g} rad/s, "
+                f"{noise['acceleration']:.3g} m/s^2 per sample, seed {seed}"
+            )
+        out.update(imu_record(out, dt, imu, noise=noise, seed=seed))
+    if delay:
+        shifted, samples = delayed({k: v for k, v in out.items() if k != "t"}, dt, delay)
+        out = {"t": time, **shifted}
+        notes.append(f"outputs delayed by {samples} samples ({samples * dt:.6g} s; asked {delay:g} s)")
+    return SimulatedRun(out, stroke, bool(outputs["rate_limited"]), tuple(notes))

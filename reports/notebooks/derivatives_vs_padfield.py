@@ -15,11 +15,10 @@
 # mostly from the hub moment and should not - until the hub stiffness is switched on.
 
 # %%
-from rotorcue.heli.analysis import derivative_report
-from rotorcue.heli.helicopter import helicopter
+import rotorcue as rc
 
 for hub in (False, True):
-    report = derivative_report(helicopter(hub_stiffness=hub), 0.0, compare_padfield=True)
+    report = rc.helicopter("lynx", hub_stiffness=hub).derivative_report(0.0, compare_padfield=True)
     ours, theirs = {**report["stability"], **report["control"]}, {**report["padfield"]["stability"],
                                                                    **report["padfield"]["control"]}
     print(f"hub stiffness {'on ' if hub else 'off'}:",
@@ -32,7 +31,7 @@ for hub in (False, True):
 # gap; compared with X_theta1s, as here, the two agree within 6 %:
 
 # %%
-report = derivative_report(helicopter(), 0.0, compare_padfield=True)
+report = rc.helicopter("lynx").derivative_report(0.0, compare_padfield=True)
 print(report["control"]["X_theta1s"], report["padfield"]["control"]["X_theta1s"])
 for note in report["notes"]:
     print("-", note)

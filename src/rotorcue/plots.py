@@ -312,8 +312,9 @@ def draw_omct(rows, curves, frequencies=OMCT_FREQUENCIES, ax=None):
 
 
 def draw_sweep(rows, param, frequencies=OMCT_FREQUENCIES, ax=None):
-    """One curve per swept value and test (or tailored axis); segments touching a point out of
-    stroke are dotted."""
+    """One curve per swept value and test (or tailored axis): the analytic line in the value's colour,
+    the time domain as circles of the same colour; segments touching a point out of stroke are
+    dotted. One legend entry per value, below each column."""
     key = "test" if "test" in rows[0] else "axis"
     tests = sorted({r[key] for r in rows}, key=str)
     values = sorted({r["value"] for r in rows})
@@ -331,22 +332,24 @@ def draw_sweep(rows, param, frequencies=OMCT_FREQUENCIES, ax=None):
                 phase = np.array([r["phase_deg"] for r in pts])
                 ok = np.array([r["in_stroke"] for r in pts])
                 if marker:
-                    axes[0, j].plot(
-                        w, gain, marker, color=colour, mfc="none", ms=4, label=f"{param} = {value:g}, time domain"
-                    )
+                    axes[0, j].plot(w, gain, marker, color=colour, mfc="none", ms=4, label="_time")
                     axes[1, j].plot(w, phase, marker, color=colour, mfc="none", ms=4)
                     continue
+                axes[0, j].plot([], [], "-", color=colour, label=f"{param} = {value:g}")  # the legend's entry
                 for k in range(len(w) - 1):
                     style = "-" if ok[k] and ok[k + 1] else ":"
-                    axes[0, j].plot(
-                        w[k : k + 2],
-                        gain[k : k + 2],
-                        style,
-                        color=colour,
-                        label=f"{param} = {value:g}" if k == 0 else None,
-                    )
+                    axes[0, j].plot(w[k : k + 2], gain[k : k + 2], style, color=colour)
                     axes[1, j].plot(w[k : k + 2], phase[k : k + 2], style, color=colour)
-        _label_bode(axes, j, f"{key} {test} (dotted: out of stroke)")
+        axes[0, j].set_title(f"{key} {test}")
+        axes[0, j].set_ylabel(f"gain [{next((r.get('gain_unit') or '-' for r in rows if r[key] == test), '-')}]")
+        axes[1, j].set_ylabel("phase [deg]")
+        handles, labels = axes[0, j].get_legend_handles_labels()
+        handles += [
+            plt.Line2D([], [], color="0.3", marker="o", mfc="none", ls="none"),
+            plt.Line2D([], [], color="0.3", ls=":"),
+        ]
+        labels += ["circles: time domain", "dotted: out of stroke"]
+        axes[1, j].legend(handles, labels, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=2)
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return axes
 
@@ -865,3 +868,28 @@ def draw_snr(curves, threshold_db, frequencies=OMCT_FREQUENCIES, ax=None):
     _mark_omct_frequencies([ax], frequencies)
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     return ax
+
+
+def draw_variants(curves, title, frequencies=OMCT_FREQUENCIES, ax=None):
+    """Several curves of one test overlaid on one Bode pair (as the reference overlays them).
+
+    Parameters
+    ----------
+    curves : dict
+        ``{label: rows}``, rows with ``omega_rad_s``, ``gain``, ``phase_deg`` (and ``gain_unit``).
+    title : str
+    """
+    fig, axes = _bode_axes(1, ax)
+    for (label, rows), style in zip(curves.items(), ("C0o-", "C1s--", "C2^:", "C3D-.")):
+        rows = sorted(rows, key=lambda r: r["omega_rad_s"])
+        w = [r["omega_rad_s"] for r in rows]
+        axes[0, 0].plot(w, [r["gain"] for r in rows], style, mfc="none", ms=4, label=label)
+        axes[1, 0].plot(w, [r["phase_deg"] for r in rows], style, mfc="none", ms=4)
+    unit = next((r.get("gain_unit", "-") for rows in curves.values() for r in rows), "-")
+    axes[0, 0].set_title(title)
+    axes[0, 0].set_ylabel(f"gain [{unit}]")
+    axes[1, 0].set_ylabel("phase [deg]")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    axes[1, 0].legend(handles, labels, fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=len(labels))
+    _mark_omct_frequencies(axes.ravel(), frequencies)
+    return axes

@@ -133,10 +133,11 @@ def build_sensitivity(report, quick=False, progress=None):
         v: run_omct(washout, tests=[1], method="analytic", test1_surge=v, table=table)
         for v in ("gravity", "zero", "inverted")
     }
-    merged = [dict(r, test=f"1 ({v})") for v, rows_ in variants.items() for r in rows_]
+    labels = {"gravity": "f_x = g sin(theta)", "zero": "f_x = 0", "inverted": "f_x = -g sin(theta)"}
+    overlaid = {labels[v]: rows_ for v, rows_ in variants.items()}
     report.figure(
         "test1_surge_variants.png",
-        lambda p: plots.save(plots.draw_omct(merged, {}), p),
+        lambda p: plots.save(plots.draw_variants(overlaid, "test 1: its surge input"), p),
         "Reference Fig. 5: test 1 with f_x = g sin(theta) (the OMCT), 0 (coordinated) and "
         f"-g sin(theta). At 0.1 rad/s the gains are {report.fact('test1_gravity_low', variants['gravity'][0]['gain'], '{:.3f}')}, "
         f"{report.fact('test1_zero_low', variants['zero'][0]['gain'], '{:.3f}')} and "

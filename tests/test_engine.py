@@ -163,15 +163,7 @@ def test_a_trace_that_starts_in_trim_starts_without_a_transient():
     from rotorcue.cueing.motion import simulate_motion
 
     trace = rc.fly("hover", model=rc.helicopter("lynx-6dof"), turbulence=False)
-    names = (
-        "specific_force_x",
-        "specific_force_y",
-        "specific_force_z",
-        "roll_acceleration",
-        "pitch_acceleration",
-        "yaw_acceleration",
-    )
-    inputs = {k: trace[k] for k in names}
+    inputs = {k: trace[k] for k in INPUTS}
     time, washout, geometry = trace["t"], load_washout(), load_geometry()
     first = time <= 2.0
     held = np.arange(0.0, 300.0, 0.01)

@@ -173,23 +173,10 @@ def test_the_omcts_own_dft_leaks_the_surge_transient_into_test_2(washout):
     surge channel's slow transient is still large beside the tiny fundamental. Against the settled
     value (120 s), the single-bin DFT of the time-domain OMCT reads about 0.7 % and 1.5 deg off, the
     fit with its drift term within 0.2 % and 0.2 deg (a finding; the OMCT keeps its DFT)."""
-    from rotorcue.omct.outputs import nonlinear_signal
-    from rotorcue.signals import single_bin_dft
+    from rotorcue.omct.recorded import dft_and_fit
 
-    geometry = load_geometry()
-
-    def measured(settle):
-        s = omct_signals(tests=[2], settle_time=settle)
-        run = s.runs[-1]
-        columns = s.record(run)
-        time = columns.pop("t")
-        motion, _ = simulate_motion(washout, geometry, time, columns)
-        signal, _ = nonlinear_signal("surge_acceleration", motion, run.omega_rad_s, washout.gravity)
-        fit = sine_fit(time, signal, run.omega_rad_s, run.analysis_start_s, run.analysis_end_s).amplitude
-        return single_bin_dft(time, signal, run.omega_rad_s, run.analysis_start_s), fit
-
-    settled, _ = measured(120.0)
-    dft, fit = measured(10.0)
+    settled, _ = dft_and_fit(washout, 2, 120.0)  # the second method: a transient long gone
+    dft, fit = dft_and_fit(washout, 2, 10.0)
     assert abs(abs(dft) / abs(settled) - 1) > 4e-3 and math.degrees(abs(np.angle(dft / settled))) > 1.0
     assert abs(abs(fit) / abs(settled) - 1) < 2e-3 and math.degrees(abs(np.angle(fit / settled))) < 0.2
 
@@ -369,6 +356,9 @@ def test_command_line_round_trip(tmp_path, capsys):
         (["omct", "signals", "--rate", "50", "--out", str(tmp_path / "x")], "--rate"),
         (["omct", "signals", "--tests", "11", "--out", str(tmp_path / "x")], "tests"),
         (["omct", "signals", "--out", str(responses)], "--out"),
+        (["omct", "signals", "--out", ""], "--out"),
+        (["omct", "signals", "--tests", "6", "--test1-surge", "zero", "--out", str(tmp_path / "x")], "--test1-surge"),
+        (["omct", "measured", "--manifest", "", "--responses", str(responses)], "--manifest"),
         (["omct", "measured", "--manifest", str(out / "heave_01.csv"), "--responses", str(responses)], "manifest"),
     ):
         try:

@@ -9,7 +9,7 @@ from .cueing.hexapod import load_geometry
 from .cueing.motion import simulate_motion
 from .cueing.parameters import load_washout
 from .mte.flight import fly
-from .vocabulary import AXES, AXIS_INPUTS, WASHOUT_INPUTS, rest_values
+from .vocabulary import ACTUATOR_LENGTHS, AXES, AXIS_INPUTS, WASHOUT_INPUTS, rest_values
 
 DEFAULT_MCA = "srs_reference"  # the reference fed both tasks through its Table 4-2 settings (section 3-5-3)
 #: Axis -> the simulator's pose column of that axis (the cue of its input is ``simulator_<input>``).
@@ -49,7 +49,7 @@ def cue_trace(washout, trace, geometry=None):
     names = [f"simulator_{name}" for name in moving] + [
         POSE_COLUMNS[axis] for axis in AXES if AXIS_INPUTS[axis] in moving
     ]
-    for name in names + [f"actuator_{i}" for i in range(1, 7)]:
+    for name in names + list(ACTUATOR_LENGTHS):
         trace[name] = motion[name]
     return {
         "actuator_min_m": stroke["actuator_min_m"],

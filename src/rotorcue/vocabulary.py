@@ -72,6 +72,13 @@ DIRECT_TEST = MappingProxyType({"pitch": 1, "roll": 3, "yaw": 5, "surge": 6, "sw
 #: Spline sections of the tailored OMCT's input fit on the OMCT band (the reference's 100).
 SPLINE_SECTIONS = 100
 
+#: The simulator's pose at the pilot reference point: position (m, inertial, z down), Euler angles (rad).
+SIMULATOR_POSE = ("simulator_x", "simulator_y", "simulator_z", "simulator_roll", "simulator_pitch", "simulator_yaw")
+#: The hexapod's six actuator lengths (m), as the simulator writes them.
+ACTUATOR_LENGTHS = tuple(f"actuator_{k}" for k in range(1, 7))
+#: What an IMU on the platform records: specific force (m/s^2) and body rates (rad/s), body axes.
+IMU_COLUMNS = tuple(f"imu_specific_force_{c}" for c in "xyz") + tuple(f"imu_{a}_rate" for a in ROTATIONAL_AXES)
+
 
 def rest_values(gravity):
     """Each washout input's value at rest: 0, except ``specific_force_z = -gravity``."""

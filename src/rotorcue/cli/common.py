@@ -4,6 +4,7 @@ options declared once for every command that has them."""
 import json
 
 from ..cliargs import (
+    _number,
     applies,
     figure_file,
     finite_float,
@@ -220,16 +221,11 @@ def values_option(p):
     )
 
 
-def omct_options(p):
-    washout_options(p)
+def test_signal_options(p):
+    """``--tests``, ``--amplitude-scale``, ``--test1-surge``, ``--cross-output``: what the OMCT's
+    test signals are (the ``omct`` command and ``omct signals``)."""
     p.add_argument(
         "--tests", type=positive_int, nargs="+", metavar="N", help="OMCT test numbers 1-10 (default: all ten)"
-    )
-    p.add_argument(
-        "--method",
-        choices=("analytic", "time", "both"),
-        default="both",
-        help="analytic (linear + rate-limiter describing function), time (nonlinear MCA), or both (default: both)",
     )
     p.add_argument(
         "--amplitude-scale",
@@ -250,6 +246,35 @@ def omct_options(p):
         default="angle",
         help="output of tests 7/9: simulator angle (rad per m/s^2) or angular acceleration (default: angle)",
     )
+    applies(
+        p,
+        test1_surge=(lambda args: runs_any(args, (1, 2)), "with test 1 or 2 among --tests (their surge input)"),
+        cross_output=(lambda args: runs_any(args, (7, 9)), "with test 7 or 9 among --tests (their output)"),
+    )
+
+
+def point_option(p, flag, rule, what, default=(0.0, 0.0, 0.0)):
+    """A point in body axes, ``flag X Y Z`` in m (z down), each coordinate within ``rule``."""
+    shown = f" (default: {' '.join(f'{v:g}' for v in default)})" if default is not None else ""
+    p.add_argument(
+        flag,
+        type=_number(float, rule.low, rule.high),
+        nargs=3,
+        default=default,
+        metavar=("X", "Y", "Z"),
+        help=f"{what}, body axes, m, z down, each within {rule.low:g} to {rule.high:g} m{shown}",
+    )
+
+
+def omct_options(p):
+    washout_options(p)
+    test_signal_options(p)
+    p.add_argument(
+        "--method",
+        choices=("analytic", "time", "both"),
+        default="both",
+        help="analytic (linear + rate-limiter describing function), time (nonlinear MCA), or both (default: both)",
+    )
     p.add_argument("--stroke-limit", action="store_true", help="time domain through the stroke-limited hexapod")
     p.add_argument(
         "--settle-time",
@@ -258,13 +283,7 @@ def omct_options(p):
         help="time domain: transient discarded before the 10 analysed periods, s (default: 10)",
     )
     output_options(p)
-    applies(
-        p,
-        settle_time=TIME_DOMAIN,
-        stroke_limit=TIME_DOMAIN,
-        test1_surge=(lambda args: runs_any(args, (1, 2)), "with test 1 or 2 among --tests (their surge input)"),
-        cross_output=(lambda args: runs_any(args, (7, 9)), "with test 7 or 9 among --tests (their output)"),
-    )
+    applies(p, settle_time=TIME_DOMAIN, stroke_limit=TIME_DOMAIN)
 
 
 def runs_any(args, tests):

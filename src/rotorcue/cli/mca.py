@@ -9,7 +9,9 @@ from ..cliargs import (
     csv_file,
     nonnegative_int,
 )
-from .common import output_options, read_trace, resample_option, washout_of, washout_options
+from ..cueing.motion import PILOT_OFFSET
+from ..omct.recorded import IMU_LOCATION
+from .common import output_options, point_option, read_trace, resample_option, washout_of, washout_options
 
 
 def _mca_show(args):
@@ -89,21 +91,14 @@ def add_commands(command):
         help="every filter at rest, or the washout settled for the first sample's inputs (trim: a trace that "
         "starts in steady flight starts without a transient, the platform at neutral) (default: rest)",
     )
-    p.add_argument(
-        "--pilot-offset",
-        type=_number(float, -10.0, 10.0),
-        nargs=3,
-        default=(0.0, 0.0, 0.0),
-        metavar=("X", "Y", "Z"),
-        help="pilot eye from the upper-gimbal centroid, body axes, m, z down, each within +-10 m (default: 0 0 0)",
-    )
-    p.add_argument(
+    point_option(p, "--pilot-offset", PILOT_OFFSET, "pilot eye from the upper-gimbal centroid")
+    point_option(
+        p,
         "--imu",
-        type=_number(float, -10.0, 10.0),
-        nargs=3,
-        metavar=("X", "Y", "Z"),
-        help="also write what an IMU at this point records (imu_specific_force_x/y/z, imu_roll/pitch/yaw_rate): "
-        "m from the pilot reference point, body axes, z down, each within +-10 m",
+        IMU_LOCATION,
+        "also write what an IMU at this point records (imu_specific_force_x/y/z, imu_roll/pitch/yaw_rate), "
+        "from the pilot reference point",
+        default=None,
     )
     p.add_argument(
         "--imu-noise", action="store_true", help="add the packaged IMU's white noise (models/imu_xsens_mti10.toml)"

@@ -3,16 +3,14 @@ analysis of the recorded responses)."""
 
 import json
 
-from ..cliargs import Parser, _number, figure_file, positive_float, positive_int
+from ..cliargs import Parser, _number, figure_file
+from ..errors import RotorcueError
 from ..omct.recorded import FORMS, IMU_LOCATION, RATE, SETTLE_TIME
+from ..omct.run import ROW_COLUMNS
+from .common import point_option, test_signal_options
 
-MEASURED_COLUMNS = (
-    "test",
-    "method",
-    "omega_rad_s",
-    "gain",
-    "phase_deg",
-    "gain_unit",
+# The OMCT's row columns up to the unit, then what the measurement supports.
+MEASURED_COLUMNS = ROW_COLUMNS[: ROW_COLUMNS.index("gain_unit") + 1] + (
     "snr_db",
     "harmonic_2",
     "harmonic_3",
@@ -26,6 +24,8 @@ def _signals(args):
     from ..tables import format_table
     from ..traces import write_trace
 
+    if not args.folder.strip():
+        raise RotorcueError("--out = '' is empty; valid: a folder name")
     folder = check_folder_replaceable(args.folder, "--out", force=args.force)
     signal_set = omct_signals(
         tests=args.tests,
@@ -59,6 +59,9 @@ def _signals(args):
 def _measured(args):
     from ..omct.recorded import omct_measured, read_signal_set
 
+    for option, value in (("--manifest", args.manifest), ("--responses", args.responses)):
+        if not value.strip():
+            raise RotorcueError(f"{option} = '' is empty; valid: a file (--manifest) or a folder (--responses)")
     signal_set = read_signal_set(args.manifest)
     geometry = None
     if args.geometry:
@@ -78,7 +81,7 @@ def _measured(args):
     if args.plot:
         from ..plots import draw_bode_rows, save
 
-        save(draw_bode_rows(rows, "test").flat[0].figure, args.plot)
+        save(draw_bode_rows(rows, "test"), args.plot)
     if args.json:
         return json.dumps({"rows": rows, "notes": notes}, indent=1)
     from ..tables import format_table
@@ -132,9 +135,7 @@ def add_subcommands(command, omct):
         _signals,
         sub,
     )
-    p.add_argument(
-        "--tests", type=positive_int, nargs="+", metavar="N", help="OMCT test numbers 1-10 (default: all ten)"
-    )
+    test_signal_options(p)
     p.add_argument(
         "--rate",
         type=_number(float, RATE.low, RATE.high),
@@ -143,29 +144,10 @@ def add_subcommands(command, omct):
         help=f"sample rate, {RATE.low:g}-{RATE.high:g} Hz (default: 100)",
     )
     p.add_argument(
-        "--amplitude-scale",
-        type=positive_float,
-        default=1.0,
-        metavar="FACTOR",
-        help="multiply every input amplitude of the signal table (default: 1)",
-    )
-    p.add_argument(
         "--settle-time",
         type=_number(float, SETTLE_TIME.low, SETTLE_TIME.high),
         metavar="SECONDS",
         help=f"transient before the analysed periods, {SETTLE_TIME.low:g}-{SETTLE_TIME.high:g} s (default: 10)",
-    )
-    p.add_argument(
-        "--test1-surge",
-        choices=("gravity", "zero", "inverted"),
-        default="gravity",
-        help="surge input of tests 1/2: f_x = g sin(theta), 0, -g sin(theta) (default: gravity)",
-    )
-    p.add_argument(
-        "--cross-output",
-        choices=("angle", "acceleration"),
-        default="angle",
-        help="what tests 7/9 measure: the simulator angle or its angular acceleration (default: angle)",
     )
     p.add_argument("--out", dest="folder", required=True, metavar="DIR", help="folder to write (whole or absent)")
     p.add_argument("--force", action="store_true", help="replace an existing folder rotorcue did not make")
@@ -192,15 +174,7 @@ def add_subcommands(command, omct):
         "(actuator_1..6) or imu (imu_specific_force_x/y/z, imu_roll/pitch/yaw_rate) (default: pose)",
     )
     p.add_argument("--geometry", metavar="TOML", help="hexapod geometry for --form actuators (default: the SRS)")
-    p.add_argument(
-        "--imu-location",
-        type=_number(float, IMU_LOCATION.low, IMU_LOCATION.high),
-        nargs=3,
-        default=(0.0, 0.0, 0.0),
-        metavar=("X", "Y", "Z"),
-        help="for --form imu: the IMU from the pilot reference point, body axes, m, z down, each within "
-        "+-10 m (default: 0 0 0)",
-    )
+    point_option(p, "--imu-location", IMU_LOCATION, "for --form imu: the IMU from the pilot reference point")
     p.add_argument(
         "--time-offset",
         type=_number(float, -3600.0, 3600.0),

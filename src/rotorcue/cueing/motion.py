@@ -5,14 +5,13 @@ import numpy as np
 from ..errors import RotorcueError, out_of_range
 from ..signals import sample_interval
 from ..validation import Rule
+from ..vocabulary import ACTUATOR_LENGTHS, IMU_COLUMNS, SIMULATOR_POSE
 from .engine import MIN_SAMPLE_RATE, WashoutEngine
 from .hexapod import actuator_lengths, stroke_limited_pose, stroke_report
 from .rotations import to_body, to_inertial
 
 # The pilot's eye sits in the cab, within a few metres of the upper-gimbal centroid.
 PILOT_OFFSET = Rule(-10.0, 10.0, unit="m")
-
-_POSE = ("simulator_x", "simulator_y", "simulator_z", "simulator_roll", "simulator_pitch", "simulator_yaw")
 
 
 def simulate_motion(
@@ -73,7 +72,7 @@ def simulate_motion(
         if np.shape(values) != np.shape(time):
             raise RotorcueError(f"input {name} has {np.size(values)} samples, t has {len(time)}")
     out = WashoutEngine(washout, dt, rate_limiter=rate_limiter, pilot_offset=pilot_offset, initial=initial).run(inputs)
-    pose = np.stack([out[k] for k in _POSE], axis=-1)
+    pose = np.stack([out[k] for k in SIMULATOR_POSE], axis=-1)
     stride = 1 if stroke_limit or not stroke_check_interval else max(1, int(stroke_check_interval / dt))
     lengths = actuator_lengths(geometry, pose[::stride])
     stroke = stroke_report(geometry, lengths)
@@ -91,7 +90,7 @@ def simulate_motion(
         reached_force = to_body(
             commanded_acceleration + d2[:, :3] - gravity, reached[:, 3], reached[:, 4], reached[:, 5]
         )
-        for i, key in enumerate(_POSE):
+        for i, key in enumerate(SIMULATOR_POSE):
             out[key] = reached[:, i]
         for i, c in enumerate("xyz"):
             out[f"simulator_specific_force_{c}"] = reached_force[:, i]
@@ -100,7 +99,7 @@ def simulate_motion(
         lengths = actuator_lengths(geometry, reached)
     if stride == 1:
         for i in range(6):
-            out[f"actuator_{i + 1}"] = lengths[:, i]
+            out[ACTUATOR_LENGTHS[i]] = lengths[:, i]
     out["stroke_clipped"] = clipped
     return out, stroke
 
@@ -131,8 +130,7 @@ def imu_record(outputs, dt, location, noise=None, seed=0):
         rng = np.random.default_rng(seed)
         force = force + rng.normal(0.0, noise["acceleration"], force.shape)
         rates = rates + rng.normal(0.0, noise["rate"], rates.shape)
-    names = [f"imu_specific_force_{c}" for c in "xyz"] + [f"imu_{a}_rate" for a in ("roll", "pitch", "yaw")]
-    return dict(zip(names, [*force, *rates]))
+    return dict(zip(IMU_COLUMNS, [*force, *rates]))
 
 
 def _fill_ends(values):

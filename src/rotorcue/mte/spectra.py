@@ -10,16 +10,10 @@ from scipy.signal import get_window
 
 from ..errors import RotorcueError, out_of_range
 from ..signals import sample_interval
+from ..vocabulary import WASHOUT_INPUTS
 
 # The six washout inputs; a trace's spectra cover those it holds (the 3-DOF tasks: f_x, f_z, pitch).
-SPECTRUM_SIGNALS = (
-    "specific_force_x",
-    "specific_force_y",
-    "specific_force_z",
-    "roll_acceleration",
-    "pitch_acceleration",
-    "yaw_acceleration",
-)
+SPECTRUM_SIGNALS = WASHOUT_INPUTS
 
 
 def amplitude_phase(time, signal, window=None):

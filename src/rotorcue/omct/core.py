@@ -35,13 +35,14 @@ from ..cueing.motion import simulate_motion
 from ..cueing.signal_flow import INPUTS, OUTPUTS
 from ..phase import anchored, branch_curve, nearest_branch
 from ..signals import single_bin_dft
+from ..vocabulary import SIMULATOR_POSE
 from .definitions import record
 from .describing import rate_limiter_df
 from .outputs import linear_combination, nonlinear_signal
 
 METHODS = ("analytic", "time", "both")
 GAIN_TOLERANCE, PHASE_TOLERANCE_DEG = 0.01, 1.0
-POSE = ("simulator_x", "simulator_y", "simulator_z", "simulator_roll", "simulator_pitch", "simulator_yaw")
+POSE = SIMULATOR_POSE  # the pose amplitudes' order
 STROKE_PHASES = 72  # 5 deg steps over a period for the predicted stroke extremes
 GUIDE_POINTS = 241  # the dense linear curve the phase branches are read on (where the coarse one steps fast)
 COARSE_STEPS = 4  # steps of the coarse guide between consecutive OMCT frequencies (divides the dense grid's 20)

@@ -59,14 +59,14 @@ from ..cueing.parameters import valid_keys
 from ..cueing.signal_flow import INPUTS, OUTPUTS
 from ..errors import RotorcueError, out_of_range
 from ..validation import Rule
-from ..vocabulary import AXES, AXIS_CUES, AXIS_INPUTS, ROTATIONAL_AXES
+from ..vocabulary import ACTUATOR_LENGTHS, AXES, AXIS_CUES, AXIS_INPUTS, ROTATIONAL_AXES, SIMULATOR_POSE
 from .criteria import CRITERION_FREQUENCY, DIRECT_TESTS, load_regions
 from .definitions import load_signal_table
 from .run import analytic_batch
 
 MAX_ROUNDS = 3  # searches, each with the predicted-stroke limit recalibrated by the time domain
 CANAL_THRESHOLD = math.radians(0.5)  # rad/s, the high estimate of rotorcue.cueing.vestibular
-POSE = ("simulator_x", "simulator_y", "simulator_z", "simulator_roll", "simulator_pitch", "simulator_yaw")
+POSE = SIMULATOR_POSE
 POSE_BAND = 30.0  # rad/s: the pose (position ~ 1/omega^2) above it is below 0.1 mm for these tasks
 POSE_INTERVAL = 0.05  # s between inverse-kinematics samples of the predicted pose
 # Direct axes: (aircraft input, simulator output, frequency factor of the output).
@@ -258,7 +258,7 @@ def time_domain_check(washout, spectrum, geometry):
     trace = spectrum.trace
     inputs = {name: np.asarray(trace[name], dtype=float) for name in INPUTS if name in trace}
     outputs, _ = simulate_motion(washout, geometry, np.asarray(trace["t"], dtype=float), inputs)
-    lengths = np.column_stack([outputs[f"actuator_{i}"] for i in range(1, 7)])
+    lengths = np.column_stack([outputs[n] for n in ACTUATOR_LENGTHS])
     used = float(stroke_used(geometry, lengths))
     return {"stroke_used": used, "in_stroke": used <= 1.0, "rate_limited": bool(np.any(outputs["rate_limited"]))}
 

@@ -48,24 +48,15 @@ import numpy as np
 from ..errors import RotorcueError, out_of_range
 from ..signals import five_point_derivative, record_length
 from ..validation import Rule
-from ..vocabulary import INPUT_UNITS, WASHOUT_INPUTS
-from .core import GAIN_TOLERANCE, PHASE_TOLERANCE_DEG, POSE
+from ..vocabulary import ACTUATOR_LENGTHS, IMU_COLUMNS, INPUT_UNITS, SIMULATOR_POSE, WASHOUT_INPUTS, rest_values
+from .core import GAIN_TOLERANCE, PHASE_TOLERANCE_DEG
 from .definitions import load_signal_table, output_signal, surge_sign, time_inputs
 from .outputs import nonlinear_signal
 
 FORMAT = "rotorcue-omct-signals/1"
 RATE = Rule(100.0, 1000.0, unit="Hz")  # the washout engine's floor; above 1 kHz only the files grow
 SETTLE_TIME = Rule(0.0, 600.0, unit="s")
-ACTUATORS = tuple(f"actuator_{k}" for k in range(1, 7))
-IMU = (
-    "imu_specific_force_x",
-    "imu_specific_force_y",
-    "imu_specific_force_z",
-    "imu_roll_rate",
-    "imu_pitch_rate",
-    "imu_yaw_rate",
-)
-FORMS = {"pose": POSE, "actuators": ACTUATORS, "imu": IMU}
+FORMS = {"pose": SIMULATOR_POSE, "actuators": ACTUATOR_LENGTHS, "imu": IMU_COLUMNS}
 IMU_LOCATION = Rule(-10.0, 10.0, unit="m")
 EVENNESS = 0.05  # largest step error in an evenly sampled stretch, of the interval
 MAX_COVERAGE_GAP = 0.1  # refuse a window whose samples miss more than this fraction of it
@@ -134,7 +125,7 @@ class SignalSet:
         """``{"t": times, input: values}`` of one run (all six washout inputs, at rest where undriven)."""
         time = np.arange(run.samples) / self.rate_hz
         inputs, _ = time_inputs(run.axis, run.amplitude, run.omega_rad_s, time, self.gravity, self.test1_surge)
-        rest = {name: 0.0 for name in WASHOUT_INPUTS} | {"specific_force_z": -self.gravity}
+        rest = rest_values(self.gravity)
         return {"t": time} | {name: np.asarray(inputs.get(name, np.full(time.shape, rest[name]))) for name in rest}
 
     def as_json(self):
@@ -331,20 +322,20 @@ def _simulator_signals(form, columns, time, segments, dt, gravity, geometry, imu
     if form == "imu":
         if len(segments) != 1 or segments[0] != (0, time.size):
             raise RotorcueError("imu: the attitude integrates the rates from the start: the record needs no gaps")
-        rates = np.stack([columns[n] for n in IMU[3:]])
+        rates = np.stack([columns[n] for n in IMU_COLUMNS[3:]])
         attitude = _attitude(rates, dt)
         alpha = _per_segment(rates, segments, dt, 1)
         lever = np.broadcast_to(np.asarray(imu_location, dtype=float)[:, None], rates.shape)
         centripetal = np.cross(rates, np.cross(rates, lever, axis=0), axis=0)
-        force = np.stack([columns[n] for n in IMU[:3]]) - (np.cross(alpha, lever, axis=0) + centripetal)
+        force = np.stack([columns[n] for n in IMU_COLUMNS[:3]]) - (np.cross(alpha, lever, axis=0) + centripetal)
         roll, pitch, yaw = attitude
     else:
         if form == "actuators":
             from ..cueing.hexapod import pose_from_lengths
 
-            pose = pose_from_lengths(geometry, np.stack([columns[n] for n in ACTUATORS], axis=-1)).T
+            pose = pose_from_lengths(geometry, np.stack([columns[n] for n in ACTUATOR_LENGTHS], axis=-1)).T
         else:
-            pose = np.stack([columns[n] for n in POSE])
+            pose = np.stack([columns[n] for n in SIMULATOR_POSE])
         acceleration = _per_segment(pose[:3], segments, dt, 2)
         roll, pitch, yaw = pose[3:]
         force = to_body((acceleration - np.array([0.0, 0.0, gravity])[:, None]).T, roll, pitch, yaw).T
@@ -404,6 +395,29 @@ def sine_fit(time, signal, omega, start, end):
     return SineFit(
         complex(complex_amplitudes[0]), tuple(complex(c) for c in complex_amplitudes[1:]), sigma, int(t.size), snr
     )
+
+
+def dft_and_fit(washout, test, settle_time, frequency_index=-1, geometry=None):
+    """One test's output at one frequency through the package's simulator, read both ways: the
+    time-domain OMCT's single-bin DFT and this module's sine fit, each over the analysis window
+    after ``settle_time`` (complex amplitudes of the output, the DFT's convention).
+
+    Returns
+    -------
+    dft, fit : complex
+    """
+    from ..cueing.hexapod import load_geometry
+    from ..cueing.motion import simulate_motion
+    from ..signals import single_bin_dft
+
+    signals = omct_signals(tests=[test], settle_time=settle_time, gravity=washout.gravity)
+    run = signals.runs[frequency_index]
+    columns = signals.record(run)
+    time = columns.pop("t")
+    motion, _ = simulate_motion(washout, geometry or load_geometry(), time, columns)
+    signal, factor = nonlinear_signal(run.outputs[0], motion, run.omega_rad_s, washout.gravity)
+    fit = sine_fit(time, signal, run.omega_rad_s, run.analysis_start_s, run.analysis_end_s).amplitude
+    return factor * single_bin_dft(time, signal, run.omega_rad_s, run.analysis_start_s), factor * fit
 
 
 def omct_measured(signal_set, responses, form="pose", geometry=None, imu_location=(0.0, 0.0, 0.0), time_offset=0.0):

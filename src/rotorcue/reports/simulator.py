@@ -158,22 +158,10 @@ def _noise(report, signals, recordings, scales):
 
 
 def _leakage(report, washout, geometry):
-    from ..omct.outputs import nonlinear_signal
-    from ..omct.recorded import sine_fit
-    from ..signals import single_bin_dft
+    from ..omct.recorded import dft_and_fit
 
-    def measured(settle):
-        s = omct_signals(tests=[2], settle_time=settle)
-        run = s.runs[-1]
-        columns = s.record(run)
-        time = columns.pop("t")
-        motion, _ = simulate_motion(washout, geometry, time, columns)
-        signal, _ = nonlinear_signal("surge_acceleration", motion, run.omega_rad_s, washout.gravity)
-        fit = sine_fit(time, signal, run.omega_rad_s, run.analysis_start_s, run.analysis_end_s).amplitude
-        return single_bin_dft(time, signal, run.omega_rad_s, run.analysis_start_s), fit
-
-    settled, _ = measured(120.0)
-    dft, fit = measured(10.0)
+    settled, _ = dft_and_fit(washout, 2, 120.0, geometry=geometry)
+    dft, fit = dft_and_fit(washout, 2, 10.0, geometry=geometry)
 
     def off(value):
         return abs(abs(value) / abs(settled) - 1) * 100, abs(math.degrees(np.angle(value / settled)))

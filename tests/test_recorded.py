@@ -417,3 +417,128 @@ def test_simulate_record_is_mca_simulate_and_checks_its_options(signals, recordi
     ):
         with pytest.raises(RotorcueError, match=name):
             rc.simulate_record(load_washout(), signals.record(run), **options)
+
+
+def test_a_sequence_in_other_units_is_the_same_drive(tmp_path):
+    """--format sequence with semicolons, deg/s^2 and g: read back (the header's units converted by
+    the trace reader), each record's stretch is the record itself and each rest is the rest value
+    (f_z = -g, reading -1 in g); 1 deg = pi/180 rad, 1 g = the manifest's gravity."""
+    from rotorcue.traces import read_trace, write_trace
+
+    s = omct_signals(tests=[1, 10], layout="sequence", rest_time=5.0, delimiter=";", angle_unit="deg", force_unit="g")
+    assert s.files() == ["sequence.csv"] and len(s.runs) == 24
+    columns = s.file_columns("sequence.csv")
+    assert "pitch_acceleration[deg/s^2]" in columns and columns["specific_force_z[g]"][0] == -1.0
+    path = write_trace(tmp_path / "sequence.csv", columns, delimiter=";")
+    assert path.read_text().splitlines()[0].count(";") == 6
+    back = read_trace(path, gravity=s.gravity)
+    rest = int(5.0 * s.rate_hz)
+    for a, b in zip(s.runs, s.runs[1:]):
+        assert b.start_sample == a.start_sample + a.samples + rest
+    for run in (s.runs[0], s.runs[17]):
+        record = s.record(run)
+        stretch = slice(run.start_sample, run.start_sample + run.samples)
+        for name in ("pitch_acceleration", "specific_force_x", "specific_force_z"):
+            np.testing.assert_allclose(back[name][stretch], record[name], rtol=1e-9, atol=1e-12)
+        after = back["specific_force_z"][run.start_sample + run.samples : run.start_sample + run.samples + rest]
+        np.testing.assert_allclose(after, -s.gravity, rtol=1e-12)
+    np.testing.assert_allclose(back["t"], np.arange(back["t"].size) / s.rate_hz, atol=1e-9)
+    again = SignalSet.from_json(s.as_json())
+    assert again == s
+
+
+def test_a_sequence_recorded_in_one_take_reproduces_the_time_domain_omct(washout, time_domain):
+    """All 72 records in one file, each followed by the settling time at rest, through the
+    package's simulator in one run (each record starts from what the last left): the same gains
+    and phases as the time-domain OMCT of separate records, within 0.5 % and 0.5 deg."""
+    s = omct_signals(tests=TESTS, settle_time=SETTLE, layout="sequence")
+    columns = s.file_columns("sequence.csv")
+    time = columns.pop("t")
+    motion, _ = simulate_motion(washout, load_geometry(), time, columns)
+    recording = {"t": time, **{k: v for k, v in motion.items() if np.shape(v) == time.shape}}
+    rows, notes = omct_measured(s, {"sequence.csv": recording})
+    assert notes == ["sequence.csv: 72 records cut from one recording at their manifest start times"]
+    for r, t in zip(rows, time_domain):
+        assert (r["test"], r["omega_rad_s"]) == (t["test"], t["omega_rad_s"])
+        assert r["gain"] == pytest.approx(t["gain"], rel=5e-3), (r["test"], r["omega_rad_s"])
+        assert _phase_difference(r["phase_deg"], t["phase_deg"]) < 0.5, (r["test"], r["omega_rad_s"])
+
+
+def test_recordings_in_degrees_and_g_with_semicolons_read_as_si(signals, recordings, tmp_path):
+    """The same heave recordings written with simulator_roll[deg], ..., imu rates in [deg/s], the
+    IMU's force in [g] and ';' between columns: the same rows as the SI originals (to the
+    10 significant digits written)."""
+    from rotorcue.traces import write_trace
+    from rotorcue.units import label
+
+    subset, clean = _heave(signals, recordings)
+    base, _ = omct_measured(subset, clean, form="imu", imu_location=IMU_AT)
+    folder = tmp_path / "deg"
+    folder.mkdir()
+    for name, columns in clean.items():
+        written = {}
+        for column, values in columns.items():
+            if column in ("simulator_roll", "simulator_pitch", "simulator_yaw") or column.endswith("_rate"):
+                unit = "deg" if column.startswith("simulator") else "deg/s"
+                written[label(column, unit)] = np.degrees(values)
+            elif column.startswith("imu_specific_force"):
+                written[label(column, "g")] = values / signals.gravity
+            elif column == "t" or column.startswith("simulator_"):
+                written[column] = values
+        write_trace(folder / name, written, delimiter=";")
+    for form in ("imu", "pose"):
+        rows, _ = omct_measured(subset, folder, form=form, imu_location=IMU_AT)
+        reference = base if form == "imu" else omct_measured(subset, clean)[0]
+        for r, b in zip(rows, reference):
+            assert r["gain"] == pytest.approx(b["gain"], rel=1e-6)
+            assert _phase_difference(r["phase_deg"], b["phase_deg"]) < 1e-4
+
+
+def test_units_and_formats_are_checked(tmp_path, capsys):
+    """A unit of the wrong kind, an unknown one, one on a column without a known unit, [g] with no
+    gravity: each refused naming the column and the valid units. The new export options refuse
+    wrong values; a version-1 manifest (no layout, SI, commas) still reads."""
+    from rotorcue.traces import read_trace
+
+    for header, words in (
+        ("t,simulator_roll[m]", r"simulator_roll\[m\].*valid: \['rad', 'deg'\]"),
+        ("t,simulator_roll[furlong]", "furlong"),
+        ("t,altitude[ft]", "no known unit"),
+        ("t,specific_force_z[g]", "needs the gravity"),
+        ("t;simulator_x;simulator_x[mm]", "more than once"),
+    ):
+        path = tmp_path / "bad.csv"
+        path.write_text(header + "\n" + ";".join(["0"] * (header.count(",") + header.count(";") + 1)) + "\n")
+        with pytest.raises(RotorcueError, match=words):
+            read_trace(path)
+    for options, name in (
+        ({"layout": "one"}, "layout"),
+        ({"layout": ["files"]}, "layout"),
+        ({"delimiter": "|"}, "delimiter"),
+        ({"angle_unit": "grad"}, "angle_unit"),
+        ({"force_unit": "ft/s^2"}, "force_unit"),
+        ({"rest_time": 5.0}, "rest_time"),
+        ({"layout": "sequence", "rest_time": -1.0}, "rest_time"),
+        ({"layout": "sequence", "rest_time": True}, "rest_time"),
+    ):
+        with pytest.raises(RotorcueError, match=name):
+            omct_signals(**options)
+    old = json.loads(omct_signals(tests=[10]).as_json())
+    for key in ("layout", "rest_s", "delimiter", "angle_unit", "force_unit", "headers"):
+        old.pop(key)
+    old["format"] = "rotorcue-omct-signals/1"
+    old["runs"] = [{k: v for k, v in r.items() if k != "start_sample"} for r in old["runs"]]
+    assert SignalSet.from_json(json.dumps(old)) == omct_signals(tests=[10])  # read into the current form
+    for argv, words in (
+        (["omct", "signals", "--rest-time", "5", "--out", str(tmp_path / "x")], "--rest-time"),
+        (["omct", "signals", "--delimiter", "pipe", "--out", str(tmp_path / "x")], "--delimiter"),
+        (["omct", "signals", "--format", "sequence", "--rest-time", "601", "--out", str(tmp_path)], "--rest-time"),
+    ):
+        try:
+            status = main(argv)
+        except SystemExit as exc:
+            status = exc.code
+        assert status == 2, argv
+        err = capsys.readouterr().err
+        assert words in err and "Traceback" not in err and len(err.strip().splitlines()) <= 2, (argv, err)
+    assert not (tmp_path / "x").exists()

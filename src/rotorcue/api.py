@@ -312,14 +312,17 @@ def omct_signals(tests: Sequence[int] | None = None, rate: float = 100.0, **opti
     rate : float
         Sample rate, Hz (100-1000).
     **options
-        ``amplitude_scale``, ``settle_time``, ``test1_surge``, ``cross_output``, ``gravity``
+        ``amplitude_scale``, ``settle_time``, ``test1_surge``, ``cross_output``, ``gravity``;
+        the files' form: ``layout`` ("files" or "sequence", with ``rest_time``), ``delimiter``,
+        ``angle_unit`` ("rad"/"deg"), ``force_unit`` ("m/s^2"/"g")
         (see :func:`rotorcue.omct.recorded.omct_signals`).
 
     Returns
     -------
     rotorcue.omct.recorded.SignalSet
-        ``runs`` (what each record is), ``record(run)`` (its columns: ``t`` and the six washout
-        inputs) and ``as_json()`` (the manifest).
+        ``runs`` (what each record is), ``record(run)`` (its columns in SI: ``t`` and the six
+        washout inputs), ``files()`` and ``file_columns(name)`` (each file as written) and
+        ``as_json()`` (the manifest).
 
     Examples
     --------

@@ -23,6 +23,8 @@ MEMORY_FRACTION = 0.5
 # Measured peaks and costs (2-core machine, numpy 2, December 2026):
 OMCT_BYTES_PER_SAMPLE = 400.0  # time-domain OMCT record: inputs, washout states, actuator lengths (310 measured)
 OMCT_SECONDS_PER_SAMPLE = 0.9e-6  # the engine, per sample of one record (0.86 us measured)
+TRACE_WRITE_SECONDS_PER_VALUE = 0.6e-6  # write_trace, per value ("%.10g": 0.59 us measured)
+TRACE_WRITE_BYTES_PER_VALUE = 17.0  # write_trace, per value at most ("%.10g" and a delimiter; 12.3 typical)
 TRACE_BYTES_PER_FILE_BYTE = 2.1  # reading a trace CSV: the text chunks and the numbers, at the peak
 RESAMPLE_BYTES_PER_VALUE = 8.0 * 6  # cubic spline: the grid, the result and the spline's coefficients
 ANALYTIC_SECONDS_PER_SETTING = 0.5e-3  # the analytic OMCT of one setting, ten tests
@@ -89,4 +91,21 @@ def check(option, value, memory=0.0, seconds=0.0, how="", valid=""):
         raise TooLarge(
             f"{option} = {value!r} would take about {_duration(seconds)} ({how}); the limit is "
             f"{_duration(TIME_LIMIT_S)}; valid: {valid or 'a smaller value'}"
+        )
+
+
+def check_disk(option, value, nbytes, folder, how="", valid=""):
+    """Refuse ``option = value`` when ``nbytes`` to be written exceed the free space where
+    ``folder`` (or its nearest existing parent) lies."""
+    import shutil
+    from pathlib import Path
+
+    place = Path(folder).absolute()
+    while not place.exists() and place != place.parent:
+        place = place.parent
+    free = shutil.disk_usage(place).free
+    if nbytes > free:
+        raise TooLarge(
+            f"{option} = {value!r} writes about {_size(nbytes)} ({how}); {str(place)!r} has {_size(free)} free; "
+            f"valid: {valid or 'a smaller value'}"
         )

@@ -20,6 +20,16 @@ CHUNK_ROWS = 100_000
 PROGRESS_BYTES = 20_000_000  # files larger than this show a progress bar on a terminal
 
 
+#: The delimiters a trace file may use, by the name the command line gives them.
+DELIMITERS = {"comma": ",", "semicolon": ";", "tab": "\t", "space": " "}
+
+
+def _delimiter(line):
+    """The header's delimiter: a comma, a semicolon or a tab, whichever it holds (in that
+    order), else whitespace (None, as :func:`numpy.loadtxt` takes it)."""
+    return next((d for d in (",", ";", "\t") if d in line), None)
+
+
 def _header(path, handle):
     line = handle.readline()
     if not line.strip():
@@ -27,17 +37,36 @@ def _header(path, handle):
             f"trace file {str(path)!r} is empty; valid: a header row of column names, then one "
             "row of numbers per sample"
         )
-    header = [name.strip() for name in line.strip().split(",")]
+    delimiter = _delimiter(line)
+    header = [name.strip() for name in line.strip().split(delimiter)]
     if any(not name for name in header):
         raise RotorcueError(f"trace file {str(path)!r}: empty column name in the header {line.strip()!r}")
     repeated = sorted({name for name in header if header.count(name) > 1})
     if repeated:
         raise RotorcueError(f"trace file {str(path)!r}: column(s) {repeated} appear more than once")
-    return header
+    return header, delimiter
 
 
-def read_trace(path, allowed=None, required=("t",), progress=None):
-    """Read a trace CSV into ``{column: ndarray}``.
+def _si_header(path, header, gravity):
+    """Bare names and SI factors of a header whose entries may carry ``[unit]`` (:mod:`rotorcue.units`)."""
+    from . import units
+
+    names, factors = [], []
+    for entry in header:
+        name, unit = units.split(entry)
+        names.append(name)
+        factors.append(1.0 if unit is None else units.factor(name, unit, gravity, f"trace file {str(path)!r}"))
+    repeated = sorted({name for name in names if names.count(name) > 1})
+    if repeated:
+        raise RotorcueError(f"trace file {str(path)!r}: column(s) {repeated} appear more than once (with units)")
+    return names, factors
+
+
+def read_trace(path, allowed=None, required=("t",), progress=None, gravity=None):
+    """Read a trace CSV into ``{column: ndarray}``, in SI.
+
+    The delimiter is the header's (comma, semicolon, tab or whitespace); a header entry
+    ``name[unit]`` is converted to SI and keyed by ``name`` (:mod:`rotorcue.units`).
 
     Parameters
     ----------
@@ -48,6 +77,8 @@ def read_trace(path, allowed=None, required=("t",), progress=None):
         Columns that must be present.
     progress : bool or None
         Progress bar on stderr (None: on a terminal, for files over 20 MB).
+    gravity : float, optional
+        m/s^2: what a column in ``[g]`` is multiplied by (without it, ``[g]`` is refused).
     """
     handle = open_text(path, "trace file")  # gzip, a byte-order mark, CRLF; UTF-16 or binary refused
     size = text_size(path)
@@ -61,7 +92,8 @@ def read_trace(path, allowed=None, required=("t",), progress=None):
         valid="a shorter record (split it, or decimate it first)",
     )
     with handle, reading(path, "trace file"):
-        header = _header(path, handle)
+        written, delimiter = _header(path, handle)
+        header, factors = _si_header(path, written, gravity)
         if allowed is not None:
             unknown = [name for name in header if name not in set(allowed)]
             if unknown:
@@ -77,7 +109,7 @@ def read_trace(path, allowed=None, required=("t",), progress=None):
                 if not lines:
                     break
                 try:
-                    chunk = np.loadtxt(lines, delimiter=",", ndmin=2)
+                    chunk = np.loadtxt(lines, delimiter=delimiter, ndmin=2)
                 except ValueError as exc:
                     raise RotorcueError(f"trace file {str(path)!r}, rows {row + 1}-{row + len(lines)}: {exc}") from None
                 if chunk.shape[1] != len(header):
@@ -97,7 +129,7 @@ def read_trace(path, allowed=None, required=("t",), progress=None):
         raise RotorcueError(
             f"trace file {str(path)!r} contains non-finite values (first: column {header[c]!r}, data row {r + 1})"
         )
-    return {name: data[:, i] for i, name in enumerate(header)}
+    return {name: data[:, i] * f if f != 1.0 else data[:, i] for i, (name, f) in enumerate(zip(header, factors))}
 
 
 def text_size(path):
@@ -124,18 +156,19 @@ def with_defaults(trace, defaults):
     return filled
 
 
-def write_trace(path, columns, progress=None):
-    """Write ``{column: 1-D array}`` (same lengths) as CSV with a header row, whole or absent."""
+def write_trace(path, columns, progress=None, delimiter=","):
+    """Write ``{column: 1-D array}`` (same lengths) as CSV with a header row, whole or absent.
+    The names are written as given (``name[unit]`` for a column not in SI, :func:`rotorcue.units.label`)."""
     names = list(columns)
     arrays = [np.asarray(columns[n], dtype=float) for n in names]
     rows = len(arrays[0]) if arrays else 0
     show = (rows * len(names) * 12 > PROGRESS_BYTES) if progress is None else progress
     with atomic_path(path) as temporary, open(temporary, "w") as handle:
-        handle.write(",".join(names) + "\n")
+        handle.write(delimiter.join(names) + "\n")
         with ProgressBar(rows, f"writing {os.path.basename(str(path))}", show=None if show else False) as bar:
             for start in range(0, rows, CHUNK_ROWS):
                 block = np.column_stack([a[start : start + CHUNK_ROWS] for a in arrays])
-                np.savetxt(handle, block, delimiter=",", fmt="%.10g")
+                np.savetxt(handle, block, delimiter=delimiter, fmt="%.10g")
                 bar.update(len(block))
     return path
 

@@ -27,10 +27,11 @@ def _mca_simulate(args):
     from ..traces import write_trace
     from ..vocabulary import WASHOUT_INPUTS
 
-    trace = read_trace(args, args.input, allowed=("t",) + WASHOUT_INPUTS)
+    washout = washout_of(args)
+    trace = read_trace(args, args.input, allowed=("t",) + WASHOUT_INPUTS, gravity=washout.gravity)
     time = trace["t"]
     run = simulate_record(
-        washout_of(args),
+        washout,
         trace,
         stroke_limit=args.stroke_limit,
         pilot_offset=args.pilot_offset,
@@ -77,7 +78,8 @@ def add_commands(command):
         "--input",
         required=True,
         metavar="CSV",
-        help="CSV: t (s) and any of specific_force_x/y/z (m/s^2), roll/pitch/yaw_acceleration (rad/s^2)",
+        help="CSV: t (s) and any of specific_force_x/y/z (m/s^2), roll/pitch/yaw_acceleration (rad/s^2); "
+        "comma, semicolon, tab or space delimited; a header name[unit] (e.g. [g], [deg/s^2]) is converted",
     )
     resample_option(p)
     p.add_argument(

@@ -3,10 +3,21 @@ analysis of the recorded responses)."""
 
 import json
 
-from ..cliargs import Parser, _number, figure_file
+from ..cliargs import Parser, _number, applies, figure_file
 from ..errors import RotorcueError
-from ..omct.recorded import FORMS, IMU_LOCATION, RATE, SETTLE_TIME
+from ..omct.recorded import (
+    ANGLE_UNITS,
+    DISTORTION,
+    FORCE_UNITS,
+    FORMS,
+    IMU_LOCATION,
+    LAYOUTS,
+    RATE,
+    REST_TIME,
+    SETTLE_TIME,
+)
 from ..omct.run import ROW_COLUMNS
+from ..traces import DELIMITERS
 from .common import point_option, test_signal_options
 
 # The OMCT's row columns up to the unit, then what the measurement supports.
@@ -19,6 +30,7 @@ MEASURED_COLUMNS = ROW_COLUMNS[: ROW_COLUMNS.index("gain_unit") + 1] + (
 
 
 def _signals(args):
+    from .. import budget
     from ..omct.recorded import omct_signals
     from ..outputs import atomic_folder, check_folder_replaceable
     from ..tables import format_table
@@ -34,26 +46,44 @@ def _signals(args):
         settle_time=args.settle_time,
         test1_surge=args.test1_surge,
         cross_output=args.cross_output,
+        layout=args.format,
+        rest_time=args.rest_time,
+        delimiter=DELIMITERS[args.delimiter],
+        angle_unit=args.angle_unit,
+        force_unit=args.force_unit,
+    )
+    files = signal_set.files()
+    samples = sum(signal_set.samples(name) for name in files)
+    values = samples * len(signal_set.column_units())
+    budget.check_disk(
+        "--out",
+        args.folder,
+        values * budget.TRACE_WRITE_BYTES_PER_VALUE,
+        folder.parent,
+        how=f"{values:.3g} values x {budget.TRACE_WRITE_BYTES_PER_VALUE:g} B",
+        valid="fewer tests, a lower --rate, a shorter --settle-time, or a disk with more room",
     )
     with atomic_folder(folder) as staged:
-        for run in signal_set.runs:
-            write_trace(staged / run.file, signal_set.record(run))
+        for name in files:
+            write_trace(staged / name, signal_set.file_columns(name), delimiter=signal_set.delimiter)
         (staged / "manifest.json").write_text(signal_set.as_json() + "\n")
         (staged / "build.json").write_text(
-            json.dumps({"rotorcue": signal_set.version, "command": "omct signals", "files": len(signal_set.runs)})
-            + "\n"
+            json.dumps({"rotorcue": signal_set.version, "command": "omct signals", "files": len(files)}) + "\n"
         )
     summary = {
         "out": str(folder),
-        "files": len(signal_set.runs),
-        "samples": sum(r.samples for r in signal_set.runs),
+        "files": len(files),
+        "records": len(signal_set.runs),
+        "samples": samples,
         "rate_hz": signal_set.rate_hz,
         "tests": sorted({t for r in signal_set.runs for t in r.tests}),
         "manifest": str(folder / "manifest.json"),
     }
     if args.json:
         return json.dumps(summary, indent=1)
-    return format_table([{k: v for k, v in summary.items() if k != "tests"}], ["out", "files", "samples", "rate_hz"])
+    return format_table(
+        [{k: v for k, v in summary.items() if k != "tests"}], ["out", "files", "records", "samples", "rate_hz"]
+    )
 
 
 def _measured(args):
@@ -91,6 +121,12 @@ def _measured(args):
     if flagged:
         text += "\n\nthe measurement cannot support 1 % / 1 deg at: " + ", ".join(
             f"test {r['test']} {r['omega_rad_s']:g} rad/s" for r in flagged
+        )
+    distorted = [r for r in rows if r["method"] == "measured" and max(r["harmonic_2"], r["harmonic_3"]) > DISTORTION]
+    if distorted:
+        text += (
+            f"\n\nharmonics above {DISTORTION:.0%} of the fundamental (the gain is a describing function there) at: "
+            + ", ".join(f"test {r['test']} {r['omega_rad_s']:g} rad/s" for r in distorted)
         )
     return "\n".join([text] + [f"note: {n}" for n in notes])
 
@@ -149,9 +185,37 @@ def add_subcommands(command, omct):
         metavar="SECONDS",
         help=f"transient before the analysed periods, {SETTLE_TIME.low:g}-{SETTLE_TIME.high:g} s (default: 10)",
     )
+    p.add_argument(
+        "--format",
+        choices=LAYOUTS,
+        default="files",
+        help="files: one CSV per record; sequence: every record in one file (sequence.csv), each followed by "
+        "--rest-time at rest (default: files)",
+    )
+    p.add_argument(
+        "--rest-time",
+        type=_number(float, REST_TIME.low, REST_TIME.high),
+        metavar="SECONDS",
+        help=f"with --format sequence: time at rest after each record, {REST_TIME.low:g}-{REST_TIME.high:g} s "
+        "(default: the settling time)",
+    )
+    p.add_argument("--delimiter", choices=tuple(DELIMITERS), default="comma", help="column delimiter (default: comma)")
+    p.add_argument(
+        "--angle-unit",
+        choices=ANGLE_UNITS,
+        default="rad",
+        help="angular accelerations in rad/s^2 or deg/s^2 (a non-SI column is headed name[unit]) (default: rad)",
+    )
+    p.add_argument(
+        "--force-unit",
+        choices=FORCE_UNITS,
+        default="m/s^2",
+        help="specific forces in m/s^2 or g (the manifest's gravity) (default: m/s^2)",
+    )
     p.add_argument("--out", dest="folder", required=True, metavar="DIR", help="folder to write (whole or absent)")
     p.add_argument("--force", action="store_true", help="replace an existing folder rotorcue did not make")
     p.add_argument("--json", action="store_true", help="machine-readable output (default: a readable table)")
+    applies(p, rest_time=(lambda args: args.format == "sequence", "with --format sequence"))
 
     p = command(
         "measured",
@@ -164,7 +228,8 @@ def add_subcommands(command, omct):
         "--responses",
         required=True,
         metavar="DIR",
-        help="folder of recordings, one per signal file under the same name (CSV, .csv.gz allowed)",
+        help="folder of recordings, one per signal file under the same name (CSV, .csv.gz allowed; comma, "
+        "semicolon, tab or space delimited; a header name[unit], e.g. simulator_roll[deg], is converted)",
     )
     p.add_argument(
         "--form",
@@ -190,8 +255,6 @@ def add_subcommands(command, omct):
     p.add_argument("--plot", type=figure_file, metavar="FILE", help="also draw a figure (.png, .pdf, .svg, ...)")
     p.add_argument("--force", action="store_true", help="replace an existing --plot file rotorcue did not make")
     p.add_argument("--json", action="store_true", help="machine-readable output (default: a readable table)")
-    from ..cliargs import applies
-
     applies(
         p,
         geometry=(lambda args: args.form == "actuators", "with --form actuators"),

@@ -53,13 +53,21 @@ from .core import GAIN_TOLERANCE, PHASE_TOLERANCE_DEG
 from .definitions import load_signal_table, output_signal, surge_sign, time_inputs
 from .outputs import nonlinear_signal
 
-FORMAT = "rotorcue-omct-signals/1"
+FORMAT = "rotorcue-omct-signals/2"
+READABLE_FORMATS = ("rotorcue-omct-signals/1", FORMAT)  # /1: one file per record, SI, comma-separated
 RATE = Rule(100.0, 1000.0, unit="Hz")  # the washout engine's floor; above 1 kHz only the files grow
 SETTLE_TIME = Rule(0.0, 600.0, unit="s")
+REST_TIME = Rule(0.0, 600.0, unit="s")
+LAYOUTS = ("files", "sequence")
+SEQUENCE_FILE = "sequence.csv"
+ANGLE_UNITS = ("rad", "deg")  # the angular accelerations' rad/s^2 or deg/s^2
+FORCE_UNITS = ("m/s^2", "g")  # g: the manifest's gravity
+BYTES_PER_VALUE = 17  # a written sample: "%.10g" and its delimiter, at most
 FORMS = {"pose": SIMULATOR_POSE, "actuators": ACTUATOR_LENGTHS, "imu": IMU_COLUMNS}
 IMU_LOCATION = Rule(-10.0, 10.0, unit="m")
 EVENNESS = 0.05  # largest step error in an evenly sampled stretch, of the interval
 MAX_COVERAGE_GAP = 0.1  # refuse a window whose samples miss more than this fraction of it
+DISTORTION = 0.1  # harmonics above this fraction of the fundamental: a describing function, stated
 
 
 @dataclass(frozen=True)
@@ -69,7 +77,8 @@ class SignalRun:
     Attributes
     ----------
     file : str
-        File name (CSV: ``t`` and :data:`rotorcue.vocabulary.WASHOUT_INPUTS`).
+        File holding it (CSV: ``t`` and :data:`rotorcue.vocabulary.WASHOUT_INPUTS`): its own, or
+        the one sequence file of all records.
     axis : str
         Driven input axis.
     tests : tuple of int
@@ -80,12 +89,15 @@ class SignalRun:
     frequency_index : int
         Position among the signal table's 12 frequencies.
     omega_rad_s, amplitude : float
-        The base signal A sin(omega t) the gains refer to (A in ``amplitude_unit``).
+        The base signal A sin(omega t) the gains refer to (A in ``amplitude_unit``, SI).
     amplitude_unit : str
     samples : int
     analysis_start_s, analysis_end_s : float
-        The analysed window: ``periods`` whole periods after the settling time.
+        The analysed window, from the record's start: ``periods`` whole periods after the
+        settling time.
     periods : int
+    start_sample : int
+        Where the record starts in its file (0 for a file of its own).
     """
 
     file: str
@@ -101,6 +113,7 @@ class SignalRun:
     analysis_start_s: float
     analysis_end_s: float
     periods: int
+    start_sample: int = 0
 
 
 @dataclass(frozen=True)
@@ -108,7 +121,11 @@ class SignalSet:
     """The test signals of an OMCT on a simulator (what ``manifest.json`` holds).
 
     Every record is rebuilt from these values by :meth:`record`, so the manifest alone defines
-    the drive; the analysis needs only it and the responses.
+    the drive; the analysis needs only it and the responses. The files are :meth:`files`, each
+    written as :meth:`file_columns` gives it: one per record (layout ``files``) or all records in
+    one (``sequence``: each followed by ``rest_s`` at rest), comma-, semicolon-, tab- or
+    space-delimited, the angular accelerations in ``angle_unit``/s^2 and the specific forces in
+    ``force_unit`` (a column not in SI is headed ``name[unit]``: :mod:`rotorcue.units`).
     """
 
     runs: tuple
@@ -119,21 +136,75 @@ class SignalSet:
     cross_output: str
     gravity: float
     version: str
+    layout: str = "files"
+    rest_s: float = 0.0
+    delimiter: str = ","
+    angle_unit: str = "rad"
+    force_unit: str = "m/s^2"
     format: str = FORMAT
 
     def record(self, run):
-        """``{"t": times, input: values}`` of one run (all six washout inputs, at rest where undriven)."""
+        """``{"t": times, input: values}`` of one run in SI, ``t`` from its start (all six washout
+        inputs, at rest where undriven)."""
         time = np.arange(run.samples) / self.rate_hz
         inputs, _ = time_inputs(run.axis, run.amplitude, run.omega_rad_s, time, self.gravity, self.test1_surge)
         rest = rest_values(self.gravity)
         return {"t": time} | {name: np.asarray(inputs.get(name, np.full(time.shape, rest[name]))) for name in rest}
 
+    def files(self):
+        """The file names, in order."""
+        return list(dict.fromkeys(run.file for run in self.runs))
+
+    def samples(self, file):
+        """The samples of one file (its records and, in a sequence, the rests after them)."""
+        return max(r.start_sample + r.samples for r in self.runs if r.file == file) + self._rest_samples(file)
+
+    def _rest_samples(self, file):
+        return int(round(self.rest_s * self.rate_hz)) if file == SEQUENCE_FILE else 0
+
+    def file_columns(self, file):
+        """``{header: values}`` of one file as written: its records (and rests) in the file's units."""
+        from ..units import label
+
+        total = self.samples(file)
+        rest = rest_values(self.gravity)
+        columns = {"t": np.arange(total) / self.rate_hz} | {name: np.full(total, rest[name]) for name in rest}
+        for run in self.runs:
+            if run.file == file:
+                for name, values in self.record(run).items():
+                    if name != "t":
+                        columns[name][run.start_sample : run.start_sample + run.samples] = values
+        scale = {"rad": 1.0, "deg": 180.0 / math.pi}[self.angle_unit]
+        units = self.column_units()
+        out = {}
+        for name, values in columns.items():
+            if name.startswith("specific_force") and self.force_unit == "g":
+                values = values / self.gravity
+            elif name.endswith("_acceleration"):
+                values = values * scale
+            out[label(name, units[name])] = values
+        return out
+
+    def column_units(self):
+        """``{column: unit}`` of the files."""
+        angular = f"{self.angle_unit}/s^2"
+        return {"t": "s"} | {
+            name: (self.force_unit if name.startswith("specific_force") else angular) for name in WASHOUT_INPUTS
+        }
+
     def as_json(self):
         """The manifest's text (JSON)."""
+        from ..units import label
+
         data = asdict(self)
         data["runs"] = [asdict(r) for r in self.runs]
-        data["columns"] = {"t": "s"} | {name: _unit(name) for name in WASHOUT_INPUTS}
-        data["time_origin"] = "each record's t = 0 is the start of its signal"
+        data["columns"] = self.column_units()
+        data["headers"] = [label(name, unit) for name, unit in self.column_units().items()]
+        data["time_origin"] = (
+            "each record's t = 0 is the start of its signal"
+            if self.layout == "files"
+            else f"one file; each record starts at start_sample / rate_hz and is followed by {self.rest_s:g} s at rest"
+        )
         return json.dumps(data, indent=1)
 
     @classmethod
@@ -141,8 +212,8 @@ class SignalSet:
         """A :class:`SignalSet` from :meth:`as_json`'s text; anything else is an error naming ``source``."""
         try:
             data = json.loads(text)
-            if data.get("format") != FORMAT:
-                raise ValueError(f"format {data.get('format')!r}, not {FORMAT!r}")
+            if data.get("format") not in READABLE_FORMATS:
+                raise ValueError(f"format {data.get('format')!r}, not one of {list(READABLE_FORMATS)}")
             runs = tuple(
                 SignalRun(
                     **{
@@ -154,14 +225,18 @@ class SignalSet:
                 )
                 for r in data["runs"]
             )
-            fields = {k: data[k] for k in cls.__dataclass_fields__ if k != "runs"}
+            fields = {k: data[k] for k in cls.__dataclass_fields__ if k not in ("runs", "format") and k in data}
+            missing = {"rate_hz", "settle_time_s", "amplitude_scale", "test1_surge", "cross_output", "gravity"}
+            if missing - set(fields):
+                raise KeyError(sorted(missing - set(fields)))
         except (ValueError, KeyError, TypeError, AttributeError) as exc:
             raise RotorcueError(f"{source}: not a rotorcue OMCT signal manifest ({exc})") from None
         return cls(runs=runs, **fields)
 
 
-def _unit(name):
-    return "m/s^2" if name.startswith("specific_force") else "rad/s^2"
+def _choice(argument, value, valid):
+    if not isinstance(value, str) or value not in valid:
+        raise out_of_range(argument, value, " | ".join(valid))
 
 
 def omct_signals(
@@ -173,6 +248,11 @@ def omct_signals(
     cross_output="angle",
     gravity=None,
     table=None,
+    layout="files",
+    rest_time=None,
+    delimiter=",",
+    angle_unit="rad",
+    force_unit="m/s^2",
 ):
     """The OMCT's test signals as records for a simulator, one per input axis and frequency.
 
@@ -192,23 +272,45 @@ def omct_signals(
     gravity : float, optional
         m/s^2 (default: the packaged washout's).
     table : SignalTable, optional
+    layout : {"files", "sequence"}
+        One file per record, or every record in one file (:data:`SEQUENCE_FILE`), each followed
+        by ``rest_time`` at rest, for a simulator that plays one file.
+    rest_time : float, optional
+        For ``sequence``: seconds at rest after each record (0-600; default the settling time),
+        in which the previous record's transient decays.
+    delimiter : {",", ";", "\\t", " "}
+    angle_unit : {"rad", "deg"}
+        The angular accelerations in rad/s^2 or deg/s^2.
+    force_unit : {"m/s^2", "g"}
+        The specific forces in m/s^2 or in g (``gravity``).
 
     Returns
     -------
     SignalSet
     """
     from .. import __version__
+    from ..traces import DELIMITERS
     from .run import _check_tests, check_amplitude_scale
 
     if isinstance(rate, bool) or not RATE.accepts(rate):
         raise out_of_range("rate", rate, RATE.describe())
     check_amplitude_scale(amplitude_scale)
     surge_sign(test1_surge)
+    _choice("layout", layout, LAYOUTS)
+    _choice("delimiter", delimiter, tuple(DELIMITERS.values()))
+    _choice("angle_unit", angle_unit, ANGLE_UNITS)
+    _choice("force_unit", force_unit, FORCE_UNITS)
     table = table or load_signal_table()
     if settle_time is None:
         settle_time = table.settle_time
     if isinstance(settle_time, bool) or not SETTLE_TIME.accepts(settle_time):
         raise out_of_range("settle_time", settle_time, SETTLE_TIME.describe())
+    if rest_time is not None and layout != "sequence":
+        raise out_of_range("rest_time", rest_time, "None unless layout is 'sequence'")
+    if rest_time is None:
+        rest_time = settle_time if layout == "sequence" else 0.0
+    if isinstance(rest_time, bool) or not REST_TIME.accepts(rest_time):
+        raise out_of_range("rest_time", rest_time, REST_TIME.describe())
     tests = _check_tests(table, tests)
     if gravity is None:
         from ..cueing.parameters import load_washout
@@ -217,14 +319,15 @@ def omct_signals(
     by_axis = {}
     for number in tests:
         by_axis.setdefault(table.tests[number].input, []).append(table.tests[number])
-    runs = []
+    runs, position, rest_samples = [], 0, int(round(rest_time * rate))
     for axis, members in by_axis.items():
         signals = [output_signal(t, cross_output) for t in members]
         for k, omega in enumerate(table.frequencies):
             duration, discard = record_length(float(omega), settle_time, table.analysed_periods)
+            samples = int(math.ceil(duration * rate - 1e-9))
             runs.append(
                 SignalRun(
-                    file=f"{axis}_{k + 1:02d}.csv",
+                    file=SEQUENCE_FILE if layout == "sequence" else f"{axis}_{k + 1:02d}.csv",
                     axis=axis,
                     tests=tuple(t.number for t in members),
                     outputs=tuple(s[0] for s in signals),
@@ -233,12 +336,28 @@ def omct_signals(
                     omega_rad_s=float(omega),
                     amplitude=float(table.amplitude(axis, k, amplitude_scale)),
                     amplitude_unit=INPUT_UNITS[axis],
-                    samples=int(math.ceil(duration * rate - 1e-9)),
+                    samples=samples,
                     analysis_start_s=float(discard),
                     analysis_end_s=float(discard + table.analysed_periods * 2 * math.pi / omega),
                     periods=int(table.analysed_periods),
+                    start_sample=position if layout == "sequence" else 0,
                 )
             )
+            if layout == "sequence":
+                position += samples + rest_samples
+    from .. import budget
+
+    columns = 1 + len(WASHOUT_INPUTS)
+    largest = position + rest_samples if layout == "sequence" else max(r.samples for r in runs)
+    values = (position + rest_samples if layout == "sequence" else sum(r.samples for r in runs)) * columns
+    budget.check(
+        "settle_time/rate",
+        f"{settle_time:g} s, {rate:g} Hz",
+        memory=largest * columns * 8 * 3,  # a file's columns, its scaled copy and one record
+        seconds=values * budget.TRACE_WRITE_SECONDS_PER_VALUE,
+        how=f"{len(runs)} records, {values:.3g} values to write",
+        valid="fewer tests, a lower rate or a shorter settling or rest time",
+    )
     return SignalSet(
         runs=tuple(runs),
         rate_hz=float(rate),
@@ -248,6 +367,11 @@ def omct_signals(
         cross_output=cross_output,
         gravity=float(gravity),
         version=__version__,
+        layout=layout,
+        rest_s=float(rest_time),
+        delimiter=delimiter,
+        angle_unit=angle_unit,
+        force_unit=force_unit,
     )
 
 
@@ -465,9 +589,9 @@ def omct_measured(signal_set, responses, form="pose", geometry=None, imu_locatio
 
         geometry = load_geometry()
     notes, rows = [], []
-    for run in signal_set.runs:
-        columns = _recording(responses, run, form)
-        name = f"{run.file}"
+    for name in signal_set.files():
+        runs = [run for run in signal_set.runs if run.file == name]
+        columns = _recording(responses, name, form, signal_set.gravity)
         time = np.asarray(columns["t"], dtype=float) - time_offset
         dt, segments, gaps = _segments(time, name)
         rate = 1.0 / dt
@@ -484,45 +608,11 @@ def omct_measured(signal_set, responses, form="pose", geometry=None, imu_locatio
             )
         if gaps:
             notes.append(f"{name}: {gaps} gap(s) in the record; fitted on the samples present")
-        start, end = run.analysis_start_s, run.analysis_end_s
-        if time[0] > start + 0.5 * dt or time[-1] < end - 1.5 / signal_set.rate_hz - 0.5 * dt:
-            raise RotorcueError(
-                f"{name}: the recording covers {time[0]:.6g}-{time[-1]:.6g} s of the signal's time, the analysis "
-                f"needs {start:.6g}-{end:.6g} s; valid: a recording of the whole window (check --time-offset)"
-            )
+        if len(runs) > 1:
+            notes.append(f"{name}: {len(runs)} records cut from one recording at their manifest start times")
         signals = _simulator_signals(form, columns, time, segments, dt, signal_set.gravity, geometry, location)
-        for number, output, unit in zip(run.tests, run.outputs, run.gain_units):
-            signal, factor = nonlinear_signal(output, signals, run.omega_rad_s, signal_set.gravity)
-            usable = int(np.count_nonzero((time >= start) & (time < end) & np.isfinite(signal)))
-            expected = (end - start) / dt
-            if usable < (1 - MAX_COVERAGE_GAP) * expected:
-                raise RotorcueError(
-                    f"{name}: test {number} has {usable} usable samples in its analysis window, "
-                    f"{1 - usable / expected:.0%} missing; valid: at most {MAX_COVERAGE_GAP:.0%} missing "
-                    "(a sample is usable where its stretch of even samples has two neighbours each side)"
-                )
-            fit = sine_fit(time, signal, run.omega_rad_s, start, end)
-            value = factor * fit.amplitude / (-1j * run.amplitude)  # the base A sin(omega t) is -j A
-            uncertainty = fit.uncertainty
-            rows.append(
-                {
-                    "test": number,
-                    "method": "measured",
-                    "omega_rad_s": run.omega_rad_s,
-                    "gain": float(abs(value)),
-                    "phase_deg": float(np.degrees(np.angle(value))),
-                    "gain_unit": unit,
-                    "snr_db": float(fit.snr_db),
-                    "harmonic_2": float(abs(fit.harmonics[0]) / max(abs(fit.amplitude), 1e-300)),
-                    "harmonic_3": float(abs(fit.harmonics[1]) / max(abs(fit.amplitude), 1e-300)),
-                    "gain_uncertainty": float(uncertainty),
-                    "phase_uncertainty_deg": float(math.degrees(uncertainty)),
-                    "supported": bool(
-                        2 * uncertainty <= GAIN_TOLERANCE and 2 * math.degrees(uncertainty) <= PHASE_TOLERANCE_DEG
-                    ),
-                    "file": run.file,
-                }
-            )
+        for run in runs:
+            rows += _measured_rows(run, signal_set, time - run.start_sample / signal_set.rate_hz, dt, signals)
     rows.sort(key=lambda r: (r["test"], r["omega_rad_s"]))
     for number in dict.fromkeys(r["test"] for r in rows):
         curve = [r for r in rows if r["test"] == number]
@@ -532,28 +622,74 @@ def omct_measured(signal_set, responses, form="pose", geometry=None, imu_locatio
     return rows, notes
 
 
-def _recording(responses, run, form):
-    """The columns of one run's recording (a file in the folder, or an entry of a dict)."""
+def _measured_rows(run, signal_set, time, dt, signals):
+    """The rows of one record: each of its tests' output fitted over the record's analysis
+    window (``time`` from the record's start)."""
+    where = f"{run.file}" if run.start_sample == 0 else f"{run.file}, {run.axis} at {run.omega_rad_s:g} rad/s"
+    start, end = run.analysis_start_s, run.analysis_end_s
+    if time[0] > start + 0.5 * dt or time[-1] < end - 1.5 / signal_set.rate_hz - 0.5 * dt:
+        raise RotorcueError(
+            f"{where}: the recording covers {time[0]:.6g}-{time[-1]:.6g} s of the signal's time, the analysis "
+            f"needs {start:.6g}-{end:.6g} s; valid: a recording of the whole window (check --time-offset)"
+        )
+    rows = []
+    for number, output, unit in zip(run.tests, run.outputs, run.gain_units):
+        signal, factor = nonlinear_signal(output, signals, run.omega_rad_s, signal_set.gravity)
+        usable = int(np.count_nonzero((time >= start) & (time < end) & np.isfinite(signal)))
+        expected = (end - start) / dt
+        if usable < (1 - MAX_COVERAGE_GAP) * expected:
+            raise RotorcueError(
+                f"{where}: test {number} has {usable} usable samples in its analysis window, "
+                f"{1 - usable / expected:.0%} missing; valid: at most {MAX_COVERAGE_GAP:.0%} missing "
+                "(a sample is usable where its stretch of even samples has two neighbours each side)"
+            )
+        fit = sine_fit(time, signal, run.omega_rad_s, start, end)
+        value = factor * fit.amplitude / (-1j * run.amplitude)  # the base A sin(omega t) is -j A
+        uncertainty = fit.uncertainty
+        rows.append(
+            {
+                "test": number,
+                "method": "measured",
+                "omega_rad_s": run.omega_rad_s,
+                "gain": float(abs(value)),
+                "phase_deg": float(np.degrees(np.angle(value))),
+                "gain_unit": unit,
+                "snr_db": float(fit.snr_db),
+                "harmonic_2": float(abs(fit.harmonics[0]) / max(abs(fit.amplitude), 1e-300)),
+                "harmonic_3": float(abs(fit.harmonics[1]) / max(abs(fit.amplitude), 1e-300)),
+                "gain_uncertainty": float(uncertainty),
+                "phase_uncertainty_deg": float(math.degrees(uncertainty)),
+                "supported": bool(
+                    2 * uncertainty <= GAIN_TOLERANCE and 2 * math.degrees(uncertainty) <= PHASE_TOLERANCE_DEG
+                ),
+                "file": run.file,
+            }
+        )
+    return rows
+
+
+def _recording(responses, name, form, gravity):
+    """The columns of one file's recording (a file in the folder, or an entry of a dict), SI."""
     required = ("t",) + FORMS[form]
     if isinstance(responses, dict):
-        if run.file not in responses:
-            raise RotorcueError(f"responses: no recording for {run.file} (valid: one per run of the manifest)")
-        columns = responses[run.file]
+        if name not in responses:
+            raise RotorcueError(f"responses: no recording for {name} (valid: one per file of the manifest)")
+        columns = responses[name]
         missing = [c for c in required if c not in columns]
         if missing:
-            raise RotorcueError(f"responses[{run.file!r}]: missing column(s) {missing} of the {form} form")
+            raise RotorcueError(f"responses[{name!r}]: missing column(s) {missing} of the {form} form")
         return columns
     from ..traces import read_trace
 
     folder = Path(responses)
-    path = folder / run.file
+    path = folder / name
     if not path.is_file() and Path(str(path) + ".gz").is_file():
         path = Path(str(path) + ".gz")
     if not path.is_file():
         raise RotorcueError(
-            f"responses {str(folder)!r}: no recording {run.file!r} (valid: one file per run of the manifest)"
+            f"responses {str(folder)!r}: no recording {name!r} (valid: one file per file of the manifest)"
         )
-    trace = read_trace(path, required=required)
+    trace = read_trace(path, required=required, gravity=gravity)
     return {k: trace[k] for k in required}
 
 

@@ -48,6 +48,7 @@ __all__ = [
     "fly",
     "Trace",
     "tailored_omct",
+    "describing_function",
 ]
 
 
@@ -300,6 +301,47 @@ def omct_batch(
     return analytic_sweep(
         washouts, workers=workers, tests=tests, geometry=load_geometry() if stroke else None, **options
     )
+
+
+def describing_function(amplitude: Any, omega: Any, rate_limit: Any) -> Any:
+    """Describing function of the ideal rate limiter (the washout's tilt limiter): the output's
+    fundamental over the input sine's, complex.
+
+    Parameters
+    ----------
+    amplitude : float or array_like
+        The input sine's amplitude a (rad for a tilt), >= 0.
+    omega : float or array_like
+        Its frequency, rad/s, > 0.
+    rate_limit : float or array_like
+        The limit R, amplitude units per second (rad/s: ``washout.rate_limit``), > 0.
+
+    Returns
+    -------
+    complex or ndarray of complex
+        1 where a omega <= R (the limiter never acts); fully limited, the output is a triangle
+        wave of slope +-R and the gain 4 R / (pi a omega).
+
+    Examples
+    --------
+    >>> round(abs(describing_function(1.0, 1.0, 0.1)), 6)  # 4 R / (pi a omega) = 0.4 / pi
+    0.127324
+    """
+    from .errors import out_of_range
+    from .omct.describing import rate_limiter_df
+
+    for name, value, valid, low_open in (
+        ("amplitude", amplitude, ">= 0", False),
+        ("omega", omega, "> 0 rad/s", True),
+        ("rate_limit", rate_limit, "> 0", True),
+    ):
+        array = np.asarray(value)
+        if array.dtype == bool or not np.issubdtype(array.dtype, np.number) or array.size == 0:
+            raise out_of_range(name, value, f"numbers {valid}")
+        array = array.astype(float)
+        if not np.all(np.isfinite(array)) or np.any(array <= 0 if low_open else array < 0):
+            raise out_of_range(name, value, f"finite numbers {valid}")
+    return rate_limiter_df(amplitude, omega, rate_limit)
 
 
 def omct_signals(tests: Sequence[int] | None = None, rate: float = 100.0, **options: Any) -> Any:

@@ -15,6 +15,7 @@ ROOT = HERE.parent
 
 project = "rotorcue"
 author = "the rotorcue developers"
+copyright = "2026, the rotorcue developers"
 release = version = rotorcue.__version__
 extensions = ["sphinx.ext.autodoc", "sphinx.ext.autosummary", "sphinx.ext.intersphinx", "numpydoc", "myst_nb"]
 autosummary_generate = True
@@ -29,12 +30,45 @@ nb_execution_timeout = 300
 nb_execution_raise_on_error = True
 myst_enable_extensions = ["dollarmath"]
 exclude_patterns = ["_build", "conf.py", "**/.ipynb_checkpoints"]
-html_theme = "alabaster"
+# The theme numpy, scipy and python-control use; the version in the navigation bar and the title.
+html_theme = "pydata_sphinx_theme"
+html_title = f"rotorcue {version}"
+html_theme_options = {
+    "logo": {"text": f"rotorcue {version}"},
+    "navbar_end": ["theme-switcher", "navbar-icon-links"],
+    "secondary_sidebar_items": ["page-toc"],
+    "show_toc_level": 2,
+}
 suppress_warnings = ["myst.header"]
 
 
+def _gallery():
+    """``gallery.md``: every report figure with its caption and what draws it (the report's
+    command and the module holding its drawing code), read from the committed reports."""
+    import re
+
+    lines = [
+        "# Gallery",
+        "",
+        "Every figure of the reports, with its caption and the code that draws it: the command",
+        "regenerates it, the module holds its drawing code (each figure is a `rotorcue.plots.draw_*`",
+        "call that takes `ax=` and returns its axes).",
+        "",
+    ]
+    for name, (title, build, _) in REPORTS.items():
+        text = (ROOT / "reports" / name / "index.md").read_text()
+        figures = re.findall(r"!\[([^\]]+)\]\(([^)]+\.png)\)\n\n\*(.+?)\*\n", text, flags=re.S)
+        if not figures:
+            continue
+        lines += [f"## {title}", "", f"`rotorcue report {name}` (code: `{build.__module__}`)", ""]
+        for _, path, caption in figures:
+            lines += [f"```{{figure}} reports/{name}/{path}", ":width: 90%", "", " ".join(caption.split()), "```", ""]
+    (HERE / "gallery.md").write_text("\n".join(lines))
+
+
 def _copy_generated(app):
-    """Copy the notebooks and the committed reports into the source tree (git-ignored)."""
+    """Copy the notebooks and the committed reports into the source tree (git-ignored), and
+    write the gallery from them."""
     notebooks = HERE / "notebooks"
     notebooks.mkdir(exist_ok=True)
     for path in sorted((ROOT / "reports" / "notebooks").glob("*.py")):
@@ -44,6 +78,7 @@ def _copy_generated(app):
         if target.exists():
             shutil.rmtree(target)
         shutil.copytree(ROOT / "reports" / name, target, ignore=shutil.ignore_patterns("index.html", "build.json"))
+    _gallery()
 
 
 def setup(app):

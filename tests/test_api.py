@@ -141,3 +141,51 @@ def test_the_command_line_draws_without_a_display(tmp_path):
         check=True,
     )
     assert (tmp_path / "o.png").stat().st_size > 10_000
+
+
+def test_describing_function_meets_its_closed_forms_and_checks_its_arguments():
+    """An ideal rate limiter R on a sine a sin(omega t): unchanged while a omega <= R (N = 1);
+    fully limited, a triangle wave of slope +-R, amplitude R pi / (2 omega), whose fundamental is
+    8 / pi^2 of that: |N| = 4 R / (pi a omega). The triangle peaks where it meets the falling
+    input, a sin(omega t_p) = R pi / (2 omega) with omega t_p in (pi/2, pi), so its fundamental lags
+    the input's (peak at pi/2) by omega t_p - pi/2 = pi/2 - asin(pi R / (2 a omega))."""
+    import rotorcue as rc
+    from rotorcue.errors import RotorcueError
+
+    assert rc.describing_function(0.5, 2.0, 1.0) == 1.0
+    for ratio in (5.0, 20.0, 100.0):
+        n = rc.describing_function(ratio, 1.0, 1.0)
+        assert abs(n) == pytest.approx(4 / (np.pi * ratio), rel=1e-12)
+        assert np.angle(n) == pytest.approx(-(np.pi / 2 - np.arcsin(np.pi / (2 * ratio))), abs=1e-12)
+    grid = rc.describing_function(np.array([0.1, 10.0]), 1.0, 1.0)
+    assert grid.shape == (2,) and grid[0] == 1.0
+    for name, args in (
+        ("amplitude", (-1.0, 1.0, 1.0)),
+        ("omega", (1.0, 0.0, 1.0)),
+        ("rate_limit", (1.0, 1.0, -0.1)),
+        ("amplitude", (True, 1.0, 1.0)),
+        ("omega", (1.0, "fast", 1.0)),
+        ("rate_limit", (1.0, 1.0, float("nan"))),
+    ):
+        with pytest.raises(RotorcueError, match=name):
+            rc.describing_function(*args)
+
+
+def test_optimise_checks_its_bounds_before_any_work():
+    import rotorcue as rc
+    from rotorcue.errors import RotorcueError
+
+    washout = rc.load_washout()
+    trace = {"t": np.arange(0.0, 10.0, 0.01), "specific_force_x": np.zeros(1000)}
+    for bounds, words in (
+        ({}, "bounds"),
+        ([("surge.omega_n", (0.3, 2.0))], "bounds"),
+        ({"surge.omega_n": (2.0, 1.0)}, "LOW < HIGH"),
+        ({"surge.omega_n": "0.3:2"}, r"bounds\['surge.omega_n'\]"),
+        ({"surge.omega_n": (True, 2.0)}, r"bounds\['surge.omega_n'\]"),
+        ({"surge.omega_n": (0.3, 2.0, 3.0)}, r"bounds\['surge.omega_n'\]"),
+        ({"surge.omega_n": (-1.0, 2.0)}, "omega_n"),
+        ({"not.a_setting": (0.0, 1.0)}, "a washout setting"),
+    ):
+        with pytest.raises(RotorcueError, match=words):
+            rc.optimise(washout, trace, bounds)

@@ -2,9 +2,6 @@
 
 import json
 import re
-import subprocess
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,9 +15,6 @@ from rotorcue.omct.run import run_omct
 from rotorcue.reports import REPORTS
 
 pytestmark = pytest.mark.slow  # builds every report once (about a minute and a half on two cores)
-
-NOTEBOOKS = sorted((Path(__file__).parents[1] / "reports" / "notebooks").glob("*.py"))
-
 
 DRAWN = []  # (draw_* name, what it returned, the files it wrote): recorded while the reports build
 
@@ -173,13 +167,6 @@ def test_sixdof_task_facts_are_the_library_results(built):
 def test_unknown_report_exits_2(tmp_path, capsys):
     assert main(["report", "nonsense", "--out", str(tmp_path)]) == 2
     assert "report = 'nonsense'" in capsys.readouterr().err
-
-
-@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.stem)
-def test_notebooks_run_as_scripts(notebook):
-    proc = subprocess.run([sys.executable, str(notebook)], capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 0, proc.stderr
-    assert proc.stdout.strip()
 
 
 def test_figures_have_legends_units_and_uncut_curves(tmp_path, monkeypatch):

@@ -19,10 +19,14 @@ import rotorcue as rc
 
 for hub in (False, True):
     report = rc.helicopter("lynx", hub_stiffness=hub).derivative_report(0.0, compare_padfield=True)
-    ours, theirs = {**report["stability"], **report["control"]}, {**report["padfield"]["stability"],
-                                                                   **report["padfield"]["control"]}
-    print(f"hub stiffness {'on ' if hub else 'off'}:",
-          ", ".join(f"{k} {ours[k]:.3g} (Padfield {theirs[k]:.3g})" for k in ("Zw", "Z_theta0", "Mq", "M_theta1s")))
+    ours, theirs = (
+        {**report["stability"], **report["control"]},
+        {**report["padfield"]["stability"], **report["padfield"]["control"]},
+    )
+    print(
+        f"hub stiffness {'on ' if hub else 'off'}:",
+        ", ".join(f"{k} {ours[k]:.3g} (Padfield {theirs[k]:.3g})" for k in ("Zw", "Z_theta0", "Mq", "M_theta1s")),
+    )
 
 # %% [markdown]
 # The cyclic naming matters: rotorcue's models take Padfield's theta1s (aft-positive); the
@@ -58,7 +62,8 @@ span = np.array([1e-3, 300.0])
 ax.loglog(span, span, "k-", lw=0.8, label="equal")
 ax.fill_between(span, span / 1.25, span * 1.25, color="grey", alpha=0.2, label="within 25 %")
 ax.loglog(np.abs(theirs[same_sign]), np.abs(ours[same_sign]), "o", label="same sign")
-ax.loglog(np.abs(theirs[~same_sign]), np.abs(ours[~same_sign]), "x", color="C3", label="opposite sign")
+if not same_sign.all():  # a legend lists only what is drawn
+    ax.loglog(np.abs(theirs[~same_sign]), np.abs(ours[~same_sign]), "x", color="C3", label="opposite sign")
 for k, x, y in zip(names, np.abs(theirs), np.abs(ours)):
     if abs(y / x - 1) > 0.25:
         ax.annotate(k, (x, y), textcoords="offset points", xytext=(4, -10), fontsize="x-small")
@@ -68,16 +73,25 @@ ax.set_title("Principal derivatives, hover")
 ax.legend(loc="upper left", fontsize="small")
 for source, marker in ((six["eigenvalues"], "o"), (six["padfield_eigenvalues"], "+")):
     z = np.array(source)
-    eig_ax.plot(z[:, 0], z[:, 1], marker, ms=8, mfc="none", ls="none",
-                label="rotorcue 6-DOF" if marker == "o" else "Padfield's Helisim")
+    eig_ax.plot(
+        z[:, 0],
+        z[:, 1],
+        marker,
+        ms=8,
+        mfc="none",
+        ls="none",
+        label="rotorcue 6-DOF" if marker == "o" else "Padfield's Helisim",
+    )
 eig_ax.axvline(0, color="grey", lw=0.8)
 eig_ax.set_xlabel("real part (1/s)")
 eig_ax.set_ylabel("imaginary part (rad/s)")
 eig_ax.set_title("Eigenvalues, hover")
 eig_ax.legend(loc="upper left", fontsize="small")
 within = np.abs(ours / theirs - 1) <= 0.25
-print(f"{within.sum()} of {len(names)} principal derivatives within 25 %; outside: "
-      + ", ".join(k for k, ok in zip(names, within) if not ok))
+print(
+    f"{within.sum()} of {len(names)} principal derivatives within 25 %; outside: "
+    + ", ".join(k for k, ok in zip(names, within) if not ok)
+)
 
 # %% [markdown]
 # **Exercise.** In hover the roll motion is nearly decoupled and fast, so its subsidence mode
@@ -86,8 +100,10 @@ print(f"{within.sum()} of {len(names)} principal derivatives within 25 %; outsid
 # therefore shows, nearly whole, as a 7 % gap in the roll mode.
 
 # %%
-for label, modes, lp in (("rotorcue", six["modes"], six["principal"]["Lp"]),
-                         ("Padfield", six["padfield_modes"], six["padfield_principal"]["Lp"])):
+for label, modes, lp in (
+    ("rotorcue", six["modes"], six["principal"]["Lp"]),
+    ("Padfield", six["padfield_modes"], six["padfield_principal"]["Lp"]),
+):
     roll = next(m for m in modes if m["mode"] == "roll subsidence")["eigenvalue"][0]
     assert abs(roll / lp - 1) < 0.02, (label, roll, lp)
     print(f"{label:8}: roll subsidence {roll:.3f} 1/s, L_p {lp:.3f} 1/s")

@@ -36,7 +36,9 @@ import rotorcue as rc
 signals = rc.omct_signals(tests=[6, 7])
 run = signals.runs[5]
 print(len(signals.runs), "records;", run.file, "serves tests", run.tests, f"at {run.omega_rad_s} rad/s,")
-print(f"amplitude {run.amplitude} {run.amplitude_unit}, analysis window {run.analysis_start_s:.1f}-{run.analysis_end_s:.1f} s")
+print(
+    f"amplitude {run.amplitude} {run.amplitude_unit}, analysis window {run.analysis_start_s:.1f}-{run.analysis_end_s:.1f} s"
+)
 record = signals.record(run)
 fig, ax = plt.subplots(figsize=(7, 2.5))
 ax.plot(record["t"], record["specific_force_x"], label="specific_force_x [m/s^2]")

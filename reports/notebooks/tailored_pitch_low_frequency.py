@@ -47,6 +47,7 @@ print("surge channel:", surge)
 # with f_x / (g theta) = +1 in the original test 1, 0 with the surge input left out, -1 with it
 # inverted. While the tilt rate stays below its limit this is the whole answer.
 
+
 # %%
 def by_hand(omega, ratio):
     """theta_sim / theta for f_x = ratio * g * theta (the closed form above)."""
@@ -62,12 +63,16 @@ dense = np.logspace(-1, 1.2, 200)
 for (variant, ratio), colour in zip(variants.items(), ("C2", "C3", "C4")):
     rows = rc.omct(washout, tests=[1], test1_surge=variant).curve(1)
     omega = np.array([r["omega_rad_s"] for r in rows])
-    gain_ax.loglog(dense, np.abs(by_hand(dense, ratio)), "-", color=colour, lw=1, label=f"f_x = {ratio:+g} g theta: by hand")
+    gain_ax.loglog(
+        dense, np.abs(by_hand(dense, ratio)), "-", color=colour, lw=1, label=f"f_x = {ratio:+g} g theta: by hand"
+    )
     gain_ax.loglog(omega, [r["gain"] for r in rows], "o", color=colour, label=f"test 1, surge '{variant}': rotorcue")
     phase_ax.semilogx(dense, np.degrees(np.angle(by_hand(dense, ratio))), "-", color=colour, lw=1)
     phase_ax.semilogx(omega, [r["phase_deg"] for r in rows], "o", color=colour)
     low = omega <= 1.0  # the tilt rate stays below 3 deg/s there at the table's amplitudes
-    assert np.allclose([r["gain"] for r in rows if r["omega_rad_s"] <= 1.0], np.abs(by_hand(omega[low], ratio)), rtol=2e-3)
+    assert np.allclose(
+        [r["gain"] for r in rows if r["omega_rad_s"] <= 1.0], np.abs(by_hand(omega[low], ratio)), rtol=2e-3
+    )
 gain_ax.set_ylabel("gain (rad/rad)")
 phase_ax.set_ylabel("phase (deg)")
 phase_ax.set_xlabel("frequency (rad/s)")
@@ -124,7 +129,9 @@ assert np.allclose(measured, np.abs(predicted), rtol=5e-3), (measured, np.abs(pr
 ax.loglog(omega, measured, "o", label="tailored pitch (hover): rotorcue")
 ax.loglog(omega, np.abs(predicted), "-", label="by hand, the hover's f_x / (g theta)")
 for (variant, ratio), colour in zip(variants.items(), ("C2", "C3", "C4")):
-    ax.loglog(dense, np.abs(by_hand(dense, ratio)), ":", color=colour, lw=1, label=f"test 1, surge '{variant}' (by hand)")
+    ax.loglog(
+        dense, np.abs(by_hand(dense, ratio)), ":", color=colour, lw=1, label=f"test 1, surge '{variant}' (by hand)"
+    )
 ax.set_xlabel("frequency (rad/s)")
 ax.set_ylabel("gain (rad/rad)")
 ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize="small")

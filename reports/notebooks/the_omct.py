@@ -87,6 +87,7 @@ print(f"test 10 at 15.85 rad/s: {result.curve(10)[-1]['gain']:.4f}; K_z = {h['ga
 # rad/s agrees: checked below); and at 15.8 rad/s the engine's 100 Hz sampling (omega dt = 0.16
 # rad) leaves about 1.2 deg, which a higher sample rate removes (0.07 deg at 400 Hz).
 
+
 # %%
 def worst(a, b):
     gain = abs(a["gain"] / b["gain"] - 1)

@@ -149,7 +149,9 @@ import control as ct
 
 for structure in ("uncompensated", "reid-nahon"):
     linear = rc.washout_system(rc.load_washout("paper", structure=structure), linear=True)
-    surge = linear[linear.output_labels.index("simulator_specific_force_x"), linear.input_labels.index("specific_force_x")]
+    surge = linear[
+        linear.output_labels.index("simulator_specific_force_x"), linear.input_labels.index("specific_force_x")
+    ]
     expected = abs(ct.frequency_response(surge, [1.0]).complex[0])
     small = at_one[structure][0]["analytic"]
     assert abs(small / expected - 1) < 1e-3, (structure, small, expected)

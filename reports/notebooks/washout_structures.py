@@ -105,8 +105,10 @@ for structure, value in (("uncompensated", 0.7 * abs(0.48 - 0.14j)), ("reid-naho
 # %%
 table_amplitude = rc.omct_signals(tests=[6]).runs[5].amplitude  # m/s^2 at 1 rad/s
 for structure in structures:
-    gains = [rc.omct(washouts[structure], tests=[6], amplitude_scale=a / table_amplitude).curve(6)[5]["gain"]
-             for a in (0.1, 2.0)]
+    gains = [
+        rc.omct(washouts[structure], tests=[6], amplitude_scale=a / table_amplitude).curve(6)[5]["gain"]
+        for a in (0.1, 2.0)
+    ]
     print(f"{structure:13}: {gains[0]:.3f} at 0.1 m/s^2 -> {gains[1]:.3f} at 2 m/s^2 (reference: ~0.3 -> 0.05)")
 
 # %% [markdown]

@@ -49,6 +49,7 @@ __all__ = [
     "Trace",
     "tailored_omct",
     "describing_function",
+    "optimise",
 ]
 
 
@@ -301,6 +302,55 @@ def omct_batch(
     return analytic_sweep(
         washouts, workers=workers, tests=tests, geometry=load_geometry() if stroke else None, **options
     )
+
+
+def optimise(
+    washout: WashoutParameters, trace: Mapping[str, np.ndarray], bounds: Mapping[str, Sequence[float]], **options: Any
+) -> Any:
+    """Washout settings that cue a task best inside the hexapod's stroke.
+
+    Differential evolution (scipy) over the settings in ``bounds`` on the analytic prediction
+    (the task's spectra through the linear washout: fidelity, stroke used, tilt rate), then the
+    best checked in the time domain, the search repeated with a tighter predicted-stroke limit
+    while the time domain uses more stroke than allowed.
+
+    Parameters
+    ----------
+    washout : WashoutParameters
+        The baseline; settings not in ``bounds`` keep its values.
+    trace : dict of ndarray
+        ``t`` and the task's washout inputs (a :class:`Trace` from :func:`fly`, or a read CSV).
+    bounds : dict
+        ``{"surge.omega_n": (0.3, 2.0), ...}`` in the settings file's units.
+    **options
+        ``stroke_margin`` (fraction of the stroke kept free, default 0.05), ``seed``, ``maxiter``,
+        ``popsize``, ``tol`` (see :func:`rotorcue.omct.optimise.optimise`).
+
+    Returns
+    -------
+    rotorcue.omct.optimise.OptimisationResult
+        ``baseline`` and ``best`` (settings, objective, stroke used predicted and in the time
+        domain), ``front`` (the Pareto front of fidelity against stroke), ``best_washout``.
+    """
+    from .errors import out_of_range
+    from .omct.optimise import optimise as _optimise
+    from .omct.optimise import parse_bounds
+    from .omct.run import check_washout
+
+    check_washout(washout)
+    _check_trace(trace)
+    if not isinstance(bounds, Mapping) or not bounds:
+        raise out_of_range("bounds", bounds, "{setting: (low, high)}, at least one setting")
+    specs = []
+    for key, pair in bounds.items():
+        try:
+            if isinstance(pair, (str, bytes)) or np.shape(pair) != (2,) or any(isinstance(v, bool) for v in pair):
+                raise TypeError
+            low, high = float(pair[0]), float(pair[1])
+        except (TypeError, ValueError):
+            raise out_of_range(f"bounds[{key!r}]", pair, "(low, high), two numbers") from None
+        specs.append(f"{key}={low!r}:{high!r}")
+    return _optimise(washout, trace, parse_bounds(washout, specs), **options)
 
 
 def describing_function(amplitude: Any, omega: Any, rate_limit: Any) -> Any:

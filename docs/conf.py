@@ -39,6 +39,8 @@ html_theme_options = {
     "secondary_sidebar_items": ["page-toc"],
     "show_toc_level": 2,
 }
+html_static_path = ["_static"]
+html_css_files = ["rotorcue.css"]
 suppress_warnings = ["myst.header"]
 
 

@@ -124,6 +124,12 @@ class OmctResult:
         direct rows by axis, and in the six-axis tailored OMCT per-test rows with ``test``).
     extra : dict
         The tailored OMCT's inputs, notes and IMU check; empty for the original OMCT.
+
+    Examples
+    --------
+    >>> result = omct(load_washout("paper"), tests=[1, 6])
+    >>> result.labels, result.frd(6).omega.shape  # a python-control FRD at the 12 frequencies
+    ([1, 6], (12,))
     """
 
     rows: list[dict]
@@ -252,6 +258,13 @@ def omct(
     Returns
     -------
     OmctResult
+
+    Examples
+    --------
+    >>> result = omct(load_washout("paper"), tests=[6])
+    >>> row = result.curve(6)[5]  # 1 rad/s, the describing function at the table's amplitude
+    >>> row["omega_rad_s"], round(row["gain"], 3)
+    (1.0, 0.282)
     """
     from .omct.run import run_omct
 
@@ -331,6 +344,15 @@ def optimise(
     rotorcue.omct.optimise.OptimisationResult
         ``baseline`` and ``best`` (settings, objective, stroke used predicted and in the time
         domain), ``front`` (the Pareto front of fidelity against stroke), ``best_washout``.
+
+    Examples
+    --------
+    >>> trace = fly("hover", seed=1)
+    >>> result = optimise(load_washout("srs_reference"), trace, {"surge.omega_n": (0.3, 2.0)}, maxiter=3)
+    >>> round(result.best["settings"]["surge.omega_n"], 2), result.best["in_stroke"]
+    (0.3, True)
+    >>> result.best["objective"] < result.baseline["objective"]
+    True
     """
     from .errors import out_of_range
     from .omct.optimise import optimise as _optimise
@@ -447,6 +469,17 @@ def omct_measured(signals: Any, responses: Any, form: str = "pose", **options: A
         Rows with ``method`` "measured" (gain, phase, ``snr_db``, ``harmonic_2/3``,
         ``gain_uncertainty``, ``phase_uncertainty_deg``, ``supported``); ``extra["notes"]`` says how
         each recording was aligned.
+
+    Examples
+    --------
+    The package's simulator standing in for a real one (test 10, 12 records):
+
+    >>> washout = load_washout("paper")
+    >>> signals = omct_signals(tests=[10])
+    >>> recordings = {r.file: simulate_record(washout, signals.record(r)).columns for r in signals.runs}
+    >>> measured = omct_measured(signals, recordings)
+    >>> round(measured.curve(10, "measured")[-1]["gain"], 3)  # 15.85 rad/s; analytic 0.488
+    0.487
     """
     from .omct.recorded import SignalSet, read_signal_set
     from .omct.recorded import omct_measured as analyse
@@ -474,6 +507,13 @@ def simulate_record(washout: WashoutParameters, record: Mapping[str, Any], **opt
     -------
     rotorcue.omct.recorded.SimulatedRun
         ``columns`` (the recorded outputs), ``stroke``, ``rate_limited``, ``notes``.
+
+    Examples
+    --------
+    >>> signals = omct_signals(tests=[10])
+    >>> run = simulate_record(load_washout("paper"), signals.record(signals.runs[0]))
+    >>> run.rate_limited, "simulator_specific_force_z" in run.columns
+    (False, True)
     """
     from .omct.recorded import simulate_record as run
 
@@ -521,6 +561,12 @@ def trim(model: Helicopter, speed: float = 0.0, **options: Any) -> Trim:
     Returns
     -------
     rotorcue.heli.helicopter.Trim
+
+    Examples
+    --------
+    >>> point = trim(helicopter("lynx"), speed=20.0)
+    >>> round(float(point.pitch_rad), 4)  # nose down to fly forward
+    -0.0595
     """
     return _model(model).trim(speed, **options)
 
@@ -539,6 +585,13 @@ def linearise(model: Helicopter, point: Trim) -> ct.StateSpace:
     control.StateSpace
         Named states and inputs: (u, w, theta, q; theta0, theta1c) for the 3-DOF model,
         Padfield's (u, w, q, theta, v, p, phi, r; theta0, theta1s, theta1c, theta0T) for the 6-DOF.
+
+    Examples
+    --------
+    >>> model = helicopter("lynx")
+    >>> linear = linearise(model, trim(model, speed=20.0))
+    >>> linear.state_labels, linear.input_labels
+    (['u', 'w', 'theta', 'q'], ['theta0', 'theta1s'])
     """
     return _model(model).linearise(point)
 
@@ -595,6 +648,12 @@ def fly(
     Trace
         Its ``summary`` has the same keys for every model
         (:data:`rotorcue.mte.flight.SUMMARY_KEYS` and ``simulator``).
+
+    Examples
+    --------
+    >>> trace = fly("hover", seed=1)
+    >>> float(trace["t"][-1]), "pitch_acceleration" in trace, "duration_s" in trace.summary
+    (40.0, True, True)
     """
     from .pipeline import fly_and_cue
 
@@ -634,6 +693,13 @@ def tailored_omct(
         and the original tests 1, 6, 10. A trace that moves roll, yaw or sway gets the six-axis
         tailored OMCT (:func:`rotorcue.omct.tailored_six.tailored_six_omct`): rows of all six
         axes, with ``test`` (1-10) on the per-test rows.
+
+    Examples
+    --------
+    >>> trace = fly("hover", seed=1)
+    >>> result = tailored_omct(trace, load_washout("paper"))
+    >>> result.labels, round(result.curve("pitch")[0]["gain"], 3)
+    (['pitch', 'surge', 'heave'], 0.113)
     """
     from .omct.run import check_washout
     from .omct.tailored_six import is_six_axis, tailored_six_omct

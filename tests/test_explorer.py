@@ -183,7 +183,8 @@ def page(tmp_path):
 def test_page_in_a_real_browser(page):
     """The page loads; typing a surge low-pass break frequency redraws test 6 at 1 rad/s to the
     library's value; an out-of-range value is refused with its range and changes nothing; a
-    setting beyond the stroke turns the stroke bar red; saving writes a file the CLI loads."""
+    setting inside the stroke turns the stroke bar green and one beyond it red; saving writes a file
+    the CLI loads."""
     from selenium.webdriver.common.keys import Keys
 
     from rotorcue.cli import main
@@ -217,7 +218,11 @@ def test_page_in_a_real_browser(page):
     )
     assert "0.05 <= value <= 10" in message
     assert driver.execute_script(_MODEL, "points_6", "gain")[one] == pytest.approx(expected, rel=1e-9)
-    assert driver.execute_script(_MODEL, "stroke", "color")[0] == "green"
+    # The packaged settings leave the stroke in tests 1 and 2 at 0.1 rad/s (the uncompensated surge
+    # channel carries their g sin(theta)): red; a stiffer surge high-pass brings it in, a soft one out.
+    assert driver.execute_script(_MODEL, "stroke", "color")[0] == "red"
+    type_into("surge.omega_n", "2")
+    _wait(lambda: driver.execute_script(_MODEL, "stroke", "color")[0] == "green")
     type_into("surge.omega_n", "0.01")
     _wait(lambda: driver.execute_script(_MODEL, "stroke", "color")[0] == "red")
     name = _wait(lambda: driver.execute_script(_DEEP, "save-name", "input"))

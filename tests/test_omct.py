@@ -241,11 +241,13 @@ def test_bad_arguments(paper):
 
 
 def test_lower_surge_break_frequency_moves_and_fills_the_dip(paper, table):
-    """Reference Fig. 4-5: decreasing omega_nx moves test 6's dip left and smooths it out."""
+    """Reference Fig. 4-5: decreasing omega_nx moves test 6's dip left and smooths it out, in Reid
+    and Nahon's wiring (the one figure the packaged uncompensated wiring does not reproduce)."""
     omega = np.logspace(-1, 1.2, 400)
     dips = []
     for wn in (1.0, 0.5, 0.1):
-        gain = np.abs(analytic_curve(paper.with_overrides({"surge.omega_n": wn}), table.tests[6], omega))
+        setting = paper.with_overrides({"structure": "reid-nahon", "surge.omega_n": wn})
+        gain = np.abs(analytic_curve(setting, table.tests[6], omega))
         dips.append((omega[np.argmin(gain)], gain.min()))
     assert dips[0][0] > dips[1][0] > dips[2][0]
     assert dips[0][1] < dips[1][1] < dips[2][1]
@@ -320,10 +322,10 @@ def test_criteria_by_hand(paper, capsys):
 
 
 def test_settle_time_removes_the_test2_start_transient(table):
-    """Test 2 at 10 rad/s, SRS settings: the table's 10 s settle leaves the start transient on
-    nearly cancelling terms (0.6 % apart); 30 s brings the time domain to the analytic gain
-    within 0.05 %. A negative settle time is refused by name."""
-    washout = load_washout("srs_reference")
+    """Test 2 at 10 rad/s, SRS settings in Reid and Nahon's wiring: the table's 10 s settle leaves
+    the start transient on nearly cancelling terms (0.6 % apart); 30 s brings the time domain to
+    the analytic gain within 0.05 %. A negative settle time is refused by name."""
+    washout = load_washout("srs_reference", structure="reid-nahon")
 
     def gap(settle):
         rows = run_omct(washout, tests=[2], method="both", settle_time=settle, table=table)

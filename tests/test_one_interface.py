@@ -139,7 +139,8 @@ def test_three_axis_tailored_omct_is_the_six_axis_one_restricted(case):
 
     task, _, seed, fit = case.split()
     trace = fly(rc.helicopter("lynx"), task, seed=int(seed))
-    result = tailored_omct(rc.load_washout("paper"), [trace], fit=fit, method="both")
+    # Pinned in Reid and Nahon's wiring, the packaged one then.
+    result = tailored_omct(rc.load_washout("paper", structure="reid-nahon"), [trace], fit=fit, method="both")
     pinned = json.loads(PINNED.read_text())["cases"][case]
     _close(pinned, json.loads(json.dumps({"inputs": result["inputs"], "frf": result["frf"]}, default=float)))
 

@@ -151,11 +151,15 @@ def test_repeated_or_missing_parameters_are_refused():
         parse_bounds(washout, [])
 
 
-def test_prediction_equals_the_time_domain_engine_at_small_amplitude():
+@pytest.mark.parametrize("structure", ["uncompensated", "reid-nahon"])
+def test_prediction_equals_the_time_domain_engine_at_small_amplitude(structure):
     """Second method: the predicted cue spectra (linear responses times the zero-padded trace's
     FFT) against the FFT of the nonlinear engine's output for the trace scaled to 0.1 % (small
     angles) and run through the padding too, at every bin of the OMCT band, for surge, heave
-    and pitch; and the predicted stroke of the full take-off within 2 % of the engine's."""
+    and pitch; and the predicted stroke of the full take-off within 2 % of the engine's, in both
+    wirings. (Without the zero-frequency bin the uncompensated take-off's stroke was predicted
+    9.4 % low, 0.486 against 0.536: there a position after the surge high-pass has the finite
+    zero-frequency limit K / omega_n^2 per m/s^2, so the trace's mean force moves the platform.)"""
     from rotorcue.cueing.engine import WashoutEngine
     from rotorcue.cueing.linear import linear_responses
     from rotorcue.cueing.signal_flow import OUTPUTS
@@ -163,7 +167,7 @@ def test_prediction_equals_the_time_domain_engine_at_small_amplitude():
     from rotorcue.mte.tasks import fly_task
     from rotorcue.omct.optimise import DIRECT, time_domain_check
 
-    washout = load_washout("srs_reference")
+    washout = load_washout("srs_reference", structure=structure)
     trace = fly_task(helicopter("lynx"), "takeoff-abort")
     deviation = {
         "specific_force_x": SCALE * trace["specific_force_x"],

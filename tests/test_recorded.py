@@ -168,13 +168,15 @@ def test_the_sine_fit_is_the_single_bin_dft_of_a_clean_record_and_removes_a_drif
     assert abs(single_bin_dft(t, x + 0.05 * t, w, start) - fit.amplitude) > 1e-3
 
 
-def test_the_omcts_own_dft_leaks_the_surge_transient_into_test_2(washout):
-    """Test 2 (surge acceleration from a pitch input) at 15.85 rad/s: after the table's 10 s the
+def test_the_omcts_own_dft_leaks_the_surge_transient_into_test_2():
+    """Test 2 (surge acceleration from a pitch input) at 15.85 rad/s, Reid and Nahon's wiring
+    (the uncompensated one leaks less, 0.23 %): after the table's 10 s the
     surge channel's slow transient is still large beside the tiny fundamental. Against the settled
     value (120 s), the single-bin DFT of the time-domain OMCT reads about 0.7 % and 1.5 deg off, the
     fit with its drift term within 0.2 % and 0.2 deg (a finding; the OMCT keeps its DFT)."""
     from rotorcue.omct.recorded import dft_and_fit
 
+    washout = load_washout(structure="reid-nahon")
     settled, _ = dft_and_fit(washout, 2, 120.0)  # the second method: a transient long gone
     dft, fit = dft_and_fit(washout, 2, 10.0)
     assert abs(abs(dft) / abs(settled) - 1) > 4e-3 and math.degrees(abs(np.angle(dft / settled))) > 1.0

@@ -16,7 +16,9 @@ OMEGA = np.array([0.1, 0.158, 0.251, 0.398, 0.631, 1.0, 1.585, 2.512, 3.981, 6.3
 
 @pytest.fixture(scope="module")
 def paper():
-    return load_washout()
+    """The paper's settings in Reid and Nahon's wiring, which the hand derivations below follow
+    (the packaged files carry the uncompensated one: its by-hand test follows)."""
+    return load_washout(structure="reid-nahon")
 
 
 def block_response(block, omega):
@@ -73,6 +75,17 @@ def test_surge_specific_force_by_hand_at_one_rad_s(paper):
     h = linear_frequency_response(paper, "simulator_specific_force_x", "specific_force_x", [1.0])[0]
     assert h == pytest.approx(by_hand, abs=1e-12)
     assert abs(by_hand) == pytest.approx(0.2886, abs=1e-4)
+
+
+def test_surge_specific_force_by_hand_uncompensated():
+    """The packaged wiring: the translational channel sees K f_x alone, so f_sim,x = K HP f_x +
+    g theta = K (HP + LP) f_x. At 1 rad/s (values above): 0.7 (0.5j + 0.48 - 0.64j) =
+    0.336 - 0.098j, |H6| = 0.350, phase -16.3 deg."""
+    washout = load_washout()
+    assert washout.structure == "uncompensated"
+    h = linear_frequency_response(washout, "simulator_specific_force_x", "specific_force_x", [1.0])[0]
+    assert h == pytest.approx(0.7 * (0.5j + 0.48 - 0.64j), abs=1e-12)
+    assert abs(h) == pytest.approx(0.350, abs=1e-12) and math.degrees(np.angle(h)) == pytest.approx(-16.26, abs=0.01)
 
 
 def test_pitch_to_pitch_is_scaled_highpass(paper):
@@ -177,16 +190,16 @@ def test_both_packaged_sets_load():
 
 
 def test_structure_is_a_file_setting_and_an_override(tmp_path, capsys):
-    """The packaged sets carry reid-nahon; a file may say uncompensated; a bad value is named."""
+    """The packaged sets carry uncompensated; a file may say reid-nahon; a bad value is named."""
     from rotorcue.cli import main
 
-    assert load_washout("paper").structure == load_washout("srs_reference").structure == "reid-nahon"
+    assert load_washout("paper").structure == load_washout("srs_reference").structure == "uncompensated"
     text = default_path("washout/paper.toml").read_text()
     path = tmp_path / "mca.toml"
-    path.write_text(text.replace('structure = { value = "reid-nahon"', 'structure = { value = "uncompensated"'))
-    assert load_washout(path).structure == "uncompensated"
-    assert load_washout(path, structure="reid-nahon").structure == "reid-nahon"
-    path.write_text(text.replace('structure = { value = "reid-nahon"', 'structure = { value = "compensated"'))
+    path.write_text(text.replace('structure = { value = "uncompensated"', 'structure = { value = "reid-nahon"'))
+    assert load_washout(path).structure == "reid-nahon"
+    assert load_washout(path, structure="uncompensated").structure == "uncompensated"
+    path.write_text(text.replace('structure = { value = "uncompensated"', 'structure = { value = "compensated"'))
     with pytest.raises(RotorcueError, match=r"structure = 'compensated' .*reid-nahon \| uncompensated"):
         load_washout(path)
     assert main(["mca", "show", "--structure", "uncompensated"]) == 0

@@ -67,10 +67,10 @@ for name, summary in (("baseline", result.baseline), ("best", result.best)):
 # %% [markdown]
 # ## 2. What the best settings change: test 6
 #
-# The search drove the surge break frequency to (nearly) its lower bound. With the reference's
-# wiring (`reid-nahon`) test 6 is K_x [HP(s) (1 - LP(s)) + LP(s)] (the washout structures
-# notebook derives it): a lower omega_n lifts the high-pass, and with it the cue, at the hover's
-# frequencies (0.3-2 rad/s).
+# The search drove the surge break frequency to (nearly) its lower bound. In the packaged
+# (uncompensated) wiring test 6 is K_x [HP(s) + LP(s)] (the washout structures notebook derives
+# it): a lower omega_n lifts the high-pass, and with it the cue, at the hover's frequencies
+# (0.3-2 rad/s).
 
 
 # %%
@@ -78,13 +78,13 @@ def test6_by_hand(omega, surge):
     s = 1j * np.asarray(omega)
     hp = s**2 / (s**2 + 2 * surge["zeta"] * surge["omega_n"] * s + surge["omega_n"] ** 2)
     lp = surge["omega_lp"] ** 2 / (s**2 + 2 * surge["zeta_lp"] * surge["omega_lp"] * s + surge["omega_lp"] ** 2)
-    return surge["gain"] * (hp * (1 - lp) + lp)
+    return surge["gain"] * (hp + lp)
 
 
 fig, ax = plt.subplots(figsize=(7.6, 3.8), layout="constrained")
 dense = np.logspace(-1, np.log10(15.849), 300)
 for name, w, colour in (("baseline", washout, "C1"), ("best", result.best_washout, "C2")):
-    assert w.structure == "reid-nahon" and w.axes["surge"]["omega_b"] == 0.0
+    assert w.structure == "uncompensated" and w.axes["surge"]["omega_b"] == 0.0
     rows = rc.omct(w, tests=[6], amplitude_scale=0.1).curve(6)
     omega = np.array([r["omega_rad_s"] for r in rows])
     assert np.allclose([r["gain"] for r in rows], np.abs(test6_by_hand(omega, w.axes["surge"])), rtol=1e-6)
@@ -105,12 +105,12 @@ ax.set_title("Test 6 before and after tuning for the hover")
 
 # %% [markdown]
 # **Exercise 2.** Where does the extra stroke go? The platform's surge displacement per unit
-# of aircraft specific force is the translational channel's acceleration over s^2; with this
-# wiring the channel sees K_x f_x less what the tilt supplies, so
-# x / f_x = K_x HP(s) (1 - LP(s)) / s^2. Check it against python-control's frequency response
-# of the linear washout (`rc.washout_system`), and compare the two settings at the hover's
-# frequencies. *Answer:* equal (checked below); at 0.5 rad/s the best settings move the platform
-# 3.7 times further per m/s^2, at 0.3 rad/s 6 times.
+# of aircraft specific force is the translational channel's acceleration over s^2; in this
+# wiring the channel sees K_x f_x alone, so x / f_x = K_x HP(s) / s^2 =
+# K_x / (s^2 + 2 zeta omega_n s + omega_n^2): at low frequency K_x / omega_n^2, so a lower break
+# frequency costs stroke as its inverse square. Check it against python-control's frequency
+# response of the linear washout (`rc.washout_system`), and compare the two settings at the
+# hover's frequencies. *Answer:* equal (checked below); the ratio is printed.
 
 # %%
 import control as ct
@@ -119,8 +119,7 @@ import control as ct
 def surge_displacement_by_hand(omega, surge):
     s = 1j * np.asarray(omega)
     hp = s**2 / (s**2 + 2 * surge["zeta"] * surge["omega_n"] * s + surge["omega_n"] ** 2)
-    lp = surge["omega_lp"] ** 2 / (s**2 + 2 * surge["zeta_lp"] * surge["omega_lp"] * s + surge["omega_lp"] ** 2)
-    return surge["gain"] * hp * (1 - lp) / s**2
+    return surge["gain"] * hp / s**2
 
 
 omega = np.array([0.3, 0.5, 1.0, 2.0])

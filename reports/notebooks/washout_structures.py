@@ -21,6 +21,10 @@
 #   with the whole simulator attitude, tilt included, so the translational channel sees
 #   K_x f_x - g theta_tilt and makes up for the tilt: f_sim = K_x [HP(s) (1 - LP(s)) + LP(s)] f_x.
 #
+# The packaged settings files carry `uncompensated`, the wiring that reproduces the most of the
+# reference's figures (three against two: the omct-sensitivity report's evidence table); one
+# argument, `structure=`, switches it.
+#
 # (Small angles; body axes x forward, z down; pitching nose-up by theta gives a forward specific
 # force g sin(theta), so the tilt theta_tilt = K_x LP(s) f_x / g supplies K_x LP(s) f_x.)
 

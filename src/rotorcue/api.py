@@ -5,7 +5,7 @@
 >>> res = rc.omct(w, tests=[6], method="analytic")
 >>> frd = res.frd(6)
 >>> round(float(frd.magnitude[5]), 4)   # test 6 at 1 rad/s, tilt rate limit active
-0.2166
+0.6617
 >>> model = rc.helicopter("lynx")
 >>> lin = rc.linearise(model, rc.trim(model, speed=20.0))
 >>> lin.state_labels
@@ -264,7 +264,7 @@ def omct(
     >>> result = omct(load_washout("paper"), tests=[6])
     >>> row = result.curve(6)[5]  # 1 rad/s, the describing function at the table's amplitude
     >>> row["omega_rad_s"], round(row["gain"], 3)
-    (1.0, 0.282)
+    (1.0, 0.341)
     """
     from .omct.run import run_omct
 

@@ -138,8 +138,9 @@ def format_amplitude_report(rows, matches, reference):
         f"{reference['amplitudes_m_s2'][0]}-{reference['amplitudes_m_s2'][1]} m/s^2:",
     ]
     for structure, match in matches.items():
+        limits = match.get("crossings_deg_s") or [match["rate_limit_deg_s"]]
         verdict = (
-            f"a tilt-rate limit of {match['rate_limit_deg_s']:.2f} deg/s reproduces it"
+            "a tilt-rate limit of " + " or ".join(f"{v:.2f}" for v in limits) + " deg/s reproduces it"
             if match["reachable"]
             else f"no tilt-rate limit reaches it: the closest, {match['gain']:.3f}, needs "
             f"{match['rate_limit_deg_s']:.2f} deg/s"

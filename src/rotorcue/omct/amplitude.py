@@ -13,7 +13,7 @@ from dataclasses import replace
 from functools import lru_cache
 
 import numpy as np
-from scipy.optimize import minimize_scalar
+from scipy.optimize import brentq, minimize_scalar
 
 from ..cueing.parameters import STRUCTURES
 from ..errors import out_of_range
@@ -108,7 +108,9 @@ def matching_rate_limit(
     Returns
     -------
     dict
-        ``rate_limit_deg_s`` (best), ``gain`` (reached there), ``target_gain``, ``reachable``.
+        ``rate_limit_deg_s`` (best), ``crossings_deg_s`` (every limit at which the gain equals
+        the target: the gain is not monotone in the limit), ``gain`` (reached at the best),
+        ``target_gain``, ``reachable``.
     """
 
     def gain(log_limit):
@@ -117,7 +119,8 @@ def matching_rate_limit(
 
     # The gap is flat (no limiting) above ~a omega and oscillates below: grid, then refine.
     grid = np.linspace(-1.0, 1.5, 251)
-    start = grid[int(np.argmin([abs(gain(x) - target_gain) for x in grid]))]
+    gaps = np.array([gain(x) - target_gain for x in grid])
+    start = grid[int(np.argmin(np.abs(gaps)))]
     best = minimize_scalar(
         lambda x: abs(gain(x) - target_gain),
         bounds=(start - 0.01, start + 0.01),
@@ -125,8 +128,14 @@ def matching_rate_limit(
         options={"xatol": 1e-7},
     )
     reached = gain(best.x)
+    # Every limit where the gain crosses the target (the curve is not monotone in the limit).
+    crossings = [
+        float(10.0 ** brentq(lambda x: gain(x) - target_gain, grid[k], grid[k + 1], xtol=1e-9))
+        for k in np.flatnonzero(np.sign(gaps[:-1]) * np.sign(gaps[1:]) < 0)
+    ]
     return {
         "rate_limit_deg_s": float(10.0**best.x),
+        "crossings_deg_s": crossings,
         "gain": float(reached),
         "target_gain": target_gain,
         "amplitude_m_s2": amplitude,

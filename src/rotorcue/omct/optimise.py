@@ -69,6 +69,10 @@ CANAL_THRESHOLD = math.radians(0.5)  # rad/s, the high estimate of rotorcue.cuei
 POSE = SIMULATOR_POSE
 POSE_BAND = 30.0  # rad/s: the pose (position ~ 1/omega^2) above it is below 0.1 mm for these tasks
 POSE_INTERVAL = 0.05  # s between inverse-kinematics samples of the predicted pose
+# The zero-frequency bin is evaluated here: the responses the pose needs have finite limits at
+# zero frequency (a position after a second-order high-pass in the uncompensated wiring,
+# K / omega_n^2 per m/s^2; a tilt, K / g), which 1 / s^2 cannot be evaluated at exactly.
+DC_OMEGA = 1e-6  # rad/s
 # Direct axes: (aircraft input, simulator output, frequency factor of the output).
 # The simulator's attitude is an angle: its acceleration is -w^2 times it.
 DIRECT = {axis: (AXIS_INPUTS[axis], AXIS_CUES[axis], "-w2" if axis in ROTATIONAL_AXES else "1") for axis in AXES}
@@ -81,7 +85,7 @@ class TaskSpectrum:
     Attributes
     ----------
     omega : ndarray, shape (K,)
-        Bin frequencies in (0, POSE_BAND] rad/s.
+        Bin frequencies in [0, POSE_BAND] rad/s, the zero-frequency bin at :data:`DC_OMEGA`.
     drive : ndarray of complex, shape (6, K)
         Input deviations from rest per bin (:data:`INPUTS` order), scaled so that the inverse
         rfft of a response times ``drive`` is the response's time history.
@@ -115,7 +119,7 @@ def task_spectrum(trace, gravity, table=None):
     dt = float(np.mean(np.diff(t)))
     n = 2 * t.size
     omega_all = 2 * np.pi * np.fft.rfftfreq(n, dt)
-    keep = (omega_all > 0) & (omega_all <= POSE_BAND)
+    keep = omega_all <= POSE_BAND  # the mean too: a response with a finite zero-frequency limit moves it
     rest = {"specific_force_z": -gravity}
     drive = np.zeros((len(INPUTS), int(keep.sum())), dtype=complex)
     axes = []
@@ -129,6 +133,7 @@ def task_spectrum(trace, gravity, table=None):
     if not axes:
         raise RotorcueError("the trace has no washout input that moves; valid: any of " + ", ".join(INPUTS))
     omega = omega_all[keep]
+    omega[0] = DC_OMEGA
     band = (omega >= table.frequencies[0]) & (omega <= table.frequencies[-1])
     samples = np.arange(0, t.size, max(1, int(round(POSE_INTERVAL / dt))))
     return TaskSpectrum(omega, drive, band, tuple(axes), n, dt, samples, np.flatnonzero(keep), dict(trace))

@@ -17,12 +17,30 @@ from .definitions import load_signal_table
 _GRID = np.logspace(-1, np.log10(15.849), 400)
 
 
+EQUAL_DIPS = 0.05  # local minima within this fraction of the deepest are named with it
+
+
 def _dip(washout, test, amplitude=None):
     """(frequency, gain) of the deepest point of a test's gain curve on 0.1-15.8 rad/s."""
+    return dips(washout, test, amplitude)[0]
+
+
+def dips(washout, test, amplitude=None):
+    """The deepest point of a test's gain curve on 0.1-15.8 rad/s, then every other local
+    minimum within :data:`EQUAL_DIPS` of it (by frequency): a curve with two dips of nearly
+    the same depth has no single "the dip"."""
     amplitudes = None if amplitude is None else np.full_like(_GRID, amplitude)
     gain = np.abs(analytic_curve(washout, test, _GRID, amplitudes))
     k = int(np.argmin(gain))
-    return float(_GRID[k]), float(gain[k])
+    interior = np.flatnonzero((gain[1:-1] < gain[:-2]) & (gain[1:-1] <= gain[2:])) + 1
+    others = [int(j) for j in interior if j != k and gain[j] <= gain[k] * (1 + EQUAL_DIPS)]
+    return [(float(_GRID[j]), float(gain[j])) for j in [k] + sorted(others)]
+
+
+def _dips_text(dips):
+    if len(dips) == 1:
+        return f"{dips[0][0]:.2f}"
+    return "(" + " and ".join(f"{w:.2f}" for w, _ in sorted(dips)) + ", equal within 5 %)"
 
 
 def _at(washout, test, omega, amplitude=None):
@@ -46,15 +64,20 @@ def _surge_break_claim(washout, table):
     """Fig. 4-5: lowering the surge high-pass break frequency shifts the dip near 1 rad/s to the
     left and smooths it out."""
     test = table.tests[6]
-    dips = [_dip(washout.with_overrides({"surge.omega_n": v}), test) for v in (1.0, 0.5, 0.1)]
-    holds = dips[0][0] > dips[1][0] > dips[2][0] and dips[0][1] < dips[1][1] < dips[2][1]
+    every = [dips(washout.with_overrides({"surge.omega_n": v}), test) for v in (1.0, 0.5, 0.1)]
+    deepest = [d[0] for d in every]
+    holds = (
+        all(len(d) == 1 for d in every)
+        and deepest[0][0] > deepest[1][0] > deepest[2][0]
+        and deepest[0][1] < deepest[1][1] < deepest[2][1]
+    )
     return holds, "omega_nx 1 -> 0.5 -> 0.1: dip at " + " -> ".join(
-        f"{w:.2f}" for w, _ in dips
-    ) + " rad/s, gain " + " -> ".join(f"{d:.3f}" for _, d in dips)
+        _dips_text(d) for d in every
+    ) + " rad/s, gain " + " -> ".join(f"{d:.3f}" for _, d in deepest)
 
 
 def _test2_lowpass_claim(washout, table):
-    """App. D-3: test 2 'resembles a low pass filter': flat at low frequency (the gain at
+    """App. D-1, Fig. D-3: test 2 'resembles a low pass filter': flat at low frequency (the gain at
     0.1 rad/s within 10 % of its largest), falling at high frequency."""
     test = table.tests[2]
     gain = np.abs(analytic_curve(washout, test, _GRID))
@@ -62,6 +85,38 @@ def _test2_lowpass_claim(washout, table):
     return holds, (
         f"|H2| {gain[0]:.3f} at 0.1 rad/s, largest {gain.max():.3f} at "
         f"{_GRID[int(np.argmax(gain))]:.2f} rad/s, {gain[-1]:.4f} at 15.8 rad/s"
+    )
+
+
+def _plain_sum_claim(washout, table):
+    """App. D-4, Fig. D-8: test 6 broken down into "the translational channel which is a high
+    pass filter and the tilt coordination which is a low pass filter", and their total: test 6
+    (linear, a small input) is K_x (HP(s) + LP(s)) within 1e-6 of its largest gain."""
+    from ..cueing.filters import frequency_response, highpass, lowpass
+
+    surge = washout.axes["surge"]
+    channels = [frequency_response(*polynomials(surge), _GRID) for polynomials in (highpass, lowpass)]
+    total = surge["gain"] * (channels[0] + channels[1])
+    test6 = analytic_curve(washout, table.tests[6], _GRID, np.full_like(_GRID, 1e-3))
+    gap = float(np.max(np.abs(test6 - total)) / np.max(np.abs(test6)))
+    return gap < 1e-6, f"largest |test 6 - K_x (HP + LP)| {gap:.1e} of the largest gain (linear, 0.001 m/s^2)"
+
+
+def _test1_on_the_srs_claim(washout, table):
+    """App. D-1, Fig. D-2: test 1 run on the SRS itself (parameter set "p5", not given), its curve
+    overlapping the offline one at low frequencies: so the drive stayed inside the stroke there.
+    Measured: test 1 in the time domain inside the SRS's stroke at every frequency (these
+    settings; the reference's p5 may differ)."""
+    from .run import run_omct
+
+    rows = run_omct(washout, tests=[1], method="time", table=table)
+    out = [r["omega_rad_s"] for r in rows if not r["in_stroke"]]
+    return not out, (
+        "inside the stroke at every frequency"
+        if not out
+        else "out of the stroke at "
+        + ", ".join(f"{w:g}" for w in out)
+        + " rad/s (the surge channel carries g sin theta)"
     )
 
 
@@ -97,7 +152,13 @@ CLAIMS = (
         _amplitude_claim,
     ),
     ("Fig. 4-5", "lower surge break frequency: the dip moves left and smooths out", _surge_break_claim),
-    ("App. D-3", "test 2 resembles a low-pass filter", _test2_lowpass_claim),
+    ("App. D-1, Fig. D-3", "test 2 resembles a low-pass filter", _test2_lowpass_claim),
+    ("App. D-1, Fig. D-2", "test 1 ran on the SRS, matching offline at low frequency", _test1_on_the_srs_claim),
+    (
+        "App. D-4, Fig. D-8",
+        "test 6 is the translational high-pass plus the tilt low-pass",
+        _plain_sum_claim,
+    ),
     ("paper Fig. 6, App. E-1", "higher pitch break frequency: more pitch-to-surge cross-talk", _pitch_break_claim),
     ("Fig. 4, 5, App. E-2, E-3, H", "tests 1, 7 and 10 (identical in both structures)", _independent_claim),
 )

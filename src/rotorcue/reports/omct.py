@@ -9,7 +9,7 @@ from ..omct.criteria import criteria, load_regions
 from ..omct.curves import omct_curves
 from ..omct.definitions import load_signal_table
 from ..omct.run import ROW_COLUMNS, run_omct
-from ..omct.structures import structure_evidence
+from ..omct.structures import dips, structure_evidence
 from ..omct.sweep import run_sweep
 
 COLUMNS = list(ROW_COLUMNS)
@@ -194,7 +194,10 @@ def _amplitude_section(report, washout, table, quick):
         f"{report.fact('test6_low_amplitude_uncompensated', gain('uncompensated', amplitudes[0]), '{:.3f}')} "
         "(K (HP + LP) = 0.350 in the linear limit) to "
         f"{report.fact('test6_2ms2_uncompensated', gain('uncompensated', 2.0), '{:.3f}')}: it reproduces the "
-        f"reference with the default limit (exactly 0.05 at {report.fact('rate_limit_match_uncompensated_deg_s', un['rate_limit_deg_s'], '{:.2f}')} deg/s)."
+        "reference with the default limit (exactly 0.05 at "
+        f"{report.fact('rate_limit_match_uncompensated_deg_s', un['crossings_deg_s'][0], '{:.2f}')} and at "
+        f"{report.fact('rate_limit_match_uncompensated_high_deg_s', un['crossings_deg_s'][-1], '{:.2f}')} deg/s: "
+        "the gain at 1 rad/s is not monotone in the limit, and between the two it dips below 0.05)."
     )
     evidence = structure_evidence(washout, table)
     report.table(
@@ -213,13 +216,28 @@ def _amplitude_section(report, washout, table, quick):
         ]
         for s in STRUCTURES
     }
+    stroke_claim = next(
+        r["measured"] for r in evidence if r["source"] == "App. D-1, Fig. D-2" and r["structure"] == "uncompensated"
+    )
+    split_dips = sorted(
+        dips(washout.with_overrides({"structure": "uncompensated", "surge.omega_n": 0.5}), table.tests[6])
+    )
     report.text(
         "Which structure is the reference's? Tests 1, 7 and 10 are identical in both, so its figures of those "
         "tests cannot tell. Of the figures that can, only the uncompensated structure reproduces "
-        f"{report.fact('structure_uncompensated_only', ', '.join(split['uncompensated']), '{}')}, and only "
-        f"reid-nahon reproduces {report.fact('structure_reid_nahon_only', ', '.join(split['reid-nahon']), '{}')}. "
-        "No single wiring reproduces every figure, so the settings files keep reid-nahon and say so, and "
-        "`--structure uncompensated` reproduces the amplitude study."
+        f"{report.fact('structure_uncompensated_only', '; '.join(split['uncompensated']), '{}')}, and only "
+        f"reid-nahon reproduces {report.fact('structure_reid_nahon_only', '; '.join(split['reid-nahon']), '{}')}. "
+        "So the settings files that reproduce the reference (`paper`, `srs_reference`) carry the uncompensated "
+        f"wiring, which reproduces the most ({len(split['uncompensated'])} against {len(split['reid-nahon'])}). "
+        "What it does not reproduce, and why: Fig. 4-5, because in the plain sum K_x (HP + LP) the dip is where "
+        "the two channels cancel, and lowering the surge break frequency splits the cancellation into two dips "
+        f"(at omega_n = 0.5, of equal depth, at {report.fact('uncompensated_split_dip_low', split_dips[0][0], '{:.2f}')} "
+        f"and {report.fact('uncompensated_split_dip_high', split_dips[-1][0], '{:.2f}')} rad/s) that then move "
+        "right, while a translational channel that makes up for the tilt (reid-nahon) moves the one dip left; "
+        "and App. D-1's Fig. D-2, test 1 run on the SRS and matching offline at low frequency, because with "
+        "these settings the uncompensated surge channel carries the whole g sin(theta) of test 1's coupled "
+        f"input: {stroke_claim} (the reference ran it with a parameter set, p5, it does not give). "
+        "`--structure reid-nahon` switches the wiring."
     )
 
 

@@ -94,7 +94,7 @@ def test_quoted_numbers_are_the_library_results(built, lynx, lynx_hub):
     )  # the reference quoted: theta1c = -theta1s
     hub_stability, _ = derivative_table(lynx_hub, numeric_trim(lynx_hub, 0.0))
     assert _fact(built, "heli-trim-derivatives", "Mq_hub") == pytest.approx(hub_stability["Mq"], rel=1e-12)
-    rows = run_omct(load_washout("paper"), tests=[6], method="analytic", amplitude_scale=2.0)
+    rows = run_omct(load_washout("paper", structure="reid-nahon"), tests=[6], method="analytic", amplitude_scale=2.0)
     at_one = next(r for r in rows if r["omega_rad_s"] == 1.0)
     assert _fact(built, "omct-sensitivity", "test6_2ms2") == pytest.approx(at_one["gain"], rel=1e-12)
     uncompensated = load_washout("paper", structure="uncompensated")

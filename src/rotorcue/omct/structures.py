@@ -114,9 +114,7 @@ def _test1_on_the_srs_claim(washout, table):
     return not out, (
         "inside the stroke at every frequency"
         if not out
-        else "out of the stroke at "
-        + ", ".join(f"{w:g}" for w in out)
-        + " rad/s (the surge channel carries g sin theta)"
+        else "out of the stroke at " + ", ".join(f"{w:g}" for w in out) + " rad/s"
     )
 
 

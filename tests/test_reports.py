@@ -103,6 +103,10 @@ def test_quoted_numbers_are_the_library_results(built, lynx, lynx_hub):
     assert _fact(built, "omct-sensitivity", "test6_2ms2_uncompensated") == pytest.approx(at_one["gain"], rel=1e-12)
     # Linear limit K |HP(j) + LP(j)| = 0.7 |j/2 + 4/(3 + 4j)| = 0.7 * 0.5 (0.1 m/s^2 leaves the limiter idle).
     assert _fact(built, "omct-sensitivity", "test6_low_amplitude_uncompensated") == pytest.approx(0.35, rel=1e-9)
+    # Fig. D-8's breakdown at 1 rad/s by hand: K |HP(j)| = 0.7 x 0.5, K |LP(j)| = 0.7 x 0.8, their sum 0.350.
+    assert _fact(built, "omct-sensitivity", "d8_highpass_1rad") == pytest.approx(0.35, rel=1e-9)
+    assert _fact(built, "omct-sensitivity", "d8_lowpass_1rad") == pytest.approx(0.56, rel=1e-9)
+    assert _fact(built, "omct-sensitivity", "d8_uncompensated_1rad") == pytest.approx(0.35, rel=1e-9)
     # The simulator report: a whole-sample delay is exact; the fit leaves test 2's transient out, the DFT not.
     assert _fact(built, "omct-simulator", "delay_phase_error_deg") < 0.01
     assert _fact(built, "omct-simulator", "round_trip_gain_pct") < 0.5

@@ -228,3 +228,22 @@ def test_sweep_payload_keeps_the_structure(paper):
 
     setting = paper.with_overrides({"structure": "uncompensated"})
     assert from_table(setting.with_overrides({"surge.omega_n": 0.5}).as_table()).structure == "uncompensated"
+
+
+def test_test6_breaks_down_into_its_two_channels():
+    """Reference App. D-4 / Fig. D-8 at 1 rad/s by hand (values above): K |HP(j)| = 0.7 x 0.5 =
+    0.35, K |LP(j)| = 0.7 x 0.8 = 0.56; the uncompensated test 6 is their complex sum at every
+    OMCT frequency (the analytic OMCT against the filter polynomials, two evaluators), Reid and
+    Nahon's is not."""
+    from rotorcue.omct.structures import test6_channels
+
+    curves = test6_channels(load_washout())
+
+    def complex_of(label):
+        return np.array([r["gain"] * np.exp(1j * np.radians(r["phase_deg"])) for r in curves[label]])
+
+    hp, lp = complex_of("translational channel K_x HP"), complex_of("tilt channel K_x LP")
+    one = [r["omega_rad_s"] for r in curves["tilt channel K_x LP"]].index(1.0)
+    assert abs(hp[one]) == pytest.approx(0.35, rel=1e-12) and abs(lp[one]) == pytest.approx(0.56, rel=1e-12)
+    np.testing.assert_allclose(complex_of("test 6, uncompensated"), hp + lp, rtol=1e-9, atol=1e-12)
+    assert abs(complex_of("test 6, reid-nahon")[one]) == pytest.approx(0.2886, abs=1e-4)

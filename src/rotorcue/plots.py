@@ -890,6 +890,7 @@ def draw_variants(curves, title, frequencies=OMCT_FREQUENCIES, ax=None):
     axes[0, 0].set_ylabel(f"gain [{unit}]")
     axes[1, 0].set_ylabel("phase [deg]")
     handles, labels = axes[0, 0].get_legend_handles_labels()
-    axes[1, 0].legend(handles, labels, fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=len(labels))
+    columns = len(labels) if len(labels) <= 3 else 2  # four long labels in one row leave the figure
+    axes[1, 0].legend(handles, labels, fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=columns)
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return axes

@@ -162,6 +162,42 @@ CLAIMS = (
 )
 
 
+def test6_channels(washout, table=None):
+    """Reference App. D-4 / Fig. D-8: test 6 broken down into its two channels, at the OMCT
+    frequencies, linear (a small input): the translational channel K_x HP(s), the tilt channel
+    K_x LP(s), and test 6 in both wirings (their plain sum in ``uncompensated``).
+
+    Returns
+    -------
+    dict
+        ``{label: rows}``, rows with ``omega_rad_s``, ``gain``, ``phase_deg`` (one branch rule,
+        :func:`rotorcue.phase.branch_curve`), ``gain_unit``.
+    """
+    from ..cueing.filters import frequency_response, highpass, lowpass
+    from ..phase import branch_curve
+    from .run import run_omct
+
+    table = table or load_signal_table()
+    surge, omega = washout.axes["surge"], np.asarray(table.frequencies, dtype=float)
+
+    def rows_of(response):
+        gains = np.abs(response)
+        phases = branch_curve(np.degrees(np.angle(response)), gains)
+        return [
+            {"omega_rad_s": float(w), "gain": float(g), "phase_deg": float(p), "gain_unit": "-"}
+            for w, g, p in zip(omega, gains, phases)
+        ]
+
+    curves = {
+        "translational channel K_x HP": rows_of(surge["gain"] * frequency_response(*highpass(surge), omega)),
+        "tilt channel K_x LP": rows_of(surge["gain"] * frequency_response(*lowpass(surge), omega)),
+    }
+    for structure, label in (("uncompensated", "test 6, uncompensated"), ("reid-nahon", "test 6, reid-nahon")):
+        setting = washout.with_overrides({"structure": structure})
+        curves[label] = run_omct(setting, tests=[6], method="analytic", amplitude_scale=1e-3, table=table)
+    return curves
+
+
 def structure_evidence(washout, table=None):
     """Every claim of :data:`CLAIMS` measured on each structure.
 

@@ -9,7 +9,7 @@ from ..omct.criteria import criteria, load_regions
 from ..omct.curves import omct_curves
 from ..omct.definitions import load_signal_table
 from ..omct.run import ROW_COLUMNS, run_omct
-from ..omct.structures import dips, structure_evidence
+from ..omct.structures import dips, structure_evidence, test6_channels
 from ..omct.sweep import run_sweep
 
 COLUMNS = list(ROW_COLUMNS)
@@ -198,6 +198,23 @@ def _amplitude_section(report, washout, table, quick):
         f"{report.fact('rate_limit_match_uncompensated_deg_s', un['crossings_deg_s'][0], '{:.2f}')} and at "
         f"{report.fact('rate_limit_match_uncompensated_high_deg_s', un['crossings_deg_s'][-1], '{:.2f}')} deg/s: "
         "the gain at 1 rad/s is not monotone in the limit, and between the two it dips below 0.05)."
+    )
+    channels = test6_channels(washout, table)
+
+    def at_one(label):
+        return next(r["gain"] for r in channels[label] if r["omega_rad_s"] == 1.0)
+
+    report.figure(
+        "test6_channels.png",
+        lambda p: plots.save(plots.draw_variants(channels, "test 6 and its two channels (linear)"), p),
+        "Reference App. D-4 / Fig. D-8: test 6 broken down into the translational channel's high-pass and the "
+        "tilt channel's low-pass, and its total in each wiring (a small input, so the rate limiter is idle). At "
+        f"1 rad/s the channels are {report.fact('d8_highpass_1rad', at_one('translational channel K_x HP'), '{:.3f}')} "
+        f"and {report.fact('d8_lowpass_1rad', at_one('tilt channel K_x LP'), '{:.3f}')}; the uncompensated test 6 "
+        f"is their plain sum, {report.fact('d8_uncompensated_1rad', at_one('test 6, uncompensated'), '{:.3f}')} "
+        "(as the reference's breakdown describes), Reid and Nahon's "
+        f"{report.fact('d8_reid_nahon_1rad', at_one('test 6, reid-nahon'), '{:.3f}')}, since its translational "
+        "channel sees the specific force less what the tilt supplies.",
     )
     evidence = structure_evidence(washout, table)
     report.table(

@@ -176,3 +176,13 @@ def test_drag_derivatives_in_trim_by_hand(lynx, lynx_no_drag, speed):
     np.testing.assert_allclose(jac[np.ix_(x_rows, [0, 1])], expected, rtol=1e-9)
     force = -k * v * np.array([u, w])
     np.testing.assert_allclose(force, -k * v**2 * np.array([math.cos(theta), math.sin(theta)]), rtol=1e-12)
+
+
+def test_mode_names_follow_one_rule_at_every_speed(lynx):
+    """The 3-DOF Lynx has four roots at every speed: the phugoid pair and two stable real roots,
+    so every speed has one phugoid, one heave subsidence and one pitch subsidence (no
+    "aperiodic" between speeds where the same root had a name)."""
+    for speed in np.arange(0.0, 61.0, 5.0):
+        a = linearise(lynx, numeric_trim(lynx, float(speed))).A
+        names = sorted(m["mode"] for m in name_modes(a))
+        assert names == ["heave subsidence", "phugoid", "pitch subsidence"], speed

@@ -27,7 +27,9 @@ def name_modes(a):
     -------
     list of dict
         One per eigenvalue (conjugate pairs listed once, positive imaginary part):
-        ``mode`` (phugoid, pitch subsidence, heave subsidence, oscillatory, aperiodic),
+        ``mode`` (phugoid, pitch subsidence, heave subsidence, oscillatory, aperiodic): the
+        stable real root the heave velocity dominates most is the heave subsidence, the other stable
+        real root with the largest pitch share the pitch subsidence,
         ``eigenvalue`` [re, im], ``frequency_rad_s`` (undamped), ``damping``,
         ``period_s`` (oscillatory only), ``time_to_half_s`` or ``time_to_double_s``.
     """
@@ -41,7 +43,10 @@ def name_modes(a):
     heave = [k for k in stable if share[i_w, k] == share[:, k].max()]
     if heave:
         names[max(heave, key=lambda k: share[i_w, k])] = "heave subsidence"
-    pitch = [k for k in stable if k not in names and share[i_theta, k] + share[i_q, k] > share[i_w, k]]
+    # The 3-DOF model has two real roots beside the phugoid pair: the other stable one is the pitch
+    # subsidence at every speed, however mixed (a threshold on its share named it "aperiodic" at
+    # 15 and 60 m/s between speeds where it was the pitch subsidence).
+    pitch = [k for k in stable if k not in names]
     if pitch:
         names[max(pitch, key=lambda k: share[i_theta, k] + share[i_q, k])] = "pitch subsidence"
     modes = []

@@ -207,14 +207,24 @@ def build(report, quick=False, progress=None):
         ["time_s", "theta1c_rad", "u_nonlinear", "u_linear", "theta_nonlinear", "theta_linear"],
         "The block response, one row per second.",
     )
+    nonlinear, linear = np.degrees(response["nonlinear"]["theta"]), np.degrees(response["linear"]["theta"])
+    apart = np.flatnonzero(np.abs(nonlinear - linear) > 1.0)
+    parting = (
+        f"They stay within 1 deg of each other until "
+        f"{report.fact('pitch_part_time_s', response['time'][apart[0]], '{:.1f}')} s (pitch "
+        f"{report.fact('pitch_part_deg', nonlinear[apart[0]], '{:.1f}')} deg) and differ by at most "
+        f"{report.fact('pitch_largest_gap_deg', np.max(np.abs(nonlinear - linear)), '{:.1f}')} deg in 30 s"
+        if apart.size
+        else "They stay within 1 deg of each other for the whole 30 s"
+    )
     report.figure(
         "phugoid.png",
         lambda p: plots.save(plots.draw_cyclic_block(response), p),
         "Reference Fig. 3-11: a 0.5 deg, 1 s forward-cyclic block from hover, linear (dashed) and "
-        "nonlinear (solid). They agree while the motion is small and part as the pitch grows past "
-        "20 deg, as the reference found: the largest nonlinear pitch in 30 s is "
-        f"{report.fact('pitch_peak_nonlinear', np.degrees(np.max(np.abs(response['nonlinear']['theta']))), '{:.1f}')} deg, "
-        f"the linear model's {report.fact('pitch_peak_linear', np.degrees(np.max(np.abs(response['linear']['theta']))), '{:.1f}')} deg.",
+        f"nonlinear (solid). {parting}; the largest pitch is "
+        f"{report.fact('pitch_peak_nonlinear', np.max(np.abs(nonlinear)), '{:.1f}')} deg nonlinear and "
+        f"{report.fact('pitch_peak_linear', np.max(np.abs(linear)), '{:.1f}')} deg linear. The reference has "
+        "them parting after 20 s, once the pitch passes -20 deg.",
     )
     _bo105_section(report, _sixdof_section(report, progress), progress)
 

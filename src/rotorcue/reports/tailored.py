@@ -28,9 +28,10 @@ def build(report, quick=False, progress=None):
     if progress:
         progress()
     hover = results["hover"]
-    first = [r for r in hover["inputs"] if r.get("run", 0) == 0 and r["missing_reason"] is None]
-    peak = max(r["surge_amp"] for r in first)
-    high = [r for r in first if r["omega_rad_s"] >= 1.0]
+    # The task's statistics over every run (seed), not the first run's.
+    usable = [r for r in hover["inputs"] if r["missing_reason"] is None]
+    peak = max(r["surge_amp"] for r in usable)
+    high = [r for r in usable if r["omega_rad_s"] >= 1.0]
     phase_gap = float(np.mean([abs((r["surge_phase_deg"] - 180 + 180) % 360 - 180) for r in high]))
     for task, result in results.items():
         report.figure(
@@ -62,7 +63,8 @@ def build(report, quick=False, progress=None):
         for note in result["notes"][:3]:
             report.text(f"- {note}")
     report.text(
-        f"The hover's largest tailored surge amplitude is {report.fact('hover_peak_surge_amp', peak, '{:.3f}')} "
+        f"Over the {len(seeds)} hover runs the largest tailored surge amplitude is "
+        f"{report.fact('hover_peak_surge_amp', peak, '{:.3f}')} "
         "m/s^2, far below the OMCT's 1 m/s^2 (the reference: about 50 times smaller); above 1 rad/s "
         f"surge sits on average {report.fact('hover_surge_phase_gap_deg', phase_gap, '{:.1f}')} deg from "
         "anti-phase with pitch, the reference's 180 deg finding (a nose-up pitch acceleration comes with "

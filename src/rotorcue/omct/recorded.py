@@ -164,7 +164,7 @@ class SignalSet:
 
     def file_columns(self, file):
         """``{header: values}`` of one file as written: its records (and rests) in the file's units."""
-        from ..units import label
+        from ..units import factor, label, si_unit
 
         total = self.samples(file)
         rest = rest_values(self.gravity)
@@ -174,15 +174,11 @@ class SignalSet:
                 for name, values in self.record(run).items():
                     if name != "t":
                         columns[name][run.start_sample : run.start_sample + run.samples] = values
-        scale = {"rad": 1.0, "deg": 180.0 / math.pi}[self.angle_unit]
         units = self.column_units()
         out = {}
-        for name, values in columns.items():
-            if name.startswith("specific_force") and self.force_unit == "g":
-                values = values / self.gravity
-            elif name.endswith("_acceleration"):
-                values = values * scale
-            out[label(name, units[name])] = values
+        for name, values in columns.items():  # SI -> the file's unit: the trace reader's factor, inverted
+            unit = units[name]
+            out[label(name, unit)] = values if unit == si_unit(name) else values / factor(name, unit, self.gravity)
         return out
 
     def column_units(self):

@@ -25,13 +25,12 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .heli.helicopter import Helicopter, Trim
-from .mte.flight import Trace
-
-if TYPE_CHECKING:  # annotations only: the command line need not import python-control at start
+if TYPE_CHECKING:  # annotations only: the command line imports none of these at start
     import control as ct
 
     from .cueing.parameters import WashoutParameters
+    from .heli.helicopter import Helicopter, Trim
+    from .mte.flight import Trace
 
 __all__ = [
     "load_washout",
@@ -51,6 +50,15 @@ __all__ = [
     "describing_function",
     "optimise",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    """``Trace``, loaded on first use (it brings the tasks, their courses and CasADi)."""
+    if name == "Trace":
+        from .mte.flight import Trace
+
+        return Trace
+    raise AttributeError(f"module 'rotorcue.api' has no attribute {name!r}")
 
 
 def load_washout(

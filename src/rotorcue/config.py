@@ -14,25 +14,30 @@ try:
 except ModuleNotFoundError:  # Python < 3.11
     import tomli as tomllib
 
-from scipy import constants
-
 from .errors import RotorcueError
+
+# Units exact by definition (SI; the international inch 0.0254 m, the nautical mile 1852 m), written
+# as scipy.constants computes them so that every conversion is bit for bit the same (a test holds
+# them equal). Not imported from scipy: scipy.constants costs a third of a second at start.
+DEGREE = math.pi / 180  # rad
+FOOT = 12 * 0.0254  # m
+KNOT = 1852 / 3600  # m/s
 
 # Exact unit conversions a user's file may use in place of the packaged file's unit
 # (value_in_expected = value * factor); anything else is refused.
 CONVERSIONS = {
-    ("deg", "rad"): constants.degree,
-    ("rad", "deg"): 1 / constants.degree,
-    ("deg/s", "rad/s"): constants.degree,
-    ("rad/s", "deg/s"): 1 / constants.degree,
-    ("ft", "m"): constants.foot,
-    ("m", "ft"): 1 / constants.foot,
-    ("kt", "m/s"): constants.knot,
-    ("m/s", "kt"): 1 / constants.knot,
-    ("mm", "m"): constants.milli,
-    ("km", "m"): constants.kilo,
+    ("deg", "rad"): DEGREE,
+    ("rad", "deg"): 1 / DEGREE,
+    ("deg/s", "rad/s"): DEGREE,
+    ("rad/s", "deg/s"): 1 / DEGREE,
+    ("ft", "m"): FOOT,
+    ("m", "ft"): 1 / FOOT,
+    ("kt", "m/s"): KNOT,
+    ("m/s", "kt"): 1 / KNOT,
+    ("mm", "m"): 1e-3,
+    ("km", "m"): 1e3,
     ("t", "kg"): 1000.0,
-    ("g", "kg"): constants.gram,
+    ("g", "kg"): 1e-3,
 }
 
 

@@ -19,19 +19,21 @@ def paper():
     return load_washout()
 
 
-@pytest.mark.slow  # python-control's input_output_response as the reference: about 40 s each
+@pytest.mark.slow  # python-control's input_output_response as the reference: about 20 s each
 @pytest.mark.parametrize("structure", ["reid-nahon", "uncompensated"])
 def test_engine_matches_input_output_response_with_rate_limiter_active(paper, structure):
-    """20 s, all six inputs, tilt demand ~1.4x the rate limit: every output within 1e-3 of its amplitude,
+    """10 s, all six inputs, tilt demand ~1.4x the rate limit: every output within 1e-3 of its amplitude,
     for both washout structures (each implementation's one switch held together).
 
     Reference: the continuous interconnection integrated by solve_ivp (RK45, rtol 1e-7, atol 1e-9).
-    Its limiter tracks with tau = 1 ms, the engine's is per sample; the measured gap (7e-4 of the
-    amplitude at most, independent of dt) is that tau.
+    Its limiter tracks with tau = 1 ms, the engine's is per sample; the measured gap (8.2e-4 of the
+    amplitude at most over 10 s, 7.2e-4 over 20 s, independent of dt) is that tau. The 1 ms limiter
+    makes the reference stiff, so its cost is its length: 10 s is as long as the assertion needs
+    (the limiter is active, every output past its first extremum), half the earlier 20 s.
     """
     paper = paper.with_overrides({"structure": structure})
     dt = 0.01
-    t = np.arange(0, 20 + dt / 2, dt)
+    t = np.arange(0, 10 + dt / 2, dt)
     ramp = np.minimum(t / 2, 1.0) ** 2  # start from rest, as both assume
     inputs = {
         "specific_force_x": 2.0 * np.sin(0.5 * t) * ramp,
@@ -182,19 +184,20 @@ def test_a_trace_that_starts_in_trim_starts_without_a_transient():
     assert np.max(np.abs(steady["simulator_x"][first])) < 1e-3  # the platform starts at neutral
 
 
-@pytest.mark.slow  # a python-control reference simulation: about a minute
+@pytest.mark.slow  # a python-control reference simulation: about 7 s
 def test_the_settled_start_is_the_interconnections_settled_state():
     """python-control's nonlinear interconnection started from its own settled state for the first
     input (300 s of it held, :func:`settled_state`) against the engine's settled start: a held
-    f_x = 1 and f_y = -0.5 m/s^2 with a small surge sine on top, 20 s; the specific forces, the
-    attitude and the positions agree to 2e-3 (the interconnection's 1 ms limiter tracking)."""
+    f_x = 1 and f_y = -0.5 m/s^2 with a small surge sine on top, 8 s (most of the sine's period);
+    the specific forces, the attitude and the positions agree to 2e-3 (the interconnection's 1 ms
+    limiter tracking; measured 2.2e-5, the same at rtol 1e-6 as at 1e-8 and over 8 s as over 20 s)."""
     import control as ct
 
     from rotorcue.cueing.engine import WashoutEngine
     from rotorcue.cueing.washout import build_washout, settled_state
 
     washout = load_washout()
-    time = np.arange(0.0, 20.0, 0.01)
+    time = np.arange(0.0, 8.0, 0.01)
     inputs = {
         "specific_force_x": 1.0 + 0.05 * np.sin(0.7 * time),
         "specific_force_y": np.full(time.shape, -0.5),
@@ -205,7 +208,7 @@ def test_the_settled_start_is_the_interconnections_settled_state():
     u = np.array([inputs.get(n, np.zeros(time.shape)) for n in INPUTS])
     x0 = settled_state(system, u[:, 0])
     reference = ct.input_output_response(
-        system, time, u, X0=x0, solve_ivp_method="LSODA", solve_ivp_kwargs={"rtol": 1e-8, "atol": 1e-10}
+        system, time, u, X0=x0, solve_ivp_method="LSODA", solve_ivp_kwargs={"rtol": 1e-6, "atol": 1e-8}
     )
     out = dict(zip(system.output_labels, reference.outputs))
     for name in OUTPUTS:

@@ -2,6 +2,7 @@
 
 import json
 import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -17,12 +18,43 @@ from rotorcue.reports import REPORTS
 pytestmark = pytest.mark.slow  # builds every report once (about a minute and a half on two cores)
 
 DRAWN = []  # (draw_* name, what it returned, the files it wrote): recorded while the reports build
+FIGURE_PROBLEMS = []  # (report, file, panel's y label, problem): every saved figure checked as it is saved
+CHECKED = []  # (report, file): the figures the check saw
+
+
+def _figure_problems(axes):
+    """A figure's panels with data lines (per-run curves, means, bands, phase scatter) that have
+    no legend on them or on their column partner, no unit in the y label, or a line beyond the
+    axis limits. Read before the figure is laid out and drawn, so the check changes no pixel."""
+    fig = np.ravel(axes)[0].figure
+    problems = []
+    for ax in fig.axes:
+        lines = [line for line in ax.get_lines() if len(line.get_xdata()) > 2]
+        if not lines:
+            continue
+        partner = [
+            a
+            for a in fig.axes
+            if a is not ax and a.get_legend() is not None and abs(a.get_position().x0 - ax.get_position().x0) < 1e-6
+        ]
+        if ax.get_legend() is None and not partner:
+            problems.append((ax.get_ylabel(), "no legend"))
+        if "[" not in ax.get_ylabel():
+            problems.append((ax.get_ylabel(), "no unit"))
+        low, high = sorted(ax.get_ylim())
+        for line in lines:
+            y = np.asarray(line.get_ydata(), float)
+            y = y[np.isfinite(y) & ((y > 0) if ax.get_yscale() == "log" else True)]
+            if y.size and (y.min() < low or y.max() > high):
+                problems.append((ax.get_ylabel(), "cut"))
+    return problems
 
 
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
     """Every report built once (quick), every ``draw_*`` call watched: it must return its axes
-    and write nothing (the file is ``plots.save``'s, the caller's separate step)."""
+    and write nothing (the file is ``plots.save``'s, the caller's separate step); every figure
+    checked by :func:`_figure_problems` as it is saved (one build serves both)."""
     import rotorcue.plots as plots
 
     out = tmp_path_factory.mktemp("reports")
@@ -36,10 +68,20 @@ def built(tmp_path_factory):
 
         return call
 
+    save = plots.save
+
+    def checked(axes, path):
+        report = Path(path).parent.name.lstrip(".").split(".")[0]  # the staged folder: .NAME.XXXX.part
+        name = Path(path).name
+        CHECKED.append((report, name))
+        FIGURE_PROBLEMS.extend((report, name, *problem) for problem in _figure_problems(axes))
+        return save(axes, path)
+
     with pytest.MonkeyPatch.context() as patch:
         for name in dir(plots):
             if name.startswith("draw_"):
                 patch.setattr(plots, name, watched(name, getattr(plots, name)))
+        patch.setattr(plots, "save", checked)
         assert main(["report", "all", "--quick", "--out", str(out)]) == 0
     return out
 
@@ -173,41 +215,13 @@ def test_unknown_report_exits_2(tmp_path, capsys):
     assert "report = 'nonsense'" in capsys.readouterr().err
 
 
-def test_figures_have_legends_units_and_uncut_curves(tmp_path, monkeypatch):
-    """Every panel with data lines of the tailored-OMCT and MTE reports (per-run curves, means,
-    bands, phase scatter) has a legend on it or on its gain partner, a y label with a unit, and
-    no line or band beyond its axis limits."""
-    import rotorcue.plots as plots
-    from rotorcue.reports import build_reports
-
-    problems, save = [], plots.save
-
-    def check(axes, path):
-        fig = np.ravel(axes)[0].figure
-        fig.canvas.draw()
-        for ax in fig.axes:
-            lines = [line for line in ax.get_lines() if len(line.get_xdata()) > 2]
-            if not lines:
-                continue
-            partner = [
-                a
-                for a in fig.axes
-                if a is not ax and a.get_legend() is not None and abs(a.get_position().x0 - ax.get_position().x0) < 1e-6
-            ]
-            if ax.get_legend() is None and not partner:
-                problems.append((path.name, ax.get_ylabel(), "no legend"))
-            if "[" not in ax.get_ylabel():
-                problems.append((path.name, ax.get_ylabel(), "no unit"))
-            low, high = sorted(ax.get_ylim())
-            for line in lines:
-                y = np.asarray(line.get_ydata(), float)
-                y = y[np.isfinite(y) & ((y > 0) if ax.get_yscale() == "log" else True)]
-                if y.size and (y.min() < low or y.max() > high):
-                    problems.append((path.name, ax.get_ylabel(), "cut"))
-        return save(axes, path)
-
-    monkeypatch.setattr(plots, "save", check)
-    build_reports(["tailored-omct", "mte", "mte-6dof"], tmp_path, quick=True)
+def test_figures_have_legends_units_and_uncut_curves(built):
+    """Every panel with data lines of the tailored-OMCT and MTE reports has a legend on it or on
+    its gain partner, a y label with a unit, and no line or band beyond its axis limits (checked
+    on the one build, as each figure is saved)."""
+    checked = {report for report, _ in CHECKED}
+    assert {"tailored-omct", "mte", "mte-6dof"} <= checked
+    problems = [p for p in FIGURE_PROBLEMS if p[0] in ("tailored-omct", "mte", "mte-6dof")]
     assert problems == []
 
 

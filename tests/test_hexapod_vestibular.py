@@ -7,6 +7,7 @@ import pytest
 
 from rotorcue.cueing.hexapod import (
     actuator_lengths,
+    lengths_and_jacobian,
     load_geometry,
     pose_from_lengths,
     stroke_limited_pose,
@@ -41,6 +42,25 @@ def test_pure_heave_changes_all_lengths_equally(srs):
     assert np.ptp(lowered - neutral) < 1e-12
     chord2 = neutral[0] ** 2 - 2.446**2
     assert lowered[0] == pytest.approx(math.sqrt(chord2 + 2.346**2), rel=1e-12)
+
+
+def test_closed_form_jacobian_against_central_differences_and_by_hand(srs):
+    """The forward kinematics' Jacobian: at random poses (every angle non-zero) equal to central
+    differences of the inverse kinematics to 1e-8 (their truncation error); by hand at neutral,
+    heave +dz lengthens leg i by -(dz) x its height over its length, 2.446 / l (z down, upper
+    points above), and the lengths are :func:`actuator_lengths`' exactly."""
+    rng = np.random.default_rng(3)
+    poses = rng.uniform(-1, 1, (40, 6)) * np.array([0.3, 0.3, 0.2, 0.2, 0.2, 0.4])
+    lengths, jacobian = lengths_and_jacobian(srs, poses)
+    np.testing.assert_allclose(lengths, actuator_lengths(srs, poses), rtol=1e-15)
+    step = 1e-6
+    for k in range(6):
+        d = np.zeros(6)
+        d[k] = step
+        central = (actuator_lengths(srs, poses + d) - actuator_lengths(srs, poses - d)) / (2 * step)
+        np.testing.assert_allclose(jacobian[..., k], central, atol=1e-8, err_msg=f"pose component {k}")
+    neutral_lengths, neutral = lengths_and_jacobian(srs, np.zeros((1, 6)))
+    np.testing.assert_allclose(neutral[0, :, 2], -2.446 / neutral_lengths[0], rtol=1e-12)
 
 
 @pytest.mark.parametrize(

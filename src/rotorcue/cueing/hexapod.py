@@ -107,13 +107,76 @@ def actuator_lengths(geometry, pose):
     return np.stack(lengths, axis=-1)
 
 
+def _rotation_derivatives(roll, pitch, yaw):
+    """dL_SI/d(roll), d(pitch), d(yaw), entry-major as :func:`.rotations.body_from_inertial`
+    returns L_SI (each entry differentiated by hand from its entries there; a test holds them to
+    central differences)."""
+    cr, sr, cp, sp, cy, sy = np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch), np.cos(yaw), np.sin(yaw)
+    zero = np.zeros(np.shape(roll))
+    d_roll = (
+        (zero, zero, zero),
+        (cr * sp * cy + sr * sy, cr * sp * sy - sr * cy, cr * cp),
+        (-sr * sp * cy + cr * sy, -sr * sp * sy - cr * cy, -sr * cp),
+    )
+    d_pitch = (
+        (-sp * cy, -sp * sy, -cp),
+        (sr * cp * cy, sr * cp * sy, -sr * sp),
+        (cr * cp * cy, cr * cp * sy, -cr * sp),
+    )
+    d_yaw = (
+        (-cp * sy, cp * cy, zero),
+        (-sr * sp * sy - cr * cy, sr * sp * cy - cr * sy, zero),
+        (-cr * sp * sy + sr * cy, cr * sp * cy + sr * sy, zero),
+    )
+    return d_roll, d_pitch, d_yaw
+
+
+def lengths_and_jacobian(geometry, pose):
+    """The six actuator lengths for pose(s) and their derivatives by the pose, in closed form.
+
+    Leg i is ``d_i = p + L_IS(beta) u_i - b_i`` and ``l_i = |d_i|``, so ``dl_i/dp = d_i / l_i`` and
+    ``dl_i/d(angle) = (d_i / l_i) . (dL_SI/d(angle))^T u_i``.
+
+    Parameters
+    ----------
+    geometry : HexapodGeometry
+    pose : ndarray, shape (n, 6)
+
+    Returns
+    -------
+    lengths : ndarray, shape (n, 6)
+    jacobian : ndarray, shape (n, 6, 6)
+        ``jacobian[s, i, k]`` = d(length i)/d(pose k) at sample s.
+    """
+    pose = np.asarray(pose, dtype=float)
+    roll, pitch, yaw = pose[:, 3], pose[:, 4], pose[:, 5]
+    shape = roll.shape
+    # L_SI and its three derivatives as one (4, n, 3, 3) stack; L^T u for every upper point u at
+    # once: (4, n, 3, 6), component j of point k = sum_i L[i][j] u_k[i].
+    matrices = np.empty((4, *shape, 3, 3))
+    for m, matrix in enumerate((body_from_inertial(roll, pitch, yaw), *_rotation_derivatives(roll, pitch, yaw))):
+        for i in range(3):
+            for j in range(3):
+                matrices[m, ..., j, i] = matrix[i][j]  # transposed: L^T
+    turned = (matrices.reshape(-1, 3) @ geometry.upper_points.T).reshape(4, *shape, 3, 6)  # one product
+    centre = pose[:, :3] - np.array([0.0, 0.0, geometry.neutral_height])
+    legs = centre[:, :, None] + turned[0] - geometry.lower_points.T  # (n, 3, 6)
+    lengths = np.sqrt(np.sum(legs**2, axis=1))
+    unit = legs / lengths[:, None, :]
+    jacobian = np.empty(lengths.shape + (6,))
+    jacobian[..., :3] = unit.transpose(0, 2, 1)
+    jacobian[..., 3:] = np.sum(unit[None] * turned[1:], axis=2).transpose(1, 2, 0)
+    return lengths, jacobian
+
+
 def pose_from_lengths(geometry, lengths, guess=None, tolerance=1e-12, max_iterations=30):
     """Forward kinematics by Newton's method, vectorised over samples.
 
     One Newton iteration solves every sample's 6x6 system at once (``numpy.linalg.solve`` on
-    a stack); ``scipy.optimize.root`` solves one sample per call and is ~160 times slower on
-    2,000 samples (``benchmarks/bench_hexapod.py``), with the same poses to 2e-15 m/rad; the
-    tests use it as the second method.
+    a stack) with the Jacobian in closed form (:func:`lengths_and_jacobian`; one evaluation per
+    iteration where central differences took thirteen); ``scipy.optimize.root`` solves one sample
+    per call and is far slower (``benchmarks/bench_hexapod.py``), with the same poses to 2e-15
+    m/rad; the tests use it as the second method.
 
     Parameters
     ----------
@@ -131,19 +194,14 @@ def pose_from_lengths(geometry, lengths, guess=None, tolerance=1e-12, max_iterat
         If the lengths admit no pose within ``max_iterations``.
     """
     lengths = np.asarray(lengths, dtype=float)
-    pose = np.zeros(lengths.shape) if guess is None else np.array(guess, dtype=float, copy=True)
-    step = 1e-7
+    shape = lengths.shape
+    flat = lengths.reshape(-1, 6)
+    pose = np.zeros(flat.shape) if guess is None else np.array(guess, dtype=float, copy=True).reshape(-1, 6)
     for _ in range(max_iterations):
-        residual = actuator_lengths(geometry, pose) - lengths
-        if np.max(np.abs(residual)) < tolerance:
-            return pose
-        jacobian = np.empty(lengths.shape + (6,))
-        for k in range(6):
-            d = np.zeros(6)
-            d[k] = step
-            jacobian[..., k] = (actuator_lengths(geometry, pose + d) - actuator_lengths(geometry, pose - d)) / (
-                2 * step
-            )
+        current, jacobian = lengths_and_jacobian(geometry, pose)
+        residual = current - flat
+        if np.max(np.abs(residual), initial=0.0) < tolerance:
+            return pose.reshape(shape)
         pose = pose - np.linalg.solve(jacobian, residual[..., None])[..., 0]
     raise RotorcueError(
         f"forward kinematics did not converge (largest length residual "

@@ -197,3 +197,28 @@ def test_prediction_equals_the_time_domain_engine_at_small_amplitude(structure):
     full = task_spectrum(trace, washout.gravity)
     predicted = predict([washout], full, load_geometry()).stroke_used[0]
     assert predicted == pytest.approx(time_domain_check(washout, full, load_geometry())["stroke_used"], rel=0.02)
+
+
+def test_the_pose_synthesis_is_the_inverse_fft_at_the_samples():
+    """The two ways the prediction turns kept bins into pose samples agree: the matrix product of
+    the restricted inverse real DFT and numpy's full ``irfft`` sampled (random bin values, the
+    take-off's bins and samples, the zero bin with an imaginary part irfft ignores), to 1e-12 of
+    the history's size; and by hand, one bin k of value n/2 is cos(2 pi k j / n)."""
+    from dataclasses import replace
+
+    from rotorcue.heli.helicopter import helicopter
+    from rotorcue.mte.tasks import fly_task
+    from rotorcue.omct.optimise import _history
+
+    spectrum = task_spectrum(fly_task(helicopter("lynx"), "takeoff-abort"), 9.81)
+    assert spectrum.synthesis is not None
+    by_fft = replace(spectrum, synthesis=None)
+    rng = np.random.default_rng(5)
+    values = rng.normal(size=(3, spectrum.bins.size)) + 1j * rng.normal(size=(3, spectrum.bins.size))
+    product, fft = _history(spectrum, values), _history(by_fft, values)
+    assert np.max(np.abs(product - fft)) < 1e-12 * np.max(np.abs(fft))
+    k = 7
+    one = np.zeros(spectrum.bins.size, dtype=complex)
+    one[k] = spectrum.n / 2
+    expected = np.cos(2 * np.pi * spectrum.bins[k] * spectrum.samples / spectrum.n)
+    np.testing.assert_allclose(_history(spectrum, one), expected, atol=1e-12)

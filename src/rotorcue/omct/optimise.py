@@ -73,6 +73,12 @@ POSE_INTERVAL = 0.05  # s between inverse-kinematics samples of the predicted po
 # zero frequency (a position after a second-order high-pass in the uncompensated wiring,
 # K / omega_n^2 per m/s^2; a tilt, K / g), which 1 / s^2 cannot be evaluated at exactly.
 DC_OMEGA = 1e-6  # rad/s
+# The pose samples are synthesised from the kept bins by one matrix product where the matrix
+# (bins x samples, complex) stays within this many entries (16 MB at the bound); beyond it by the
+# full inverse FFT. The padded lengths of task traces (2 x samples) often have a large prime factor
+# (9002 = 2 x 7 x 643), so the FFT goes through Bluestein's algorithm: on the tuning report's
+# take-off (430 bins, 901 samples, 48 settings) the product takes 2.2 ms against the FFT's 11.9 ms.
+SYNTHESIS_ENTRIES = 1 << 20
 # Direct axes: (aircraft input, simulator output, frequency factor of the output).
 # The simulator's attitude is an angle: its acceleration is -w^2 times it.
 DIRECT = {axis: (AXIS_INPUTS[axis], AXIS_CUES[axis], "-w2" if axis in ROTATIONAL_AXES else "1") for axis in AXES}
@@ -99,6 +105,9 @@ class TaskSpectrum:
         The rfft bins ``omega`` are.
     trace : dict
         The trace (for the time-domain check).
+    synthesis : ndarray or None
+        (bins, samples) complex: the inverse real DFT restricted to the kept bins and the pose
+        samples, ``history = Re(values @ synthesis)``; None beyond :data:`SYNTHESIS_ENTRIES`.
     """
 
     omega: np.ndarray
@@ -110,6 +119,7 @@ class TaskSpectrum:
     samples: np.ndarray
     bins: np.ndarray
     trace: dict
+    synthesis: np.ndarray | None = None
 
 
 def task_spectrum(trace, gravity, table=None):
@@ -136,11 +146,24 @@ def task_spectrum(trace, gravity, table=None):
     omega[0] = DC_OMEGA
     band = (omega >= table.frequencies[0]) & (omega <= table.frequencies[-1])
     samples = np.arange(0, t.size, max(1, int(round(POSE_INTERVAL / dt))))
-    return TaskSpectrum(omega, drive, band, tuple(axes), n, dt, samples, np.flatnonzero(keep), dict(trace))
+    bins = np.flatnonzero(keep)
+    synthesis = _synthesis(bins, samples, n) if bins.size * samples.size <= SYNTHESIS_ENTRIES else None
+    return TaskSpectrum(omega, drive, band, tuple(axes), n, dt, samples, bins, dict(trace), synthesis)
+
+
+def _synthesis(bins, samples, n):
+    """The inverse real DFT of length ``n`` from ``bins`` to ``samples``:
+    x[j] = (1/n) [X_0 + 2 Re sum_k X_k exp(2 pi i k j / n)] (+ X_{n/2} (-1)^j / n), as a matrix whose
+    real part of ``values @ matrix`` is the history (numpy's irfft, which reads only the real part
+    of the zero and Nyquist bins)."""
+    weight = np.where((bins == 0) | (2 * bins == n), 1.0 / n, 2.0 / n)
+    return weight[:, None] * np.exp(2j * np.pi * (np.outer(bins, samples) % n) / n)  # k j mod n: exact
 
 
 def _history(spectrum, values):
     """Time histories (..., samples) of responses ``values`` (..., K) to the task's drive."""
+    if spectrum.synthesis is not None:
+        return (values @ spectrum.synthesis).real
     full = np.zeros(values.shape[:-1] + (spectrum.n // 2 + 1,), dtype=complex)
     full[..., spectrum.bins] = values
     return np.fft.irfft(full, spectrum.n)[..., spectrum.samples]

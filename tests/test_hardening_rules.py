@@ -216,6 +216,14 @@ CASES = [
     ("report alpha beta --out R", 2, "Permission denied", "rename-beta-fails"),
     ("report alpha --out R", 2, "Permission denied", "rename-index-fails"),
     ("report alpha interrupted --out R", 130, "interrupted", None),
+    ("report alpha boom --out R --workers 1", 2, "boom", None),  # one process, and two side by side
+    ("report alpha boom --out R --workers 2", 2, "boom", None),
+    ("report alpha interrupted --out R --workers 2", 130, "interrupted", None),
+    ("report alpha beta --out R --workers 2", 2, "Permission denied", "rename-beta-fails"),
+    ("report alpha --out R --workers 0", 2, "--workers", None),
+    ("report alpha --out R --workers two", 2, "--workers", None),
+    ("report alpha --out R --workers 100000", 2, "workers", None),
+    ("report alpha --out R --workers 1 --workers 2", 2, "--workers", None),
     ("report interrupted --out new_folder/sub", 130, "interrupted", None),
     ("report boom --out new_folder", 2, "boom", None),
     ("mte takeoff-abort --out old.csv --plot fig.png", 2, "figure failed", "figure-fails"),
@@ -432,6 +440,45 @@ def test_a_signal_during_a_report_leaves_the_old_one_and_nothing_hidden(tmp_path
     )
     assert status == code, err
     assert "Traceback" not in err and "interrupted" in err, err
+    assert _hidden(tmp_path) == []
+    assert _state(tmp_path) == before
+
+
+def _processes_in(folder):
+    """Processes (other than this one) whose working folder is ``folder`` (Linux /proc)."""
+    found = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit() and int(entry.name) != os.getpid():
+            try:
+                if Path(os.readlink(entry / "cwd")) == Path(folder):
+                    found.append(int(entry.name))
+            except OSError:
+                continue
+    return found
+
+
+@pytest.mark.skipif(not Path("/proc/self/cwd").exists(), reason="needs Linux /proc to find the workers")
+@pytest.mark.parametrize("number, code", [(signal.SIGTERM, 143), (signal.SIGINT, 130)], ids=["SIGTERM", "SIGINT"])
+def test_a_signal_during_a_parallel_build_stops_the_workers_and_leaves_the_old_reports(tmp_path, number, code):
+    """Two real reports built by two worker processes, signalled once a worker has written into
+    its staged folder: the status is 128 + the signal, the earlier report is as it was, nothing
+    hidden is left, and no worker outlives the command (none still works in its folder)."""
+    (tmp_path / "R" / "criteria").mkdir(parents=True)
+    (tmp_path / "R" / "criteria" / "build.json").write_text('{"quick": true}\n')
+    (tmp_path / "R" / "criteria" / "index.md").write_text("# the old one\n")
+    before = _state(tmp_path)
+
+    def writing(folder):
+        return any(p.is_file() for part in _hidden(folder / "R") if part.is_dir() for p in part.iterdir())
+
+    argv = ["report", "omct-verification", "criteria", "--out", "R", "--quick", "--workers", "2"]
+    status, err = _signalled(argv, tmp_path, [number], writing)
+    assert status == code, err
+    assert "Traceback" not in err and "interrupted" in err, err
+    deadline = time.monotonic() + 10
+    while _processes_in(tmp_path) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert _processes_in(tmp_path) == []
     assert _hidden(tmp_path) == []
     assert _state(tmp_path) == before
 

@@ -82,7 +82,8 @@ def built(tmp_path_factory):
             if name.startswith("draw_"):
                 patch.setattr(plots, name, watched(name, getattr(plots, name)))
         patch.setattr(plots, "save", checked)
-        assert main(["report", "all", "--quick", "--out", str(out)]) == 0
+        # One process: the watched draw_* and save are this process's (workers are spawned fresh).
+        assert main(["report", "all", "--quick", "--workers", "1", "--out", str(out)]) == 0
     return out
 
 
@@ -228,11 +229,13 @@ def test_figures_have_legends_units_and_uncut_curves(built):
 def test_reports_regenerate_byte_for_byte(built, tmp_path):
     """Built again, a report's files (CSV tables, PNG figures, markdown, facts) are the same
     bytes: no wall time or other run-dependent value in a committed file, and the figures equal
-    pixel for pixel (the draw_*/save split changed none of them)."""
+    pixel for pixel (the draw_*/save split changed none of them). Built again in two worker
+    processes, side by side, against the one-process build: the same bytes too (no report
+    depends on what an earlier one left in the process)."""
     from rotorcue.reports import build_reports
 
     names = ["criteria", "mte", "tuning"]
-    build_reports(names, tmp_path, quick=True)
+    build_reports(names, tmp_path, quick=True, workers=2)
     for name in names:
         files = sorted(p.relative_to(built / name) for p in (built / name).rglob("*") if p.is_file())
         assert files and files == sorted(p.relative_to(tmp_path / name) for p in (tmp_path / name).rglob("*"))

@@ -34,6 +34,21 @@ OPTIMISE_SECONDS_PER_EVALUATION = 4e-3  # one setting predicted (fidelity, strok
 AMPLITUDE_SECONDS = 0.7  # one amplitude of the amplitude study, both structures (0.6 s measured)
 
 
+MAX_WORKERS = 8 * (os.cpu_count() or 1)  # worker processes beyond this only queue for the CPUs
+
+
+def check_workers(workers, option="workers"):
+    """A worker-process count: None (one per CPU) or an integer 1 to :data:`MAX_WORKERS`
+    (booleans refused). Returns the count to use (None made the CPU count)."""
+    from .errors import out_of_range
+
+    if workers is None:
+        return os.cpu_count() or 1
+    if not isinstance(workers, int) or isinstance(workers, bool) or not 1 <= workers <= MAX_WORKERS:
+        raise out_of_range(option, workers, f"an integer 1-{MAX_WORKERS} (8 per CPU), or None (one per CPU)")
+    return workers
+
+
 def available_memory():
     """Bytes of memory available now (Linux ``MemAvailable``; elsewhere free physical pages;
     8 GiB when neither can be read)."""

@@ -1,12 +1,14 @@
 """The report command."""
 
+from ..cliargs import positive_int
 from .common import output_options, wrote
 
 
 def _report(args):
     from ..reports import build_reports
 
-    return wrote(args, build_reports(args.names, args.out, quick=args.quick, force=args.force))
+    written = build_reports(args.names, args.out, quick=args.quick, force=args.force, workers=args.workers)
+    return wrote(args, written)
 
 
 def add_commands(command):
@@ -21,5 +23,11 @@ def add_commands(command):
     )
     p.add_argument(
         "--force", action="store_true", help="let --quick replace a full build, and replace what rotorcue did not make"
+    )
+    p.add_argument(
+        "--workers",
+        type=positive_int,
+        metavar="N",
+        help="build the reports side by side in N processes, the same files (default: one per CPU)",
     )
     output_options(p, plot=False)

@@ -5,10 +5,10 @@ themselves, so the same job runs in local processes or on a Dask cluster.
 """
 
 import math
-import os
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import replace
 
+from ..budget import check_workers
 from ..cueing.parameters import from_table, valid_keys
 from ..errors import RotorcueError, out_of_range
 from ..progress import ProgressBar
@@ -20,8 +20,6 @@ from .tailored_six import estimate_inputs_six, is_six_axis, run_tailored, run_ta
 AMPLITUDE = "amplitude"  # sweeps the input amplitude scale instead of an MCA setting
 #: Sweep kinds of the tailored OMCT: the three-axis (longitudinal) and six-axis measurement.
 TAILORED_KINDS = {"tailored": run_tailored, "tailored-six": run_tailored_six}
-
-MAX_WORKERS = 8 * (os.cpu_count() or 1)  # processes beyond this only queue for the CPUs
 
 
 def tailored_options(trace, gravity, fit="spline", method="both"):
@@ -134,10 +132,7 @@ def run_sweep(washout, param, values, dask=None, workers=None, progress=None, **
     list of dict
         The OMCT rows with a ``value`` key, in value order.
     """
-    if workers is not None and not (
-        isinstance(workers, int) and not isinstance(workers, bool) and 1 <= workers <= MAX_WORKERS
-    ):
-        raise out_of_range("workers", workers, f"an integer 1-{MAX_WORKERS} (8 per CPU)")
+    workers = check_workers(workers)
     payloads = sweep_payloads(washout, param, values, options)
     results = {}
     with ProgressBar(len(payloads), f"sweep {param}", show=progress) as bar:
@@ -152,13 +147,13 @@ def run_sweep(washout, param, values, dask=None, workers=None, progress=None, **
                 bar.update()
             if client is not dask:
                 client.close()
-        elif (workers or os.cpu_count() or 1) <= 1 or len(payloads) == 1:
+        elif workers <= 1 or len(payloads) == 1:
             for payload in payloads:
                 index, rows = _job(payload)
                 results[index] = rows
                 bar.update()
         else:
-            with ProcessPoolExecutor(max_workers=min(workers or os.cpu_count(), len(payloads))) as pool:
+            with ProcessPoolExecutor(max_workers=min(workers, len(payloads))) as pool:
                 for future in as_completed([pool.submit(_job, p) for p in payloads]):
                     index, rows = future.result()
                     results[index] = rows
@@ -196,11 +191,7 @@ def analytic_sweep(settings, workers=None, chunk=512, progress=None, **options):
     settings = list(settings)
     if not (isinstance(chunk, int) and not isinstance(chunk, bool) and chunk >= 1):
         raise out_of_range("chunk", chunk, "an integer >= 1")
-    if workers is not None and not (
-        isinstance(workers, int) and not isinstance(workers, bool) and 1 <= workers <= MAX_WORKERS
-    ):
-        raise out_of_range("workers", workers, f"an integer 1-{MAX_WORKERS} (8 per CPU), or None (one per CPU)")
-    workers = workers or os.cpu_count() or 1
+    workers = check_workers(workers)
     if workers <= 1 or len(settings) <= chunk:
         return analytic_batch(settings, chunk=chunk, **options)
     payloads = [

@@ -41,13 +41,77 @@ def _build_kind(folder):
         ) from None
 
 
-def build_reports(names, out_dir, quick=False, progress=None, force=False):
+def _build_into(name, entry, folder, quick, progress=None):
+    """Build report ``name`` (its ``REPORTS`` entry) into ``folder``, its staged temporary folder."""
+    import json
+
+    title, build, _ = entry
+    report = ReportBuilder(name, title + (" (quick build)" if quick else ""), folder.parent, folder=folder)
+    build(report, quick=quick, progress=progress)
+    report.write()
+    (folder / BUILD_FILE).write_text(json.dumps({"quick": bool(quick)}) + "\n")
+
+
+def _worker_start():
+    """A report worker: figures to files only (Agg), and SIGINT and SIGHUP left to the parent,
+    which stops the workers itself (SIGTERM) before it removes what they were writing."""
+    import os
+    import signal
+
+    os.environ["MPLBACKEND"] = "Agg"
+    for signum in (signal.SIGINT, signal.SIGHUP):
+        signal.signal(signum, signal.SIG_IGN)
+
+
+def _build_job(name, entry, folder, quick):
+    """Worker: one report into its staged folder, its files whole or absent."""
+    from pathlib import Path
+
+    from ..outputs import transaction
+
+    with transaction():
+        _build_into(name, entry, Path(folder), quick)
+    return name
+
+
+def _build_parallel(names, folders, quick, workers, bar):
+    """Build ``names`` into ``folders`` in ``workers`` fresh processes (spawned: nothing of this
+    process's state is shared but the report entries sent), in the table's order, which puts
+    the long ones early enough that two workers finish within a report of each other. A failure
+    in a worker is raised here as it was raised there; a failure or a signal here stops every
+    worker before the caller removes the folders."""
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    pool = ProcessPoolExecutor(
+        min(workers, len(names)), mp_context=multiprocessing.get_context("spawn"), initializer=_worker_start
+    )
+    try:
+        jobs = [(name, pool.submit(_build_job, name, REPORTS[name], str(folders[name]), quick)) for name in names]
+        for name, job in jobs:
+            job.result()
+            bar.update(REPORTS[name][2] + 1)
+    except BaseException:
+        stop = getattr(pool, "terminate_workers", None)  # Python 3.14
+        if stop is not None:
+            stop()
+        else:
+            for process in list(getattr(pool, "_processes", {}).values()):
+                process.terminate()
+        raise
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+def build_reports(names, out_dir, quick=False, progress=None, force=False, workers=1):
     """Build reports and ``index.md`` listing all; return the written index paths.
 
     Each report is built into a temporary folder; all of them and the index are put in place
     together when every report asked for is complete (:func:`rotorcue.outputs.transaction`), so
     an interrupted or failing build leaves the previous reports as they were. A folder in the way
-    that rotorcue did not make (no ``build.json``) is refused unless ``force``.
+    that rotorcue did not make (no ``build.json``) is refused unless ``force``. With ``workers``
+    above 1 the reports are built side by side in that many processes: the same files, byte for
+    byte (a test holds a parallel build to the one-process one).
 
     Parameters
     ----------
@@ -60,13 +124,17 @@ def build_reports(names, out_dir, quick=False, progress=None, force=False):
         Progress bar (None: on a terminal only).
     force : bool
         Let a quick build replace a full one, and replace what rotorcue did not make.
+    workers : int or None
+        Processes to build in (None: one per CPU; 1: this process, the default).
     """
-    import json
+    from contextlib import ExitStack
     from pathlib import Path
 
+    from ..budget import check_workers
     from ..errors import RotorcueError, out_of_range
     from ..outputs import atomic_folder, atomic_path, check_folder_replaceable, check_replaceable, transaction
 
+    workers = check_workers(workers)
     names = list(REPORTS) if names in (None, [], ["all"]) else names
     for name in names:
         if name not in REPORTS:
@@ -85,18 +153,18 @@ def build_reports(names, out_dir, quick=False, progress=None, force=False):
                 "--out folder, or --force"
             )
     total = sum(REPORTS[n][2] + 1 for n in names)
-    written = []
     with transaction() as outputs, ProgressBar(total, "reports", show=progress) as bar:
         outputs.make_folder(out)  # removed again if the build fails and leaves it empty
-        for name in names:
-            title, build, _ = REPORTS[name]
-            with atomic_folder(out / name) as folder:
-                report = ReportBuilder(name, title + (" (quick build)" if quick else ""), folder.parent, folder=folder)
-                build(report, quick=quick, progress=bar.update)
-                report.write()
-                (folder / BUILD_FILE).write_text(json.dumps({"quick": bool(quick)}) + "\n")
-            written.append(out / name / "index.md")
-            bar.update()
+        if workers > 1 and len(names) > 1:
+            with ExitStack() as folders:
+                staged = {name: folders.enter_context(atomic_folder(out / name)) for name in names}
+                _build_parallel(names, staged, quick, workers, bar)
+        else:
+            for name in names:
+                with atomic_folder(out / name) as folder:
+                    _build_into(name, REPORTS[name], folder, quick, progress=bar.update)
+                bar.update()
+        written = [out / name / "index.md" for name in names]
         lines = ["# rotorcue reports", "", "Regenerate with `rotorcue report all` (add `--quick` for a smoke run).", ""]
         lines += [
             f"- [{REPORTS[n][0]}]({n}/index.md)" for n in REPORTS if n in names or (out / n / "index.md").exists()

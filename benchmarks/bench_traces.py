@@ -1,19 +1,23 @@
-"""Large trace files: peak memory and time to read and write a ~200 MB trace CSV, as ratios.
+"""Large trace files: time and peak memory to read a trace CSV with rotorcue.traces.read_trace
+by each of its readers (pandas' C reader, pyarrow's CSV reader, numpy's loadtxt in chunks; the
+first installed is used), against the peer: pandas' own ``read_csv`` of the same file.
 
-Peak memory is measured with tracemalloc (numpy reports its buffers to it) and given as a
-multiple of the file size; time is given against numpy's own np.loadtxt / np.savetxt of the
-same file in the same process (the baseline). Run: python benchmarks/bench_traces.py [MB]
+Each reading runs in a fresh process (the readers the run must not use hidden from its imports),
+so time is untraced wall time (best of three) and the peak is the process's resident peak minus
+its resident size before the read, as a multiple of the float64 arrays read. Writing is timed
+against ``np.savetxt``. Run: python benchmarks/bench_traces.py [MB]
 """
 
+import json
 import os
+import subprocess
 import sys
 import tempfile
 import time
-import tracemalloc
 
 import numpy as np
 
-from rotorcue.traces import read_trace, write_trace
+from rotorcue.traces import write_trace
 
 COLUMNS = (
     "t",
@@ -25,43 +29,78 @@ COLUMNS = (
     "yaw_acceleration",
 )
 
-
-def measure(call):
-    tracemalloc.start()
+PROBE = """
+import builtins, json, resource, sys, time
+hidden = set(sys.argv[2].split(",")) - {""}
+real = builtins.__import__
+def without(name, *args, **kwargs):
+    if name.split(".")[0] in hidden:
+        raise ImportError(name)
+    return real(name, *args, **kwargs)
+builtins.__import__ = without
+import numpy
+from rotorcue.traces import arrow, read_trace
+try:
+    import pandas
+except ImportError:
+    pandas = None
+arrow()  # the libraries loaded before the peak is measured: their import is not the read's memory
+def read():
+    return pandas.read_csv(sys.argv[1]) if sys.argv[3] == "peer" else read_trace(sys.argv[1], progress=False)
+with open("/proc/self/statm") as f:
+    before = int(f.read().split()[1]) * 4096
+result = read()  # the first read sets the peak
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 - before
+del result
+best = 1e9
+for _ in range(3):
     start = time.perf_counter()
-    result = call()
-    seconds = time.perf_counter() - start
-    _, peak = tracemalloc.get_traced_memory()
-    tracemalloc.stop()
-    return result, seconds, peak
+    result = read()
+    best = min(best, time.perf_counter() - start)
+    del result
+print(json.dumps({"seconds": best, "peak": peak}))
+"""
 
 
-def main(megabytes=200.0):
-    rows = int(megabytes * 1e6 / (len(COLUMNS) * 17.5))  # ~17.5 characters a value with %.10g
+def probe(path, hidden, what="rotorcue"):
+    out = subprocess.run(
+        [sys.executable, "-c", PROBE, path, ",".join(hidden), what], capture_output=True, text=True, check=True
+    )
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def main(megabytes=100.0):
+    rows = int(megabytes * 1e6 / (len(COLUMNS) * 12.4))  # ~12.4 characters a value with %.10g
     rng = np.random.default_rng(0)
-    columns = {name: rng.normal(size=rows) for name in COLUMNS[1:]}
-    columns = {"t": np.arange(rows) / 100.0, **columns}
+    columns = {"t": np.arange(rows) / 100.0, **{name: rng.normal(size=rows) for name in COLUMNS[1:]}}
     folder = tempfile.mkdtemp()
     path = os.path.join(folder, "big.csv")
-    _, write_s, write_peak = measure(lambda: write_trace(path, columns, progress=False))
-    size = os.path.getsize(path)
-    data_bytes = rows * len(COLUMNS) * 8
-    baseline = os.path.join(folder, "baseline.csv")
+    start = time.perf_counter()
+    write_trace(path, columns, progress=False)
+    write_s = time.perf_counter() - start
+    start = time.perf_counter()
     table = np.column_stack(list(columns.values()))
-    _, base_write_s, _ = measure(lambda: np.savetxt(baseline, table, delimiter=",", fmt="%.10g"))
-    trace, read_s, read_peak = measure(lambda: read_trace(path, progress=False))
-    _, base_read_s, base_read_peak = measure(lambda: np.loadtxt(baseline, delimiter=","))
-    print(f"file {size / 1e6:.0f} MB, {rows} rows x {len(COLUMNS)} columns ({data_bytes / 1e6:.0f} MB of float64)")
-    print(
-        f"write: {write_s:.1f} s (np.savetxt {base_write_s:.1f} s, ratio {write_s / base_write_s:.2f}); "
-        f"peak {write_peak / 1e6:.0f} MB = {write_peak / size:.2f} x file (beyond the arrays written)"
-    )
-    print(
-        f"read:  {read_s:.1f} s (np.loadtxt {base_read_s:.1f} s, ratio {read_s / base_read_s:.2f}); "
-        f"peak {read_peak / 1e6:.0f} MB = {read_peak / size:.2f} x file (np.loadtxt {base_read_peak / size:.2f} x)"
-    )
-    assert len(trace["t"]) == rows
+    np.savetxt(os.path.join(folder, "baseline.csv"), table, delimiter=",", fmt="%.10g")
+    base_write_s = time.perf_counter() - start
+    arrays = rows * len(COLUMNS) * 8
+    print(f"file {os.path.getsize(path) / 1e6:.0f} MB, {rows} rows x {len(COLUMNS)} columns ({arrays / 1e6:.0f} MB)")
+    print(f"write: {write_s:.2f} s (np.savetxt {base_write_s:.2f} s, ratio {write_s / base_write_s:.2f})")
+    try:
+        peer = probe(path, (), "peer")
+    except subprocess.CalledProcessError:
+        peer = None
+        print("pandas is not installed: no peer to compare with")
+    for reader, hidden in (("pandas", ()), ("pyarrow", ("pandas",)), ("numpy", ("pandas", "pyarrow"))):
+        try:
+            result = probe(path, hidden)
+        except subprocess.CalledProcessError as exc:
+            print(f"read ({reader}): failed: {exc.stderr.strip().splitlines()[-1]}")
+            continue
+        ratio = f", {result['seconds'] / peer['seconds']:.2f}x pandas.read_csv" if peer else ""
+        print(f"read ({reader:7s}): {result['seconds']:.3f} s{ratio}; peak {result['peak'] / arrays:.2f} x the arrays")
+    if peer:
+        print(f"peer pandas.read_csv: {peer['seconds']:.3f} s; peak {peer['peak'] / arrays:.2f} x the arrays")
 
 
 if __name__ == "__main__":
-    main(float(sys.argv[1]) if len(sys.argv) > 1 else 200.0)
+    main(float(sys.argv[1]) if len(sys.argv) > 1 else 100.0)

@@ -134,7 +134,16 @@ def output_file(extensions=None):
 
 
 figure_file = output_file(figure_formats)
-csv_file = output_file(["csv"])
+
+
+def trace_formats():
+    """The trace formats this machine writes: CSV, and Parquet where pyarrow is installed."""
+    from .traces import arrow
+
+    return ["csv", "parquet"] if arrow() is not None else ["csv"]
+
+
+csv_file = output_file(trace_formats)
 
 
 def check_unique(parser, args, names):

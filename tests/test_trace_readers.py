@@ -1,0 +1,119 @@
+"""The trace readers: pandas' C reader, pyarrow's CSV reader and numpy's loadtxt give the same
+numbers for the same file (numpy's is the reference: Python's correctly rounded float parsing),
+and a file the fast readers will not parse gets numpy's message naming the rows; Parquet traces
+round-trip where pyarrow is installed and are refused with the extra named where it is not."""
+
+import builtins
+import gzip
+
+import numpy as np
+import pytest
+
+from rotorcue import traces
+from rotorcue.errors import RotorcueError
+from rotorcue.outputs import made_by_rotorcue
+from rotorcue.traces import read_trace, write_trace
+
+READERS = ["pandas", "pyarrow", "numpy"]
+
+
+@pytest.fixture
+def reader(request, monkeypatch):
+    """Hide the libraries a reader does not use: 'pyarrow' hides pandas, 'numpy' hides both."""
+    hidden = {"pandas": (), "pyarrow": ("pandas",), "numpy": ("pandas", "pyarrow")}[request.param]
+    real_import = builtins.__import__
+
+    def without(name, *args, **kwargs):
+        if name.split(".")[0] in hidden:
+            raise ImportError(f"{name} hidden by the test")
+        return real_import(name, *args, **kwargs)
+
+    if request.param in ("pandas", "pyarrow"):
+        pytest.importorskip(request.param)
+    monkeypatch.setattr(builtins, "__import__", without)
+    return request.param
+
+
+def _columns(rows=2500, seed=0):
+    rng = np.random.default_rng(seed)
+    return {
+        "t": np.arange(rows) / 100.0,
+        "specific_force_x": rng.normal(size=rows) * 10.0 ** rng.integers(-12, 12, size=rows),
+        "specific_force_z": -9.81 + rng.normal(size=rows),
+        "pitch_acceleration": rng.normal(size=rows) * 1e-300,
+    }
+
+
+@pytest.mark.parametrize("reader", READERS, indirect=True)
+@pytest.mark.parametrize("delimiter", [",", ";", "\t"])
+def test_every_reader_gives_numpys_numbers(tmp_path, reader, delimiter):
+    """The text of %.10g values (exponents from 1e-312 to 1e12, negatives) read by each reader
+    equals numpy's loadtxt of the same text, bit for bit; gzip and a byte-order mark as well."""
+    path = tmp_path / "trace.csv"
+    write_trace(path, _columns(), delimiter=delimiter)
+    reference = np.loadtxt(path, delimiter=delimiter, skiprows=1)
+    for variant in ("plain", "gzip", "bom"):
+        target = tmp_path / f"{variant}.csv"
+        data = path.read_bytes()
+        target.write_bytes(gzip.compress(data) if variant == "gzip" else b"\xef\xbb\xbf" * (variant == "bom") + data)
+        trace = read_trace(target)
+        assert list(trace) == list(_columns())
+        for i, values in enumerate(trace.values()):
+            np.testing.assert_array_equal(values, reference[:, i])
+            assert values.flags.writeable and values.flags.c_contiguous
+
+
+@pytest.mark.parametrize("reader", READERS, indirect=True)
+@pytest.mark.parametrize(
+    "body, message",
+    [
+        ("0,1\n0.01,2,3\n", "columns"),  # a row too wide
+        ("0,1\n0.01\n", "columns|rows"),  # a row too short
+        ("0,1\n0.01,abc\n", "rows 2-3"),  # a word
+        ("0,1\n0.01,\n", "rows"),  # an empty field
+        ("0,1\n0.01,nan\n", "non-finite"),
+    ],
+)
+def test_a_file_the_fast_readers_refuse_gets_numpys_message(tmp_path, reader, body, message):
+    path = tmp_path / "bad.csv"
+    path.write_text("t,specific_force_x\n" + body)
+    with pytest.raises(RotorcueError, match=message):
+        read_trace(path)
+
+
+def test_parquet_round_trip_with_units_and_stamp(tmp_path):
+    pytest.importorskip("pyarrow")
+    path = tmp_path / "trace.parquet"
+    columns = _columns(rows=300)
+    write_trace(path, columns)
+    assert made_by_rotorcue(path)
+    back = read_trace(path)
+    assert list(back) == list(columns)
+    for name in columns:
+        np.testing.assert_array_equal(back[name], columns[name])
+    in_g = tmp_path / "g.parquet"
+    write_trace(in_g, {"t": columns["t"], "specific_force_z[g]": columns["specific_force_z"] / 9.81})
+    np.testing.assert_allclose(read_trace(in_g, gravity=9.81)["specific_force_z"], columns["specific_force_z"])
+
+
+@pytest.mark.parametrize("reader", ["numpy"], indirect=True)
+def test_parquet_without_pyarrow_names_the_extra(tmp_path, reader):
+    with pytest.raises(RotorcueError, match=r"pyarrow: pip install \"rotorcue\[fast\]\""):
+        read_trace(tmp_path / "missing.parquet")
+    with pytest.raises(RotorcueError, match="pyarrow"):
+        write_trace(tmp_path / "out.parquet", {"t": np.arange(5.0)})
+    assert not (tmp_path / "out.parquet").exists()
+
+
+@pytest.mark.parametrize("reader", READERS, indirect=True)
+def test_the_reader_asked_for_is_the_one_used(tmp_path, reader, monkeypatch):
+    """A guard on the fixture: with pandas hidden pandas' path is not taken, with both hidden
+    the numpy path is."""
+    used = []
+    for name in ("_numpy_pieces", "_arrow_pieces"):
+        real = getattr(traces, name)
+        monkeypatch.setattr(traces, name, lambda *a, real=real, name=name: used.append(name) or real(*a))
+    path = tmp_path / "t.csv"
+    write_trace(path, {"t": np.arange(5.0), "specific_force_x": np.ones(5)})
+    read_trace(path)
+    assert used == {"pandas": [], "pyarrow": ["_arrow_pieces"], "numpy": ["_numpy_pieces"]}[reader]

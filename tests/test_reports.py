@@ -124,6 +124,32 @@ def test_every_fact_is_quoted_in_its_page(built):
             assert fact["text"] in page, (name, key)
 
 
+def test_at_a_glance_says_what_every_number_is(built):
+    """#25 item 5: every quoted number has an entry in the reports' glance table (the quantity in
+    words and its unit; the reference's value where the entry gives one), every entry is a number
+    the committed (full) reports quote, and the page's table shows the words, not the key, with
+    the figure or table the number is shown in (on this quick build, whose facts are a subset)."""
+    from rotorcue.reports.builder import glance_entries
+
+    entries = glance_entries()
+    assert set(entries) == set(REPORTS)
+    committed = Path(__file__).parent.parent / "reports"
+    for name in REPORTS:
+        if (committed / name / "facts.json").is_file():
+            assert set(json.loads((committed / name / "facts.json").read_text())) == set(entries[name]), name
+        facts = json.loads((built / name / "facts.json").read_text())
+        assert set(facts) <= set(entries[name]), name
+        page = (built / name / "index.md").read_text()
+        glance = page.split("## At a glance", 1)[1].split("Every number here is recorded", 1)[0]
+        for key, fact in facts.items():
+            assert fact["quantity"].strip() and isinstance(fact["unit"], str) and fact["unit"], (name, key)
+            unit = "" if fact["unit"] == "-" else f" {fact['unit']}"
+            assert f"| {fact['quantity']} | {fact['text']}{unit} |" in glance, (name, key)
+            assert f"| {key} |" not in glance
+            if fact["shown_in"]:
+                assert (built / name / fact["shown_in"]).is_file(), (name, key, fact["shown_in"])
+
+
 def _fact(built, report, key):
     return json.loads((built / report / "facts.json").read_text())[key]["value"]
 

@@ -10,6 +10,20 @@ import json
 from pathlib import Path
 
 INLINE_ROWS = 15  # longer tables are linked as CSV, not printed inline
+GLANCE_FILE = "glance.toml"  # what each report's facts are (quantity, unit, the reference's value)
+
+
+def glance_entries(report=None):
+    """The entries of :data:`GLANCE_FILE` for one report (its folder name), or every report's."""
+    from importlib import resources
+
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python < 3.11
+        import tomli as tomllib
+
+    table = tomllib.loads(resources.files("rotorcue.reports").joinpath(GLANCE_FILE).read_text())
+    return table if report is None else dict(table.get(report, {}))
 
 
 class ReportBuilder:
@@ -31,23 +45,40 @@ class ReportBuilder:
         self.folder = Path(folder) if folder is not None else Path(out_dir) / name
         self.folder.mkdir(parents=True, exist_ok=True)
         self.blocks, self.facts, self.figures = [f"# {title}\n"], {}, []
+        self.meanings, self.shown_in, self._pending, self._last_shown = glance_entries(name), {}, [], None
 
     def fact(self, key, value, fmt="{:.4g}"):
-        """Record a number quoted in the text and return it formatted."""
+        """Record a number quoted in the text and return it formatted. Where it is shown is the
+        figure or table whose caption quotes it, or else the figure or table above the text that
+        quotes it."""
         self.facts[key] = {
             "value": value if isinstance(value, (str, bool)) or value is None else float(value),
             "text": fmt.format(value),
         }
+        self._pending.append(key)
         return self.facts[key]["text"]
 
+    def _shown(self, where):
+        for key in self._pending:
+            self.shown_in.setdefault(key, where)
+        self._pending = []
+
     def text(self, markdown):
-        """Append a markdown paragraph or heading."""
+        """Append a markdown paragraph or heading (a heading starts a section: the numbers of its
+        text before its first figure or table are shown in that one)."""
+        if markdown.lstrip().startswith("#"):
+            self._shown(self._last_shown)
+            self._last_shown = None
+        elif self._last_shown is not None:
+            self._shown(self._last_shown)
         self.blocks.append(markdown.strip() + "\n")
 
     def figure(self, filename, draw, caption):
         """Draw a PNG with ``draw(path)`` and append it with its caption."""
         draw(self.folder / filename)
         self.figures.append(filename)
+        self._shown(filename)
+        self._last_shown = filename
         self.blocks.append(f"![{filename}]({filename})\n\n*{caption.strip()}*\n")
 
     def table(self, filename, rows, columns, caption=None, fmt="{:.4g}"):
@@ -58,6 +89,8 @@ class ReportBuilder:
             writer.writeheader()
             writer.writerows(rows)
         link = f"[{filename}]({filename})"
+        self._shown(filename if caption else self._last_shown)
+        self._last_shown = filename
         if caption:
             self.blocks.append(f"*{caption.strip()}* (data: {link})\n")
         if len(rows) > INLINE_ROWS:
@@ -78,9 +111,19 @@ class ReportBuilder:
                 + "</div>\n"
             )
         if self.facts:
-            lines += ["| quoted number | value |", "|---|---|"]
-            lines += [f"| {key} | {entry['text']} |" for key, entry in self.facts.items()]
-            lines.append("\nEvery number here is recorded in [facts.json](facts.json) and re-checked by the tests.\n")
+            self._shown(self._last_shown)
+            lines += ["| quantity | value | reference | shown in |", "|---|---|---|---|"]
+            for key, entry in self.facts.items():
+                meaning = self.meanings.get(key, {})
+                words, unit, reference = meaning.get("quantity", key), meaning.get("unit", ""), meaning.get("reference")
+                value = entry["text"] + (f" {unit}" if unit and unit != "-" else "")
+                where = meaning.get("shown_in", self.shown_in.get(key))
+                shown = f"[{where}]({where})" if where else "the text only"
+                lines.append(f"| {words} | {value} | {reference or ''} | {shown} |")
+            lines.append(
+                "\nEvery number here is recorded in [facts.json](facts.json) (by the keys the tests use) and "
+                "re-checked by the tests.\n"
+            )
         return "\n".join(lines)
 
     def write(self):
@@ -88,14 +131,18 @@ class ReportBuilder:
         markdown = "\n".join(self.blocks[:1] + [self._glance()] + self.blocks[1:])
         (self.folder / "index.md").write_text(markdown)
         (self.folder / "index.html").write_text(markdown_to_html(markdown, self.title))
-        (self.folder / "facts.json").write_text(json.dumps(self.facts, indent=1))
+        facts = {
+            key: {**entry, **self.meanings.get(key, {}), "shown_in": self.shown_in.get(key)}
+            for key, entry in self.facts.items()
+        }
+        (self.folder / "facts.json").write_text(json.dumps(facts, indent=1))
         return self.folder / "index.md"
 
 
 _STYLE = (
     "body{font-family:sans-serif;max-width:70em;margin:auto}img{max-width:100%}"
     "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px}"
-    ".glance img{width:24%;margin:0.25%;border:1px solid #ddd}"
+    ".glance img{width:49%;margin:0.25%;border:1px solid #ddd}"
 )
 
 

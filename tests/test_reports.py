@@ -243,13 +243,23 @@ def test_unknown_report_exits_2(tmp_path, capsys):
 
 
 def test_figures_have_legends_units_and_uncut_curves(built):
-    """Every panel with data lines of the tailored-OMCT and MTE reports has a legend on it or on
-    its gain partner, a y label with a unit, and no line or band beyond its axis limits (checked
-    on the one build, as each figure is saved)."""
-    checked = {report for report, _ in CHECKED}
-    assert {"tailored-omct", "mte", "mte-6dof"} <= checked
-    problems = [p for p in FIGURE_PROBLEMS if p[0] in ("tailored-omct", "mte", "mte-6dof")]
-    assert problems == []
+    """Every panel with data lines in every report figure has a legend on it or on its column
+    partner, a y label with a unit in brackets, and no line or band beyond its axis limits
+    (checked on the one build, as each figure is saved)."""
+    assert {report for report, _ in CHECKED} == set(REPORTS)
+    assert FIGURE_PROBLEMS == []
+
+
+def test_the_derivative_units_by_hand():
+    """The principal derivatives' units (the derivative figures' y labels), by hand: a force per
+    mass per velocity is (m/s^2)/(m/s) = 1/s (Zw), per control angle m/s^2/rad (Z_theta0); a
+    moment per inertia per velocity (rad/s^2)/(m/s) = rad/(m s) (Mu), per rate 1/s (Mq), per
+    control angle 1/s^2 (M_theta1s)."""
+    from rotorcue.heli.sixdof_analysis import PRINCIPAL, derivative_unit
+
+    expected = {"Zw": "1/s", "Z_theta0": "m/s^2/rad", "Mu": "rad/(m s)", "Mq": "1/s", "M_theta1s": "1/s^2"}
+    assert {name: derivative_unit(name) for name in expected} == expected
+    assert {derivative_unit(name) for name in PRINCIPAL} <= {"1/s", "m/s^2/rad", "rad/(m s)", "1/s^2"}
 
 
 def test_reports_regenerate_byte_for_byte(built, tmp_path):

@@ -78,6 +78,8 @@ def draw_trim(analytic, numeric, ax=None):
 def draw_padfield_derivatives(reports, ax=None):
     """The 6-DOF model's principal derivatives against speed (lines) with Padfield's (markers),
     one panel each (kt on x, SI units per unit mass or inertia)."""
+    from .heli.sixdof_analysis import derivative_unit
+
     names = list(reports[0]["principal"])
     columns = 6
     rows = -(-len(names) // columns)
@@ -87,6 +89,7 @@ def draw_padfield_derivatives(reports, ax=None):
         ax.plot(kt, [r["principal"][name] for r in reports], "C0-", label="rotorcue 6-DOF")
         ax.plot(kt, [r["padfield_principal"][name] for r in reports], "ko", mfc="none", ms=4, label="Padfield")
         ax.set_title(name, fontsize=9)
+        ax.set_ylabel(f"[{derivative_unit(name)}]", fontsize=7)
         ax.grid(True, alpha=0.3)
         ax.tick_params(labelsize=7)
         ax.legend(fontsize=6)
@@ -96,7 +99,7 @@ def draw_padfield_derivatives(reports, ax=None):
         ax.set_visible(False)
     fig.suptitle(
         f"Principal derivatives: rotorcue {reports[0]['model']} (lines) and Padfield's Helisim (markers); "
-        "X, Y, Z per m [1/s or m/s^2/rad], L', M, N' per inertia [1/(m s) or 1/s^2 per rad]",
+        "X, Y, Z per unit mass, L', M, N' per unit inertia",
         fontsize=9,
     )
     return axes
@@ -720,7 +723,7 @@ def draw_pareto(result, ax=None):
     ax.axvline(1.0 - result.stroke_margin, color="k", lw=1, ls="--", label="search limit (stroke margin)")
     ax.set_xscale("log")
     ax.set_xlabel("stroke used (fraction of the operational stroke)")
-    ax.set_ylabel("fidelity objective (-, 0 = perfect, 1 = no cue)")
+    ax.set_ylabel("fidelity objective [-] (0 = perfect, 1 = no cue)")
     ax.grid(True, alpha=0.3)
     ax.legend()
     return ax

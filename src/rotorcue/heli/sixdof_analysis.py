@@ -40,6 +40,26 @@ PRINCIPAL = {
     "N_theta0T": ("B", "r", "theta0T"),
 }
 ROTOR_DOMINATED = ("Zw", "Z_theta0", "Mq", "M_theta1s", "Lp", "L_theta1c", "X_theta1s")
+# A derivative's unit from its row and column (SI per unit mass or inertia, angles in rad): a force
+# row is an acceleration (m/s^2), a moment row an angular one (rad/s^2); per velocity (m/s), per
+# rate (rad/s) or per control angle (rad).
+_UNITS = {
+    ("force", "velocity"): "1/s",
+    ("force", "rate"): "m/(s rad)",
+    ("force", "control"): "m/s^2/rad",
+    ("moment", "velocity"): "rad/(m s)",
+    ("moment", "rate"): "1/s",
+    ("moment", "control"): "1/s^2",
+}
+
+
+def derivative_unit(name):
+    """The unit of principal derivative ``name`` (:data:`PRINCIPAL`), e.g. ``"1/s"`` for Zw and
+    ``"1/s^2"`` for M_theta1s."""
+    matrix, row, column = PRINCIPAL[name]
+    kind = "force" if row in ("u", "v", "w") else "moment"
+    by = "control" if matrix == "B" else ("velocity" if column in ("u", "v", "w") else "rate")
+    return _UNITS[(kind, by)]
 
 
 def principal(a, b):

@@ -11,7 +11,8 @@ from ..omct.sweep import run_sweep
 from ..omct.tailored import imu_limits, imu_noise
 from ..omct.tailored_analysis import tailored_omct
 from ..omct.tailored_inputs import estimate_inputs
-from ..phase import wrap
+from ..phase import nearest_branch
+from ..vocabulary import DIRECT_TEST
 
 
 def build(report, quick=False, progress=None):
@@ -82,9 +83,15 @@ def build(report, quick=False, progress=None):
     if "mean" in hover:
         mean = [r for r in hover["mean"]["frf"] if r["method"] == "analytic"]
         std = {(r["axis"], r["omega_rad_s"]): r for r in hover["std"]["frf"] if r["method"] == "analytic"}
+        # The mean phase on the branch nearest the original test's at each frequency: the branch
+        # rule's third step, as the tailored figure draws it (rotorcue.phase, plots.draw_tailored).
+        original = {(r["test"], r["omega_rad_s"]): r["phase_deg"] for r in hover["original"]}
         rows = [
             {
                 **m,
+                "phase_deg": nearest_branch(
+                    m["phase_deg"], original.get((DIRECT_TEST[m["axis"]], m["omega_rad_s"]), m["phase_deg"])
+                ),
                 "gain_std": std[(m["axis"], m["omega_rad_s"])]["gain"],
                 "phase_std": std[(m["axis"], m["omega_rad_s"])]["phase_deg"],
             }
@@ -95,15 +102,15 @@ def build(report, quick=False, progress=None):
             rows,
             ["axis", "omega_rad_s", "count", "gain", "gain_std", "phase_deg", "phase_std"],
             f"Reference App. L, M: mean and standard deviation over {len(seeds)} turbulence seeds; phases "
-            "by circular mean and circular standard deviation (rotorcue.phase).",
+            "by circular mean and circular standard deviation (rotorcue.phase), each mean on the branch "
+            "nearest the original test's phase at its frequency.",
         )
         surge10 = next((r for r in rows if r["axis"] == "surge" and r["omega_rad_s"] == 10.0), None)
         if surge10 and surge10["phase_std"] is not None:
             report.text(
                 f"Surge at 10 rad/s reads {report.fact('hover_surge10_phase_mean_deg', surge10['phase_deg'], '{:.1f}')} "
                 f"+/- {report.fact('hover_surge10_phase_std_deg', surge10['phase_std'], '{:.1f}')} deg over the "
-                f"seeds ({wrap(surge10['phase_deg']):.1f} deg on the principal branch; the curve's branch "
-                "follows rotorcue's rule, continuous from its largest gain at 0.4 rad/s): phases straddling "
+                "seeds, on the branch nearest the original test 6 (as the figure draws it): phases straddling "
                 "+/-180 deg are averaged as angles, not as numbers."
             )
     inputs, _ = estimate_inputs(traces["hover"][0], "spline")

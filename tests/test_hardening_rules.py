@@ -483,6 +483,37 @@ def test_a_signal_during_a_parallel_build_stops_the_workers_and_leaves_the_old_r
     assert _state(tmp_path) == before
 
 
+SIGNAL_AS_IMPORT_ERROR = """
+import os, signal, sys, time
+from rotorcue import reports
+from rotorcue.cli import main
+from rotorcue.interrupts import Interrupted
+
+def build(report, quick=False, progress=None):
+    report.text("begun")
+    try:  # what a C extension's initialisation makes of the signal's exception
+        os.kill(os.getpid(), signal.SIGTERM)
+        time.sleep(5)
+    except Interrupted:
+        raise ImportError("initialization failed") from None
+
+reports.REPORTS["fake"] = ("Fake", build, 0)
+sys.exit(main(["report", "fake", "--out", "R", "--workers", "1"]))
+"""
+
+
+def test_a_signal_that_comes_back_as_another_error_is_still_the_signal(tmp_path):
+    """A signal during a C extension's import surfaces as ImportError (seen in CI: SIGHUP while
+    matplotlib's Agg backend initialised): the status is still 128 + the signal, one line, no
+    traceback, nothing left."""
+    process = subprocess.run(
+        [sys.executable, "-c", SIGNAL_AS_IMPORT_ERROR], cwd=tmp_path, capture_output=True, text=True, timeout=60
+    )
+    assert process.returncode == 143, process.stderr
+    assert process.stderr.strip() == "rotorcue: interrupted (SIGTERM); no partial output left"
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_a_signal_before_any_output_exists_leaves_no_folder(tmp_path):
     status, err = _signalled(
         ["report", "criteria", "--out", "fresh", "--quick"],

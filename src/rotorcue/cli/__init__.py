@@ -62,18 +62,32 @@ def main(argv=None):
             signum = signal_of(exc)
             if isinstance(exc, Interrupted):  # a real signal: the process ends, later ones are ignored
                 caught.signum = caught.signum or signum
-            print(f"rotorcue: interrupted ({signal_name(signum)}); no partial output left", file=sys.stderr)
-            return 128 + signum
+            return _interrupted(signum)
         except BrokenPipeError:  # output piped into e.g. `head`: stop quietly
             sys.stderr.close()
             return 0
         except OSError as exc:  # an output file or folder that cannot be written
+            if caught.signum is not None:  # a signal inside a system call: the signal is the cause
+                return _interrupted(caught.signum)
             print(f"{name}: error: {exc.strerror or exc}: {exc.filename!r}", file=sys.stderr)
             return 2
+        except Exception:
+            # The signal's exception can come back as another: raised inside a C extension's
+            # module initialisation it is an ImportError ("initialization failed"). After a
+            # signal, the signal is the cause.
+            if caught.signum is None:
+                raise
+            return _interrupted(caught.signum)
     if caught.signum is not None:  # a server that stopped on the signal instead of raising
         print(f"rotorcue: interrupted ({signal_name(caught.signum)})", file=sys.stderr)
         return 128 + caught.signum
     return 0
+
+
+def _interrupted(signum):
+    """The one line and the exit status (128 + the signal) of an interrupted command."""
+    print(f"rotorcue: interrupted ({signal_name(signum)}); no partial output left", file=sys.stderr)
+    return 128 + signum
 
 
 def check_arguments(args):

@@ -195,6 +195,9 @@ def _fast_pieces(path, written, delimiter, bar):
 
         with open(path, "rb") as raw:
             compression = "gzip" if raw.read(2) == GZIP_MAGIC else None
+        # pandas 3 parses floats correctly rounded; pandas 2's default parser can be an ulp off,
+        # its "round_trip" parser is correctly rounded (the readers' numbers must be the same).
+        exact = {} if int(pandas.__version__.split(".")[0]) >= 3 else {"float_precision": "round_trip"}
         try:
             frame = pandas.read_csv(
                 path,
@@ -207,6 +210,7 @@ def _fast_pieces(path, written, delimiter, bar):
                 na_filter=False,
                 compression=compression,
                 encoding="utf-8",
+                **exact,
             )
         except (ValueError, UnicodeError, pandas.errors.ParserError, pandas.errors.EmptyDataError):
             return None

@@ -211,12 +211,12 @@ PATCHES = {
 # (arguments, exit status, text the one stderr line names (None: success), patch)
 CASES = [
     # 1. a failure never destroys what was there
-    ("report alpha boom --out R", 2, "boom", None),
-    ("report boom alpha --out R", 2, "boom", None),
-    ("report alpha beta --out R", 2, "Permission denied", "rename-beta-fails"),
+    # several reports in one process (--workers 1), and side by side in two (spawned: slower)
+    ("report alpha boom --out R --workers 1", 2, "boom", None),
+    ("report boom alpha --out R --workers 1", 2, "boom", None),
+    ("report alpha beta --out R --workers 1", 2, "Permission denied", "rename-beta-fails"),
     ("report alpha --out R", 2, "Permission denied", "rename-index-fails"),
-    ("report alpha interrupted --out R", 130, "interrupted", None),
-    ("report alpha boom --out R --workers 1", 2, "boom", None),  # one process, and two side by side
+    ("report alpha interrupted --out R --workers 1", 130, "interrupted", None),
     ("report alpha boom --out R --workers 2", 2, "boom", None),
     ("report alpha interrupted --out R --workers 2", 130, "interrupted", None),
     ("report alpha beta --out R --workers 2", 2, "Permission denied", "rename-beta-fails"),
@@ -457,6 +457,7 @@ def _processes_in(folder):
     return found
 
 
+@pytest.mark.slow  # builds two real reports in two spawned workers
 @pytest.mark.skipif(not Path("/proc/self/cwd").exists(), reason="needs Linux /proc to find the workers")
 @pytest.mark.parametrize("number, code", [(signal.SIGTERM, 143), (signal.SIGINT, 130)], ids=["SIGTERM", "SIGINT"])
 def test_a_signal_during_a_parallel_build_stops_the_workers_and_leaves_the_old_reports(tmp_path, number, code):

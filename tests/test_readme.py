@@ -29,7 +29,11 @@ def test_readme_lists_the_commands():
     assert len(COMMANDS) >= 15 and all(COMMANDS)
 
 
-@pytest.mark.parametrize("argv", COMMANDS, ids=[" ".join(a[:2]) for a in COMMANDS])
+# A README command that builds a report carries the slow marker (its definition: report builds).
+PARAMS = [pytest.param(a, marks=pytest.mark.slow) if a[0] == "report" else a for a in COMMANDS]
+
+
+@pytest.mark.parametrize("argv", PARAMS, ids=[" ".join(a[:2]) for a in COMMANDS])
 def test_readme_command_runs_with_and_without_json(workdir, monkeypatch, capsys, argv):
     monkeypatch.chdir(workdir)
     for variant in (argv, _toggled(argv)):

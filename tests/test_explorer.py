@@ -41,6 +41,35 @@ def test_a_setting_change_gives_the_library_answer(tmp_path):
     assert np.max(np.abs(on_curve - view["points_phase_deg"])) < 5.0
 
 
+@pytest.mark.parametrize("seed", range(4))
+def test_the_phase_line_runs_through_its_own_points(tmp_path, seed):
+    """#28: test 6's line was drawn 360 deg from its own markers after the dip where the
+    rate-limited curve wraps the other way from the points' linear guide (40 of 750 random
+    curves). Each line now lies on the branch of its points: within 1 deg of them at all 12
+    frequencies, for random surge and pitch settings and amplitudes (the first case is one that
+    failed, found by that search)."""
+    rng = np.random.default_rng(seed)
+    settings = [
+        {"surge.omega_n": 2.2852, "surge.omega_lp": 2.8293, "pitch.omega_n": 1.0562, "surge.zeta_lp": 1.2461},
+        *(
+            {
+                "surge.omega_n": float(rng.uniform(0.1, 3)),
+                "surge.omega_lp": float(rng.uniform(0.3, 5)),
+                "pitch.omega_n": float(rng.uniform(0.1, 3)),
+                "surge.zeta_lp": float(rng.uniform(0.3, 1.5)),
+            }
+            for _ in range(10)
+        ),
+    ]
+    for number, overrides in enumerate(settings):
+        explorer = Explorer(load_washout("srs_reference", overrides), save_dir=tmp_path)
+        explorer.set("tests", [1, 2, 6, 7, 10])
+        explorer.set("amplitude_scale", 0.98 if number == 0 else float(rng.uniform(0.2, 2.5)))
+        for test, view in explorer.bode().items():
+            on_line = np.interp(np.log(view["points_omega"]), np.log(view["omega"]), view["phase_deg"])
+            assert np.max(np.abs(on_line - view["points_phase_deg"])) < 1.0, (overrides, test)
+
+
 @pytest.mark.parametrize(
     "key, value, named",
     [

@@ -39,6 +39,7 @@ from ..omct.run import analytic_batch, max_amplitude_scale, run_omct
 from ..omct.sweep import TAILORED_KINDS, tailored_options
 from ..omct.tailored_inputs import present_axes
 from ..outputs import atomic_path, transaction
+from ..phase import nearest_branch
 from ..validation import ANY, Rule
 from ..vocabulary import DIRECT_TEST, ROTATIONAL_AXES, WASHOUT_INPUTS
 
@@ -180,9 +181,13 @@ class Explorer:
                 self.washout, test, grid, table.amplitude_curve(test.input, grid, self.amplitude_scale)
             )
             points_phase = batch["phase_deg"][0, j]
-            # The curve's phase on the branch of the 12 points (rotorcue.phase).
-            phase = np.degrees(np.unwrap(np.angle(curve)))
-            phase += 360.0 * np.round((np.interp(grid[0], table.frequencies, points_phase) - phase[0]) / 360.0)
+            # The line on the branch of its own 12 points at every frequency (rotorcue.phase, rule
+            # 3: nearest its partner, the points' phase interpolated in log frequency). The points
+            # are continuous along the linear curve; the rate-limited line can wrap the other way
+            # through test 6's dip, which drew it 360 deg from its points after the dip when it
+            # was unwrapped on its own and matched at the lowest frequency only.
+            partner = np.interp(np.log(grid), np.log(table.frequencies), points_phase)
+            phase = nearest_branch(np.degrees(np.angle(curve)), partner)
             result[number] = {
                 "omega": grid,
                 "gain": np.abs(curve),

@@ -181,6 +181,14 @@ def _numpy_pieces(path, handle, header, delimiter, bar):
     return pieces
 
 
+def _compression(path):
+    """ "gzip" for a gzip file (by its magic bytes, as :func:`rotorcue.readers.open_text` tells), else None."""
+    from .readers import GZIP_MAGIC
+
+    with open(path, "rb") as raw:
+        return "gzip" if raw.read(2) == GZIP_MAGIC else None
+
+
 def _fast_pieces(path, written, delimiter, bar):
     """The rows after the header by the fastest reader installed: pandas' C reader (measured
     fastest: 104 MB in 0.155 s here, pyarrow's 0.26-0.31 s, numpy's loadtxt 2 s), else
@@ -191,10 +199,7 @@ def _fast_pieces(path, written, delimiter, bar):
     except ImportError:
         pandas = None
     if pandas is not None:
-        from .readers import GZIP_MAGIC
-
-        with open(path, "rb") as raw:
-            compression = "gzip" if raw.read(2) == GZIP_MAGIC else None
+        compression = _compression(path)
         # pandas 3 parses floats correctly rounded; pandas 2's default parser can be an ulp off,
         # its "round_trip" parser is correctly rounded (the readers' numbers must be the same).
         exact = {} if int(pandas.__version__.split(".")[0]) >= 3 else {"float_precision": "round_trip"}
@@ -229,12 +234,9 @@ def _arrow_pieces(path, written, delimiter, bar):
     text taken as missing, so an empty field is an error and ``nan`` a non-finite value), as
     per-column pieces; None where pyarrow will not parse the file (spaces around numbers, a row
     of another width, a word), which numpy's reader then reads or names the row of."""
-    from .readers import GZIP_MAGIC
-
     pa = arrow()
     csv = pa.csv
-    with open(path, "rb") as raw:
-        compression = "gzip" if raw.read(2) == GZIP_MAGIC else None
+    compression = _compression(path)
     options = {
         "read_options": csv.ReadOptions(skip_rows=1, column_names=list(written), block_size=1 << 22),
         "parse_options": csv.ParseOptions(delimiter=delimiter),

@@ -17,10 +17,7 @@ def glance_entries(report=None):
     """The entries of :data:`GLANCE_FILE` for one report (its folder name), or every report's."""
     from importlib import resources
 
-    try:
-        import tomllib
-    except ModuleNotFoundError:  # Python < 3.11
-        import tomli as tomllib
+    from ..config import tomllib
 
     table = tomllib.loads(resources.files("rotorcue.reports").joinpath(GLANCE_FILE).read_text())
     return table if report is None else dict(table.get(report, {}))

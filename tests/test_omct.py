@@ -177,6 +177,54 @@ def test_describing_function_predicts_test6_with_limiter(paper, table, amplitude
     assert a["rate_limited"] == t["rate_limited"] == (amplitude >= 1.0)
 
 
+def test_constant_spectrum_sweep_by_hand(paper, table):
+    """Reference App. H drives each test at one constant amplitude at every frequency. Test 10
+    (heave: no tilt, no limiter) is the closed form at any amplitude, and test 1 is too while the
+    limiter is idle (0.1 deg/s^2). The largest pitch amplitude: test 1 tilts the cab by
+    K_x |LP| g theta / g with theta = A / omega^2 (small angles), |LP| = omega_lp^2 /
+    (omega^2 + omega_lp^2) for zeta 1, so A_max = min_k omega_k^2 (omega_k^2 + omega_lp^2) /
+    (K_x omega_lp^2): 0.01432 rad/s^2 = 0.8206 deg/s^2 at 0.1 rad/s; a surge drive's is
+    g / (K_x max |LP|) = 14.05 m/s^2."""
+    from rotorcue.omct.amplitude import constant_spectrum_sweep
+
+    w = table.frequencies
+    rows, limit = constant_spectrum_sweep(paper, [10, 7], (0.1, 2.0), method="analytic", table=table)
+    for amplitude in (0.1, 2.0):
+        gains = [r["gain"] for r in rows if r["test"] == 10 and r["value"] == amplitude]
+        np.testing.assert_allclose(gains, np.abs(closed_form(10, w)), rtol=1e-9)
+    assert limit == pytest.approx(G / (0.7 * np.max(4 / (w**2 + 4))), rel=1e-9)
+    rows, limit = constant_spectrum_sweep(paper, [1], (0.1,), method="analytic", table=table)
+    np.testing.assert_allclose([r["gain"] for r in rows], np.abs(closed_form(1, w)), rtol=1e-9)
+    assert math.radians(limit) == pytest.approx(np.min(w**2 * (w**2 + 4) / (0.7 * 4)), rel=1e-9)
+    for tests, amplitudes, named in (
+        ([1, 7], (1.0,), "tests"),
+        ([1], (True,), "amplitudes"),
+        ([1], (0.83,), "amplitudes"),
+    ):
+        with pytest.raises(ValueError, match=named):
+            constant_spectrum_sweep(paper, tests, amplitudes, method="analytic", table=table)
+
+
+def test_test4_as_specific_force_is_the_acceleration_less_the_roll(paper, table):
+    """Reference eq. D-8 measures test 4 as the specific force f_y; rotorcue's test 4 (as test 2)
+    takes the acceleration without gravity, a_y = f_y + g sin(phi_sim) (small angles). The roll
+    input's base signal is p_dot_ac, phi_ac = -p_dot_ac / omega^2, and test 3 is phi_sim / phi_ac,
+    so f_y / p_dot_ac = a_y / p_dot_ac + g H_3 / omega^2, as complex numbers at every frequency."""
+
+    def complex_rows(tab, test):
+        rows = run_omct(paper, tests=[test], method="analytic", table=tab)
+        return np.array([r["gain"] * np.exp(1j * np.radians(r["phase_deg"])) for r in rows])
+
+    w = table.frequencies
+    force = complex_rows(table.with_output(4, "specific_force_y", "(m/s^2)/(rad/s^2)"), 4)
+    expected = complex_rows(table, 4) + G * complex_rows(table, 3) / w**2
+    np.testing.assert_allclose(force, expected, rtol=1e-9)
+    with pytest.raises(ValueError, match="output"):
+        table.with_output(4, "sway", "-")
+    with pytest.raises(ValueError, match="number"):
+        table.with_output(11, "specific_force_y", "-")
+
+
 def test_limiter_moves_test6_dip_left(paper, table):
     """Reference Fig. 7: with more amplitude the dip moves to lower frequency."""
     omega = np.logspace(-0.3, 0.5, 161)

@@ -319,7 +319,10 @@ def draw_sweep(rows, param, frequencies=OMCT_FREQUENCIES, ax=None):
     the time domain as circles of the same colour; segments touching a point out of stroke are
     dotted. One legend entry per value, below each column."""
     key = "test" if "test" in rows[0] else "axis"
-    tests = sorted({r[key] for r in rows}, key=str)
+    # Numbered tests in their order (7 before 10), named ones (e.g. "6 (reid-nahon)") after them.
+    tests = sorted(
+        {r[key] for r in rows}, key=lambda t: (isinstance(t, str), t if not isinstance(t, str) else 0, str(t))
+    )
     values = sorted({r["value"] for r in rows})
     fig, axes = _bode_axes(len(tests), ax)
     cmap = plt.get_cmap("viridis")

@@ -142,3 +142,50 @@ def matching_rate_limit(
         "omega_rad_s": omega,
         "reachable": bool(abs(reached - target_gain) < 1e-3),
     }
+
+
+def constant_spectrum_sweep(washout, tests, amplitudes, method="both", table=None):
+    """The OMCT driven at one constant input amplitude at every frequency (reference §4-4-1 and
+    App. H: "the input spectrum was varied from 0.1 to 2.0 m/s^2 on the heave and surge input
+    channels and from 0.5 to 10 deg/s^2 on the pitch input channel"), for tests whose inputs are
+    all translational (amplitudes in m/s^2) or all rotational (deg/s^2).
+
+    A constant pitch acceleration A tilts the cab by A / omega^2 (1000 deg at 10 deg/s^2 and
+    0.1 rad/s), so the rotational amplitudes are bounded by the tilt channel's 1 g, as every
+    OMCT amplitude is: a larger one is refused with the bound named.
+
+    Returns
+    -------
+    rows : list of dict
+        :func:`rotorcue.omct.run.run_omct` rows with ``value``, the amplitude in its unit
+        (m/s^2 or deg/s^2), ready for :func:`rotorcue.plots.draw_sweep`.
+    limit : float
+        The largest amplitude the tilt channel allows for these tests (same unit).
+    """
+    from ..vocabulary import ROTATIONAL_AXES
+
+    table = table or load_signal_table()
+    inputs = {table.tests[n].input for n in tests}
+    kinds = {axis in ROTATIONAL_AXES for axis in inputs}
+    if len(kinds) != 1:
+        raise out_of_range("tests", list(tests), "tests whose inputs are all rotational or all translational")
+    rotational = kinds.pop()
+    unit = "deg/s^2" if rotational else "m/s^2"
+    ones = np.ones_like(table.frequencies, dtype=float)
+    unit_table = replace(table, rotational_amplitude=np.radians(ones), translational_amplitude=ones)
+    limit = max_amplitude_scale(washout, unit_table, inputs)
+    rows = []
+    for amplitude in amplitudes:
+        if isinstance(amplitude, bool) or not (
+            isinstance(amplitude, (int, float)) and math.isfinite(amplitude) and amplitude > 0
+        ):
+            raise out_of_range("amplitudes", amplitude, f"a finite number > 0 {unit}")
+        if amplitude > limit:
+            raise out_of_range(
+                "amplitudes",
+                float(amplitude),
+                f"<= {math.floor(limit * 1e6) / 1e6:.6f} {unit} (the tilt's low-passed specific force stays below 1 g)",
+            )
+        run = run_omct(washout, tests=list(tests), method=method, amplitude_scale=float(amplitude), table=unit_table)
+        rows += [{"value": float(amplitude), **row} for row in run]
+    return rows, limit

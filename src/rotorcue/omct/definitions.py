@@ -9,7 +9,7 @@ Input axes (base signal u = A sin(omega t), A from the signal table):
 * ``yaw``: yaw acceleration u.  ``surge``/``sway``: f_x/f_y = u.  ``heave``: f_z = -g + u.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -57,6 +57,18 @@ class SignalTable:
     analysed_periods: int
     sample_rate: float
     tests: dict
+
+    def with_output(self, number, output, gain_unit):
+        """This table with test ``number`` measuring ``output`` (one of :data:`OUTPUT_SIGNALS`)
+        instead, e.g. test 4 as the specific force f_y (reference eq. D-8) rather than the
+        acceleration without gravity."""
+        if number not in self.tests:
+            raise out_of_range("number", number, f"one of the tests {sorted(self.tests)}")
+        if output not in OUTPUT_SIGNALS:
+            raise out_of_range("output", output, " | ".join(OUTPUT_SIGNALS))
+        test = self.tests[number]
+        changed = OmctTest(number, test.input, output, gain_unit, f"{test.name} ({output})")
+        return replace(self, tests={**self.tests, number: changed})
 
     def amplitude(self, axis, index, scale=1.0):
         """Base amplitude of ``axis`` at frequency ``index`` (SI), times ``scale``."""

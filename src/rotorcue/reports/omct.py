@@ -4,7 +4,7 @@ from dataclasses import replace
 
 from .. import plots
 from ..cueing.parameters import STRUCTURES, load_washout
-from ..omct.amplitude import amplitude_study
+from ..omct.amplitude import amplitude_study, constant_spectrum_sweep
 from ..omct.criteria import criteria, load_regions
 from ..omct.curves import omct_curves
 from ..omct.definitions import load_signal_table
@@ -44,7 +44,41 @@ def build_verification(report, quick=False, progress=None):
         "tilt-rate limit active."
     )
     _test2_settling(report, washout, table)
+    _test4_gravity(report, washout, table)
     report.table("omct.csv", rows, COLUMNS, "All rows.")
+
+
+def _test4_gravity(report, washout, table):
+    """Reference App. D, Fig. D-6: test 4 as the acceleration (gravity removed) and the specific force."""
+    unit = table.tests[4].gain_unit
+    variants = {
+        "a_y = f_y + g sin(phi): rotorcue's test 4, as test 2": run_omct(
+            washout, tests=[4], method="analytic", table=table
+        ),
+        "f_y: the reference's eq. D-8": run_omct(
+            washout, tests=[4], method="analytic", table=table.with_output(4, "specific_force_y", unit)
+        ),
+    }
+    acceleration, force = variants.values()
+    peak = max(acceleration, key=lambda r: r["gain"])
+    report.text(
+        "Test 4's output: the reference writes it as the specific force (eq. D-8, H_4 = f_y / p_dot), notes "
+        "that, unlike test 2, the OMCT does not remove gravity from it, and shows test 4 both ways in Fig. D-6, "
+        "calling the one 'without the gravity component added' similar to test 2 (Fig. D-3); which of the two "
+        "those words mean is not clear. rotorcue measures test 4 as test 2 is measured, the acceleration "
+        "without gravity, so that the two cross tests read alike (`models/omct_icao.toml`); "
+        "`SignalTable.with_output` gives the specific-force form."
+    )
+    report.figure(
+        "test4_gravity.png",
+        lambda p: plots.save(plots.draw_variants(variants, "test 4: its output"), p),
+        "Reference Fig. D-6: test 4 with gravity removed (rotorcue's) and kept (the specific force). The "
+        f"specific force has test 2's low-pass shape: {report.fact('test4_specific_force_low', force[0]['gain'], '{:.3g}')} "
+        f"{unit} at {table.frequencies[0]:g} rad/s, the g sin(phi) of the roll the roll channel passes. Without "
+        f"gravity the coordinated roll input leaves a band-pass, {report.fact('test4_acceleration_low', acceleration[0]['gain'], '{:.3g}')} "
+        f"at {table.frequencies[0]:g} rad/s and at most {report.fact('test4_acceleration_peak', peak['gain'], '{:.3g}')} "
+        f"at {peak['omega_rad_s']:g} rad/s.",
+    )
 
 
 def _test2_settling(report, washout, table):
@@ -129,6 +163,7 @@ def build_sensitivity(report, quick=False, progress=None):
         if progress:
             progress()
     _amplitude_section(report, washout, table, quick)
+    _constant_spectrum_section(report, washout, table, quick)
     variants = {
         v: run_omct(washout, tests=[1], method="analytic", test1_surge=v, table=table)
         for v in ("gravity", "zero", "inverted")
@@ -142,6 +177,78 @@ def build_sensitivity(report, quick=False, progress=None):
         f"-g sin(theta). At 0.1 rad/s the gains are {report.fact('test1_gravity_low', variants['gravity'][0]['gain'], '{:.3f}')}, "
         f"{report.fact('test1_zero_low', variants['zero'][0]['gain'], '{:.3f}')} and "
         f"{report.fact('test1_inverted_low', variants['inverted'][0]['gain'], '{:.3f}')}.",
+    )
+
+
+def _constant_spectrum_section(report, washout, table, quick):
+    """Reference App. H (Figs. H-1 to H-3): tests 1, 2, 7 and 10 at one constant input amplitude."""
+    method = "analytic" if quick else "both"
+    pitch_amplitudes = (0.1, 0.8) if quick else (0.1, 0.2, 0.4, 0.8)
+    force_amplitudes = (0.1, 2.0) if quick else (0.1, 0.5, 1.0, 1.5, 2.0)
+    pitch, pitch_limit = constant_spectrum_sweep(washout, [1, 2], pitch_amplitudes, method=method, table=table)
+    force, _ = constant_spectrum_sweep(washout, [7, 10], force_amplitudes, method=method, table=table)
+
+    def at(rows, test, value, omega):
+        return next(
+            r
+            for r in rows
+            if r["test"] == test and r["value"] == value and r["method"] == "analytic" and r["omega_rad_s"] == omega
+        )
+
+    low = float(table.frequencies[0])
+
+    def spread(rows, tests):
+        """{omega: largest gain ratio - 1 over the amplitudes, %}, of any of ``tests`` and either method."""
+        gains = {}
+        for r in rows:
+            if r["test"] in tests:
+                gains.setdefault((r["test"], r["method"], r["omega_rad_s"]), []).append(r["gain"])
+        worst = {}
+        for (_, _, omega), g in gains.items():
+            worst[omega] = max(worst.get(omega, 0.0), (max(g) / min(g) - 1) * 100)
+        return worst
+
+    pitch_spread = spread(pitch, (1, 2))
+    one_curve = min(w for w in table.frequencies if all(v < 1.0 for o, v in pitch_spread.items() if o >= w))
+    heave_spread = max(spread(force, (10,)).values())
+    report.text("## Input amplitude, tests 1, 2, 7 and 10 (reference App. H)")
+    report.text(
+        "The reference drove these tests at one amplitude at every frequency, 0.1 to 2.0 m/s^2 on surge "
+        "and heave and 0.5 to 10 deg/s^2 on pitch. A constant pitch acceleration A tilts the cab by "
+        "A / omega^2, 50 to 1000 deg at 0.1 rad/s, far beyond the small angles of the OMCT's linear "
+        "analysis and its g theta surge input. rotorcue bounds every OMCT amplitude by its tilt channel, "
+        f"K_x LP g theta / g at most 1, which here allows {report.fact('app_h_pitch_limit_deg_s2', pitch_limit, '{:.2f}')} "
+        "deg/s^2: the reference's pitch range cannot have run at its lowest frequencies as stated, so tests "
+        f"1 and 2 are shown from 0.1 to {pitch_amplitudes[-1]:g} deg/s^2 (80 deg of pitch at 0.1 rad/s)."
+    )
+    report.figure(
+        "amplitude_tests_1_2.png",
+        lambda p: plots.save(plots.draw_sweep(pitch, "A [deg/s^2]"), p),
+        "Reference Fig. H-1: tests 1 and 2 at constant pitch accelerations A, describing function (lines) and "
+        f"time domain (markers). At {low:g} rad/s test 1 reads "
+        f"{report.fact('app_h_test1_low', at(pitch, 1, pitch_amplitudes[0], low)['gain'], '{:.3f}')} at "
+        f"{pitch_amplitudes[0]:g} deg/s^2 and "
+        f"{report.fact('app_h_test1_high', at(pitch, 1, pitch_amplitudes[-1], low)['gain'], '{:.3f}')} at "
+        f"{pitch_amplitudes[-1]:g} deg/s^2, where the tilt rate limit acts; from "
+        f"{report.fact('app_h_one_curve_rad_s', one_curve, '{:.3g}')} rad/s up the amplitudes give one curve "
+        "(within 1 %).",
+    )
+    report.figure(
+        "amplitude_tests_7_10.png",
+        lambda p: plots.save(plots.draw_sweep(force, "A [m/s^2]"), p),
+        "Reference Figs. H-2 and H-3: test 7 (surge to simulator pitch) and test 10 (heave) at constant "
+        "specific-force amplitudes A. Test 7 at 1 rad/s falls from "
+        f"{report.fact('app_h_test7_low', at(force, 7, force_amplitudes[0], 1.0)['gain'], '{:.4f}')} to "
+        f"{report.fact('app_h_test7_high', at(force, 7, force_amplitudes[-1], 1.0)['gain'], '{:.4f}')} rad/(m/s^2) "
+        "as the tilt rate limit acts; test 10 has no tilt and no limiter, and its gains at all amplitudes "
+        f"differ by at most {report.fact('app_h_test10_spread_pct', heave_spread, '{:.2g}')} % at any frequency (linear: the "
+        "amplitude only takes it out of stroke, dotted).",
+    )
+    report.table(
+        "amplitude_tests.csv",
+        pitch + force,
+        ["value"] + COLUMNS[:-1],
+        "Tests 1 and 2 (value in deg/s^2) and 7 and 10 (value in m/s^2) at constant input amplitudes.",
     )
 
 

@@ -10,6 +10,7 @@ from rotorcue.cueing.hexapod import (
     lengths_and_jacobian,
     load_geometry,
     pose_from_lengths,
+    single_axis_limits,
     stroke_limited_pose,
     stroke_report,
 )
@@ -42,6 +43,23 @@ def test_pure_heave_changes_all_lengths_equally(srs):
     assert np.ptp(lowered - neutral) < 1e-12
     chord2 = neutral[0] ** 2 - 2.446**2
     assert lowered[0] == pytest.approx(math.sqrt(chord2 + 2.346**2), rel=1e-12)
+
+
+def test_single_axis_heave_limits_by_hand(srs):
+    """Pure heave keeps every leg at sqrt(chord^2 + (H - z)^2) (the chord by hand, as above, H =
+    2.446 m), so the platform stops where the legs reach the operational lengths: down (z > 0) at
+    z = H - sqrt(L_min,o^2 - chord^2), up at z = H - sqrt(L_max,o^2 - chord^2). Yaw turns the
+    upper points on their circle: symmetric limits, as are roll and sway (the x-z mirror)."""
+    delta = math.radians(60) - math.asin(0.1 / 1.6) - math.asin(0.3 / 1.65)
+    chord2 = 1.6**2 + 1.65**2 - 2 * 1.6 * 1.65 * math.cos(delta)
+    up, down = single_axis_limits(srs, "z")
+    assert down == pytest.approx(2.446 - math.sqrt(srs.min_operational_length**2 - chord2), abs=1e-9)
+    assert up == pytest.approx(2.446 - math.sqrt(srs.max_operational_length**2 - chord2), abs=1e-9)
+    for axis in ("y", "roll", "yaw"):
+        low, high = single_axis_limits(srs, axis)
+        assert low == pytest.approx(-high, rel=1e-9)
+    with pytest.raises(ValueError, match="axis"):
+        single_axis_limits(srs, "surge")
 
 
 def test_closed_form_jacobian_against_central_differences_and_by_hand(srs):

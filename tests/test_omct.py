@@ -205,6 +205,34 @@ def test_constant_spectrum_sweep_by_hand(paper, table):
             constant_spectrum_sweep(paper, tests, amplitudes, method="analytic", table=table)
 
 
+def test_signal_table_is_the_references_table_4_1(table):
+    """models/omct_icao.toml against the reference's Table 4-1 as printed (reports.omct): rows 3-12
+    to the printed three decimals; rows 1 and 2 are its misprints (0.060, 0.150 for 0.1, 0.158)."""
+    from rotorcue.reports.omct import TABLE_4_1_OMEGA, TABLE_4_1_ROTATIONAL
+
+    np.testing.assert_allclose(table.frequencies[2:], TABLE_4_1_OMEGA[2:], atol=5e-4)
+    np.testing.assert_allclose(np.degrees(table.rotational_amplitude[2:]), TABLE_4_1_ROTATIONAL[2:], atol=5e-4)
+    np.testing.assert_allclose(table.frequencies[:2], 10 ** (np.arange(2) / 5) / 10, atol=5e-4)
+    assert np.all(table.translational_amplitude == 1.0)
+
+
+def test_test1_parts_are_the_two_channels(paper, table):
+    """Reference App. D-1: test 1's pitch input alone is the pitch channel, K_q HP_q; its surge
+    input alone (f_x = g theta_ac) the tilt, K_x LP; the coupled test their sum (closed_form)."""
+    from rotorcue.omct.structures import test1_parts
+
+    parts = test1_parts(paper, table)
+    w = table.frequencies
+
+    def as_complex(rows):
+        return np.array([r["gain"] * np.exp(1j * np.radians(r["phase_deg"])) for r in rows])
+
+    s = 1j * w
+    np.testing.assert_allclose(as_complex(parts["pitch input only"]), 0.7 * hp2(s, 0.8, 1.0), rtol=1e-6)
+    np.testing.assert_allclose(as_complex(parts["surge input only"]), 0.7 * lp2(s, 2.0, 1.0), rtol=1e-5, atol=1e-9)
+    np.testing.assert_allclose(as_complex(parts["coupled (test 1)"]), closed_form(1, w), rtol=1e-6)
+
+
 def test_test4_as_specific_force_is_the_acceleration_less_the_roll(paper, table):
     """Reference eq. D-8 measures test 4 as the specific force f_y; rotorcue's test 4 (as test 2)
     takes the acceleration without gravity, a_y = f_y + g sin(phi_sim) (small angles). The roll

@@ -12,7 +12,7 @@ import numpy as np
 
 from .outputs import atomic_path, figure_metadata
 from .phase import nearest_branch, response_phase
-from .vocabulary import OMCT_FREQUENCIES
+from .vocabulary import AXES, OMCT_FREQUENCIES
 
 
 def save(axes, path):
@@ -204,8 +204,11 @@ def draw_cyclic_block(response, ax=None):
 
 
 def draw_motion_space(geometry, points=161, ax=None):
-    """Operational motion space in the surge-heave and surge-pitch planes (reference Fig. 4-6)."""
-    from .cueing.hexapod import actuator_lengths
+    """Operational motion space in the surge-heave and surge-pitch planes, with the single-axis
+    limits (reference Fig. 4-6)."""
+    from matplotlib.patches import Patch
+
+    from .cueing.hexapod import actuator_lengths, single_axis_limits
 
     def feasible(poses):
         lengths = actuator_lengths(geometry, poses)
@@ -213,24 +216,37 @@ def draw_motion_space(geometry, points=161, ax=None):
             (lengths >= geometry.min_operational_length) & (lengths <= geometry.max_operational_length), axis=-1
         )
 
-    surge = np.linspace(-1.5, 1.5, points)
+    surge = np.linspace(-2.5, 2.5, points)
     heave = np.linspace(-1.0, 1.0, points)
     pitch = np.radians(np.linspace(-40, 40, points))
-    fig, axes = _subplots(ax, 1, 2, figsize=(10, 4.5))
-    for ax, other, label, index, scale in (
-        (axes[0], heave, "heave z [m] (down +)", 2, 1.0),
-        (axes[1], pitch, "pitch [deg]", 4, 180 / np.pi),
+    x_low, x_high = single_axis_limits(geometry, "x")
+    fig, axes = _subplots(ax, 1, 2, figsize=(11, 4.8))
+    for ax, other, label, axis, scale in (
+        (axes[0], heave, "heave z [m] (down +)", "z", 1.0),
+        (axes[1], pitch, "pitch [deg]", "pitch", 180 / np.pi),
     ):
+        index = ("x", "y", "z", "roll", "pitch", "yaw").index(axis)
         xx, yy = np.meshgrid(surge, other)
         poses = np.zeros(xx.shape + (6,))
         poses[..., 0], poses[..., index] = xx, yy
         ax.contourf(xx, yy * scale, feasible(poses).astype(float), levels=[0.5, 1.5], colors=["#8fd18f"])
         ax.contour(xx, yy * scale, feasible(poses).astype(float), levels=[0.5], colors="g")
+        low, high = single_axis_limits(geometry, axis)
+        ax.plot([x_low, x_high], [0, 0], "k-", marker="|", ms=12)
+        ax.plot([0, 0], [low * scale, high * scale], "k-", marker="_", ms=12)
         ax.set_xlabel("surge x [m]")
         ax.set_ylabel(label)
-        ax.grid(True)
-    axes[0].set_title("Surge-heave, operational stroke")
-    axes[1].set_title("Surge-pitch, operational stroke")
+        ax.grid(True, alpha=0.4)
+        ax.legend(
+            [Patch(color="#8fd18f", ec="g"), plt.Line2D([], [], color="k", marker="|", ms=10)],
+            ["all six legs within the operational stroke", "single-axis limits (the other axes at neutral)"],
+            fontsize=8,
+            loc="upper center",
+            bbox_to_anchor=(0.5, -0.14),
+        )
+    axes[0].invert_yaxis()  # z is down: up drawn up
+    axes[0].set_title("Surge-heave (up is up)")
+    axes[1].set_title("Surge-pitch")
     return axes
 
 
@@ -319,10 +335,17 @@ def draw_sweep(rows, param, frequencies=OMCT_FREQUENCIES, ax=None):
     the time domain as circles of the same colour; segments touching a point out of stroke are
     dotted. One legend entry per value, below each column."""
     key = "test" if "test" in rows[0] else "axis"
-    # Numbered tests in their order (7 before 10), named ones (e.g. "6 (reid-nahon)") after them.
-    tests = sorted(
-        {r[key] for r in rows}, key=lambda t: (isinstance(t, str), t if not isinstance(t, str) else 0, str(t))
-    )
+
+    # Numbered tests in their order (7 before 10), named ones (e.g. "6 (reid-nahon)") after them;
+    # tailored axes in the vocabulary's order (pitch, surge, heave: tests 1, 6, 10).
+    def order(t):
+        if key == "axis":
+            return (AXES.index(t) if t in AXES else len(AXES), str(t))
+        return (isinstance(t, str), t if not isinstance(t, str) else 0, str(t))
+
+    tests = sorted({r[key] for r in rows}, key=order)
+    timed = any(r["method"] == "time" for r in rows)
+    left = any(not r["in_stroke"] for r in rows)
     values = sorted({r["value"] for r in rows})
     fig, axes = _bode_axes(len(tests), ax)
     cmap = plt.get_cmap("viridis")
@@ -350,11 +373,12 @@ def draw_sweep(rows, param, frequencies=OMCT_FREQUENCIES, ax=None):
         axes[0, j].set_ylabel(f"gain [{next((r.get('gain_unit') or '-' for r in rows if r[key] == test), '-')}]")
         axes[1, j].set_ylabel("phase [deg]")
         handles, labels = axes[0, j].get_legend_handles_labels()
-        handles += [
-            plt.Line2D([], [], color="0.3", marker="o", mfc="none", ls="none"),
-            plt.Line2D([], [], color="0.3", ls=":"),
-        ]
-        labels += ["circles: time domain", "dotted: out of stroke"]
+        if timed:
+            handles.append(plt.Line2D([], [], color="0.3", marker="o", mfc="none", ls="none"))
+            labels.append("circles: time domain")
+        if left:
+            handles.append(plt.Line2D([], [], color="0.3", ls=":"))
+            labels.append("dotted: out of stroke")
         axes[1, j].legend(handles, labels, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=2)
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return axes
@@ -393,6 +417,40 @@ def draw_criteria(points, regions, ax=None):
         ax.set_title(title)
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
+    return axes
+
+
+def draw_gusts(time, gusts, ax=None):
+    """Dryden gust velocities u and w against time (reference Fig. 3-5)."""
+    fig, axes = _subplots(ax, 2, 1, figsize=(10, 5), sharex=True)
+    for a, column, name in zip(axes, gusts.T, ("u_g", "w_g")):
+        a.plot(time, column, lw=0.8, label=f"{name}\n(sigma {np.std(column):.2f} m/s\nover the record)")
+        a.set_ylabel(f"{name} [m/s]")
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    axes[-1].set_xlabel("time [s]")
+    return axes
+
+
+def draw_forces(trace, gravity, ax=None):
+    """Rotor thrust and fuselage drag, and the surge acceleration a_x = f_x - g sin(theta) against
+    the gravity component -g sin(theta) (reference Figs. 3-15, 3-20): where they overlap the
+    specific force f_x, their difference, is small and the manoeuvre coordinated."""
+    t = trace["t"]
+    fig, axes = _subplots(ax, 3, 1, figsize=(9, 8), sharex=True)
+    axes[0].plot(t, np.asarray(trace["thrust"]) / 1e3, label="thrust")
+    axes[0].set_ylabel("thrust [kN]")
+    axes[1].plot(t, trace["drag"], color="C1", label="fuselage drag")
+    axes[1].set_ylabel("drag [N]")
+    gravity_x = -gravity * np.sin(trace["theta"])
+    axes[2].plot(t, np.asarray(trace["specific_force_x"]) + gravity_x, label="a_x = f_x - g sin(theta)")
+    axes[2].plot(t, gravity_x, "--", label="-g sin(theta)")
+    axes[2].plot(t, trace["specific_force_x"], lw=0.8, color="0.4", label="f_x, their difference")
+    axes[2].set_ylabel("surge [m/s^2]")
+    axes[2].set_xlabel("time [s]")
+    for a in axes:
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     return axes
 
 

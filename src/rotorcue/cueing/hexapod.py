@@ -256,3 +256,42 @@ def stroke_limited_pose(geometry, pose):
     if np.any(clipped):
         reached[clipped] = pose_from_lengths(geometry, limited[clipped], guess=pose[clipped])
     return reached, clipped
+
+
+POSE_AXES = ("x", "y", "z", "roll", "pitch", "yaw")  # the pose's order
+
+
+def single_axis_limits(geometry, axis):
+    """The largest excursions along one pose axis, the others at neutral, that keep every
+    actuator within its operational length (the reference's single-axis limits, Fig. 4-6).
+
+    Parameters
+    ----------
+    axis : str
+        One of :data:`POSE_AXES` (m for x, y, z; rad for the angles).
+
+    Returns
+    -------
+    (low, high) : tuple of float
+        The negative and positive limits (m or rad), each where the first actuator reaches
+        the end of its operational stroke (bisected to 1e-12).
+    """
+    from scipy.optimize import brentq
+
+    if axis not in POSE_AXES:
+        raise out_of_range("axis", axis, " | ".join(POSE_AXES))
+    index = POSE_AXES.index(axis)
+
+    def margin(value):
+        pose = np.zeros(6)
+        pose[index] = value
+        lengths = actuator_lengths(geometry, pose)
+        return min(lengths.min() - geometry.min_operational_length, geometry.max_operational_length - lengths.max())
+
+    reach = 3.0 if index < 3 else math.pi / 2  # beyond any hexapod's stroke (m, rad)
+    limits = []
+    for sign in (-1.0, 1.0):
+        if margin(sign * reach) > 0:
+            raise RotorcueError(f"the {axis} stroke reaches beyond {reach:g}: check the geometry")
+        limits.append(brentq(lambda a, s=sign: margin(s * a), 0.0, reach, xtol=1e-12) * sign)
+    return limits[0], limits[1]

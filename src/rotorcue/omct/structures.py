@@ -198,6 +198,38 @@ def test6_channels(washout, table=None):
     return curves
 
 
+def test1_parts(washout, table=None):
+    """Reference App. D-1 / Fig. D-1: test 1 run three ways, linear (a small input, the rate
+    limiter idle): the pitch input alone (f_x = 0, the pitch channel's high-pass), its surge input
+    alone (f_x = g sin(theta_ac), the tilt channel's low-pass: the coupled response less the
+    pitch-only one, as complex numbers) and both together (the OMCT's test 1).
+
+    Returns
+    -------
+    dict
+        ``{label: rows}`` as :func:`test6_channels`.
+    """
+    from ..phase import branch_curve
+    from .run import run_omct
+
+    table = table or load_signal_table()
+
+    def response(variant):
+        rows = run_omct(washout, tests=[1], method="analytic", amplitude_scale=1e-3, test1_surge=variant, table=table)
+        return rows, np.array([r["gain"] * np.exp(1j * np.radians(r["phase_deg"])) for r in rows])
+
+    coupled_rows, coupled = response("gravity")
+    pitch_rows, pitch = response("zero")
+    surge = coupled - pitch
+    gains = np.abs(surge)
+    phases = branch_curve(np.degrees(np.angle(surge)), gains)
+    surge_rows = [
+        {"omega_rad_s": r["omega_rad_s"], "gain": float(g), "phase_deg": float(p), "gain_unit": r["gain_unit"]}
+        for r, g, p in zip(coupled_rows, gains, phases)
+    ]
+    return {"pitch input only": pitch_rows, "surge input only": surge_rows, "coupled (test 1)": coupled_rows}
+
+
 def structure_evidence(washout, table=None):
     """Every claim of :data:`CLAIMS` measured on each structure.
 

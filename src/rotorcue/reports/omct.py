@@ -2,6 +2,8 @@
 
 from dataclasses import replace
 
+import numpy as np
+
 from .. import plots
 from ..cueing.parameters import STRUCTURES, load_washout
 from ..omct.amplitude import amplitude_study, constant_spectrum_sweep
@@ -9,7 +11,7 @@ from ..omct.criteria import criteria, load_regions
 from ..omct.curves import omct_curves
 from ..omct.definitions import load_signal_table
 from ..omct.run import ROW_COLUMNS, run_omct
-from ..omct.structures import dips, structure_evidence, test6_channels
+from ..omct.structures import dips, structure_evidence, test1_parts, test6_channels
 from ..omct.sweep import run_sweep
 
 COLUMNS = list(ROW_COLUMNS)
@@ -43,9 +45,101 @@ def build_verification(report, quick=False, progress=None):
         f"Test 6 at 1 rad/s reads {report.fact('test6_gain_1rad', test6['gain'])} with the default 3 deg/s "
         "tilt-rate limit active."
     )
+    _signal_table(report, table)
+    _test1_parts(report, washout, table)
     _test2_settling(report, washout, table)
     _test4_gravity(report, washout, table)
+    _motion_space(report)
     report.table("omct.csv", rows, COLUMNS, "All rows.")
+
+
+# Reference Table 4-1 as printed: frequencies (rad/s) and rotational amplitudes (deg/s^2); its
+# first two rows are misprints (models/omct_icao.toml).
+TABLE_4_1_OMEGA = (0.060, 0.150, 0.251, 0.398, 0.631, 1.000, 1.585, 2.512, 3.981, 6.310, 10.000, 15.849)
+TABLE_4_1_ROTATIONAL = (0.060, 0.150, 0.251, 0.398, 0.631, 1.000, 1.585, 2.512, 3.981, 6.310, 10.000, 10.000)
+
+
+def _signal_table(report, table):
+    """Reference Table 4-1: the twelve OMCT frequencies and amplitudes rotorcue drives."""
+    from ..signals import record_length
+
+    rows = [
+        {
+            "number": k + 1,
+            "omega_rad_s": float(w),
+            "reference_omega_rad_s": TABLE_4_1_OMEGA[k],
+            "translational_amplitude_m_s2": float(table.translational_amplitude[k]),
+            "rotational_amplitude_deg_s2": float(np.degrees(table.rotational_amplitude[k])),
+            "reference_rotational_amplitude_deg_s2": TABLE_4_1_ROTATIONAL[k],
+            "record_s": record_length(float(w), table.settle_time, table.analysed_periods)[0],
+        }
+        for k, w in enumerate(table.frequencies)
+    ]
+    report.table(
+        "omct_signals.csv",
+        rows,
+        list(rows[0]),
+        "Reference Table 4-1: the OMCT input signals, u = A sin(omega t) on the driven axis, with the reference's "
+        "printed values beside them (its first two rows, 0.060 and 0.150 in both columns, are misprints of the "
+        "ICAO series 10^(k/5) from 0.1 rad/s, `models/omct_icao.toml`); each record is the "
+        f"{table.settle_time:g} s settle and {table.analysed_periods} analysed periods.",
+    )
+
+
+def _motion_space(report):
+    """Reference §4-2-3, Fig. 4-6: the SRS's operational motion space and its single-axis limits."""
+    from ..cueing.hexapod import POSE_AXES, load_geometry, single_axis_limits
+
+    geometry = load_geometry()
+    limits = {axis: single_axis_limits(geometry, axis) for axis in POSE_AXES}
+    rows = [
+        {
+            "axis": axis,
+            "unit": "m" if axis in ("x", "y", "z") else "deg",
+            "low": low if axis in ("x", "y", "z") else float(np.degrees(low)),
+            "high": high if axis in ("x", "y", "z") else float(np.degrees(high)),
+        }
+        for axis, (low, high) in limits.items()
+    ]
+    by_axis = {r["axis"]: r for r in rows}
+    report.figure(
+        "motion_space.png",
+        lambda p: plots.save(plots.draw_motion_space(geometry), p),
+        "Reference Fig. 4-6: the SRS's operational motion space in the surge-heave and surge-pitch planes (green: "
+        "every actuator within 50 mm of its ends, models/srs_geometry.toml) and the single-axis limits (black). "
+        f"Surge reaches {report.fact('srs_surge_aft_m', by_axis['x']['low'], '{:.3f}')} to "
+        f"{report.fact('srs_surge_forward_m', by_axis['x']['high'], '{:.3f}')} m, heave "
+        f"{report.fact('srs_heave_up_m', by_axis['z']['low'], '{:.3f}')} to "
+        f"{report.fact('srs_heave_down_m', by_axis['z']['high'], '{:.3f}')} m, pitch "
+        f"{report.fact('srs_pitch_down_deg', by_axis['pitch']['low'], '{:.1f}')} to "
+        f"{report.fact('srs_pitch_up_deg', by_axis['pitch']['high'], '{:.1f}')} deg alone; as the reference "
+        "expects, the green region meets the black limits on the axes. The upper-gimbal arrangement is an "
+        "assumption (App. F's top view is missing), so the asymmetries in surge and pitch are its.",
+    )
+    report.table(
+        "single_axis_limits.csv", rows, ["axis", "unit", "low", "high"], "Single-axis limits of every pose axis."
+    )
+
+
+def _test1_parts(report, washout, table):
+    """Reference App. D-1, Fig. D-1: test 1 as its pitch input alone, its surge input alone, and both."""
+    parts = test1_parts(washout, table)
+    low = float(table.frequencies[0])
+
+    def at(label, omega):
+        return next(r for r in parts[label] if r["omega_rad_s"] == omega)
+
+    report.figure(
+        "test1_parts.png",
+        lambda p: plots.save(plots.draw_variants(parts, "test 1: its two inputs"), p),
+        "Reference App. D-1, Fig. D-1: test 1 with its pitch input alone (the pitch channel's high-pass), its "
+        "surge input f_x = g sin(theta) alone (the tilt channel's low-pass) and both (the OMCT), linear. At "
+        f"{low:g} rad/s they read {report.fact('d1_pitch_only_low', at('pitch input only', low)['gain'], '{:.3f}')}, "
+        f"{report.fact('d1_surge_only_low', at('surge input only', low)['gain'], '{:.3f}')} and "
+        f"{report.fact('d1_coupled_low', at('coupled (test 1)', low)['gain'], '{:.3f}')}: the coupled response is "
+        "the sum of the two as complex numbers, as the reference describes it ('the addition of the first two "
+        "curves').",
+    )
 
 
 def _test4_gravity(report, washout, table):

@@ -113,25 +113,75 @@ def build(report, quick=False, progress=None):
                 "seeds, on the branch nearest the original test 6 (as the figure draws it): phases straddling "
                 "+/-180 deg are averaged as angles, not as numbers."
             )
-    inputs, _ = estimate_inputs(traces["hover"][0], "spline")
-    for param, values, figure in (
-        ("surge.omega_lp", (0.5, 1.0, 2.0, 3.0), "Fig. 13 / 5-10b"),
-        ("pitch.omega_n", (0.5, 0.8, 1.2, 1.5), "Fig. 14 / App. I"),
-    ):
-        values = values[::2] if quick else values
-        rows = run_sweep(
-            washout, param, values, kind="tailored", inputs=inputs, method="analytic", progress=False, workers=1
-        )
-        report.figure(
-            f"sensitivity_{param.replace('.', '_')}.png",
-            lambda p, r=rows, q=param: plots.save(plots.draw_sweep(r, q), p),
-            f"Reference {figure}: tailored (hover) OMCT for {param} = {', '.join(f'{v:g}' for v in values)}.",
-        )
-        if progress:
-            progress()
+    _sensitivity(report, washout, {task: trs[0] for task, trs in traces.items()}, quick, progress)
     _six_axis(report, quick)
     if progress:
         progress()
+
+
+# The washout settings swept on the tailored OMCT (reference §5-3, Figs. 5-10 to 5-13, App. I,
+# paper Figs. 13 and 14): the setting, its values and the reference's figures of it.
+SENSITIVITY = (
+    ("pitch.omega_n", (0.5, 0.8, 1.2, 1.5, 2.2), "Fig. 14 / 5-10b, 5-12 (pitch high-pass)"),
+    ("surge.omega_n", (0.1, 0.5, 1.0, 2.0), "Fig. 5-11a (surge high-pass)"),
+    ("surge.omega_lp", (0.5, 1.0, 2.0, 3.0), "Fig. 13 / 5-10a, 5-11b (tilt low-pass)"),
+    ("heave.omega_n", (1.0, 2.5, 4.0), "Fig. 5-13 (heave high-pass)"),
+)
+
+
+def _sensitivity(report, washout, traces, quick, progress=None):
+    """The tailored OMCT of each task (one run) against each setting of :data:`SENSITIVITY`."""
+    report.text(
+        "## Sensitivity of the tailored OMCT to the washout settings (reference §5-3, App. I)\n\n"
+        "Each setting swept on the tailored OMCT of one run of each task (hover: seed 1), analytic; "
+        "dotted segments leave the actuator stroke. The reference's App. I-1 to I-3 are the take-off "
+        "and abort's, I-4 to I-6 and Figs. 5-10 to 5-13 the hover's."
+    )
+    spread, leaves = {}, {}
+    for task, trace in traces.items():
+        inputs, _ = estimate_inputs(trace, "spline")
+        for param, values, figure in SENSITIVITY:
+            values = values[::2] if quick else values
+            rows = run_sweep(
+                washout, param, values, kind="tailored", inputs=inputs, method="analytic", progress=False, workers=1
+            )
+            name = param.replace(".", "_")
+            out = sorted({r["value"] for r in rows if not r["in_stroke"]})
+            if out:
+                leaves[(task, param)] = out
+            report.figure(
+                f"sensitivity_{task.replace('-', '_')}_{name}.png",
+                lambda p, r=rows, q=param: plots.save(plots.draw_sweep(r, q), p),
+                f"Reference {figure}{', App. I' if task == 'takeoff-abort' else ''}: tailored ({task}) OMCT for "
+                f"{param} = {', '.join(f'{v:g}' for v in values)}; "
+                + (
+                    f"{param} = {', '.join(f'{v:g}' for v in out)} leaves the stroke."
+                    if out
+                    else "all within the stroke."
+                ),
+            )
+            for axis in ("pitch", "surge", "heave"):
+                gains = {}
+                for r in rows:
+                    if r["axis"] == axis:
+                        gains.setdefault(r["omega_rad_s"], []).append(r["gain"])
+                spread[(task, param, axis)] = max((max(g) / min(g) - 1) * 100 for g in gains.values())
+        if progress:
+            progress()
+    others = max(v for (t, q, a), v in spread.items() if a == "heave" and q != "heave.omega_n")
+    own = min(v for (t, q, a), v in spread.items() if a == "heave" and q == "heave.omega_n")
+    report.text(
+        "The reference finds the tailored heave cue set by the heave high-pass alone (§5-3-3). Measured: over "
+        "the pitch and surge settings the heave FRF of both tasks moves by at most "
+        f"{report.fact('tailored_heave_spread_others_pct', others, '{:.2f}')} % at any frequency, over the "
+        f"heave break frequency by at least {report.fact('tailored_heave_spread_own_pct', own, '{:.0f}')} %. "
+        "Out of the stroke: "
+        + (
+            "; ".join(f"the {t} at {q} = {', '.join(f'{v:g}' for v in vs)}" for (t, q), vs in leaves.items())
+            or "nothing"
+        )
+        + " (the reference: a 'cliff' at surge.omega_n = 0.1, where the simulator leaves its workspace, Fig. 5-11a)."
+    )
 
 
 def _six_axis(report, quick):

@@ -124,6 +124,22 @@ def test_canal_is_a_unit_rate_sensor_mid_band():
     assert abs(expected) == pytest.approx(1.0, abs=0.03)
 
 
+def test_a_sustained_angular_acceleration_is_felt_as_a_rate():
+    """The canal model driven by a constant angular acceleration alpha (rate alpha t) settles to a
+    perceived rate 5.9 alpha: the acceleration thresholds are the rate thresholds over 5.9 s."""
+    import control as ct
+
+    from rotorcue.cueing.vestibular import ANGULAR_ACCELERATION_THRESHOLD, ANGULAR_RATE_THRESHOLD
+
+    alpha = 0.01
+    t = np.linspace(0.0, 80.0, 16001)
+    response = ct.forced_response(semicircular_canal(), t, alpha * t)
+    assert response.outputs[-1] == pytest.approx(5.9 * alpha, rel=1e-4)
+    for rate, acceleration in zip(ANGULAR_RATE_THRESHOLD, ANGULAR_ACCELERATION_THRESHOLD):
+        assert acceleration == pytest.approx(rate / 5.9, rel=1e-12)
+    assert math.degrees(ANGULAR_ACCELERATION_THRESHOLD[0]) == pytest.approx(0.01695, abs=1e-5)
+
+
 def test_threshold_helper():
     t = np.arange(0, 20, 0.01)
     assert exceeds_threshold(t, np.where(t > 1, 0.1, 0.0), "otolith")[0]

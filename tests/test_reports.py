@@ -20,11 +20,12 @@ pytestmark = pytest.mark.slow  # builds every report once (about a minute and a 
 DRAWN = []  # (draw_* name, what it returned, the files it wrote): recorded while the reports build
 FIGURE_PROBLEMS = []  # (report, file, panel's y label, problem): every saved figure checked as it is saved
 CHECKED = []  # (report, file): the figures the check saw
+OVERLAPS = []  # (report, file, panel, problem): legends over data, found after the figure is saved
 
 
 def _figure_problems(axes):
     """A figure's panels with data lines (per-run curves, means, bands, phase scatter) that have
-    no legend on them or on their column partner, no unit in the y label, or a line beyond the
+    no legend on them, on their column partner or on the figure, no unit in the y label, or a line beyond the
     axis limits. Read before the figure is laid out and drawn, so the check changes no pixel."""
     fig = np.ravel(axes)[0].figure
     problems = []
@@ -37,7 +38,7 @@ def _figure_problems(axes):
             for a in fig.axes
             if a is not ax and a.get_legend() is not None and abs(a.get_position().x0 - ax.get_position().x0) < 1e-6
         ]
-        if ax.get_legend() is None and not partner:
+        if ax.get_legend() is None and not partner and not fig.legends:
             problems.append((ax.get_ylabel(), "no legend"))
         if "[" not in ax.get_ylabel():
             problems.append((ax.get_ylabel(), "no unit"))
@@ -48,6 +49,52 @@ def _figure_problems(axes):
             if y.size and (y.min() < low or y.max() > high):
                 problems.append((ax.get_ylabel(), "cut"))
     return problems
+
+
+def _legend_overlaps(axes):
+    """A figure's legends that cover plotted data: any line vertex or scatter point inside a
+    panel's area and inside a legend's box (drawn once on an Agg canvas of its own, so the saved
+    file is not touched)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    fig = np.ravel(axes)[0].figure
+    canvas = fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
+    renderer = canvas.get_renderer()
+    fig.draw(renderer)
+    legends = [a.get_legend() for a in fig.axes if a.get_legend() is not None] + list(fig.legends)
+    problems = []
+    for legend in legends:
+        box = legend.get_window_extent(renderer)
+        for ax in fig.axes:
+            area = ax.get_window_extent(renderer)
+            points = [line.get_xydata() for line in ax.get_lines()]
+            points += [c.get_offsets() for c in ax.collections if hasattr(c, "get_offsets")]
+            for xy in points:
+                xy = np.asarray(xy, float)
+                if xy.ndim != 2 or not len(xy):
+                    continue
+                xy = xy[np.all(np.isfinite(xy), axis=1)]
+                if ax.get_yscale() == "log":
+                    xy = xy[xy[:, 1] > 0]
+                if ax.get_xscale() == "log":
+                    xy = xy[xy[:, 0] > 0]
+                if not len(xy):
+                    continue
+                d = ax.transData.transform(xy)
+                inside = (
+                    (d[:, 0] >= area.x0)
+                    & (d[:, 0] <= area.x1)
+                    & (d[:, 1] >= area.y0)
+                    & (d[:, 1] <= area.y1)
+                    & (d[:, 0] >= box.x0)
+                    & (d[:, 0] <= box.x1)
+                    & (d[:, 1] >= box.y0)
+                    & (d[:, 1] <= box.y1)
+                )
+                if inside.any():
+                    problems.append((ax.get_ylabel() or ax.get_title(), "legend over data"))
+                    break
+    return sorted(set(problems))
 
 
 @pytest.fixture(scope="module")
@@ -75,7 +122,9 @@ def built(tmp_path_factory):
         name = Path(path).name
         CHECKED.append((report, name))
         FIGURE_PROBLEMS.extend((report, name, *problem) for problem in _figure_problems(axes))
-        return save(axes, path)
+        written = save(axes, path)
+        OVERLAPS.extend((report, name, *problem) for problem in _legend_overlaps(axes))
+        return written
 
     with pytest.MonkeyPatch.context() as patch:
         for name in dir(plots):
@@ -248,6 +297,12 @@ def test_figures_have_legends_units_and_uncut_curves(built):
     (checked on the one build, as each figure is saved)."""
     assert {report for report, _ in CHECKED} == set(REPORTS)
     assert FIGURE_PROBLEMS == []
+
+
+def test_legends_cover_no_data(built):
+    """#25 item 4: no legend in any report figure covers a plotted point of any panel."""
+    assert CHECKED
+    assert OVERLAPS == [], "\n".join(map(str, OVERLAPS))
 
 
 def test_the_derivative_units_by_hand():

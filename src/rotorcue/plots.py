@@ -39,6 +39,12 @@ def save(axes, path):
     return path
 
 
+def _legend_above(ax, ncol=3):
+    """The panel's legend above it, off the data (none when nothing is labelled)."""
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=7, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=ncol, frameon=False)
+
+
 def _subplots(ax, nrows=1, ncols=1, **options):
     """A new figure's axes, or the caller's ``ax`` checked against the layout a ``draw_*``
     needs (python-control's ``ax=`` convention): (figure, axes) either way."""
@@ -57,21 +63,25 @@ def _subplots(ax, nrows=1, ncols=1, **options):
 
 
 def draw_trim(analytic, numeric, ax=None):
-    """Trim controls, pitch and a1 against mu, both methods (reference Fig. 3-7)."""
-    fig, axes = _subplots(ax, 1, 2, figsize=(10, 4))
+    """Trim collective, cyclic with the flapping a1, and pitch against mu, both methods (reference
+    Fig. 3-7). a1 equals theta1c in this model's trim (eq. 3-17), so it is drawn as markers on
+    the cyclic's line rather than hidden under it."""
+    fig, axes = _subplots(ax, 1, 3, figsize=(13, 4.4))
     for points, style in ((analytic, "--"), (numeric, "-")):
         mu = [p.mu for p in points]
         label = points[0].method
         axes[0].plot(mu, np.degrees([p.theta0_rad for p in points]), "C0" + style, label=f"theta0 ({label})")
-        axes[0].plot(mu, np.degrees([p.theta1c_rad for p in points]), "C1" + style, label=f"theta1c ({label})")
-        axes[0].plot(mu, np.degrees([p.a1_rad for p in points]), "C2" + style, label=f"a1 ({label})")
-        axes[1].plot(mu, np.degrees([p.pitch_rad for p in points]), "C3" + style, label=f"pitch ({label})")
-    for ax, title in zip(axes, ("Controls and flapping", "Trim pitch attitude")):
+        axes[1].plot(mu, np.degrees([p.theta1c_rad for p in points]), "C1" + style, label=f"theta1c ({label})")
+        marker = "o" if label == "numeric" else "x"
+        axes[1].plot(mu, np.degrees([p.a1_rad for p in points]), "C2" + marker, mfc="none", ms=5, label=f"a1 ({label})")
+        axes[2].plot(mu, np.degrees([p.pitch_rad for p in points]), "C3" + style, label=f"pitch ({label})")
+    titles = ("Collective", "Longitudinal cyclic and flapping", "Trim pitch attitude")
+    for ax, title in zip(axes, titles):
         ax.set_xlabel("advance ratio mu [-]")
         ax.set_ylabel("angle [deg]")
         ax.set_title(title)
-        ax.grid(True)
-        ax.legend(fontsize=8)
+        ax.grid(True, alpha=0.4)
+        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)
     return axes
 
 
@@ -147,19 +157,35 @@ def draw_eigenvalues_6dof(reports, ax=None):
     return ax
 
 
-def draw_trim_residual(rows, threshold=0.05, ax=None):
-    """Accelerations the analytic trim leaves in the nonlinear model against mu (reference Fig. 3-8)."""
-    fig, ax = _subplots(ax, figsize=(6, 4))
-    mu = [r["mu"] for r in rows]
-    for key, label in (("u_dot", "du/dt [m/s^2]"), ("w_dot", "dw/dt [m/s^2]"), ("q_dot", "dq/dt [rad/s^2]")):
-        ax.plot(mu, np.abs([r[key] for r in rows]), "o-", label=label)
-    ax.axhline(threshold, color="r", ls=":", label=f"otolith threshold {threshold} m/s^2")
-    ax.set_yscale("log")
-    ax.set_xlabel("advance ratio mu [-]")
-    ax.set_ylabel("|residual| [m/s^2 or rad/s^2]")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    return ax
+def draw_trim_residual(rows, ax=None):
+    """Accelerations the analytic trim leaves in the nonlinear model against mu (reference Fig. 3-8):
+    the translational ones against the otolith's specific-force threshold, the pitch acceleration
+    against the sustained accelerations the canals feel at their rate thresholds
+    (:mod:`rotorcue.cueing.vestibular`). Points of zero residual (hover) are left off the log axes."""
+    from .cueing.vestibular import ANGULAR_ACCELERATION_THRESHOLD, SPECIFIC_FORCE_THRESHOLD
+
+    fig, axes = _subplots(ax, 1, 2, figsize=(11, 4.4))
+    mu = np.array([r["mu"] for r in rows])
+    for ax, keys in ((axes[0], (("u_dot", "|du/dt|"), ("w_dot", "|dw/dt|"))), (axes[1], (("q_dot", "|dq/dt|"),))):
+        for key, label in keys:
+            value = np.abs([r[key] for r in rows])
+            shown = value > 0
+            ax.plot(mu[shown], value[shown], "o-", ms=4, label=label)
+    axes[0].axhline(
+        SPECIFIC_FORCE_THRESHOLD, color="r", ls=":", label=f"otolith threshold {SPECIFIC_FORCE_THRESHOLD:g} m/s^2"
+    )
+    low, high = ANGULAR_ACCELERATION_THRESHOLD
+    axes[1].axhspan(low, high, color="r", alpha=0.12, label="canal threshold (0.1-0.5 deg/s, sustained over 5.9 s)")
+    axes[0].set_ylabel("residual [m/s^2]")
+    axes[1].set_ylabel("residual [rad/s^2]")
+    axes[0].set_title("Translational: the otolith")
+    axes[1].set_title("Pitch: the semicircular canals")
+    for ax in axes:
+        ax.set_yscale("log")
+        ax.set_xlabel("advance ratio mu [-]")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)
+    return axes
 
 
 def draw_eigenvalues(results, ax=None):
@@ -260,7 +286,10 @@ def _label_bode(axes, j, title, gain_unit="-"):
     axes[0, j].set_title(title)
     axes[0, j].set_ylabel(f"gain [{gain_unit}]")
     axes[1, j].set_ylabel("phase [deg]")
-    axes[0, j].legend(fontsize=7)
+    # The legend below the column, off the data (the curves are drawn on the gain panel's labels).
+    handles, labels = axes[0, j].get_legend_handles_labels()
+    if handles:
+        axes[1, j].legend(handles, labels, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=2)
 
 
 def _bode_axes(count, ax=None):
@@ -487,8 +516,7 @@ def draw_mte(trace, summary, ax=None):
     axes[3, 1].set_ylabel("actuator length [m]")
     for ax in axes.ravel():
         ax.grid(True, alpha=0.3)
-        if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize=7, ncol=2 if ax is axes[3, 1] else 1)
+        _legend_above(ax, ncol=4)
     for ax in axes[-1]:
         ax.set_xlabel("time [s]")
     fig.suptitle(f"{summary['task']}: ADS-33 level {summary['ads33']['level']}")
@@ -536,7 +564,7 @@ def draw_mte_sixdof(trace, summary, ax=None):
         ax.grid(True, alpha=0.3)
         if ax is not axes[0, 0]:
             ax.set_xlabel("time [s]")
-        ax.legend(fontsize=7)
+        _legend_above(ax)
     verified = "" if summary["ads33"].get("verified", True) else " (standards not verified)"
     fig.suptitle(f"{summary['task']} (lynx-6dof): ADS-33 level {summary['ads33']['level']}{verified}")
     return axes
@@ -553,15 +581,19 @@ SIGNAL_UNITS = {
 RELIABLE_FRACTION = 0.01  # phase drawn grey where the amplitude is below this fraction of the peak
 
 
-def _label_spectrum(axes, j, title, unit, phase_label, legend_loc="best"):
+def _label_spectrum(axes, j, title, unit, phase_label):
     """Title, labels, grid and legends of column j of an amplitude-over-phase figure."""
     axes[0, j].set_title(title)
     axes[0, j].set_ylabel(f"amplitude [{unit}]")
     axes[1, j].set_ylabel(phase_label)
     axes[1, j].set_xlabel("frequency [rad/s]")
+    handles, labels = [], []
     for ax in axes[:, j]:
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7, loc=legend_loc)
+        more = ax.get_legend_handles_labels()
+        handles, labels = handles + more[0], labels + more[1]
+    # One legend for the column, below it, off the data.
+    axes[1, j].legend(handles, labels, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2)
 
 
 def draw_spectra(spectra, frequencies=OMCT_FREQUENCIES, ax=None):
@@ -582,7 +614,7 @@ def draw_spectra(spectra, frequencies=OMCT_FREQUENCIES, ax=None):
             color="0.75",
             label=f"phase, amplitude < {RELIABLE_FRACTION:.0%} of peak",
         )
-        _label_spectrum(axes, j, name, SIGNAL_UNITS.get(name, "-"), "phase [deg]", legend_loc="lower left")
+        _label_spectrum(axes, j, name, SIGNAL_UNITS.get(name, "-"), "phase [deg]")
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return axes
 
@@ -855,8 +887,9 @@ def draw_tailored_vs_original(tailored, original, frequencies=OMCT_FREQUENCIES, 
         phase_ax.set_xlabel("frequency [rad/s]")
         for ax in (gain_ax, phase_ax):
             ax.grid(True, which="both", alpha=0.3)
-            if ax.get_legend_handles_labels()[0]:
-                ax.legend(fontsize=7)
+    # The two styles are the same in every panel: one legend for the figure, below it.
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=2, fontsize=9)
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return axes
 
@@ -932,6 +965,39 @@ def draw_snr(curves, threshold_db, frequencies=OMCT_FREQUENCIES, ax=None):
     _mark_omct_frequencies([ax], frequencies)
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     return ax
+
+
+def draw_direct_frf(curves, original, title, frequencies=OMCT_FREQUENCIES, ax=None):
+    """Dense direct FRFs (simulator spectrum over aircraft spectrum) of one axis against the
+    original OMCT test (reference Fig. 5-3).
+
+    Parameters
+    ----------
+    curves : dict
+        ``{label: (omega, response)}``, omega (rad/s) and complex response arrays; drawn within the
+        OMCT band, phases by the branch rule (rotorcue.phase).
+    original : list of dict
+        The original test's rows (``omega_rad_s``, ``gain``, ``phase_deg``), drawn as markers.
+    """
+    fig, axes = _bode_axes(1, ax)
+    low, high = frequencies[0], frequencies[-1]
+    for colour, (label, (omega, response)) in enumerate(curves.items()):
+        band = (omega >= low) & (omega <= high)
+        w, h = omega[band], response[band]
+        phase = response_phase(h)
+        axes[0, 0].plot(w, np.abs(h), color=f"C{colour}", lw=0.9, label=label)
+        axes[1, 0].plot(w, phase, color=f"C{colour}", lw=0.9)
+    rows = sorted(original, key=lambda r: r["omega_rad_s"])
+    ow = [r["omega_rad_s"] for r in rows]
+    axes[0, 0].plot(ow, [r["gain"] for r in rows], "ko--", mfc="none", ms=5, lw=0.8, label="original OMCT test")
+    axes[1, 0].plot(ow, [r["phase_deg"] for r in rows], "ko--", mfc="none", ms=5, lw=0.8)
+    axes[0, 0].set_title(title)
+    axes[0, 0].set_ylabel("gain [-]")
+    axes[1, 0].set_ylabel("phase [deg]")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    axes[1, 0].legend(handles, labels, fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=3)
+    _mark_omct_frequencies(axes.ravel(), frequencies)
+    return axes
 
 
 def draw_variants(curves, title, frequencies=OMCT_FREQUENCIES, ax=None):

@@ -6,6 +6,10 @@
   Between 1/5.9 and 1/0.11 rad/s it is a rate sensor of gain 1/5.9; we report perceived
   rate as 5.9 H_SCC (unit mid-band gain) so it compares with rate thresholds.
 * Thresholds quoted there: 0.05 m/s^2 specific force; 0.1 to 0.5 deg/s angular velocity.
+* A sustained angular acceleration alpha is a ramp in rate, alpha / s^2; through 5.9 H_SCC the
+  final value theorem gives a steady perceived rate 5.9 alpha (the canal's long time constant
+  times alpha). So the rate thresholds correspond to sustained accelerations of threshold / 5.9 s:
+  0.017 to 0.085 deg/s^2 (:data:`ANGULAR_ACCELERATION_THRESHOLD`).
 """
 
 import math
@@ -17,6 +21,9 @@ from ..errors import out_of_range
 
 SPECIFIC_FORCE_THRESHOLD = 0.05  # m/s^2
 ANGULAR_RATE_THRESHOLD = (math.radians(0.1), math.radians(0.5))  # rad/s, low and high estimates
+CANAL_LONG_TIME_CONSTANT = 5.9  # s, eq. 2-2
+# rad/s^2: the sustained angular accelerations perceived at the rate thresholds (module docstring)
+ANGULAR_ACCELERATION_THRESHOLD = tuple(t / CANAL_LONG_TIME_CONSTANT for t in ANGULAR_RATE_THRESHOLD)
 
 
 def otolith():
@@ -32,9 +39,10 @@ def otolith():
 
 def semicircular_canal():
     """Canal model, eq. 2-2 scaled by 5.9 (angular velocity -> perceived angular velocity)."""
+    tau = CANAL_LONG_TIME_CONSTANT
     return ct.tf(
-        5.9 * np.polymul([1.0, 0.0], [0.11, 1.0]),
-        np.polymul([5.9, 1.0], [0.005, 1.0]),
+        tau * np.polymul([1.0, 0.0], [0.11, 1.0]),
+        np.polymul([tau, 1.0], [0.005, 1.0]),
         inputs="angular_velocity",
         outputs="perceived_angular_velocity",
         name="semicircular_canal",

@@ -17,6 +17,18 @@ def _valid_mu(residual, threshold=0.05):
     return max(r["mu"] for r in residual if abs(r["u_dot"]) < threshold and abs(r["w_dot"]) < threshold)
 
 
+def _valid_mu_pitch(residual):
+    """The largest mu up to which (from hover) the pitch residual stays below the canals' lower threshold."""
+    from ..cueing.vestibular import ANGULAR_ACCELERATION_THRESHOLD
+
+    valid = 0.0
+    for r in sorted(residual, key=lambda r: r["mu"]):
+        if abs(r["q_dot"]) >= ANGULAR_ACCELERATION_THRESHOLD[0]:
+            break
+        valid = r["mu"]
+    return valid
+
+
 def _reference_cyclic(control):
     """Control derivatives in the reference's forward cyclic theta1c = -theta1s, as its Tables
     3-2 and 3-3 quote them (the models' control is Padfield's theta1s)."""
@@ -63,7 +75,8 @@ def build(report, quick=False, progress=None):
         "trim.png",
         lambda p: plots.save(plots.draw_trim(analytic, numeric), p),
         "Reference Fig. 3-7: trimmed controls, flapping and pitch against mu, the reference's analytic "
-        "trim (dashed) and rotorcue's exact trim (solid). They agree below mu = 0.1 and part beyond "
+        "trim (dashed) and rotorcue's exact trim (solid); the flapping a1 equals theta1c in this model's trim "
+        "(eq. 3-17), so it is drawn as markers on the cyclic. They agree below mu = 0.1 and part beyond "
         f"0.2, as the reference notes: at mu = 0.2 theta1c is {report.fact('theta1c_numeric_mu02', np.degrees(at_02[0].theta1c_rad), '{:.2f}')} deg exact and "
         f"{report.fact('theta1c_analytic_mu02', np.degrees(at_02[1].theta1c_rad), '{:.2f}')} deg analytic. "
         "The reference's figure is not in its text, so its curves cannot be overlaid.",
@@ -78,10 +91,14 @@ def build(report, quick=False, progress=None):
     report.figure(
         "trim_residual.png",
         lambda p: plots.save(plots.draw_trim_residual(residual), p),
-        "Reference Fig. 3-8: what the analytic trim leaves unbalanced in the nonlinear model, against "
-        "the 0.05 m/s^2 otolith threshold. It stays below it up to mu = "
+        "Reference Fig. 3-8: what the analytic trim leaves unbalanced in the nonlinear model, the surge and "
+        "heave accelerations against the 0.05 m/s^2 otolith threshold and the pitch acceleration against the "
+        "canals' (their 0.1-0.5 deg/s rate thresholds as sustained accelerations, rotorcue.cueing.vestibular). "
+        "The translational residuals stay below the otolith's up to mu = "
         f"{report.fact('analytic_trim_valid_mu', _valid_mu(residual), '{:.2f}')} "
-        "on this grid (the reference: 0.2); the exact trim's residual is below 1e-9 everywhere.",
+        "on this grid (the reference: 0.2); the pitch residual stays below the canals' lower threshold up to mu = "
+        f"{report.fact('analytic_trim_valid_mu_pitch', _valid_mu_pitch(residual), '{:.2f}')}; the exact trim's "
+        "residual is below 1e-9 everywhere.",
     )
     _trim_end(report, model, numeric[-1], analytic[-1], speeds)
     rows = []

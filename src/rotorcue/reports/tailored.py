@@ -113,10 +113,92 @@ def build(report, quick=False, progress=None):
                 "seeds, on the branch nearest the original test 6 (as the figure draws it): phases straddling "
                 "+/-180 deg are averaged as angles, not as numbers."
             )
+    _direct_and_fits(report, washout, {task: trs[0] for task, trs in traces.items()})
     _sensitivity(report, washout, {task: trs[0] for task, trs in traces.items()}, quick, progress)
     _six_axis(report, quick)
     if progress:
         progress()
+
+
+FITS = {"direct": "direct FRF", "nearest": "direct interpolation", "spline": "least-squares spline"}
+
+
+def _direct_and_fits(report, washout, traces):
+    """Reference Fig. 5-3 (the direct FRF of test 6 from both tasks) and Figs. 5-6 / 5-7 (the
+    direct FRF, the interpolated and the spline-fitted tailored OMCT side by side), one run each."""
+    report.text(
+        "## The direct FRF and the two fits (reference §5-2, Figs. 5-3, 5-6, 5-7)\n\n"
+        "The direct FRF divides the simulator's response to the task, through the washout, by the task's own "
+        "spectrum (FFT over FFT, no OMCT signal). The tailored OMCT instead drives the washout with sinusoids "
+        "whose amplitudes and phases come from the task's spectrum, read at the OMCT frequencies either by "
+        "direct interpolation or by the least-squares quadratic spline."
+    )
+    results = {
+        task: {fit: tailored_omct(washout, [trace], fit=fit, method="analytic") for fit in FITS}
+        for task, trace in traces.items()
+    }
+    original = next(iter(results.values()))["spline"]["original"]
+    test6 = [r for r in original if r["test"] == DIRECT_TEST["surge"]]
+    curves = {task: result["direct"]["direct_curves"][0]["surge"] for task, result in results.items()}
+    quoted, values = [], []
+    for task, (omega, response) in curves.items():
+        value = float(np.abs(np.interp(1.0, omega, response.real) + 1j * np.interp(1.0, omega, response.imag)))
+        key = "direct_surge_1rad_" + task.replace("-", "_")
+        quoted.append(f"{report.fact(key, value, '{:.2f}')} ({task})")
+        values.append(value)
+    dip = next(r["gain"] for r in test6 if r["omega_rad_s"] == 1.0)
+    verdict = (
+        "neither comes near it, as the reference finds (its reading: the task drives pitch and surge together, "
+        "so the pitch channel's false surge cue and the tilt share the response)"
+        if min(values) > 2 * dip
+        else "at least one comes within a factor 2 of it, unlike the reference's"
+    )
+    labelled = {f"direct FRF, {task}": curve for task, curve in curves.items()}
+    report.figure(
+        "direct_frf_test6.png",
+        lambda p: plots.save(plots.draw_direct_frf(labelled, test6, "surge: direct FRF against test 6"), p),
+        "Reference Fig. 5-3: the direct surge FRF of each task (one run) against the original test 6. At 1 rad/s "
+        f"test 6 has its dip, {report.fact('test6_dip_gain', dip, '{:.3f}')}; the direct FRFs read "
+        + " and ".join(quoted)
+        + f": {verdict}.",
+    )
+    closeness = {}
+    for task, result in results.items():
+        direct = {(r["axis"], r["omega_rad_s"]): r["gain"] for r in result["direct"]["frf"] if r["method"] == "direct"}
+        rows = {
+            FITS[fit]: [r for r in result[fit]["frf"] if r["method"] == ("direct" if fit == "direct" else "analytic")]
+            for fit in FITS
+        }
+        for fit in ("nearest", "spline"):
+            gaps = [
+                abs(np.log(r["gain"] / direct[(r["axis"], r["omega_rad_s"])]))
+                for r in rows[FITS[fit]]
+                if (r["axis"], r["omega_rad_s"]) in direct
+            ]
+            closeness[(task, fit)] = float(np.exp(np.mean(gaps)) - 1) * 100
+        figure = "Fig. 5-6" if task == "hover" else "Fig. 5-7"
+        key = task.replace("-", "_")
+        interpolation = report.fact(f"{key}_interpolation_gap_pct", closeness[(task, "nearest")], "{:.0f}")
+        spline = report.fact(f"{key}_spline_gap_pct", closeness[(task, "spline")], "{:.0f}")
+        report.figure(
+            f"fits_{key}.png",
+            lambda p, c=rows: plots.save(plots.draw_frf_comparison(c), p),
+            f"Reference {figure}: the {task}'s direct FRF and its tailored OMCT by direct interpolation and by the "
+            "least-squares spline, pitch, surge and heave, analytic. Mean gain distance from the direct FRF: "
+            f"interpolation {interpolation} %, spline {spline} %.",
+        )
+    closer = [task for task in results if closeness[(task, "spline")] < closeness[(task, "nearest")]]
+    farther = [task for task in results if task not in closer]
+    if not farther:
+        found = "here too, for both tasks"
+    elif not closer:
+        found = "not reproduced here: the interpolation is the closer for both tasks"
+    else:
+        found = f"reproduced for the {', '.join(closer)} and not for the {', '.join(farther)}"
+    report.text(
+        "The reference finds the spline's OMCT closer to the direct FRF than the interpolated one (hover, Fig. "
+        f"5-6): {found} (mean distance of the gains at the OMCT frequencies, exp(mean |ln ratio|) - 1)."
+    )
 
 
 # The washout settings swept on the tailored OMCT (reference §5-3, Figs. 5-10 to 5-13, App. I,

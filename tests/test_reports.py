@@ -138,8 +138,7 @@ def built(tmp_path_factory):
 
 def test_every_draw_returns_its_axes_and_writes_nothing(built):
     """python-control's plotting convention: draw_*(data, ax=None) returns the axes it drew on
-    and writes no file; every draw_* the reports use is checked here, and draw_tuning (the command
-    line's) in tests/test_one_interface.py."""
+    and writes no file; every draw_* is one the reports use, so every one is checked here."""
     from matplotlib.axes import Axes
 
     import rotorcue.plots as plots
@@ -150,7 +149,7 @@ def test_every_draw_returns_its_axes_and_writes_nothing(built):
         assert written == set(), (name, written)
     drawn = {name for name, _, _ in DRAWN}
     every = {name for name in dir(plots) if name.startswith("draw_")}
-    assert every - drawn == {"draw_tuning"}
+    assert every - drawn == set()
 
 
 def test_every_report_and_figure_exists(built):

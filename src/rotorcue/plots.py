@@ -619,6 +619,29 @@ def draw_spectra(spectra, frequencies=OMCT_FREQUENCIES, ax=None):
     return axes
 
 
+def draw_task_against_omct(time, task, omct, ax=None):
+    """A task's washout inputs against an OMCT test's over the same seconds (paper Fig. 1).
+
+    Parameters
+    ----------
+    time : ndarray
+    task, omct : dict
+        ``{signal name: ndarray}`` for ``pitch_acceleration``, ``specific_force_x`` and
+        ``specific_force_z`` (missing ones are not drawn).
+    """
+    names = [n for n in ("pitch_acceleration", "specific_force_x", "specific_force_z") if n in task]
+    fig, axes = _subplots(ax, len(names), 1, figsize=(9, 2.4 * len(names)), sharex=True, squeeze=False)
+    for a, name in zip(axes[:, 0], names):
+        a.plot(time, task[name], lw=1.0, label="hover task")
+        if name in omct:
+            a.plot(time, omct[name], "--", lw=1.0, label="OMCT test 1 signal")
+        a.set_ylabel(f"{name} [{SIGNAL_UNITS.get(name, '-')}]")
+        a.grid(True, alpha=0.3)
+        _legend_above(a)
+    axes[-1, 0].set_xlabel("time [s]")
+    return axes
+
+
 def draw_tailored(result, frequencies=OMCT_FREQUENCIES, ax=None):
     """Tailored vs original OMCT per axis (reference Fig. 12): pitch vs test 1, surge vs test 6,
     heave vs test 10; direct FRF as a thin line when present.
@@ -779,17 +802,25 @@ def draw_tuning(view, frequencies=OMCT_FREQUENCIES, ax=None):
         omega, response = view["curves"][value]
         style = "-" if view["in_stroke"][value] else ":"
         colour = cmap(i / max(len(view["values"]) - 1, 1))
-        suffix = "" if view["in_stroke"][value] else " (out of stroke)"
+        suffix = "" if view["in_stroke"][value] else " (task out of stroke)"
         gain_ax.plot(omega, np.abs(response), style, color=colour, label=f"{view['param']} = {value:g}{suffix}")
         phase_ax.plot(omega, response_phase(response), style, color=colour)
     twin = gain_ax.twinx()
     spec_omega, spec = view["spectrum"]
-    twin.plot(spec_omega, spec, color="0.5", lw=0.7)
-    twin.set_ylabel("task amplitude, normalised x K (eq. 4-10)")
+    spectrum = twin.plot(spec_omega, spec, color="0.55", lw=0.7, label="the task's input spectrum (right axis)")
+    twin.set_ylabel("task amplitude [-], eq. 4-10")
     gain_ax.set_title(f"test {view['test']}: tuning {view['param']}")
-    gain_ax.set_ylabel("gain")
+    gain_ax.set_ylabel(f"gain [{view.get('gain_unit', '-')}]")
     phase_ax.set_ylabel("phase [deg]")
-    gain_ax.legend(fontsize=7)
+    handles, labels = gain_ax.get_legend_handles_labels()
+    phase_ax.legend(
+        handles + spectrum,
+        labels + [spectrum[0].get_label()],
+        fontsize=7,
+        loc="upper center",
+        bbox_to_anchor=(0.5, -0.22),
+        ncol=2,
+    )
     _mark_omct_frequencies(axes.ravel(), frequencies)
     return axes
 

@@ -34,7 +34,7 @@ def tuning_view(washout, param, values, test_number, trace, table=None):
     Returns
     -------
     dict
-        ``test, param, values, curves ({value: (omega, complex)}), in_stroke ({value: bool}),
+        ``test, gain_unit, param, values, curves ({value: (omega, complex)}), in_stroke ({value: bool}),
         actuator_range ({value: (min, max)}), spectrum ((omega, adjusted amplitude))``.
     """
     table = table or load_signal_table()
@@ -59,6 +59,7 @@ def tuning_view(washout, param, values, test_number, trace, table=None):
     )
     return {
         "test": test_number,
+        "gain_unit": test.gain_unit,
         "param": param,
         "values": list(curves),
         "curves": curves,

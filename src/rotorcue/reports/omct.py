@@ -258,6 +258,7 @@ def build_sensitivity(report, quick=False, progress=None):
             progress()
     _amplitude_section(report, washout, table, quick)
     _constant_spectrum_section(report, washout, table, quick)
+    _task_sections(report, washout, table, quick)
     variants = {
         v: run_omct(washout, tests=[1], method="analytic", test1_surge=v, table=table)
         for v in ("gravity", "zero", "inverted")
@@ -271,6 +272,67 @@ def build_sensitivity(report, quick=False, progress=None):
         f"-g sin(theta). At 0.1 rad/s the gains are {report.fact('test1_gravity_low', variants['gravity'][0]['gain'], '{:.3f}')}, "
         f"{report.fact('test1_zero_low', variants['zero'][0]['gain'], '{:.3f}')} and "
         f"{report.fact('test1_inverted_low', variants['inverted'][0]['gain'], '{:.3f}')}.",
+    )
+
+
+# The settings of reference Fig. 4-7 and App. G, the tests each is read on, and its App. G figure
+# for the take-off and abort and for the hover.
+TASK_SENSITIVITY = (
+    ("pitch.omega_n", (0.4, 0.8, 1.2, 1.6), (1, 2), ("G-1", "G-4")),
+    ("surge.omega_lp", (0.5, 1.0, 2.0, 3.0), (1, 2, 6, 7), ("G-2", "G-5")),
+    ("surge.omega_n", (0.1, 0.5, 1.0, 2.0), (6,), ("Fig. 4-7, G-3", "G-6")),
+    ("heave.omega_n", (1.0, 2.5, 4.0), (10,), ("G-3", "G-6")),
+)
+
+
+def _task_sections(report, washout, table, quick):
+    """Reference Fig. 4-7 and App. G: the sensitivity with each task's dominant frequencies over it
+    and the settings that take the task out of the stroke dotted."""
+    from ..heli.helicopter import helicopter
+    from ..mte.flight import fly
+    from ..omct.tuning import tuning_view
+
+    model = helicopter()
+    traces = {"takeoff-abort": fly(model, "takeoff-abort"), "hover": fly(model, "hover", seed=1)}
+    report.text(
+        "## With the tasks' dominant frequencies (reference Fig. 4-7, App. G)\n\n"
+        "Each setting's test curve with the task's input spectrum over it (normalised and scaled by the "
+        "channel gain, eq. 4-10), dotted where the task flown through the washout with that setting leaves the "
+        "actuator stroke (the take-off and abort, and the hover of seed 1, on the 3-DOF Lynx)."
+    )
+    outside = {}
+    peaks = {}
+    for index, (task, trace) in enumerate(traces.items()):
+        for param, values, tests, figures in TASK_SENSITIVITY:
+            values = values[::2] if quick else values
+            for test in tests:
+                view = tuning_view(washout, param, values, test, trace, table=table)
+                out = [v for v in view["values"] if not view["in_stroke"][v]]
+                if out:
+                    outside[(task, param)] = out
+                omega, spectrum = view["spectrum"]
+                peaks[(task, test)] = float(omega[int(spectrum.argmax())])
+                verdict = (
+                    f"{param} = {', '.join(f'{v:g}' for v in out)} takes the task out of the stroke."
+                    if out
+                    else "the task stays within the stroke at every value."
+                )
+                report.figure(
+                    f"task_{task.replace('-', '_')}_{param.replace('.', '_')}_test{test}.png",
+                    lambda p, v=view: plots.save(plots.draw_tuning(v), p),
+                    f"Reference {figures[index]}: test {test} against {param} with the {task}'s input spectrum; "
+                    + verdict,
+                )
+    takeoff_surge = peaks[("takeoff-abort", 6)]
+    report.text(
+        "The reference's reading of Fig. 4-7: the take-off and abort has most of its power below 1 rad/s, and "
+        "omega_nx = 0.1 and 0.5 take it out of the workspace. Here its surge input peaks at "
+        f"{report.fact('takeoff_surge_spectrum_peak_rad_s', takeoff_surge, '{:.2f}')} rad/s, and out of the stroke: "
+        + (
+            "; ".join(f"the {t} at {q} = {', '.join(f'{v:g}' for v in vs)}" for (t, q), vs in outside.items())
+            or "nothing"
+        )
+        + "."
     )
 
 

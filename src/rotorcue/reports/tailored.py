@@ -29,6 +29,7 @@ def build(report, quick=False, progress=None):
     if progress:
         progress()
     hover = results["hover"]
+    _task_against_omct(report, traces["hover"][0], hover, washout.gravity)
     # The task's statistics over every run (seed), not the first run's.
     usable = [r for r in hover["inputs"] if r["missing_reason"] is None]
     peak = max(r["surge_amp"] for r in usable)
@@ -118,6 +119,45 @@ def build(report, quick=False, progress=None):
     _six_axis(report, quick)
     if progress:
         progress()
+
+
+def _task_against_omct(report, trace, hover, gravity, window=(10.0, 20.0), number=7):
+    """Paper Fig. 1: ten seconds of the hover's inputs against OMCT test 1's at its seventh
+    frequency (1.585 rad/s), and the phase of surge against pitch in each."""
+    from ..omct.definitions import time_inputs
+    from ..phase import circular_mean, wrap
+
+    table = load_signal_table()
+    omega = float(table.frequencies[number - 1])
+    t = np.asarray(trace["t"])
+    keep = (t >= window[0]) & (t <= window[1])
+    names = ("pitch_acceleration", "specific_force_x", "specific_force_z")
+    task = {name: np.asarray(trace[name])[keep] for name in names}
+    signals, _ = time_inputs("pitch", table.amplitude("pitch", number - 1), omega, t[keep] - window[0], gravity)
+    omct = {name: signals[name] for name in names if name in signals}
+    report.figure(
+        "hover_against_omct.png",
+        lambda p: plots.save(plots.draw_task_against_omct(t[keep] - window[0], task, omct), p),
+        f"Paper Fig. 1: {window[1] - window[0]:g} s of the hover (seed 1, from t = {window[0]:g} s) against OMCT test 1 "
+        f"at its {number}th frequency, {omega:g} rad/s: the OMCT drives pitch and, through g sin(theta), surge; the "
+        "hover moves heave too.",
+    )
+    at = [r for r in hover["inputs"] if r["omega_rad_s"] == omega and r["missing_reason"] is None]
+    phase = float(wrap(circular_mean([r["surge_phase_deg"] for r in at])))
+    report.text(
+        "The paper reads its Fig. 1 as the OMCT's f_x about 180 deg from the hover's while their pitch "
+        "accelerations agree in phase. With rotorcue's conventions (x forward, theta nose-up, f_x = a_x + g "
+        f"sin(theta)) the OMCT puts f_x in anti-phase with q_dot by construction (theta = -q_dot / omega^2), and the "
+        f"hover's f_x at {omega:g} rad/s sits at {report.fact('hover_surge_phase_1585_deg', phase, '{:.0f}')} deg from "
+        f"its q_dot (circular mean over the {len(at)} runs): "
+        + (
+            "in anti-phase too, so the two agree in surge as well and the 180 deg difference the paper reads is not "
+            "there"
+            if abs(abs(phase) - 180) < 45
+            else "not in anti-phase, so the two differ in surge as the paper reads"
+        )
+        + "."
+    )
 
 
 FITS = {"direct": "direct FRF", "nearest": "direct interpolation", "spline": "least-squares spline"}

@@ -359,6 +359,22 @@ def draw_omct(rows, curves, frequencies=OMCT_FREQUENCIES, ax=None):
     return axes
 
 
+def _segments(x, y, mask):
+    """The segments of the polyline (x, y) that ``mask`` (one flag per segment) selects, as one
+    line broken by NaN where the selection is interrupted (one artist instead of one per segment)."""
+    xs, ys = [], []
+    for k in np.flatnonzero(mask):
+        if xs and xs[-1] != x[k]:
+            xs.append(np.nan)
+            ys.append(np.nan)
+        if not xs or xs[-1] != x[k]:
+            xs.append(x[k])
+            ys.append(y[k])
+        xs.append(x[k + 1])
+        ys.append(y[k + 1])
+    return np.asarray(xs, float), np.asarray(ys, float)
+
+
 def draw_sweep(rows, param, frequencies=OMCT_FREQUENCIES, ax=None):
     """One curve per swept value and test (or tailored axis): the analytic line in the value's colour,
     the time domain as circles of the same colour; segments touching a point out of stroke are
@@ -393,11 +409,10 @@ def draw_sweep(rows, param, frequencies=OMCT_FREQUENCIES, ax=None):
                     axes[0, j].plot(w, gain, marker, color=colour, mfc="none", ms=4, label="_time")
                     axes[1, j].plot(w, phase, marker, color=colour, mfc="none", ms=4)
                     continue
-                axes[0, j].plot([], [], "-", color=colour, label=f"{param} = {value:g}")  # the legend's entry
-                for k in range(len(w) - 1):
-                    style = "-" if ok[k] and ok[k + 1] else ":"
-                    axes[0, j].plot(w[k : k + 2], gain[k : k + 2], style, color=colour)
-                    axes[1, j].plot(w[k : k + 2], phase[k : k + 2], style, color=colour)
+                solid = ok[:-1] & ok[1:]  # segment k joins points k and k + 1
+                for mask, style, label in ((solid, "-", f"{param} = {value:g}"), (~solid, ":", None)):
+                    for a, y in ((axes[0, j], gain), (axes[1, j], phase)):
+                        a.plot(*_segments(w, y, mask), style, color=colour, label=label if a is axes[0, j] else None)
         axes[0, j].set_title(f"{key} {test}")
         axes[0, j].set_ylabel(f"gain [{next((r.get('gain_unit') or '-' for r in rows if r[key] == test), '-')}]")
         axes[1, j].set_ylabel("phase [deg]")

@@ -293,7 +293,9 @@ def _task_sections(report, washout, table, quick):
     from ..omct.tuning import tuning_view
 
     model = helicopter()
-    traces = {"takeoff-abort": fly(model, "takeoff-abort"), "hover": fly(model, "hover", seed=1)}
+    traces = {"takeoff-abort": fly(model, "takeoff-abort")}
+    if not quick:  # a quick build draws each kind of figure once
+        traces["hover"] = fly(model, "hover", seed=1)
     report.text(
         "## With the tasks' dominant frequencies (reference Fig. 4-7, App. G)\n\n"
         "Each setting's test curve with the task's input spectrum over it (normalised and scaled by the "
@@ -305,7 +307,7 @@ def _task_sections(report, washout, table, quick):
     for index, (task, trace) in enumerate(traces.items()):
         for param, values, tests, figures in TASK_SENSITIVITY:
             values = values[::2] if quick else values
-            for test in tests:
+            for test in tests[:1] if quick else tests:
                 view = tuning_view(washout, param, values, test, trace, table=table)
                 out = [v for v in view["values"] if not view["in_stroke"][v]]
                 if out:

@@ -260,6 +260,8 @@ def _sensitivity(report, washout, traces, quick, progress=None):
         "and abort's, I-4 to I-6 and Figs. 5-10 to 5-13 the hover's."
     )
     spread, leaves = {}, {}
+    if quick:  # a quick build draws each kind of figure once
+        traces = {"hover": traces["hover"]}
     for task, trace in traces.items():
         inputs, _ = estimate_inputs(trace, "spline")
         for param, values, figure in SENSITIVITY:

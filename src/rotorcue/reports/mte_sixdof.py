@@ -66,6 +66,40 @@ def _margins(report, model, gains):
     )
 
 
+def _start_transient(report, washout, trace, seconds=2.0):
+    """The hover's trim specific forces held through the washout, started at rest and settled (the
+    engine's ``initial="steady"``, a simulator engaged in trim): the swing of the cued f_x, f_y
+    over the first seconds."""
+    from ..cueing.hexapod import load_geometry
+    from ..cueing.motion import simulate_motion
+    from ..vocabulary import WASHOUT_INPUTS
+
+    # The first sample's specific forces held, no rotation: the trim alone, without the turbulence.
+    t = np.asarray(trace["t"])
+    early = t <= seconds
+    held = [name for name in WASHOUT_INPUTS if name.startswith("specific_force") and name in trace]
+    inputs = {name: np.full(t.shape, float(trace[name][0])) for name in held}
+    geometry = load_geometry()
+    swing = {}
+    for start in ("rest", "steady"):
+        motion, _ = simulate_motion(washout, geometry, t, inputs, initial=start)
+        for axis in ("x", "y"):
+            cued = np.asarray(motion[f"simulator_specific_force_{axis}"])[early]
+            swing[(start, axis)] = float(cued.max() - cued.min())
+    report.text(
+        f"The hover starts in trim with f_x = {report.fact('hover_trim_fx', float(inputs['specific_force_x'][0]), '{:.2f}')} "
+        f"and f_y = {report.fact('hover_trim_fy', float(inputs['specific_force_y'][0]), '{:.2f}')} m/s^2 (its pitch "
+        "and roll attitudes). The washout above starts at rest, as every figure here does: with those specific "
+        f"forces held (no turbulence, no rotation) its cued f_x and f_y swing by {report.fact('hover_start_swing_fx', swing[('rest', 'x')], '{:.2f}')} and "
+        f"{report.fact('hover_start_swing_fy', swing[('rest', 'y')], '{:.2f}')} m/s^2 over the first {seconds:g} s "
+        "while the filters take up the trim; started settled (`rotorcue mca simulate --start trim`, "
+        '`initial="steady"`, a simulator engaged in trim) they swing by '
+        f"{report.fact('hover_start_swing_fx_settled', swing[('steady', 'x')], '{:.2g}')} and "
+        f"{report.fact('hover_start_swing_fy_settled', swing[('steady', 'y')], '{:.2g}')} m/s^2. The settled start is "
+        "not the default yet: the analytic tailored predictions assume a washout at rest (docs/design.md §13)."
+    )
+
+
 def _task(report, model, washout, task):
     trace = fly_and_cue(model, task, seed=HOVER_SEED, washout=washout)
     summary = trace.summary
@@ -95,6 +129,8 @@ def _task(report, model, washout, task):
         ["criterion", "value", "unit", "desired", "adequate", "level"],
         f"ADS-33 ({score['column']}).",
     )
+    if task == "hover":
+        _start_transient(report, washout, trace)
     if task == "pirouette":
         course = load_course(task)
         t = trace["t"]

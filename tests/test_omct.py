@@ -197,6 +197,9 @@ def test_constant_spectrum_sweep_by_hand(paper, table):
     np.testing.assert_allclose([r["gain"] for r in rows], np.abs(closed_form(1, w)), rtol=1e-9)
     assert math.radians(limit) == pytest.approx(np.min(w**2 * (w**2 + 4) / (0.7 * 4)), rel=1e-9)
     for tests, amplitudes, named in (
+        ([], (1.0,), "tests"),
+        ([11], (1.0,), "tests"),
+        ([True], (1.0,), "tests"),
         ([1, 7], (1.0,), "tests"),
         ([1], (True,), "amplitudes"),
         ([1], (0.83,), "amplitudes"),
@@ -249,8 +252,9 @@ def test_test4_as_specific_force_is_the_acceleration_less_the_roll(paper, table)
     np.testing.assert_allclose(force, expected, rtol=1e-9)
     with pytest.raises(ValueError, match="output"):
         table.with_output(4, "sway", "-")
-    with pytest.raises(ValueError, match="number"):
-        table.with_output(11, "specific_force_y", "-")
+    for number in (11, True):
+        with pytest.raises(ValueError, match="number"):
+            table.with_output(number, "specific_force_y", "-")
 
 
 def test_limiter_moves_test6_dip_left(paper, table):

@@ -12,7 +12,7 @@ import numpy as np
 
 from .outputs import atomic_path, figure_metadata
 from .phase import nearest_branch, response_phase
-from .vocabulary import AXES, OMCT_FREQUENCIES
+from .vocabulary import AXES, OMCT_FREQUENCIES, POSE_AXES
 
 
 def save(axes, path):
@@ -251,7 +251,7 @@ def draw_motion_space(geometry, points=161, ax=None):
         (axes[0], heave, "heave z [m] (down +)", "z", 1.0),
         (axes[1], pitch, "pitch [deg]", "pitch", 180 / np.pi),
     ):
-        index = ("x", "y", "z", "roll", "pitch", "yaw").index(axis)
+        index = POSE_AXES.index(axis)
         xx, yy = np.meshgrid(surge, other)
         poses = np.zeros(xx.shape + (6,))
         poses[..., 0], poses[..., index] = xx, yy

@@ -73,7 +73,8 @@ DIRECT_TEST = MappingProxyType({"pitch": 1, "roll": 3, "yaw": 5, "surge": 6, "sw
 SPLINE_SECTIONS = 100
 
 #: The simulator's pose at the pilot reference point: position (m, inertial, z down), Euler angles (rad).
-SIMULATOR_POSE = ("simulator_x", "simulator_y", "simulator_z", "simulator_roll", "simulator_pitch", "simulator_yaw")
+POSE_AXES = ("x", "y", "z", "roll", "pitch", "yaw")  # a hexapod pose's order (m, m, m, rad, rad, rad)
+SIMULATOR_POSE = tuple(f"simulator_{axis}" for axis in POSE_AXES)
 #: The hexapod's six actuator lengths (m), as the simulator writes them.
 ACTUATOR_LENGTHS = tuple(f"actuator_{k}" for k in range(1, 7))
 #: What an IMU on the platform records: specific force (m/s^2) and body rates (rad/s), body axes.

@@ -14,6 +14,7 @@ import numpy as np
 
 from ..config import load_values
 from ..errors import RotorcueError, out_of_range
+from ..vocabulary import POSE_AXES
 from .rotations import body_from_inertial, to_inertial
 
 
@@ -256,9 +257,6 @@ def stroke_limited_pose(geometry, pose):
     if np.any(clipped):
         reached[clipped] = pose_from_lengths(geometry, limited[clipped], guess=pose[clipped])
     return reached, clipped
-
-
-POSE_AXES = ("x", "y", "z", "roll", "pitch", "yaw")  # the pose's order
 
 
 def single_axis_limits(geometry, axis):

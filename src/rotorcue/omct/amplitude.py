@@ -165,6 +165,9 @@ def constant_spectrum_sweep(washout, tests, amplitudes, method="both", table=Non
     from ..vocabulary import ROTATIONAL_AXES
 
     table = table or load_signal_table()
+    unknown = [n for n in tests if isinstance(n, bool) or n not in table.tests]
+    if unknown or not tests:
+        raise out_of_range("tests", list(tests), f"one or more of the tests {sorted(table.tests)}")
     inputs = {table.tests[n].input for n in tests}
     kinds = {axis in ROTATIONAL_AXES for axis in inputs}
     if len(kinds) != 1:

@@ -62,7 +62,7 @@ class SignalTable:
         """This table with test ``number`` measuring ``output`` (one of :data:`OUTPUT_SIGNALS`)
         instead, e.g. test 4 as the specific force f_y (reference eq. D-8) rather than the
         acceleration without gravity."""
-        if number not in self.tests:
+        if isinstance(number, bool) or number not in self.tests:
             raise out_of_range("number", number, f"one of the tests {sorted(self.tests)}")
         if output not in OUTPUT_SIGNALS:
             raise out_of_range("output", output, " | ".join(OUTPUT_SIGNALS))

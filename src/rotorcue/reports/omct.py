@@ -88,7 +88,8 @@ def _signal_table(report, table):
 
 def _motion_space(report):
     """Reference §4-2-3, Fig. 4-6: the SRS's operational motion space and its single-axis limits."""
-    from ..cueing.hexapod import POSE_AXES, load_geometry, single_axis_limits
+    from ..cueing.hexapod import load_geometry, single_axis_limits
+    from ..vocabulary import POSE_AXES
 
     geometry = load_geometry()
     limits = {axis: single_axis_limits(geometry, axis) for axis in POSE_AXES}

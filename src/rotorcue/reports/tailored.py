@@ -17,7 +17,7 @@ from ..vocabulary import DIRECT_TEST
 
 def build(report, quick=False, progress=None):
     """Tailored OMCT for both tasks, the hover over several seeds."""
-    model, washout = helicopter(), load_washout("paper")
+    model, washout, table = helicopter(), load_washout("paper"), load_signal_table()
     seeds = (1, 2) if quick else tuple(range(1, 11))
     report.text(
         "The tailored OMCT drives pitch, surge and heave together with the amplitudes and relative "
@@ -29,7 +29,7 @@ def build(report, quick=False, progress=None):
     if progress:
         progress()
     hover = results["hover"]
-    _task_against_omct(report, traces["hover"][0], hover, washout.gravity)
+    _task_against_omct(report, traces["hover"][0], hover, washout.gravity, table)
     # The task's statistics over every run (seed), not the first run's.
     usable = [r for r in hover["inputs"] if r["missing_reason"] is None]
     peak = max(r["surge_amp"] for r in usable)
@@ -72,7 +72,7 @@ def build(report, quick=False, progress=None):
         "anti-phase with pitch, the reference's 180 deg finding (a nose-up pitch acceleration comes with "
         "a backward thrust tilt)."
     )
-    sigma = imu_noise(highest_frequency=float(load_signal_table().frequencies[-1]))
+    sigma = imu_noise(highest_frequency=float(table.frequencies[-1]))
     report.text(
         f"The IMU check samples every {report.fact('imu_dt_s', sigma['dt'], '{:g}')} s (Nyquist "
         f"{np.pi / sigma['dt']:.1f} rad/s, above the 15.8 rad/s test frequency; the reference's 0.3 s aliases it). "
@@ -121,13 +121,12 @@ def build(report, quick=False, progress=None):
         progress()
 
 
-def _task_against_omct(report, trace, hover, gravity, window=(10.0, 20.0), number=7):
+def _task_against_omct(report, trace, hover, gravity, table, window=(10.0, 20.0), number=7):
     """Paper Fig. 1: ten seconds of the hover's inputs against OMCT test 1's at its seventh
     frequency (1.585 rad/s), and the phase of surge against pitch in each."""
     from ..omct.definitions import time_inputs
     from ..phase import circular_mean, wrap
 
-    table = load_signal_table()
     omega = float(table.frequencies[number - 1])
     t = np.asarray(trace["t"])
     keep = (t >= window[0]) & (t <= window[1])

@@ -115,6 +115,45 @@ def draw_padfield_derivatives(reports, ax=None):
     return axes
 
 
+def draw_inflow_derivatives(aircraft, names=("Lp", "Mq", "L_theta1c"), ax=None):
+    """Derivatives against speed with each inflow model (lines) and Padfield's (markers).
+
+    Parameters
+    ----------
+    aircraft : dict
+        ``{aircraft label: {inflow label: reports}}`` (reports as ``sixdof_report`` gives them,
+        compared with Padfield), one column per aircraft.
+    names : sequence of str
+        Principal derivatives, one row each.
+    """
+    from .heli.sixdof_analysis import derivative_unit
+
+    columns = len(aircraft)
+    fig, axes = _subplots(
+        ax, len(names), columns, figsize=(5.2 * columns, 2.5 * len(names)), sharex=True, squeeze=False
+    )
+    styles = ("C0-", "C3--", "C2:")
+    for column, (label, by_inflow) in enumerate(aircraft.items()):
+        for row, name in enumerate(names):
+            panel = axes[row, column]
+            for style, (inflow, reports) in zip(styles, by_inflow.items()):
+                kt = [r["speed_kt"] for r in reports]
+                panel.plot(kt, [r["principal"][name] for r in reports], style, label=f"rotorcue, {inflow}")
+            first = next(iter(by_inflow.values()))
+            panel.plot(
+                kt, [r["padfield_principal"][name] for r in first], "ko", mfc="none", ms=4, label="Padfield's Helisim"
+            )
+            panel.set_ylabel(f"{name} [{derivative_unit(name)}]", fontsize=8)
+            panel.grid(True, alpha=0.3)
+            panel.tick_params(labelsize=7)
+        axes[-1, column].set_xlabel("speed [kt]", fontsize=8)
+        # Above each column, off the data: the aircraft as the legend's title.
+        axes[0, column].legend(
+            title=label, fontsize=7, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=3, frameon=False
+        )
+    return axes
+
+
 def draw_error_heatmap(reports, ax=None):
     """Relative error |ours - Padfield| / |Padfield| of each principal derivative at each speed."""
     names = list(reports[0]["principal"])

@@ -19,7 +19,17 @@ from ..errors import RotorcueError, out_of_range
 from ..validation import ANY, POSITIVE, Rule
 from ..vocabulary import AXES
 from .helicopter import Helicopter, Trim
-from .sixdof_equations import CONTROLS, GUSTS, OUTPUTS, PARAMETERS, ROTOR_UNKNOWNS, STATES, sixdof_equations
+from .sixdof_equations import (
+    CONTROLS,
+    GUSTS,
+    INFLOW_MODELS,
+    OUTPUTS,
+    PARAMETERS,
+    PITT_PETERS_MASS,
+    STATES,
+    rotor_unknowns,
+    sixdof_equations,
+)
 from .symbolic import to_casadi
 
 MODEL_FILE = "lynx_6dof.toml"
@@ -49,6 +59,7 @@ _OPTIONS = ("tail_on", "spring_on")  # switches for the reduction to the 3-DOF p
 
 ROTATIONS = {"anticlockwise": 1.0, "clockwise": -1.0}  # seen from above
 DESCRIPTION = ("aircraft", "reference_data")  # text keys: the aircraft's name, its comparison data
+DEFAULT_INFLOW = "uniform"  # a file without an ``inflow`` key
 # Physical ranges, checked at load (rotorcue.validation.Rule): what a helicopter can have.
 PHYSICAL = {
     "lock_number": Rule(1.0, 20.0),
@@ -81,15 +92,19 @@ def load_sixdof_parameters(path=None):
     -------
     dict
         ``{name: value}`` in SI units (``rotation`` as +1 anticlockwise, -1 clockwise), plus the
-        switches ``tail_on`` and ``spring_on`` (1.0), and the text keys ``aircraft`` and
-        ``reference_data`` (None where a user's file leaves them out).
+        switches ``tail_on`` and ``spring_on`` (1.0), the text keys ``aircraft`` and
+        ``reference_data`` (None where a user's file leaves them out) and ``inflow`` (a key of
+        :data:`~.sixdof_equations.INFLOW_MODELS`; :data:`DEFAULT_INFLOW` where left out).
     """
-    values = load_values(path, MODEL_FILE, optional=DESCRIPTION)
+    values = load_values(path, MODEL_FILE, optional=(*DESCRIPTION, "inflow"))
     source = str(path) if path is not None else f"models/{MODEL_FILE}"
     text = {key: values.pop(key, None) for key in DESCRIPTION}
     for key, value in text.items():
         if value is not None and (not isinstance(value, str) or not value.strip()):
             raise out_of_range(key, value, "a text")
+    inflow = values.pop("inflow", DEFAULT_INFLOW)
+    if not isinstance(inflow, str) or inflow not in INFLOW_MODELS:
+        raise out_of_range("inflow", inflow, " | ".join(INFLOW_MODELS))
     rotation = values.get("rotation")
     if rotation not in ROTATIONS:
         raise out_of_range("rotation", rotation, f"{' | '.join(ROTATIONS)} (the main rotor seen from above)")
@@ -124,7 +139,14 @@ def load_sixdof_parameters(path=None):
 
     table = load_toml(default_path(MODEL_FILE) if path is None else path)
     fitted = tuple(k for k, e in table.items() if isinstance(e, dict) and str(e.get("source", "")).startswith("fitted"))
-    return {**{k: float(v) for k, v in values.items()}, "tail_on": 1.0, "spring_on": 1.0, **text, "fitted": fitted}
+    return {
+        **{k: float(v) for k, v in values.items()},
+        "tail_on": 1.0,
+        "spring_on": 1.0,
+        **text,
+        "inflow": inflow,
+        "fitted": fitted,
+    }
 
 
 @dataclass(frozen=True)
@@ -137,6 +159,7 @@ class SixDofModel(Helicopter):
     """
 
     values: tuple  # ((name, value), ...) in PARAMETERS order
+    inflow: str = DEFAULT_INFLOW  # a key of INFLOW_MODELS: the equations' form, so part of the identity
     name: str = field(default="lynx-6dof", compare=False)
     aircraft: str = field(default="Lynx", compare=False)  # its name in labels
     reference_data: str | None = field(default=None, compare=False)  # packaged comparison matrices
@@ -151,8 +174,12 @@ class SixDofModel(Helicopter):
 
     @classmethod
     def from_parameters(cls, params, name="lynx-6dof"):
+        inflow = params.get("inflow", DEFAULT_INFLOW)
+        if inflow not in INFLOW_MODELS:
+            raise out_of_range("inflow", inflow, " | ".join(INFLOW_MODELS))
         return cls(
             tuple((key, float(params[key])) for key in PARAMETERS),
+            inflow=inflow,
             name=name,
             aircraft=params.get("aircraft") or str(name),
             reference_data=params.get("reference_data"),
@@ -171,10 +198,10 @@ class SixDofModel(Helicopter):
             self, speed, initial=initial, longitudinal=longitudinal, climb_rate=climb_rate, sideslip=sideslip
         )
 
-    def linearise(self, point, heading=False):
+    def linearise(self, point, heading=False, inflow_states=False):
         """:func:`linearise_sixdof` at a trim of this model."""
         self.check_trim(point)
-        return linearise_sixdof(self, point, heading=heading)
+        return linearise_sixdof(self, point, heading=heading, inflow_states=inflow_states)
 
     def derivative_report(self, speed, compare_padfield=False, method="numeric"):
         """:func:`rotorcue.heli.sixdof_analysis.sixdof_report` (Padfield's A and B beside ours)."""
@@ -248,13 +275,21 @@ class SixDofModel(Helicopter):
     def params(self):
         return dict(self.values)
 
+    @property
+    def rotor_unknowns(self):
+        """The rotor's internal unknowns, solved at every evaluation (:func:`rotor_unknowns`)."""
+        return rotor_unknowns(self.inflow)
+
     def with_values(self, **changes):
-        unknown = set(changes) - set(PARAMETERS)
+        """The model with parameters changed; ``inflow`` (a key of ``INFLOW_MODELS``) changes the
+        inflow model."""
+        unknown = set(changes) - set(PARAMETERS) - {"inflow"}
         if unknown:
             raise RotorcueError(f"unknown 6-DOF parameter(s) {sorted(unknown)}")
         return SixDofModel.from_parameters(
             {
                 **self.params,
+                "inflow": self.inflow,
                 **changes,
                 "aircraft": self.aircraft,
                 "reference_data": self.reference_data,
@@ -264,12 +299,11 @@ class SixDofModel(Helicopter):
         )
 
     @cached_property
-    def _gusty_functions(self):
-        """(x, u, z, gust, residual, derivative, outputs) as CasADi SX, with the gust an input."""
-        eqs = sixdof_equations()
-        sym = eqs["symbols"]
-        x, u, z = ca.SX.sym("x", len(STATES)), ca.SX.sym("u", len(CONTROLS)), ca.SX.sym("z", len(ROTOR_UNKNOWNS))
-        g = ca.SX.sym("gust", len(GUSTS))
+    def _symbols(self):
+        """(x, u, z, gust) as CasADi SX and the sympy-to-CasADi leaves (parameters as numbers)."""
+        sym = sixdof_equations(self.inflow)["symbols"]
+        x, u = ca.SX.sym("x", len(STATES)), ca.SX.sym("u", len(CONTROLS))
+        z, g = ca.SX.sym("z", len(self.rotor_unknowns)), ca.SX.sym("gust", len(GUSTS))
         leaves = {
             **dict(zip(sym["states"], ca.vertsplit(x))),
             **dict(zip(sym["controls"], ca.vertsplit(u))),
@@ -277,11 +311,81 @@ class SixDofModel(Helicopter):
             **dict(zip(sym["gusts"], ca.vertsplit(g))),
             **{s: self.params[name] for s, name in zip(sym["parameters"], PARAMETERS)},
         }
+        return x, u, z, g, leaves
+
+    @cached_property
+    def _gusty_functions(self):
+        """(x, u, z, gust, residual, derivative, outputs) as CasADi SX, with the gust an input."""
+        eqs = sixdof_equations(self.inflow)
+        x, u, z, g, leaves = self._symbols
         cache = {}
         convert = [to_casadi(e, leaves, cache) for e in eqs["rotor_residuals"]]
         derivative = [to_casadi(e, leaves, cache) for e in eqs["state_derivative"]]
         outputs = [to_casadi(e, leaves, cache) for e in eqs["outputs"]]
         return x, u, z, g, ca.vertcat(*convert), ca.vertcat(*derivative), ca.vertcat(*outputs)
+
+    @cached_property
+    def inflow_parts(self):
+        """The Pitt-Peters inflow's pieces for a flight that integrates it: (held, free, flap, rates).
+
+        ``held`` are the indices in z (:attr:`rotor_unknowns`) of the inflow states (lambda_0,
+        lambda_1c, lambda_1s), ``free`` the others' (flapping, tail-rotor inflow: quasi-steady);
+        ``flap`` is the SX function (z_free, [x; controls; inflow; gust]) -> their residuals;
+        ``rates`` the SX function (x, controls, z, gust) -> (x_dot with psi_dot, inflow_dot), with
+        inflow_dot = Omega M^-1 L~^-1 (L~ C - lambda) (:func:`~.sixdof_equations.pitt_peters_gain`,
+        :data:`~.sixdof_equations.PITT_PETERS_MASS`). Refused for the uniform inflow, which is
+        quasi-steady only.
+        """
+        if not INFLOW_MODELS[self.inflow]:
+            raise out_of_range("inflow", self.inflow, "pitt-peters (the uniform inflow is quasi-steady only)")
+        eqs = sixdof_equations(self.inflow)
+        x, u, z, g, residual, derivative, _ = self._gusty_functions
+        leaves, cache = self._symbols[-1], {}
+        gain = ca.vertcat(
+            *[ca.horzcat(*[to_casadi(e, leaves, cache) for e in row]) for row in eqs["inflow_gain"].tolist()]
+        )
+        static = ca.vertcat(*[to_casadi(e, leaves, cache) for e in eqs["inflow_static"]])
+        names = self.rotor_unknowns
+        held = [names.index(n) for n in ("lambda0", *INFLOW_MODELS[self.inflow])]
+        free = [i for i in range(len(names)) if i not in held]
+        lam, zq = ca.SX.sym("inflow", len(held)), ca.SX.sym("z_free", len(free))
+        # The residuals of the flapping and the tail-rotor inflow (sixdof_equations' order: three
+        # flap harmonics, the main inflow, the tail's, then the harmonics').
+        rows = [0, 1, 2, 4]
+        flap = ca.Function(
+            "flap_residual",
+            [zq, ca.vertcat(x, u, lam, g)],
+            [ca.substitute(residual[rows], z, assemble(held, lam, free, zq))],
+        )
+        rate = self.params["rotor_speed"] * ca.solve(gain, static - z[held]) / ca.DM(PITT_PETERS_MASS)
+        return held, free, flap, ca.Function("inflow_rates", [x, u, z, g], [derivative, rate])
+
+    @cached_property
+    def inflow_dynamics(self):
+        """The Pitt-Peters inflow as states, for flight: CasADi function
+        (x, controls, inflow, gust) -> (x_dot with psi_dot, inflow_dot, rotor unknowns z).
+
+        ``inflow`` is (lambda_0, lambda_1c, lambda_1s) of the rotor as it turns (for a clockwise
+        rotor, its mirror image's harmonics, as in z), the flapping and the tail-rotor inflow
+        solved quasi-steady by Newton (:attr:`inflow_parts`). Where inflow_dot = 0 the flight is
+        the quasi-steady model's.
+        """
+        held, free, flap, rates = self.inflow_parts
+        solver = ca.rootfinder(
+            "rotor_flap", "newton", flap, {"abstol": ROTOR_TOLERANCE, "max_iter": 50, "error_on_fail": True}
+        )
+        xm, um = ca.MX.sym("x", len(STATES)), ca.MX.sym("u", len(CONTROLS))
+        lm, gm = ca.MX.sym("inflow", len(held)), ca.MX.sym("gust", len(GUSTS))
+        solved = solver([self.rotor_guess[i] for i in free], ca.vertcat(xm, um, lm, gm))
+        zm = assemble(held, lm, free, solved)
+        der, lam_dot = rates(xm, um, zm, gm)
+        return ca.Function(
+            "sixdof_inflow_dynamics",
+            [xm, um, lm, gm],
+            [der, lam_dot, zm],
+            ["x", "controls", "inflow", "gust"],
+            ["x_dot", "inflow_dot", "z"],
+        )
 
     @cached_property
     def _functions(self):
@@ -304,7 +408,7 @@ class SixDofModel(Helicopter):
 
     @cached_property
     def rotor_solver(self):
-        """Rootfinder (z guess, [x; u]) -> rotor unknowns z = (lambda0, beta0, beta1c, beta1s, lambda0T)."""
+        """Rootfinder (z guess, [x; u]) -> rotor unknowns z (:attr:`rotor_unknowns`)."""
         x, u, z, residual, _, _ = self._functions
         function = ca.Function("rotor_residual", [z, ca.vertcat(x, u)], [residual])
         return ca.rootfinder(
@@ -319,7 +423,7 @@ class SixDofModel(Helicopter):
             * p["gravity"]
             / (p["air_density"] * (p["rotor_speed"] * p["rotor_radius"]) ** 2 * math.pi * p["rotor_radius"] ** 2)
         )
-        return [math.sqrt(ct_hover / 2), 0.05, 0.0, 0.0, 0.05]
+        return [math.sqrt(ct_hover / 2), 0.05, 0.0, 0.0, 0.05] + [0.0] * len(INFLOW_MODELS[self.inflow])
 
     @cached_property
     def dynamics(self):
@@ -352,6 +456,13 @@ class SixDofModel(Helicopter):
         """Exact (A, B) in Padfield's state and control order (gravity and kinematics included)."""
         a, b = self._jacobians(np.asarray(x, float), np.asarray(controls, float))
         return np.asarray(a), np.asarray(b)
+
+
+def assemble(held, inflow, free, rest):
+    """The rotor unknowns z put together from the inflow states (at indices ``held``) and the
+    quasi-steady rest (at ``free``), CasADi column vectors either."""
+    parts = {**dict(zip(held, ca.vertsplit(inflow))), **dict(zip(free, ca.vertsplit(rest)))}
+    return ca.vertcat(*[parts[i] for i in range(len(held) + len(free))])
 
 
 def build_sixdof(path=None, name=None):
@@ -488,7 +599,7 @@ def check_plausible(point):
             )
 
 
-def linearise_sixdof(model, point, heading=False):
+def linearise_sixdof(model, point, heading=False, inflow_states=False):
     """Padfield's linear model at a trim: states (u, w, q, theta, v, p, phi, r), controls
     (theta0, theta1s, theta1c, theta0T), SI units and rad, gravity and kinematics in A.
 
@@ -497,24 +608,41 @@ def linearise_sixdof(model, point, heading=False):
     heading : bool
         Add psi as a ninth state (its row psi_dot = (q sin phi + r cos phi) / cos theta; nothing
         depends on it), the form a simulation integrates.
+    inflow_states : bool
+        Add the Pitt-Peters inflow (lambda_0, lambda_1c, lambda_1s) as states after the others
+        (:attr:`SixDofModel.inflow_dynamics`; the flapping stays quasi-steady); only for a model
+        whose ``inflow`` is "pitt-peters". Without them the inflow is quasi-steady, as Padfield's
+        derivatives are.
 
     Returns
     -------
     control.StateSpace
         Outputs are the states.
     """
-    if not heading:
+    xm, um = ca.MX.sym("x", len(STATES)), ca.MX.sym("u", len(CONTROLS))
+    states = list(STATES) + (["psi"] if heading else [])
+    if inflow_states:
+        dynamics = model.inflow_dynamics  # refuses the uniform inflow
+        names = ("lambda0", *INFLOW_MODELS[model.inflow])
+        z = np.asarray(model.rotor_solver(model.rotor_guess, np.concatenate([point.state, point.controls]))).ravel()
+        lam0 = z[[model.rotor_unknowns.index(n) for n in names]]
+        lm = ca.MX.sym("inflow", len(names))
+        der, lam_dot, _ = dynamics(xm, um, lm, np.zeros(len(GUSTS)))
+        rates = ca.vertcat(der[: len(states)], lam_dot)
+        jac = ca.Function("jac_inflow", [xm, lm, um], [ca.jacobian(rates, ca.vertcat(xm, lm)), ca.jacobian(rates, um)])
+        a_all, b = (np.asarray(m) for m in jac(point.state, lam0, point.controls))
+        a = np.zeros((len(states) + len(names),) * 2)
+        a[:, : len(STATES)] = a_all[:, : len(STATES)]
+        a[:, len(states) :] = a_all[:, len(STATES) :]
+        states += [f"{n}" for n in names]
+    elif not heading:
         a, b = model.jacobians(point.state, point.controls)
-        states = list(STATES)
     else:
-        xm, um = ca.MX.sym("x", len(STATES)), ca.MX.sym("u", len(CONTROLS))
         der, _ = model.dynamics(xm, um)
         jac = ca.Function("jac9", [xm, um], [ca.jacobian(der, xm), ca.jacobian(der, um)])
-        a8, b8 = (np.asarray(m) for m in jac(point.state, point.controls))
+        a8, b = (np.asarray(m) for m in jac(point.state, point.controls))
         a = np.zeros((9, 9))
         a[:, :8] = a8
-        b = b8
-        states = list(STATES) + ["psi"]
     n = len(states)
     return ct.ss(
         a,

@@ -28,7 +28,16 @@ Physics
 * Flapping, quasi-steady with the centre spring: beta'' + lambda_beta^2 beta =
   2 (pbar cos psi_b - qbar sin psi_b) + (gamma/2) int r (U_T^2 theta - U_P U_T) dr, its three
   harmonics as residuals (the rate terms derived by Lagrange's equations for a rigid blade).
-* Uniform inflow, Glauert: C_T = 2 lambda_0 sqrt(mu_x^2 + mu_y^2 + (lambda_0 - mu_z)^2).
+* Inflow (``inflow``, a key of the model file):
+
+  - ``"uniform"``: Glauert, C_T = 2 lambda_0 sqrt(mu_x^2 + mu_y^2 + (lambda_0 - mu_z)^2).
+  - ``"pitt-peters"``: Pitt and Peters' first-harmonic inflow lambda_0 + x (lambda_1c cos psi_b +
+    lambda_1s sin psi_b), psi_b from the tail as above, positive down like lambda_0. Its loads are
+    the work conjugates (C_T, C_1c, C_1s), C_1c and C_1s the lift's first-harmonic moments
+    (a s / 2) <int x l cos psi_b dx>, <... sin psi_b> (positive where a blade's lift is larger at
+    psi_b = 0, at 90 deg; see :func:`pitt_peters_gain`). Quasi-steady lambda = L~ C as rotor
+    unknowns; :func:`pitt_peters_gain` also gives the dynamic form M lambda' + L~^-1 lambda = C
+    (' = d/d psi) for flight.
 * Hub: the blade forces (thrust, H and Y forces), the spring moments -(N_b/2) K_beta beta1s and
   -(N_b/2) K_beta beta1c, the torque reaction, all moved to the c.g.
 * Tail rotor: collective only, uniform inflow with its own Glauert relation, at
@@ -54,6 +63,18 @@ from ..vocabulary import PADFIELD_CONTROLS, PADFIELD_STATES
 STATES = PADFIELD_STATES  # Padfield's order
 CONTROLS = PADFIELD_CONTROLS
 ROTOR_UNKNOWNS = ("lambda0", "beta0", "beta1c", "beta1s", "lambda0T")
+# The inflow models (a model file's ``inflow``) and the rotor unknowns each adds to ROTOR_UNKNOWNS.
+INFLOW_MODELS = {"uniform": (), "pitt-peters": ("lambda1c", "lambda1s")}
+# Pitt-Peters' apparent-mass matrix, diagonal (lambda_0, lambda_1c, lambda_1s), in the conjugate
+# loads' signs (Peters and HaQuang's negative entries pair with moments of the opposite sign).
+PITT_PETERS_MASS = (8 / (3 * np.pi), 16 / (45 * np.pi), 16 / (45 * np.pi))
+
+
+def rotor_unknowns(inflow="uniform"):
+    """The rotor's internal unknowns for an inflow model (:data:`INFLOW_MODELS`)."""
+    return ROTOR_UNKNOWNS + INFLOW_MODELS[inflow]
+
+
 GUSTS = ("gust_u", "gust_v", "gust_w")  # body-axis gust velocities (m/s); the air moves at (u, v, w) - gust
 PARAMETERS = (
     "mass",
@@ -142,10 +163,50 @@ def _body(vector, tilt):
     return sp.Matrix([c * vector[0] - s * vector[2], vector[1], s * vector[0] + c * vector[2]])
 
 
-def _main_rotor(p, velocity, rates, controls, unknowns):
-    """Hub forces and moments (body axes, at the hub), flap and inflow residuals."""
+def pitt_peters_gain(mu, lam0, lambda_total):
+    """Pitt and Peters' static gain L~ (lambda = L~ C) in shaft axes, as a 3 x 3 sympy matrix.
+
+    Rows (lambda_0, lambda_1c, lambda_1s), columns (C_T, C_1c, C_1s) (the conjugate loads, see the
+    module's docstring). In wind axes (azimuth from downwind) it is Peters and HaQuang's
+    L V^-1: the mean row 1 / (2 V_T), the wake-skew couplings (15 pi / 64) tan(chi / 2) (into
+    lambda_1c from C_T, over V_T; the opposite sign into lambda_0 from C_1c, over V), the harmonics
+    4 / (V (1 + cos chi)) across the wind and 4 cos chi / (V (1 + cos chi)) along it, with
+    V_T = sqrt(mu^2 + lambda^2), V = (mu^2 + lambda (lambda + lambda_0)) / V_T (the mass flow),
+    tan chi = mu / lambda. Turned into shaft axes by the wind's direction (mu_x, mu_y) / mu, using
+    tan(chi / 2) / mu = 1 / (V_T + lambda) and cos chi = lambda / V_T, so that it is smooth through
+    hover (mu = 0: diag(1 / (2 lambda_0), 1 / lambda_0, 1 / lambda_0), local momentum theory).
+
+    Parameters
+    ----------
+    mu : sequence of 3
+        The hub's velocity through the air over Omega R, shaft axes.
+    lam0 : sympy expression
+        The mean induced inflow.
+    lambda_total : sympy expression
+        lambda_0 - mu_z: the whole flow down through the disc.
+    """
+    mx, my = mu[0], mu[1]
+    v_t = sp.sqrt(mx**2 + my**2 + lambda_total**2)
+    mass_flow = (mx**2 + my**2 + lambda_total * (lambda_total + lam0)) / v_t
+    skew = 15 * sp.pi / 64 / (v_t + lambda_total)  # (15 pi / 64) tan(chi / 2) / mu
+    across = 4 * v_t / (mass_flow * (v_t + lambda_total))
+    along = -4 / (mass_flow * (v_t + lambda_total) ** 2)  # (along - across) n n^T / mu^2
+    # The downwind gradient (lambda_1c, lambda_1s) = k (mu_x, -mu_y) / mu: psi_b = 0 is aft.
+    return sp.Matrix(
+        [
+            [1 / (2 * v_t), -skew * mx / mass_flow, skew * my / mass_flow],
+            [skew * mx / v_t, across + along * mx**2, -along * mx * my],
+            [-skew * my / v_t, -along * mx * my, across + along * my**2],
+        ]
+    )
+
+
+def _main_rotor(p, velocity, rates, controls, unknowns, harmonics=None):
+    """Hub forces and moments (body axes, at the hub), flap and inflow residuals; ``harmonics``
+    (lambda_1c, lambda_1s) for the Pitt-Peters inflow, None for the uniform one."""
     theta0, theta1s, theta1c = controls
     lam0, b0, b1c, b1s = unknowns
+    l1c, l1s = harmonics if harmonics is not None else (0, 0)
     omega, radius = p["rotor_speed"], p["rotor_radius"]
     tip = omega * radius
     tilt = p["shaft_forward_tilt"]
@@ -163,6 +224,7 @@ def _main_rotor(p, velocity, rates, controls, unknowns):
     force, flap = sp.zeros(3, 1), [0, 0, 0]
     lift_mean = 0
     torque = 0
+    loads = [0, 0]  # the lift's first-harmonic moments, per 1/2 rho a c (Omega R)^2 R
     for k in range(AZIMUTHS):
         psi = 2 * sp.pi * k / AZIMUTHS
         c, s = sp.cos(psi), sp.sin(psi)
@@ -174,7 +236,7 @@ def _main_rotor(p, velocity, rates, controls, unknowns):
         for x, weight in zip(RADII, RADIAL_WEIGHTS):
             element = mu + x * e_t + x * dbeta * up + _cross(wbar, x * (e_r + beta * up))
             u_t = element.dot(e_t)
-            u_p = lam0 + element.dot(normal)
+            u_p = lam0 + x * (l1c * c + l1s * s) + element.dot(normal)
             pitch = theta0 + p["blade_twist"] * x + theta1s * s + theta1c * c
             lift = u_t**2 * pitch - u_p * u_t  # lift per 1/2 rho a c (Omega R)^2
             inplane = u_p * u_t * pitch - u_p**2  # lift tilted back by the inflow angle, same units
@@ -191,6 +253,8 @@ def _main_rotor(p, velocity, rates, controls, unknowns):
         for i, weight_fn in enumerate((1, c, s)):
             flap[i] += weight_fn * flap_residual / AZIMUTHS
         lift_mean += lift_sum / AZIMUTHS
+        loads[0] += moment_sum * c / AZIMUTHS
+        loads[1] += moment_sum * s / AZIMUTHS
         force += (lift_sum * normal - inplane_sum * e_t) / AZIMUTHS
         torque += torque_sum / AZIMUTHS
     ct = a * solidity / 2 * lift_mean
@@ -211,16 +275,25 @@ def _main_rotor(p, velocity, rates, controls, unknowns):
     torque_nm = scale * radius * (torque + delta / a * drag_torque)
     spring = p["spring_on"] * p["blade_count"] / 2 * p["hub_stiffness"]
     shaft_moment = sp.Matrix([-spring * b1s, -spring * b1c, torque_nm])
-    inflow = mu[2]
-    glauert = 2 * lam0 * sp.sqrt(mu[0] ** 2 + mu[1] ** 2 + (lam0 - inflow) ** 2)
     body_force = _body(shaft_force, tilt)
     body_moment = _body(shaft_moment, tilt) + _cross(hub, body_force)
     thrust = -shaft_force[2]
+    if harmonics is None:
+        glauert = 2 * lam0 * sp.sqrt(mu[0] ** 2 + mu[1] ** 2 + (lam0 - mu[2]) ** 2)
+        inflow, gain, static = (ct - glauert,), None, None
+    else:
+        gain = pitt_peters_gain(mu, lam0, lam0 - mu[2])
+        static = gain * sp.Matrix([ct, a * solidity / 2 * loads[0], a * solidity / 2 * loads[1]])
+        # The mean row times 2 V_T: Glauert's C_T - 2 lambda_0 V_T plus the skew coupling, which
+        # Newton solves from any positive start (lambda_0 = C_T / (2 V_T) overshoots below zero).
+        inflow = ((static[0] - lam0) / gain[0, 0], static[1] - l1c, static[2] - l1s)
     return {
         "force": body_force,
         "moment": body_moment,
         "flap": flap,
-        "inflow": ct - glauert,
+        "inflow": inflow,
+        "inflow_gain": gain,
+        "inflow_static": static,
         "ct": ct,
         "thrust": thrust,
         "torque": torque_nm,
@@ -305,20 +378,23 @@ def _surfaces(p, velocity, rates, lam0):
     return force, moment
 
 
-@lru_cache(maxsize=1)
-def sixdof_equations():
-    """Symbolic model.
+@lru_cache(maxsize=len(INFLOW_MODELS))
+def sixdof_equations(inflow="uniform"):
+    """Symbolic model with an inflow model of :data:`INFLOW_MODELS`.
 
     Returns
     -------
     dict
-        ``symbols`` (states, controls, rotor unknowns, parameters), ``rotor_residuals``
-        (3 flap harmonics, main and tail inflow), ``state_derivative`` (in :data:`STATES`
-        order, plus psi_dot) and ``outputs`` (:data:`OUTPUTS`), all given the rotor unknowns.
+        ``symbols`` (states, controls, rotor unknowns (:func:`rotor_unknowns`), parameters),
+        ``rotor_residuals`` (3 flap harmonics, main inflow, tail inflow, then the first-harmonic
+        inflow's two), ``state_derivative`` (in :data:`STATES` order, plus psi_dot) and
+        ``outputs`` (:data:`OUTPUTS`), all given the rotor unknowns; for the Pitt-Peters inflow
+        also ``inflow_gain`` (its L~, 3 x 3) and ``inflow_static`` (L~ C) of the mirrored rotor.
     """
+    unknowns = rotor_unknowns(inflow)
     x = dict(zip(STATES, sp.symbols(STATES, real=True)))
     u = dict(zip(CONTROLS, sp.symbols(CONTROLS, real=True)))
-    z = dict(zip(ROTOR_UNKNOWNS, sp.symbols(ROTOR_UNKNOWNS, real=True)))
+    z = dict(zip(unknowns, sp.symbols(unknowns, real=True)))
     p = dict(zip(PARAMETERS, sp.symbols(PARAMETERS, real=True)))
     gust = sp.Matrix(sp.symbols(GUSTS, real=True))
     velocity = sp.Matrix([x["u"], x["v"], x["w"]])
@@ -338,6 +414,7 @@ def sixdof_equations():
         _mirror_rates(rates, d),
         (u["theta0"], u["theta1s"], d * u["theta1c"]),
         (z["lambda0"], z["beta0"], z["beta1c"], z["beta1s"]),
+        (z["lambda1c"], z["lambda1s"]) if INFLOW_MODELS[inflow] else None,
     )
     main["force"], main["moment"] = _mirror(main["force"], d), _mirror_rates(main["moment"], d)
     tail = _tail_rotor(p, air, rates, u["theta0T"], z["lambda0T"])
@@ -393,7 +470,9 @@ def sixdof_equations():
             "parameters": tuple(p.values()),
             "gusts": tuple(gust),
         },
-        "rotor_residuals": (*main["flap"], main["inflow"], tail["inflow"]),
+        "rotor_residuals": (*main["flap"], main["inflow"][0], tail["inflow"], *main["inflow"][1:]),
         "state_derivative": tuple(derivative[name] for name in STATES) + (psi_dot,),
         "outputs": outputs,
+        "inflow_gain": main["inflow_gain"],
+        "inflow_static": main["inflow_static"],
     }

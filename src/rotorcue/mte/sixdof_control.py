@@ -31,6 +31,7 @@ import control as ct
 import numpy as np
 
 from ..config import load_values
+from ..errors import out_of_range
 from ..vocabulary import PADFIELD_CONTROLS as CONTROLS
 from ..vocabulary import PADFIELD_STATES as STATES
 from .courses import REFERENCE
@@ -254,10 +255,11 @@ def parameter_vector(trim, gains):
     return np.concatenate([np.asarray(trim, float), [getattr(gains, f.name) for f in fields(Gains)]])
 
 
-def rotor_newton(model, iterations):
-    """SX function (z, [x; controls; gust]) -> z after ``iterations`` Newton steps
-    z <- z - (dR/dz)^-1 R(z) on the rotor residual R (inflow and flapping)."""
-    _, residual, _ = model.rotor_parts
+def rotor_newton(model, iterations, residual=None):
+    """SX function (z, p) -> z after ``iterations`` Newton steps z <- z - (dR/dz)^-1 R(z) on the
+    rotor residual R (default: the model's, inflow and flapping, with p = [x; controls; gust]; or
+    another CasADi function (z, p) -> R, such as the flapping alone given the inflow)."""
+    residual = residual or model.rotor_parts[1]
     z, p = ca.SX.sym("z", residual.size1_in(0)), ca.SX.sym("p", residual.size1_in(1))
     value, r = z, residual(z, p)
     step = ca.Function("newton_step", [z, p], [z - ca.solve(ca.jacobian(r, z), r)])
@@ -266,53 +268,69 @@ def rotor_newton(model, iterations):
     return ca.Function("rotor_newton", [z, p], [value])
 
 
-def closed_loop_step(model, dt, rotor_iterations=ROTOR_ITERATIONS):
-    """The RK4 step of the closed loop: ([x; z] (12 + 5), refs (3 x 10: the reference at t,
-    t + dt/2, t + dt), gust (3), :func:`parameter_vector`) -> [x; z] at t + dt.
+def closed_loop_step(model, dt, rotor_iterations=ROTOR_ITERATIONS, inflow_states=False):
+    """The RK4 step of the closed loop: ([x; z] (12 + the model's rotor unknowns), refs (3 x 10:
+    the reference at t, t + dt/2, t + dt), gust (3), :func:`parameter_vector`) -> [x; z] at t + dt.
 
     The controller is evaluated at every stage; the rotor's quasi-steady unknowns z (inflow,
     flapping) are solved at every stage starting from the previous stage's solution: by
     ``rotor_iterations`` Newton steps (an SX function, fit for :mod:`rotorcue.compiled`), or, with
-    None, by CasADi's rootfinder to 1e-12 (the reference method).
+    None, by CasADi's rootfinder to 1e-12 (the reference method). With ``inflow_states`` (a
+    Pitt-Peters model) the inflow entries of z are states integrated with the rest
+    (:attr:`~rotorcue.heli.sixdof.SixDofModel.inflow_parts`) and only the flapping and the
+    tail-rotor inflow are solved.
     """
+    from ..heli.sixdof import assemble
     from ..integrate import rk4_step
 
     size, count = len(REFERENCE), 6 + len(fields(Gains))
     sym = ca.SX if rotor_iterations else ca.MX
     xz, refs, gust, params = (
-        sym.sym("xz", len(AUGMENTED) + 5),
+        sym.sym("xz", len(AUGMENTED) + len(model.rotor_unknowns)),
         sym.sym("refs", 3 * size),
         sym.sym("gust", 3),
         sym.sym("p", count),
     )
     trim, gains = params[:6], Gains(*ca.vertsplit(params[6:]))
     with_rotor, residual, _ = model.rotor_parts
+    if inflow_states:
+        held, free, residual, inflow_rates = model.inflow_parts
     if rotor_iterations:
-        solve = rotor_newton(model, rotor_iterations)
+        solve = rotor_newton(model, rotor_iterations, residual)
     else:
         solve = ca.rootfinder(
             "rotor_warm", "newton", residual, {"abstol": 1e-12, "max_iter": 50, "error_on_fail": True}
         )
     gravity = model.params["gravity"]
-    rotor = [xz[len(AUGMENTED) :]]
+    z0 = xz[len(AUGMENTED) :]
+    rotor = [z0[free] if inflow_states else z0]
 
     def rates(state, stage):
         controls = controller(state, refs[stage * size : (stage + 1) * size], trim, gains, gravity)
-        rotor.append(solve(rotor[-1], ca.vertcat(state[:8], controls, gust)))
-        return ca.vertcat(with_rotor(state[:8], controls, rotor[-1], gust), earth_velocity(state))
+        if not inflow_states:
+            rotor.append(solve(rotor[-1], ca.vertcat(state[:8], controls, gust)))
+            return ca.vertcat(with_rotor(state[:8], controls, rotor[-1], gust), earth_velocity(state))
+        inflow = state[len(AUGMENTED) :]
+        rotor.append(solve(rotor[-1], ca.vertcat(state[:8], controls, inflow, gust)))
+        derivative, inflow_dot = inflow_rates(state[:8], controls, assemble(held, inflow, free, rotor[-1]), gust)
+        return ca.vertcat(derivative, earth_velocity(state), inflow_dot)
 
-    next_state = rk4_step(rates, xz[: len(AUGMENTED)], dt)
-    return ca.Function("closed_loop_step", [xz, refs, gust, params], [ca.vertcat(next_state, rotor[-1])])
+    if not inflow_states:
+        next_state = rk4_step(rates, xz[: len(AUGMENTED)], dt)
+        return ca.Function("closed_loop_step", [xz, refs, gust, params], [ca.vertcat(next_state, rotor[-1])])
+    next_state = rk4_step(rates, ca.vertcat(xz[: len(AUGMENTED)], z0[held]), dt)
+    z = assemble(held, next_state[len(AUGMENTED) :], free, rotor[-1])
+    return ca.Function("closed_loop_step", [xz, refs, gust, params], [ca.vertcat(next_state[: len(AUGMENTED)], z)])
 
 
 @functools.lru_cache(maxsize=16)
-def _flight_function(model, dt, rotor_iterations, compile, n):
+def _flight_function(model, dt, rotor_iterations, compile, n, inflow_states=False):
     """:func:`closed_loop_step` chained over n steps by the one engine (:func:`.engine.chained`:
-    compiled for the SX Newton step, the VM for the rootfinder), once per model, step, method and
-    length in a process."""
+    compiled for the SX Newton step, the VM for the rootfinder), once per model, step, method,
+    length and inflow form in a process."""
     from .engine import chained
 
-    return chained(closed_loop_step(model, dt, rotor_iterations), n, compile)
+    return chained(closed_loop_step(model, dt, rotor_iterations, inflow_states), n, compile)
 
 
 def closed_loop_flight(
@@ -327,6 +345,8 @@ def closed_loop_flight(
     return_rotor=False,
     rotor_iterations=ROTOR_ITERATIONS,
     compile=True,
+    inflow_states=False,
+    inflow_offset=None,
 ):
     """Fly the nonlinear 6-DOF model under :func:`controller` from a trim plus an offset.
 
@@ -350,11 +370,17 @@ def closed_loop_flight(
     gusts : ndarray, shape (3, n), optional
         Body-axis gust velocities (m/s) held over each step (default: still air).
     return_rotor : bool
-        Also return the rotor unknowns at each step's end (shape (n + 1, 5)).
+        Also return the rotor unknowns at each step's end (shape (n + 1, len(model.rotor_unknowns))).
     rotor_iterations : int or None
         Newton steps per stage (None: CasADi's rootfinder to 1e-12, the reference method).
     compile : bool
         Compile the step to C (:func:`rotorcue.compiled.compiled`; the Newton step only).
+    inflow_states : bool
+        Integrate the Pitt-Peters inflow as states (:func:`closed_loop_step`) instead of solving
+        it quasi-steady; only for a model whose ``inflow`` is "pitt-peters".
+    inflow_offset : array_like, shape (3,), optional
+        With ``inflow_states``: added to the start's (lambda_0, lambda_1c, lambda_1s), which are
+        otherwise the quasi-steady solution at the start.
 
     Returns
     -------
@@ -365,9 +391,14 @@ def closed_loop_flight(
     n = int(round(duration / dt))
     reference = reference or hold_trim(point)
     stages = stage_references(reference, n, dt)  # (3 * 10, n)
-    flight = _flight_function(model, dt, rotor_iterations, bool(compile), n)
+    flight = _flight_function(model, dt, rotor_iterations, bool(compile), n, bool(inflow_states))
     start = x0 + np.asarray(initial_offset, float)
     z0 = np.asarray(model.rotor_solver(model.rotor_guess, np.concatenate([start[:8], trim[:4]]))).ravel()
+    if inflow_offset is not None:
+        if not inflow_states:
+            raise out_of_range("inflow_offset", inflow_offset, "None without inflow_states (the inflow is solved)")
+        held = model.inflow_parts[0]
+        z0[held] += np.asarray(inflow_offset, float)
     gusts = np.zeros((3, n)) if gusts is None else np.asarray(gusts, dtype=float)
     params = np.tile(parameter_vector(trim, gains)[:, None], (1, n))
     accumulated = np.asarray(flight(np.concatenate([start, z0]), stages, gusts, params)).T

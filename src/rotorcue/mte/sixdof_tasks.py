@@ -168,7 +168,11 @@ def _trace_sampler(model):
     where a C compiler is found (:mod:`rotorcue.compiled`)."""
     with_rotor, _, outputs = model.rotor_parts
     solve = rotor_newton(model, ROTOR_ITERATIONS)
-    xs, gust, guess = ca.SX.sym("x", len(AUGMENTED)), ca.SX.sym("gust", 3), ca.SX.sym("guess", 5)
+    xs, gust, guess = (
+        ca.SX.sym("x", len(AUGMENTED)),
+        ca.SX.sym("gust", 3),
+        ca.SX.sym("guess", len(model.rotor_unknowns)),
+    )
     ref, params = ca.SX.sym("ref", len(REFERENCE)), ca.SX.sym("p", 6 + len(fields(Gains)))
     controls = controller(xs, ref, params[:6], Gains(*ca.vertsplit(params[6:])), model.params["gravity"])
     z = solve(guess, ca.vertcat(xs[:8], controls, gust))

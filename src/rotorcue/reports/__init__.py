@@ -5,7 +5,7 @@ from . import heli, mte, mte_sixdof, omct, simulator, tailored, tuning
 from .builder import ReportBuilder
 
 REPORTS = {
-    "heli-trim-derivatives": ("Lynx and Bo105 trim, derivatives and modes against Padfield", heli.build, 11),
+    "heli-trim-derivatives": ("Lynx and Bo105 trim, derivatives and modes against Padfield", heli.build, 12),
     "omct-verification": ("OMCT verification: ten tests, analytic and time domain", omct.build_verification, 2),
     "omct-sensitivity": ("OMCT sensitivity: settings, amplitude, test-1 surge input", omct.build_sensitivity, 4),
     "mte": ("Mission task elements: take-off & abort, hover", mte.build, 2),

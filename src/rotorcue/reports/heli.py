@@ -243,7 +243,8 @@ def build(report, quick=False, progress=None):
         f"{report.fact('pitch_peak_linear', np.max(np.abs(linear)), '{:.1f}')} deg linear. The reference has "
         "them parting after 20 s, once the pitch passes -20 deg.",
     )
-    _bo105_section(report, _sixdof_section(report, progress), progress)
+    aircraft = _bo105_section(report, _sixdof_section(report, progress), progress)
+    _inflow_section(report, aircraft, progress)
 
 
 # Why the largest remaining disagreements remain: the physical term responsible, measured by the
@@ -505,6 +506,102 @@ def _bo105_section(report, lynx, progress=None):
         "deg off at 140 kt, where the fuselage's pitching moment (below) sets the attitude."
     )
     _misses(report, "the Bo105", bo105, goals["bo105"], _BO105_CAUSES)
+    return aircraft
+
+
+INFLOW_DERIVATIVES = ("Lp", "Mq", "L_theta1c")  # the hover rotor derivatives the inflow moves most
+INFLOW_GOAL_COLUMNS = [
+    "aircraft",
+    "inflow",
+    "rotor_within_10pct",
+    "all_within_25pct",
+    "modes_within_15pct",
+    *(f"{who}_{name}" for name in INFLOW_DERIVATIVES for who in ("hover", "padfield")),
+]
+
+
+def _inflow_section(report, uniform, progress=None):
+    """What Pitt-Peters' first-harmonic inflow changes, both aircraft (``uniform``: their reports
+    with the files' uniform inflow, by model name)."""
+    from ..heli.sixdof_analysis import goal_summary, padfield_speeds_m_s, sixdof_report
+
+    models = {name: helicopter(name) for name in uniform}
+    pitt = {
+        name: [
+            sixdof_report(model.with_values(inflow="pitt-peters"), s, compare_padfield=True)
+            for s in padfield_speeds_m_s(model.reference_matrices())
+        ]
+        for name, model in models.items()
+    }
+    if progress:
+        progress()
+    report.text("## First-harmonic inflow (Pitt-Peters): what it changes")
+    report.text(
+        "A model file's `inflow` chooses the inflow: `uniform` (Glauert's, both packaged aircraft) or "
+        "`pitt-peters`, Pitt and Peters' mean and first-harmonic inflow lambda_0 + x (lambda_1c cos psi + "
+        "lambda_1s sin psi), driven by the thrust and the lift's first-harmonic moments with the wake-skew "
+        "couplings (design record, the 6-DOF section). In trims and derivatives it is quasi-steady, as "
+        "Padfield tabulates his; `SixDofModel.inflow_dynamics` and `linearise(..., inflow_states=True)` give "
+        "it as three states for flight."
+    )
+    rows = {}
+    for name, model in models.items():
+        for inflow, reports in (("uniform", uniform[name]), ("pitt-peters", pitt[name])):
+            goals = goal_summary(reports)
+            hover = reports[0]
+            rows[name, inflow] = {
+                "aircraft": model.aircraft,
+                "inflow": inflow,
+                **{k: float(np.mean([g[k] for g in goals])) for k in INFLOW_GOAL_COLUMNS[2:5]},
+                **{f"hover_{n}": hover["principal"][n] for n in INFLOW_DERIVATIVES},
+                **{f"padfield_{n}": hover["padfield_principal"][n] for n in INFLOW_DERIVATIVES},
+            }
+    report.table(
+        "inflow_goals.csv",
+        list(rows.values()),
+        INFLOW_GOAL_COLUMNS,
+        "Goals averaged over Padfield's eight speeds with each inflow, and the hover roll damping L_p (1/s), "
+        "pitch damping M_q (1/s) and roll control L_theta1c (1/s^2), rotorcue's and Padfield's.",
+        fmt="{:.3f}",
+    )
+    lynx = models["lynx-6dof"]
+    lam = lynx.trim(0.0).outputs["lambda0"]
+    p = lynx.params
+    a_s = p["lift_curve_slope"] * p["blade_count"] * p["blade_chord"] / (np.pi * p["rotor_radius"])
+
+    def fact(name, inflow, key, fmt="{:.2f}"):
+        which = "" if key.startswith("padfield") else f"_{inflow.replace('-', '_')}"
+        return report.fact(f"{name.split('-')[0]}_{key}{which}", rows[name, inflow][key], fmt)
+
+    report.text(
+        "In hover the first harmonics follow the blade's aerodynamic moment (local momentum theory, "
+        "lambda_1 = C_1 / lambda_0), which divides the Lock number by 1 + a s / (16 lambda_0) = "
+        f"{report.fact('lynx_lock_reduction', 1 + a_s / (16 * lam), '{:.2f}')} for the Lynx. The disc then lags a "
+        "body rate more, so the hub moment per rate grows: the Lynx's hover L_p goes from "
+        f"{fact('lynx-6dof', 'uniform', 'hover_Lp')} to {fact('lynx-6dof', 'pitt-peters', 'hover_Lp')} /s "
+        f"(Padfield {fact('lynx-6dof', 'uniform', 'padfield_Lp')}) and the Bo105's from "
+        f"{fact('bo105', 'uniform', 'hover_Lp')} to {fact('bo105', 'pitt-peters', 'hover_Lp')} "
+        f"(Padfield {fact('bo105', 'uniform', 'padfield_Lp')}), while the cyclic's moment falls (the same "
+        "reduced Lock number, less flapping per cyclic). In forward flight the wake skew adds Glauert's "
+        "gradient, more inflow at the rear of the disc; L_p approaches the uniform model's (and Padfield's) above 60 kt "
+        "as the mass flow grows, M_q stays larger at every speed. Averaged over the speeds, the principal derivatives within 25 % go from "
+        f"{fact('lynx-6dof', 'uniform', 'all_within_25pct')} to {fact('lynx-6dof', 'pitt-peters', 'all_within_25pct')} "
+        f"(Lynx) and from {fact('bo105', 'uniform', 'all_within_25pct')} to "
+        f"{fact('bo105', 'pitt-peters', 'all_within_25pct')} (Bo105), the modes within 15 % from "
+        f"{fact('lynx-6dof', 'uniform', 'modes_within_15pct')} to {fact('lynx-6dof', 'pitt-peters', 'modes_within_15pct')} "
+        f"and from {fact('bo105', 'uniform', 'modes_within_15pct')} to "
+        f"{fact('bo105', 'pitt-peters', 'modes_within_15pct')}. So Padfield's tabulated derivatives carry no "
+        "first-harmonic inflow feedback on the rates, and the packaged aircraft keep the uniform inflow to be "
+        "compared with them; the Pitt-Peters form is there for flight, where the inflow's lag matters."
+    )
+    labelled = {models[n].aircraft: {"uniform": uniform[n], "pitt-peters": pitt[n]} for n in models}
+    report.figure(
+        "inflow_derivatives.png",
+        lambda path: plots.save(plots.draw_inflow_derivatives(labelled, INFLOW_DERIVATIVES), path),
+        "Hover-dominant rotor derivatives against speed with the uniform inflow (solid) and Pitt-Peters' "
+        "(dashed), against Padfield's Helisim (markers): the first harmonics raise the rate damping and lower "
+        "the cyclic's moment, most in hover.",
+    )
 
 
 def _reduction(report):

@@ -285,8 +285,8 @@ def test_the_inflow_states_fly_the_closed_loop(pitt_hover):
     assert (kicked[1, 0] - lam) / (kicked[0, 0] - lam) == pytest.approx(math.exp(-rate * 0.01), rel=2e-3)
     offset = np.zeros(12)
     offset[9], offset[10], offset[11], offset[8] = -0.3, 0.5, 0.2, np.radians(1.0)
-    _, quasi = closed_loop_flight(model, point, gains, offset, 20.0)
-    _, dynamic = closed_loop_flight(model, point, gains, offset, 20.0, inflow_states=True)
+    _, quasi = closed_loop_flight(model, point, gains, offset, 20.0, inflow_states=False)
+    _, dynamic = closed_loop_flight(model, point, gains, offset, 20.0)  # the model's own: states
     assert np.max(np.abs(dynamic[:, 9:] - quasi[:, 9:])) < 0.01 * 0.5
 
 
@@ -295,7 +295,23 @@ def test_inflow_states_need_the_pitt_peters_inflow(pitt_hover):
 
     model, point, gains = pitt_hover
     with pytest.raises(RotorcueError, match="inflow_offset"):
-        closed_loop_flight(model, point, gains, np.zeros(12), 0.1, inflow_offset=[0.01, 0, 0])
+        closed_loop_flight(model, point, gains, np.zeros(12), 0.1, inflow_states=False, inflow_offset=[0.01, 0, 0])
+    with pytest.raises(RotorcueError, match="inflow_states"):
+        closed_loop_flight(model, point, gains, np.zeros(12), 0.1, inflow_states="yes")
     uniform = rc.helicopter("lynx-6dof")
     with pytest.raises(RotorcueError, match="inflow"):
         closed_loop_flight(uniform, uniform.trim(0.0), gains, np.zeros(12), 0.1, inflow_states=True)
+
+
+def test_a_pitt_peters_task_is_flown_with_the_inflow_as_states(pitt_hover):
+    """A task flown by a Pitt-Peters model integrates its inflow (the flight's default) and its
+    trace samples the flapping given that inflow: the lateral reposition starts at the trim, whose
+    specific forces the first sample has (to 1e-9: the inflow starts at its quasi-steady value),
+    and it flies to the end with every sample's rotor converged (the sampler refuses otherwise),
+    arriving over the course's end point."""
+    model, point, _ = pitt_hover
+    trace = rc.fly("lateral-reposition", model=model)
+    _, outputs = model.evaluate(point.state, point.controls)
+    for axis in ("x", "y", "z"):
+        assert trace[f"specific_force_{axis}"][0] == pytest.approx(outputs[f"specific_force_{axis}"], abs=1e-9)
+    assert trace["y"][-1] == pytest.approx(trace["y_ref"][-1], abs=0.1)  # 121.9 m (400 ft) to the right

@@ -355,10 +355,21 @@ class SixDofModel(Helicopter):
         flap = ca.Function(
             "flap_residual",
             [zq, ca.vertcat(x, u, lam, g)],
-            [ca.substitute(residual[rows], z, assemble(held, lam, free, zq))],
+            [ca.substitute(residual[rows], z, _assemble(held, lam, free, zq))],
         )
         rate = self.params["rotor_speed"] * ca.solve(gain, static - z[held]) / ca.DM(PITT_PETERS_MASS)
         return held, free, flap, ca.Function("inflow_rates", [x, u, z, g], [derivative, rate])
+
+    @property
+    def has_inflow_states(self):
+        """Whether the inflow can be flown as states (:attr:`inflow_parts`): the Pitt-Peters inflow."""
+        return bool(INFLOW_MODELS[self.inflow])
+
+    def assemble_rotor(self, inflow, rest):
+        """The rotor unknowns z (CasADi) from the inflow states and the quasi-steady rest, in the
+        order of :attr:`inflow_parts`' ``held`` and ``free``."""
+        held, free = self.inflow_parts[:2]
+        return _assemble(held, inflow, free, rest)
 
     @cached_property
     def inflow_dynamics(self):
@@ -377,7 +388,7 @@ class SixDofModel(Helicopter):
         xm, um = ca.MX.sym("x", len(STATES)), ca.MX.sym("u", len(CONTROLS))
         lm, gm = ca.MX.sym("inflow", len(held)), ca.MX.sym("gust", len(GUSTS))
         solved = solver([self.rotor_guess[i] for i in free], ca.vertcat(xm, um, lm, gm))
-        zm = assemble(held, lm, free, solved)
+        zm = _assemble(held, lm, free, solved)
         der, lam_dot = rates(xm, um, zm, gm)
         return ca.Function(
             "sixdof_inflow_dynamics",
@@ -458,9 +469,7 @@ class SixDofModel(Helicopter):
         return np.asarray(a), np.asarray(b)
 
 
-def assemble(held, inflow, free, rest):
-    """The rotor unknowns z put together from the inflow states (at indices ``held``) and the
-    quasi-steady rest (at ``free``), CasADi column vectors either."""
+def _assemble(held, inflow, free, rest):
     parts = {**dict(zip(held, ca.vertsplit(inflow))), **dict(zip(free, ca.vertsplit(rest)))}
     return ca.vertcat(*[parts[i] for i in range(len(held) + len(free))])
 

@@ -280,7 +280,6 @@ def closed_loop_step(model, dt, rotor_iterations=ROTOR_ITERATIONS, inflow_states
     (:attr:`~rotorcue.heli.sixdof.SixDofModel.inflow_parts`) and only the flapping and the
     tail-rotor inflow are solved.
     """
-    from ..heli.sixdof import assemble
     from ..integrate import rk4_step
 
     size, count = len(REFERENCE), 6 + len(fields(Gains))
@@ -312,14 +311,14 @@ def closed_loop_step(model, dt, rotor_iterations=ROTOR_ITERATIONS, inflow_states
             return ca.vertcat(with_rotor(state[:8], controls, rotor[-1], gust), earth_velocity(state))
         inflow = state[len(AUGMENTED) :]
         rotor.append(solve(rotor[-1], ca.vertcat(state[:8], controls, inflow, gust)))
-        derivative, inflow_dot = inflow_rates(state[:8], controls, assemble(held, inflow, free, rotor[-1]), gust)
+        derivative, inflow_dot = inflow_rates(state[:8], controls, model.assemble_rotor(inflow, rotor[-1]), gust)
         return ca.vertcat(derivative, earth_velocity(state), inflow_dot)
 
     if not inflow_states:
         next_state = rk4_step(rates, xz[: len(AUGMENTED)], dt)
         return ca.Function("closed_loop_step", [xz, refs, gust, params], [ca.vertcat(next_state, rotor[-1])])
     next_state = rk4_step(rates, ca.vertcat(xz[: len(AUGMENTED)], z0[held]), dt)
-    z = assemble(held, next_state[len(AUGMENTED) :], free, rotor[-1])
+    z = model.assemble_rotor(next_state[len(AUGMENTED) :], rotor[-1])
     return ca.Function("closed_loop_step", [xz, refs, gust, params], [ca.vertcat(next_state[: len(AUGMENTED)], z)])
 
 
@@ -345,7 +344,7 @@ def closed_loop_flight(
     return_rotor=False,
     rotor_iterations=ROTOR_ITERATIONS,
     compile=True,
-    inflow_states=False,
+    inflow_states=None,
     inflow_offset=None,
 ):
     """Fly the nonlinear 6-DOF model under :func:`controller` from a trim plus an offset.
@@ -375,9 +374,10 @@ def closed_loop_flight(
         Newton steps per stage (None: CasADi's rootfinder to 1e-12, the reference method).
     compile : bool
         Compile the step to C (:func:`rotorcue.compiled.compiled`; the Newton step only).
-    inflow_states : bool
-        Integrate the Pitt-Peters inflow as states (:func:`closed_loop_step`) instead of solving
-        it quasi-steady; only for a model whose ``inflow`` is "pitt-peters".
+    inflow_states : bool, optional
+        Integrate the Pitt-Peters inflow as states (:func:`closed_loop_step`) or solve it
+        quasi-steady (False); True only for a model whose ``inflow`` is "pitt-peters". Default:
+        the model's own, states where it has them (``model.has_inflow_states``).
     inflow_offset : array_like, shape (3,), optional
         With ``inflow_states``: added to the start's (lambda_0, lambda_1c, lambda_1s), which are
         otherwise the quasi-steady solution at the start.
@@ -387,6 +387,10 @@ def closed_loop_flight(
     t : ndarray, shape (n + 1,)
     states : ndarray, shape (n + 1, 12)
     """
+    if inflow_states is None:
+        inflow_states = model.has_inflow_states
+    elif not isinstance(inflow_states, (bool, np.bool_)):
+        raise out_of_range("inflow_states", inflow_states, "True | False | None (None: the model's own)")
     x0, trim = trim_point(point)
     n = int(round(duration / dt))
     reference = reference or hold_trim(point)

@@ -164,10 +164,11 @@ def _controls_and_cues(model, point, gains, states, rotor, gusts, reference):
 
 @functools.lru_cache(maxsize=4)
 def _trace_sampler(model):
-    """(x, gust, rotor guess, reference, parameters) -> controls, x_dot, f_x, f_y, f_z; compiled
-    where a C compiler is found (:mod:`rotorcue.compiled`)."""
-    with_rotor, _, outputs = model.rotor_parts
-    solve = rotor_newton(model, ROTOR_ITERATIONS)
+    """(x, gust, rotor guess, reference, parameters) -> controls, x_dot, f_x, f_y, f_z, the rotor
+    residual; compiled where a C compiler is found (:mod:`rotorcue.compiled`). Where the flight
+    integrated the inflow (``model.has_inflow_states``, :func:`closed_loop_flight`'s default) the
+    guess's inflow is the flight's own and only the flapping is solved."""
+    with_rotor, residual, outputs = model.rotor_parts
     xs, gust, guess = (
         ca.SX.sym("x", len(AUGMENTED)),
         ca.SX.sym("gust", 3),
@@ -175,11 +176,17 @@ def _trace_sampler(model):
     )
     ref, params = ca.SX.sym("ref", len(REFERENCE)), ca.SX.sym("p", 6 + len(fields(Gains)))
     controls = controller(xs, ref, params[:6], Gains(*ca.vertsplit(params[6:])), model.params["gravity"])
-    z = solve(guess, ca.vertcat(xs[:8], controls, gust))
+    if model.has_inflow_states:
+        held, free, flap, _ = model.inflow_parts
+        given = ca.vertcat(xs[:8], controls, guess[held], gust)
+        rest = rotor_newton(model, ROTOR_ITERATIONS, flap)(guess[free], given)
+        z, error = model.assemble_rotor(guess[held], rest), ca.norm_inf(flap(rest, given))
+    else:
+        z = rotor_newton(model, ROTOR_ITERATIONS)(guess, ca.vertcat(xs[:8], controls, gust))
+        error = ca.norm_inf(residual(z, ca.vertcat(xs[:8], controls, gust)))
     derivative = with_rotor(xs[:8], controls, z, gust)
     out = outputs(xs[:8], controls, z, gust)
     names = list(model.outputs)
-    _, residual, _ = model.rotor_parts
     return compiled(
         ca.Function(
             "trace_sample",
@@ -190,7 +197,7 @@ def _trace_sampler(model):
                 out[names.index("specific_force_x")],
                 out[names.index("specific_force_y")],
                 out[names.index("specific_force_z")],
-                ca.norm_inf(residual(z, ca.vertcat(xs[:8], controls, gust))),
+                error,
             ],
         )
     )

@@ -263,8 +263,8 @@ _CAUSES = {
     "difference is a large relative one",
     "X_theta1s": "the rotor's in-plane (H) force under cyclic: rotorcue resolves blade-element in-plane forces in "
     "shaft axes, Helisim in hub-wind axes with its own H-force terms",
-    "Lv": "lateral flapping with sideslip: Helisim's inflow has first-harmonic (wake-skew) terms that rotorcue's "
-    "uniform inflow has not",
+    "Lv": "lateral flapping with sideslip at low speed: the uniform inflow gives too little of it and Pitt-Peters' "
+    "first harmonics too much (the inflow section below), so Helisim's inflow lies between the two",
 }
 
 
@@ -509,7 +509,7 @@ def _bo105_section(report, lynx, progress=None):
     return aircraft
 
 
-INFLOW_DERIVATIVES = ("Lp", "Mq", "L_theta1c")  # the hover rotor derivatives the inflow moves most
+INFLOW_DERIVATIVES = ("Lp", "Mq", "L_theta1c", "Lv")  # the rotor derivatives the inflow moves most
 INFLOW_GOAL_COLUMNS = [
     "aircraft",
     "inflow",
@@ -561,7 +561,8 @@ def _inflow_section(report, uniform, progress=None):
         list(rows.values()),
         INFLOW_GOAL_COLUMNS,
         "Goals averaged over Padfield's eight speeds with each inflow, and the hover roll damping L_p (1/s), "
-        "pitch damping M_q (1/s) and roll control L_theta1c (1/s^2), rotorcue's and Padfield's.",
+        "pitch damping M_q (1/s), roll control L_theta1c (1/s^2) and dihedral L_v (rad/(m s)), rotorcue's and "
+        "Padfield's.",
         fmt="{:.3f}",
     )
     lynx = models["lynx-6dof"]
@@ -584,7 +585,8 @@ def _inflow_section(report, uniform, progress=None):
         f"(Padfield {fact('bo105', 'uniform', 'padfield_Lp')}), while the cyclic's moment falls (the same "
         "reduced Lock number, less flapping per cyclic). In forward flight the wake skew adds Glauert's "
         "gradient, more inflow at the rear of the disc; L_p approaches the uniform model's (and Padfield's) above 60 kt "
-        "as the mass flow grows, M_q stays larger at every speed. Averaged over the speeds, the principal derivatives within 25 % go from "
+        "as the mass flow grows, M_q stays larger at every speed; the dihedral L_v comes closer to Padfield's "
+        "above 40 kt and overshoots it below. Averaged over the speeds, the principal derivatives within 25 % go from "
         f"{fact('lynx-6dof', 'uniform', 'all_within_25pct')} to {fact('lynx-6dof', 'pitt-peters', 'all_within_25pct')} "
         f"(Lynx) and from {fact('bo105', 'uniform', 'all_within_25pct')} to "
         f"{fact('bo105', 'pitt-peters', 'all_within_25pct')} (Bo105), the modes within 15 % from "
@@ -598,9 +600,9 @@ def _inflow_section(report, uniform, progress=None):
     report.figure(
         "inflow_derivatives.png",
         lambda path: plots.save(plots.draw_inflow_derivatives(labelled, INFLOW_DERIVATIVES), path),
-        "Hover-dominant rotor derivatives against speed with the uniform inflow (solid) and Pitt-Peters' "
-        "(dashed), against Padfield's Helisim (markers): the first harmonics raise the rate damping and lower "
-        "the cyclic's moment, most in hover.",
+        "Rotor derivatives against speed with the uniform inflow (solid) and Pitt-Peters' (dashed), against "
+        "Padfield's Helisim (markers): the first harmonics raise the rate damping and the low-speed dihedral "
+        "L_v and lower the cyclic's moment, most in hover.",
     )
 
 

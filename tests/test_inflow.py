@@ -235,8 +235,22 @@ def test_the_inflow_key_is_checked(tmp_path):
     assert rc.helicopter(str(_file(tmp_path, [], drop=("inflow",)))).inflow == "uniform"
     with pytest.raises(RotorcueError, match="inflow"):
         _ = rc.helicopter("lynx-6dof").inflow_dynamics
-    with pytest.raises(RotorcueError, match="inflow"):
-        rc.helicopter("lynx-6dof").with_values(inflow="vortex")
+    for bad in ("vortex", "", ["uniform"], None):
+        with pytest.raises(RotorcueError, match="inflow"):
+            rc.helicopter("lynx-6dof").with_values(inflow=bad)
+
+
+def test_a_bad_inflow_in_a_model_file_is_exit_2_with_one_line(tmp_path, monkeypatch, capsys):
+    from test_aircraft import _file
+
+    from rotorcue.cli import main
+
+    path = _file(tmp_path, [('value = "uniform"', 'value = "Pitt-Peters"')])
+    monkeypatch.chdir(tmp_path)
+    assert main(["trim", "--model", str(path), "--speed", "0"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "inflow" in err[0] and "pitt-peters" in err[0], err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["model.toml"]  # nothing written
 
 
 def test_a_pitt_peters_aircraft_flies_the_closed_loop_from_its_trim():
@@ -298,6 +312,11 @@ def test_inflow_states_need_the_pitt_peters_inflow(pitt_hover):
         closed_loop_flight(model, point, gains, np.zeros(12), 0.1, inflow_states=False, inflow_offset=[0.01, 0, 0])
     with pytest.raises(RotorcueError, match="inflow_states"):
         closed_loop_flight(model, point, gains, np.zeros(12), 0.1, inflow_states="yes")
+    for bad in ([0.01, 0.0], [0.01, 0.0, float("nan")], [True, 0.0, 0.0], "0.01", []):
+        with pytest.raises(RotorcueError, match="inflow_offset"):
+            closed_loop_flight(model, point, gains, np.zeros(12), 0.1, inflow_offset=bad)
+    with pytest.raises(RotorcueError, match="inflow_states"):
+        model.linearise(point, inflow_states="yes")
     uniform = rc.helicopter("lynx-6dof")
     with pytest.raises(RotorcueError, match="inflow"):
         closed_loop_flight(uniform, uniform.trim(0.0), gains, np.zeros(12), 0.1, inflow_states=True)

@@ -83,6 +83,13 @@ TIP_SPEED = Rule(150.0, 250.0, unit="m/s")  # Omega R of every helicopter flying
 FLAP_CONSISTENCY = 0.05  # lambda_beta^2 - 1 and K_beta gamma / (rho a c R^4 Omega^2) agree this well
 
 
+def check_inflow(value):
+    """An inflow model's name (a key of ``INFLOW_MODELS``), or the error naming ``inflow``."""
+    if not isinstance(value, str) or value not in INFLOW_MODELS:
+        raise out_of_range("inflow", value, " | ".join(INFLOW_MODELS))
+    return value
+
+
 def load_sixdof_parameters(path=None):
     """Parameters of ``models/lynx_6dof.toml`` (or a user file with its keys and units), validated:
     the one rule for numbers, the physical ranges (:data:`PHYSICAL`, the tip speed, the flap
@@ -102,9 +109,7 @@ def load_sixdof_parameters(path=None):
     for key, value in text.items():
         if value is not None and (not isinstance(value, str) or not value.strip()):
             raise out_of_range(key, value, "a text")
-    inflow = values.pop("inflow", DEFAULT_INFLOW)
-    if not isinstance(inflow, str) or inflow not in INFLOW_MODELS:
-        raise out_of_range("inflow", inflow, " | ".join(INFLOW_MODELS))
+    inflow = check_inflow(values.pop("inflow", DEFAULT_INFLOW))
     rotation = values.get("rotation")
     if rotation not in ROTATIONS:
         raise out_of_range("rotation", rotation, f"{' | '.join(ROTATIONS)} (the main rotor seen from above)")
@@ -174,9 +179,7 @@ class SixDofModel(Helicopter):
 
     @classmethod
     def from_parameters(cls, params, name="lynx-6dof"):
-        inflow = params.get("inflow", DEFAULT_INFLOW)
-        if inflow not in INFLOW_MODELS:
-            raise out_of_range("inflow", inflow, " | ".join(INFLOW_MODELS))
+        inflow = check_inflow(params.get("inflow", DEFAULT_INFLOW))
         return cls(
             tuple((key, float(params[key])) for key in PARAMETERS),
             inflow=inflow,
@@ -628,6 +631,9 @@ def linearise_sixdof(model, point, heading=False, inflow_states=False):
     control.StateSpace
         Outputs are the states.
     """
+    for name, flag in (("heading", heading), ("inflow_states", inflow_states)):
+        if not isinstance(flag, (bool, np.bool_)):
+            raise out_of_range(name, flag, "True | False")
     xm, um = ca.MX.sym("x", len(STATES)), ca.MX.sym("u", len(CONTROLS))
     states = list(STATES) + (["psi"] if heading else [])
     if inflow_states:

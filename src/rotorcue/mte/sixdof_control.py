@@ -32,6 +32,7 @@ import numpy as np
 
 from ..config import load_values
 from ..errors import out_of_range
+from ..validation import ANY
 from ..vocabulary import PADFIELD_CONTROLS as CONTROLS
 from ..vocabulary import PADFIELD_STATES as STATES
 from .courses import REFERENCE
@@ -402,7 +403,10 @@ def closed_loop_flight(
         if not inflow_states:
             raise out_of_range("inflow_offset", inflow_offset, "None without inflow_states (the inflow is solved)")
         held = model.inflow_parts[0]
-        z0[held] += np.asarray(inflow_offset, float)
+        offset = list(inflow_offset) if np.ndim(inflow_offset) == 1 else []
+        if len(offset) != len(held) or not all(ANY.accepts(v) for v in offset):
+            raise out_of_range("inflow_offset", inflow_offset, "three finite numbers (lambda_0, lambda_1c, lambda_1s)")
+        z0[held] += np.asarray(offset, dtype=float)
     gusts = np.zeros((3, n)) if gusts is None else np.asarray(gusts, dtype=float)
     params = np.tile(parameter_vector(trim, gains)[:, None], (1, n))
     accumulated = np.asarray(flight(np.concatenate([start, z0]), stages, gusts, params)).T

@@ -116,6 +116,49 @@ def test_the_coarse_phase_guide_gives_the_dense_guides_branches(monkeypatch):
     np.testing.assert_allclose(coarse["phase_deg"], dense["phase_deg"], rtol=0, atol=1e-9)
 
 
+def test_drives_stacked_in_one_pass_equal_each_drive_alone():
+    """The excitations of one OMCT in one pass over the flow (stacked_responses, with and without
+    the tilt variants) against one pass per drive (linear_responses, tilt_variants): equal to the
+    last bit wherever the response is not exactly zero (the stacked pass carries an input one
+    drive leaves at rest as zeros, which can only change the sign of a zero). Then the analytic
+    values and branch-ruled phases of all excitations at once against one excitation at a time,
+    for one setting (the dense guide) and 40 (the coarse one), rate limiting on and off."""
+    from rotorcue.cueing.linear import stacked_responses, tilt_variants
+    from rotorcue.omct.core import analytic, analytic_many, analytic_phases, analytic_phases_many
+    from rotorcue.omct.definitions import load_signal_table
+    from rotorcue.omct.run import omct_excitations
+
+    rng = np.random.default_rng(21)
+    settings = [_random_setting(rng, STRUCTURES[k % 2]) for k in range(8)]
+    table = load_signal_table()
+    excitations = omct_excitations(settings[0], table, sorted(table.tests))
+    drives = [e.drive for e in excitations]
+    stacked = stacked_responses(settings, table.frequencies, drives)
+    variants = stacked_responses(settings, table.frequencies, drives, tilt_variants=True)
+    assert stacked.shape == (len(drives), 9, 8, 12) and variants.shape == (len(drives), 3, 9, 8, 12)
+    for k, drive in enumerate(drives):
+        for together, alone in (
+            (stacked[k], linear_responses(settings, table.frequencies, drive=drive)),
+            (variants[k], tilt_variants(settings, table.frequencies, drive)),
+        ):
+            nonzero = alone != 0
+            assert np.all(together[~nonzero] == 0)
+            np.testing.assert_array_equal(together[nonzero], alone[nonzero])
+    many = [settings[:1], [s.with_overrides({"tilt.rate_limit": 2.0}) for s in settings] * 5]
+    for batch in many:
+        results = analytic_many(batch, excitations)
+        phases = analytic_phases_many(batch, excitations, [r.values for r in results])
+        for excitation, result, phase in zip(excitations, results, phases):
+            alone = analytic(batch, excitation)
+            np.testing.assert_array_equal(result.rate_limited, alone.rate_limited)
+            np.testing.assert_array_equal(result.pose, alone.pose)
+            assert result.values.keys() == alone.values.keys() == phase.keys()
+            for label in alone.values:
+                np.testing.assert_array_equal(result.values[label], alone.values[label])
+                np.testing.assert_array_equal(phase[label], analytic_phases(batch, excitation, alone.values)[label])
+    assert np.any([r.rate_limited for r in analytic_many(many[1], excitations)])
+
+
 @pytest.mark.parametrize("structure", STRUCTURES)
 def test_the_settled_outputs_by_hand(structure):
     """Held inputs settle the linear washout as its blocks at zero frequency do (small angles): a

@@ -190,7 +190,7 @@ def _responses(batch, omega, zero, drive, width):
 def _evaluate_batch(params, omega, zero, drive, width):
     batch = as_batch(params)
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
-    if drive is not None:
+    if drive is not None:  # (6, [width,] setting or 1, frequency): a width axis drives each width apart
         drive = np.asarray(drive, dtype=complex)
         drive = drive[:, None] if drive.ndim == 2 else drive
     result = np.empty((len(OUTPUTS), width, len(batch), omega.size), dtype=complex)
@@ -198,7 +198,9 @@ def _evaluate_batch(params, omega, zero, drive, width):
         if not members:
             continue
         part = batch if len(members) == len(batch) else batch.subset(members)
-        d = None if drive is None else drive[:, members if drive.shape[1] > 1 else slice(None)]
+        d = None
+        if drive is not None:
+            d = drive[..., members, :] if drive.shape[-2] > 1 else drive
         result[:, :, members] = _responses(part, omega, zero, d, width)
     return result
 
@@ -271,5 +273,38 @@ def tilt_variants(params, omega, drive):
     -------
     ndarray of complex
     """
-    result = _evaluate_batch(params, omega, {"tilt_pitch": 1, "tilt_roll": 2}, drive, 3)
-    return np.moveaxis(result, 1, 0)
+    return stacked_responses(params, omega, [drive], tilt_variants=True)[0]
+
+
+def stacked_responses(params, omega, drives, tilt_variants=False):
+    """The outputs for several drives at the same frequencies in one pass over the flow (each
+    drive one slice of the signals' leading axis), optionally each with its tilt variants.
+
+    Every element sees the arithmetic of its own drive's pass; an input that one drive leaves
+    at zero and another drives is carried as zeros rather than skipped, which changes at most
+    the sign of an exactly zero response (x + 0 = x for every nonzero x).
+
+    Parameters
+    ----------
+    params : sequence of WashoutParameters or WashoutBatch
+    omega : array_like
+        Frequencies (rad/s).
+    drives : sequence of array_like of complex, each shape (6, n) or (6, S, n)
+    tilt_variants : bool
+        Each drive with both tilts, without the pitch tilt and without the roll tilt
+        (:func:`tilt_variants`).
+
+    Returns
+    -------
+    ndarray of complex, shape (E, 9, S, n), or (E, 3, 9, S, n) with the variants
+    """
+    drives = [np.asarray(d, dtype=complex) for d in drives]
+    drives = np.stack(np.broadcast_arrays(*(d[:, None] if d.ndim == 2 else d for d in drives)), axis=1)
+    count, stacked = drives.shape[1], 3 if tilt_variants else 1
+    zero = {}
+    if tilt_variants:
+        zero = {"tilt_pitch": list(range(1, 3 * count, 3)), "tilt_roll": list(range(2, 3 * count, 3))}
+    result = _evaluate_batch(params, omega, zero, np.repeat(drives, stacked, axis=1), count * stacked)
+    result = result.reshape(result.shape[0], count, stacked, *result.shape[2:])
+    result = np.moveaxis(result, 0, 2)  # (E, variant, output, S, n)
+    return result if tilt_variants else result[:, 0]

@@ -30,7 +30,7 @@ from typing import Callable, Optional
 import numpy as np
 
 from ..cueing.hexapod import actuator_lengths
-from ..cueing.linear import WashoutBatch, as_batch, linear_responses, lowpass_response, tilt_variants
+from ..cueing.linear import WashoutBatch, as_batch, linear_responses, stacked_responses
 from ..cueing.motion import simulate_motion
 from ..cueing.signal_flow import INPUTS, OUTPUTS
 from ..phase import anchored, branch_curve, nearest_branch
@@ -46,7 +46,9 @@ POSE = SIMULATOR_POSE  # the pose amplitudes' order
 STROKE_PHASES = 72  # 5 deg steps over a period for the predicted stroke extremes
 GUIDE_POINTS = 241  # the dense linear curve the phase branches are read on (where the coarse one steps fast)
 COARSE_STEPS = 4  # steps of the coarse guide between consecutive OMCT frequencies (divides the dense grid's 20)
-COARSE_FROM = 32  # settings from which the coarse grid and its refinement are cheaper (benchmarks/bench_analytic.py)
+COARSE_FROM = (
+    32  # settings from which the coarse grid (and passes per excitation) are cheaper (benchmarks/bench_analytic.py)
+)
 ANCHOR_TIE = 0.9  # coarse local maxima above this fraction of the largest gain are anchor candidates
 COARSE_STEP_DEG = 45.0  # a coarse step above this (or an anchor this near +-180 deg) reads the dense curve
 _PHASES = np.linspace(0, 2 * np.pi, STROKE_PHASES + 1)[:-1]
@@ -109,16 +111,25 @@ def tilt_amplitudes(settings, excitation):
     """Pitch and roll tilt-command amplitudes (rad) of an excitation, each shape (S, F):
     abs(K LP f / g) for f_x and f_y (small angles)."""
     batch = as_batch(settings)
+    return _tilt_amplitudes(batch, np.asarray(excitation.omega, dtype=float), excitation.drive)
+
+
+def _tilt_amplitudes(batch, omega, drive):
+    """:func:`tilt_amplitudes` for drives of shape (..., 6, F): each (..., S, F)."""
+    drive = np.asarray(drive)[..., None, :]  # (..., 6, 1, F): a settings axis
     axes, g = batch.axes, batch.gravity
-    s = 1j * np.asarray(excitation.omega, dtype=float)[None, :]
-    drive = excitation.drive
-    pitch = np.abs(
-        axes["surge"]["gain"] * lowpass_response(axes["surge"], s) * drive[INPUTS.index("specific_force_x")] / g
-    )
-    roll = np.abs(
-        axes["sway"]["gain"] * lowpass_response(axes["sway"], s) * drive[INPUTS.index("specific_force_y")] / g
-    )
+    fx, fy = INPUTS.index("specific_force_x"), INPUTS.index("specific_force_y")
+    pitch = np.abs(axes["surge"]["gain"] * batch.filter_response("lowpass", "surge", omega) * drive[..., fx, :, :] / g)
+    roll = np.abs(axes["sway"]["gain"] * batch.filter_response("lowpass", "sway", omega) * drive[..., fy, :, :] / g)
     return pitch, roll
+
+
+def _grids(excitations):
+    """Indices of the excitations grouped by frequency grid, in order (one pass per group)."""
+    groups = {}
+    for k, excitation in enumerate(excitations):
+        groups.setdefault(np.asarray(excitation.omega, dtype=float).tobytes(), []).append(k)
+    return list(groups.values())
 
 
 def _combine(per_output, output, omega, gravity):
@@ -162,29 +173,55 @@ def analytic(settings, excitation, describing_function=True):
     -------
     AnalyticResult
     """
+    return analytic_many(settings, [excitation], describing_function)[0]
+
+
+def analytic_many(settings, excitations, describing_function=True):
+    """:func:`analytic` of several excitations; for fewer than :data:`COARSE_FROM` settings
+    those at the same frequencies in one pass over the flow
+    (:func:`rotorcue.cueing.linear.stacked_responses`) and one describing function (the same
+    values, one walk instead of one per excitation).
+
+    Returns
+    -------
+    list of AnalyticResult
+        In the excitations' order.
+    """
     settings = as_batch(settings)
-    omega = np.asarray(excitation.omega, dtype=float)
-    drive = excitation.drive
-    limited = np.zeros((len(settings), omega.size), dtype=bool)
-    n_pitch = n_roll = None
-    if describing_function:
-        pitch_amp, roll_amp = tilt_amplitudes(settings, excitation)
-        rate = settings.rate_limit
-        n_pitch = rate_limiter_df(pitch_amp, omega[None, :], rate)
-        n_roll = rate_limiter_df(roll_amp, omega[None, :], rate)
-        limited = np.maximum(pitch_amp, roll_amp) * omega[None, :] > rate
-    if n_pitch is None or (np.all(n_pitch == 1) and np.all(n_roll == 1)):
-        per_output = linear_responses(settings, omega, drive=drive)  # (9, S, F)
-    else:
-        full, no_pitch, no_roll = tilt_variants(settings, omega, drive)
-        per_output = full + (n_pitch - 1) * (full - no_pitch) + (n_roll - 1) * (full - no_roll)
     gravity = settings.settings[0].gravity
-    values = {
-        p.label: _combine(per_output, p.output, omega, gravity) / excitation.references[p.reference]
-        for p in excitation.probes
-    }
-    pose = np.stack([per_output[OUTPUTS.index(name)] for name in POSE], axis=1)
-    return AnalyticResult(values, limited, pose)
+    results = [None] * len(excitations)
+    # Few settings: a pass's cost is its Python overhead, paid once for the stack. Many: its
+    # arithmetic, which stacking adds to (the inputs a drive leaves at rest carried as zeros).
+    groups = _grids(excitations) if len(settings) < COARSE_FROM else [[k] for k in range(len(excitations))]
+    for group in groups:
+        members = [excitations[k] for k in group]
+        omega = np.asarray(members[0].omega, dtype=float)
+        drives = np.stack([np.asarray(e.drive) for e in members])  # (E, 6, F)
+        limited = np.zeros((len(members), len(settings), omega.size), dtype=bool)
+        linear = np.ones(len(members), dtype=bool)
+        if describing_function:
+            pitch_amp, roll_amp = _tilt_amplitudes(settings, omega, drives)  # (E, S, F)
+            n_pitch, n_roll = rate_limiter_df(np.stack([pitch_amp, roll_amp]), omega, settings.rate_limit)
+            limited = np.maximum(pitch_amp, roll_amp) * omega > settings.rate_limit
+            linear = np.all((n_pitch == 1) & (n_roll == 1), axis=(1, 2))
+        if np.all(linear):
+            per_output = stacked_responses(settings, omega, drives)  # (E, 9, S, F)
+        else:
+            variants = stacked_responses(settings, omega, drives, tilt_variants=True)  # (E, 3, 9, S, F)
+            per_output = []
+            for e, (full, no_pitch, no_roll) in enumerate(variants):
+                if linear[e]:
+                    per_output.append(full)
+                else:
+                    per_output.append(full + (n_pitch[e] - 1) * (full - no_pitch) + (n_roll[e] - 1) * (full - no_roll))
+        for k, excitation, outputs, limits in zip(group, members, per_output, limited):
+            values = {
+                p.label: _combine(outputs, p.output, omega, gravity) / excitation.references[p.reference]
+                for p in excitation.probes
+            }
+            pose = np.stack([outputs[OUTPUTS.index(name)] for name in POSE], axis=1)
+            results[k] = AnalyticResult(values, limits, pose)
+    return results
 
 
 def predicted_stroke(geometry, pose):
@@ -220,19 +257,58 @@ def analytic_phases(settings, excitation, values):
     :data:`ANCHOR_TIE` of it); where those disagree on the branch, or a steep interval lies
     between them, or one is within a step of +-180 deg, they are read densely too
     (``tests/test_linear_fast.py`` checks the two grids against each other)."""
+    return analytic_phases_many(settings, [excitation], [values])[0]
+
+
+def analytic_phases_many(settings, excitations, values):
+    """:func:`analytic_phases` of several excitations (``values`` one dict per excitation); for
+    few settings the dense curves of those at the same frequencies in one pass over the flow."""
     settings = as_batch(settings)
+    phases = [None] * len(excitations)
+    dense_pass = []
+    for k, (excitation, value) in enumerate(zip(excitations, values)):
+        omega = np.asarray(excitation.omega, dtype=float)
+        if excitation.unit_drive is None or omega.size < 2:
+            phases[k] = {
+                p.label: branch_curve(_degrees(value[p.label]), np.abs(value[p.label])) for p in excitation.probes
+            }
+        elif len(settings) < COARSE_FROM:  # few settings: one dense pass
+            dense_pass.append(k)
+        else:
+            phases[k] = _coarse_phases(settings, excitation, value)
+    for group in _grids([excitations[k] for k in dense_pass]):
+        members = [dense_pass[k] for k in group]
+        omega = np.asarray(excitations[members[0]].omega, dtype=float)
+        grid = np.union1d(_dense_grid(omega), omega)
+        at = np.searchsorted(grid, omega)
+        per_output = stacked_responses(settings, grid, [excitations[k].unit_drive(grid) for k in members])
+        rows, curves = [], []  # every probe of the group: its branch rule applied once to them all
+        for k, outputs in zip(members, per_output):
+            for label, response in _probe_values(outputs, excitations[k], grid, settings).items():
+                rows.append((k, label))
+                curves.append(response)
+        curves = np.stack(curves)  # (probe, S, G)
+        guides = anchored(_continuous(curves), np.abs(curves))[..., at]
+        raw = _degrees(np.stack([values[k][label] for k, label in rows]))
+        for (k, label), phase in zip(rows, nearest_branch(raw, guides)):
+            phases[k] = {**(phases[k] or {}), label: phase}
+    return phases
+
+
+def _degrees(value):
+    return np.degrees(np.angle(value))
+
+
+def _dense_grid(omega):
+    """The dense phase guide's :data:`GUIDE_POINTS` log-spaced frequencies over an excitation's span."""
+    return np.logspace(np.log10(omega[0]), np.log10(omega[-1]), GUIDE_POINTS)
+
+
+def _coarse_phases(settings, excitation, values):
+    """Many settings' phases: the coarse grid, refined where it steps fast (:func:`analytic_phases`)."""
     omega = np.asarray(excitation.omega, dtype=float)
-    raw = {p.label: np.degrees(np.angle(values[p.label])) for p in excitation.probes}
-    if excitation.unit_drive is None or omega.size < 2:
-        return {p.label: branch_curve(raw[p.label], np.abs(values[p.label])) for p in excitation.probes}
-    dense = np.logspace(np.log10(omega[0]), np.log10(omega[-1]), GUIDE_POINTS)
-    if len(settings) < COARSE_FROM:  # few settings: one dense pass
-        grid = np.union1d(dense, omega)
-        responses, at = _probe_responses(settings, excitation, grid), np.searchsorted(grid, omega)
-        return {
-            p.label: nearest_branch(raw[p.label], anchored(_continuous(r), np.abs(r))[:, at])
-            for p, r in zip(excitation.probes, responses.values())
-        }
+    raw = {p.label: _degrees(values[p.label]) for p in excitation.probes}
+    dense = _dense_grid(omega)
     coarse = np.union1d(dense[:: (GUIDE_POINTS - 1) // (COARSE_STEPS * (omega.size - 1))], omega)
     responses = _probe_responses(settings, excitation, coarse)
     refine = np.zeros(coarse.size - 1, dtype=bool)  # coarse intervals read on the dense grid
@@ -284,7 +360,13 @@ def _continuous(response):
 
 def _probe_responses(settings, excitation, grid):
     """``{probe label: linear response on grid, shape (S, G)}`` for the excitation's unit drive."""
-    per_output = linear_responses(settings, grid, drive=excitation.unit_drive(grid))
+    return _probe_values(
+        linear_responses(settings, grid, drive=excitation.unit_drive(grid)), excitation, grid, settings
+    )
+
+
+def _probe_values(per_output, excitation, grid, settings):
+    """``{probe label: response}`` from the linear outputs ``per_output`` (9, S, G) on grid."""
     gravity = settings.settings[0].gravity
     return {p.label: _combine(per_output, p.output, grid, gravity) for p in excitation.probes}
 
@@ -370,9 +452,9 @@ def measure(washout, excitations, method, table, geometry, stroke_limit=False, p
     settings = as_batch([washout])  # one batch: the excitations share its filter responses
     total = sum(len(e.omega) for e in excitations) if method != "analytic" else len(excitations)
     done, rows = 0, []
-    for excitation in excitations:
-        result = analytic(settings, excitation, describing_function=method != "time")
-        phases = analytic_phases(settings, excitation, result.values)
+    results = analytic_many(settings, excitations, describing_function=method != "time")
+    every_phase = analytic_phases_many(settings, excitations, [result.values for result in results])
+    for excitation, result, phases in zip(excitations, results, every_phase):
         analytic_rows = {p.label: [] for p in excitation.probes}
         time_rows = {p.label: [] for p in excitation.probes}
         if method != "time":

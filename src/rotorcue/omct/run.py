@@ -20,7 +20,9 @@ from .core import (  # noqa: F401
     METHODS,
     PHASE_TOLERANCE_DEG,
     analytic,
+    analytic_many,
     analytic_phases,
+    analytic_phases_many,
     measure,
     predicted_stroke,
     tilt_amplitudes,
@@ -307,10 +309,12 @@ def analytic_batch(
     for start in range(0, len(settings), chunk):
         part = WashoutBatch(settings[start : start + chunk])
         rows = slice(start, start + len(part))
-        for excitation in omct_excitations(part.settings[0], table, tests, amplitude_scale, test1_surge, cross_output):
+        excitations = omct_excitations(part.settings[0], table, tests, amplitude_scale, test1_surge, cross_output)
+        for excitation in excitations:
             _check_batch_tilt(part, excitation, start)
-            values = analytic(part, excitation)
-            phases = analytic_phases(part, excitation, values.values)
+        every_value = analytic_many(part, excitations)
+        every_phase = analytic_phases_many(part, excitations, [values.values for values in every_value])
+        for excitation, values, phases in zip(excitations, every_value, every_phase):
             if geometry is not None:
                 low, high = predicted_stroke(geometry, np.moveaxis(values.pose, 1, -1))
             for probe in excitation.probes:

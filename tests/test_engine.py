@@ -224,3 +224,51 @@ def test_the_settled_start_is_the_interconnections_settled_state():
     out = dict(zip(system.output_labels, reference.outputs))
     for name in OUTPUTS:
         np.testing.assert_allclose(engine[name], out[name], atol=2e-3, err_msg=name)
+
+
+def test_outputs_equal_the_engine_before_its_speed_work():
+    """Issue #26's rule, outputs unchanged: the engine, the stroke-limited motion and the
+    time-domain OMCT of both structures against what main produced at 08fd06c (before the engine's
+    passes were cut: optional angular accelerations, sums without unit factors, cached filter
+    polynomials, one DFT window per frequency), every 50th sample to 1e-12. Without the angular
+    accelerations the other outputs are the same arrays."""
+    import json
+    from pathlib import Path
+
+    from rotorcue.cueing.hexapod import load_geometry
+    from rotorcue.cueing.motion import simulate_motion
+    from rotorcue.cueing.parameters import STRUCTURES
+    from rotorcue.omct.run import run_omct
+
+    reference = json.loads((Path(__file__).parent / "data" / "engine_outputs_08fd06c.json").read_text())
+    t = np.arange(2000) * 0.01
+    inputs = {
+        "specific_force_x": 3 * np.sin(0.7 * t),
+        "specific_force_y": 2 * np.sin(0.23 * t) ** 3,
+        "specific_force_z": -9.81 + np.sin(2 * t),
+        "roll_acceleration": 0.3 * np.sin(1.3 * t),
+        "pitch_acceleration": 0.2 * np.cos(3.1 * t),
+        "yaw_acceleration": 0.1 * np.cos(0.4 * t),
+    }
+    for structure in STRUCTURES:
+        expected = reference["structures"][structure]
+        washout = load_washout("srs_reference", structure=structure)
+        engine = WashoutEngine(washout, 0.01, pilot_offset=(0.3, -0.2, 1.0))
+        out = engine.run(inputs)
+        assert bool(out["rate_limited"]) == expected["engine_rate_limited"]
+        assert set(out) - {"rate_limited"} == set(expected["engine_every_50th"])
+        for name, values in expected["engine_every_50th"].items():
+            np.testing.assert_allclose(out[name][::50], values, rtol=1e-12, atol=1e-12, err_msg=name)
+        lean = engine.run(inputs, angular_accelerations=False)
+        assert not any(name.endswith("_acceleration") and name.startswith("simulator_") for name in lean)
+        for name, values in lean.items():
+            np.testing.assert_array_equal(values, out[name], err_msg=name)
+        motion, _ = simulate_motion(washout, load_geometry(), t, inputs, stroke_limit=True)
+        for name, values in expected["stroke_limited_every_50th"].items():
+            np.testing.assert_allclose(np.asarray(motion[name], float)[::50], values, rtol=1e-12, atol=1e-12)
+        rows = run_omct(washout, method="time")
+        got = [
+            [r["test"], r["omega_rad_s"], r["gain"], r["phase_deg"], r["actuator_min_m"], r["actuator_max_m"]]
+            for r in rows
+        ]
+        np.testing.assert_allclose(got, expected["omct_time"], rtol=1e-12, atol=1e-12)

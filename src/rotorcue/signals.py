@@ -1,6 +1,7 @@
 """Sinusoid records and single-bin Fourier analysis for frequency-response extraction."""
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -22,7 +23,7 @@ def record_length(omega, settle_time=10.0, periods=10):
     return (n1 + periods) * period, n1 * period
 
 
-def single_bin_dft(time, signal, omega, start=0.0):
+def single_bin_dft(time, signal, omega, start=0.0, window=None):
     """Complex amplitude of ``signal`` at ``omega`` over the whole periods after ``start``.
 
     For x(t) = A sin(omega t + phi) over an integer number of periods the result is
@@ -32,11 +33,39 @@ def single_bin_dft(time, signal, omega, start=0.0):
     whole periods, but the sample grid rarely spans exactly whole periods, and its
     leakage would swamp small gains.
 
+    ``window`` (from :func:`analysis_window` of the same ``time``, ``omega`` and ``start``)
+    saves recomputing the kernel for records analysed alike.
+
     Raises
     ------
     RotorcueError
         If fewer than one full period lies after ``start``.
     """
+    window = window or analysis_window(time, omega, start)
+    x = np.asarray(signal, dtype=float)[..., window.first : window.first + window.count]
+    x = x - x.mean(axis=-1, keepdims=True)
+    return 2.0 / window.count * np.sum(x * window.kernel, axis=-1)
+
+
+@dataclass(frozen=True)
+class AnalysisWindow:
+    """The whole periods of a record that a single-bin DFT analyses and its kernel.
+
+    Attributes
+    ----------
+    first, count : int
+        The window's first sample and its length.
+    kernel : ndarray of complex, shape (count,)
+        exp(-j omega t) over the window.
+    """
+
+    first: int
+    count: int
+    kernel: np.ndarray
+
+
+def analysis_window(time, omega, start=0.0):
+    """The :class:`AnalysisWindow` of :func:`single_bin_dft` (an error if no whole period lies after ``start``)."""
     time = np.asarray(time, dtype=float)
     period = 2 * math.pi / omega
     dt = time[1] - time[0]
@@ -48,9 +77,7 @@ def single_bin_dft(time, signal, omega, start=0.0):
     count = int(round(periods * period / dt))
     first = int(round(start / dt))
     t = time[first : first + count]
-    x = np.asarray(signal, dtype=float)[..., first : first + count]
-    x = x - x.mean(axis=-1, keepdims=True)
-    return 2.0 / count * np.sum(x * np.exp(-1j * omega * t), axis=-1)
+    return AnalysisWindow(first, count, np.exp(-1j * omega * t))
 
 
 EVENNESS_TOLERANCE = 0.05  # largest offset from the fitted uniform grid, as a fraction of the interval

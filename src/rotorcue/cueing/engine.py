@@ -33,6 +33,18 @@ DEFAULT_INITIAL = "steady"  # a simulator engaged in trim; the OMCT's own signal
 HELD_INPUTS = SPECIFIC_FORCES
 
 
+_FILTER_KEYS = ("omega_n", "zeta", "omega_b", "omega_lp", "zeta_lp")  # every key a washout filter reads
+
+
+@lru_cache(maxsize=1024)
+def _polynomials(kind, values):
+    """:func:`.filters.highpass` or :func:`.filters.lowpass` of an axis given as its
+    :data:`_FILTER_KEYS` values (None where the axis has no such key; pure, so cached: every
+    run of a setting builds the same filters)."""
+    num, den = (highpass if kind == "highpass" else lowpass)(dict(zip(_FILTER_KEYS, values)))
+    return tuple(map(float, num)), tuple(map(float, den))
+
+
 def discretise(num, den, dt):
     """FOH discretisation of a continuous transfer function -> (b, a) for ``lfilter``."""
     return _discretise(tuple(np.asarray(num, float)), tuple(np.asarray(den, float)), float(dt))
@@ -122,12 +134,13 @@ class WashoutEngine:
         commands = []
         for sign, force in zip(block.signs, u):
             ratio = self._value(force) / self.params.gravity
-            worst = np.max(np.abs(ratio))
+            worst = max(np.max(ratio), -np.min(ratio))  # the largest abs(ratio), without its array
             if worst > 1:
                 raise RotorcueError(
                     f"{block.name}: low-passed specific force reaches {worst:.3g} g; valid: below 1 g (asin undefined)"
                 )
-            commands.append(sign * np.arcsin(ratio))
+            angle = np.arcsin(ratio)
+            commands.append(angle if sign == 1 else sign * angle)  # 1 x = x
         return commands
 
     def _rate_limit(self, u):
@@ -158,7 +171,7 @@ class WashoutEngine:
             if kind == "double_integral":
                 num, den = [1.0], [1.0, 0.0, 0.0]
             else:
-                num, den = (highpass if kind == "highpass" else lowpass)(axes[block.axes[0]])
+                num, den = _polynomials(kind, tuple(axes[block.axes[0]].get(k) for k in _FILTER_KEYS))
             return [_Chain.after(u[0], num, den, integrating=kind == "double_integral", held=held)]
         if kind == "tilt":
             return self._tilt(block, u)
@@ -166,15 +179,25 @@ class WashoutEngine:
             outputs, self._limited = self._rate_limit(u)
             return outputs
         if kind == "sum":
-            return [sum(c * self._value(x) for c, x in zip(row, u) if c) for row in block.matrix]
+            return [self._combination(row, u) for row in block.matrix]
         values = [self._value(x) for x in u]
         matrix = self._rotation(values[3:])
         gravity = (0.0, 0.0, g)
-        if kind == "to_inertial":  # a_I = L_IS f + g
-            return [c + w for c, w in zip(rotate(matrix, values[:3], transpose=True), gravity)]
+        if kind == "to_inertial":  # a_I = L_IS f + g (the zero components of g add nothing)
+            return [c + w if w else c for c, w in zip(rotate(matrix, values[:3], transpose=True), gravity)]
         if kind == "to_simulator":  # f = L_SI (a - g)
-            return rotate(matrix, [c - w for c, w in zip(values[:3], gravity)])
+            return rotate(matrix, [c - w if w else c for c, w in zip(values[:3], gravity)])
         raise ValueError(f"block {block.name}: unknown kind {kind!r}")
+
+    def _combination(self, row, u):
+        """sum of c x over a ``sum`` block's row: a coefficient 1 multiplies nothing, a 0 skips its
+        signal (the same values: 1 x = x and x + 0 = x)."""
+        total = None
+        for c, x in zip(row, u):
+            if c:
+                term = self._value(x) if c == 1 else c * self._value(x)
+                total = term if total is None else total + term
+        return total
 
     def _rotation(self, angles):
         """L_SI of (roll, pitch, yaw) records, computed once per run for the same records (the
@@ -185,7 +208,7 @@ class WashoutEngine:
             cache[key] = (angles, body_from_inertial(*angles))  # the records kept, so their ids stay theirs
         return cache[key][1]
 
-    def run(self, inputs):
+    def run(self, inputs, angular_accelerations=True):
         """Simulate the washout.
 
         Parameters
@@ -195,6 +218,9 @@ class WashoutEngine:
             every ``dt`` (from the start the engine's ``initial`` sets): ``specific_force_x/y/z`` (m/s^2; a missing
             ``specific_force_z`` is -g, others 0) and ``roll/pitch/yaw_acceleration``
             (rad/s^2). Leading dimensions are a batch.
+        angular_accelerations : bool
+            Also return the simulator's angular accelerations (False leaves them out, for a
+            caller that measures the rotational outputs through the angles, as the OMCT does).
 
         Returns
         -------
@@ -202,7 +228,8 @@ class WashoutEngine:
             ``simulator_specific_force_x/y/z`` (m/s^2), ``simulator_roll/pitch/yaw`` (rad),
             ``simulator_roll/pitch/yaw_acceleration`` (rad/s^2), ``simulator_x/y/z`` (m,
             from neutral, z down), ``tilt_pitch``, ``tilt_roll`` (rad) and
-            ``rate_limited`` (bool per batch entry).
+            ``rate_limited`` (bool per batch entry); the accelerations only with
+            ``angular_accelerations``.
         """
         unknown = set(inputs) - set(INPUTS)
         if unknown:
@@ -212,10 +239,10 @@ class WashoutEngine:
         self._rotations = {}  # this run's rotation matrices (:meth:`_rotation`)
         signals = {}
         for name in INPUTS:
-            signal = np.broadcast_to(np.asarray(inputs.get(name, rest.get(name, 0.0)), dtype=float), shape)
-            if not np.all(np.isfinite(signal)):
+            given = np.asarray(inputs.get(name, rest.get(name, 0.0)), dtype=float)
+            if not np.all(np.isfinite(given)):
                 raise RotorcueError(f"washout input {name} contains non-finite values")
-            signals[name] = signal
+            signals[name] = np.broadcast_to(given, shape)
         self._limited = np.zeros(shape[:-1], dtype=bool)
         unheld = {name for name in INPUTS if name not in HELD_INPUTS}  # and every signal made of them alone
         for block in signal_flow(self.params.structure):
@@ -226,6 +253,8 @@ class WashoutEngine:
         out = {name: self._value(signals[name]) for name in OUTPUTS + TILT}
         # Angular accelerations: the attitude sum applied to its inputs' second derivatives, the
         # rotational channel's exactly (the chain times s^2), the rate-limited tilt's by differences.
+        if not angular_accelerations:
+            return self._finish(out)
         attitude = next(b for b in signal_flow(self.params.structure) if b.outputs == ATTITUDE)
         second = [
             self._value(_Chain.after(signals[n], [1.0, 0.0, 0.0], [1.0]))
@@ -235,6 +264,10 @@ class WashoutEngine:
         ]
         for row, name in zip(attitude.matrix, ATTITUDE):
             out[f"{name}_acceleration"] = sum(c * x for c, x in zip(row, second) if c)
+        return self._finish(out)
+
+    def _finish(self, out):
+        """The pilot offset's specific force added (it needs only the angles) and the limiter's flag."""
         if np.any(self.pilot_offset):
             offset = self._offset_terms(out["simulator_roll"], out["simulator_pitch"], out["simulator_yaw"])
             for i, c in enumerate(_XYZ):

@@ -99,8 +99,7 @@ def actuator_lengths(geometry, pose):
     ndarray, shape (..., 6)
     """
     pose = np.asarray(pose, dtype=float)
-    centre = pose[..., :3] + np.array([0.0, 0.0, -geometry.neutral_height])
-    centre = (centre[..., 0], centre[..., 1], centre[..., 2])
+    centre = [pose[..., i] + offset for i, offset in enumerate((0.0, 0.0, -geometry.neutral_height))]
     rotation = body_from_inertial(pose[..., 3], pose[..., 4], pose[..., 5])
     lengths = []
     for upper, lower in zip(geometry.upper_points, geometry.lower_points):
@@ -109,7 +108,8 @@ def actuator_lengths(geometry, pose):
         turned = rotate(rotation, tuple(upper), transpose=True)
         leg = [(c + t) - b for c, t, b in zip(centre, turned, lower)]
         lengths.append(np.sqrt(leg[0] ** 2 + leg[1] ** 2 + leg[2] ** 2))
-    return np.stack(np.broadcast_arrays(*lengths), axis=-1)
+    # Stacked on a first axis and viewed (..., 6): each actuator's record stays contiguous.
+    return np.moveaxis(np.stack(np.broadcast_arrays(*lengths)), 0, -1)
 
 
 def _rotation_derivatives(roll, pitch, yaw):

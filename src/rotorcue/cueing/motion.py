@@ -25,6 +25,7 @@ def simulate_motion(
     pilot_offset=(0.0, 0.0, 0.0),
     evenly_sampled=False,
     initial=DEFAULT_INITIAL,
+    angular_accelerations=True,
 ):
     """Aircraft motion -> simulator motion and actuator lengths.
 
@@ -49,6 +50,8 @@ def simulate_motion(
     initial : {"steady", "rest"}
         The washout settled for the first sample's inputs (the default), or at rest
         (:class:`WashoutEngine`).
+    angular_accelerations : bool
+        Also return the simulator's angular accelerations (:meth:`WashoutEngine.run`).
 
     Returns
     -------
@@ -72,10 +75,12 @@ def simulate_motion(
     for name, values in inputs.items():
         if np.shape(values) != np.shape(time):
             raise RotorcueError(f"input {name} has {np.size(values)} samples, t has {len(time)}")
-    out = WashoutEngine(washout, dt, rate_limiter=rate_limiter, pilot_offset=pilot_offset, initial=initial).run(inputs)
-    pose = np.stack([out[k] for k in SIMULATOR_POSE], axis=-1)
+    engine = WashoutEngine(washout, dt, rate_limiter=rate_limiter, pilot_offset=pilot_offset, initial=initial)
+    out = engine.run(inputs, angular_accelerations=angular_accelerations)
     stride = 1 if stroke_limit or not stroke_check_interval else max(1, int(stroke_check_interval / dt))
-    lengths = actuator_lengths(geometry, pose[::stride])
+    # Stacked along a first axis and viewed (samples, 6): each coordinate stays contiguous.
+    pose = np.stack([out[k][::stride] for k in SIMULATOR_POSE]).T
+    lengths = actuator_lengths(geometry, pose)
     stroke = stroke_report(geometry, lengths)
     clipped = np.zeros(len(time), dtype=bool)
     if stroke_limit and not stroke["in_stroke"]:
@@ -96,7 +101,8 @@ def simulate_motion(
         for i, c in enumerate("xyz"):
             out[f"simulator_specific_force_{c}"] = reached_force[:, i]
         for i, axis in enumerate(("roll", "pitch", "yaw")):
-            out[f"simulator_{axis}_acceleration"] = out[f"simulator_{axis}_acceleration"] + d2[:, 3 + i]
+            if angular_accelerations:
+                out[f"simulator_{axis}_acceleration"] = out[f"simulator_{axis}_acceleration"] + d2[:, 3 + i]
         lengths = actuator_lengths(geometry, reached)
     if stride == 1:
         for i in range(6):

@@ -34,7 +34,7 @@ from ..cueing.linear import WashoutBatch, as_batch, linear_responses, stacked_re
 from ..cueing.motion import simulate_motion
 from ..cueing.signal_flow import INPUTS, OUTPUTS
 from ..phase import anchored, branch_curve, nearest_branch
-from ..signals import single_bin_dft
+from ..signals import analysis_window, single_bin_dft
 from ..vocabulary import SIMULATOR_POSE
 from .definitions import record
 from .describing import rate_limiter_df
@@ -390,8 +390,19 @@ def _row(probe, method, omega, gain, phase, limited, low, high, geometry):
     return row
 
 
-def time_domain(washout, excitation, k, table, geometry, stroke_limit=False):
-    """One time-domain run of an excitation at frequency index k.
+def _analysed_record(omega, table, records):
+    """Sample times, the discarded transient and the DFT's window of one frequency, built once
+    per measurement in ``records`` (every excitation at that frequency shares them)."""
+    key = float(omega)
+    if key not in records:
+        time, discard = record(omega, table)
+        records[key] = (time, discard, analysis_window(time, omega, discard))
+    return records[key]
+
+
+def time_domain(washout, excitation, k, table, geometry, stroke_limit=False, records=None):
+    """One time-domain run of an excitation at frequency index k (``records``: a dict the
+    runs of one measurement share, :func:`_analysed_record`).
 
     Returns
     -------
@@ -402,7 +413,7 @@ def time_domain(washout, excitation, k, table, geometry, stroke_limit=False):
         Actuator length range reached (m).
     """
     omega = float(excitation.omega[k])
-    time, discard = record(omega, table)
+    time, discard, window = _analysed_record(omega, table, {} if records is None else records)
     inputs, references = excitation.time_signals(k, time)
     # Stroke extremes of a smooth pose: >= 64 samples per period and >= 20 Hz suffice.
     outputs, stroke = simulate_motion(
@@ -414,10 +425,12 @@ def time_domain(washout, excitation, k, table, geometry, stroke_limit=False):
         stroke_check_interval=min(2 * math.pi / omega / 64, 0.05),
         evenly_sampled=True,  # record() builds the times
         initial="rest",  # the excitations start from rest; the analytic steady state is measured after discard
+        angular_accelerations=False,  # rotational outputs are measured through the angles (.outputs)
     )
     names = sorted({p.reference for p in excitation.probes})
     measured = [nonlinear_signal(p.output, outputs, omega, washout.gravity) for p in excitation.probes]
-    bins = single_bin_dft(time, np.stack([references[n] for n in names] + [m[0] for m in measured]), omega, discard)
+    signals = np.stack([references[n] for n in names] + [m[0] for m in measured])
+    bins = single_bin_dft(time, signals, omega, discard, window)
     reference = dict(zip(names, bins[: len(names)]))
     values = {
         p.label: factor * value / reference[p.reference]
@@ -452,6 +465,7 @@ def measure(washout, excitations, method, table, geometry, stroke_limit=False, p
     settings = as_batch([washout])  # one batch: the excitations share its filter responses
     total = sum(len(e.omega) for e in excitations) if method != "analytic" else len(excitations)
     done, rows = 0, []
+    records = {}  # each frequency's record and DFT window, shared by the excitations
     results = analytic_many(settings, excitations, describing_function=method != "time")
     every_phase = analytic_phases_many(settings, excitations, [result.values for result in results])
     for excitation, result, phases in zip(excitations, results, every_phase):
@@ -477,7 +491,7 @@ def measure(washout, excitations, method, table, geometry, stroke_limit=False, p
             if method == "analytic":
                 continue
             values, limited, (reached_low, reached_high) = time_domain(
-                washout, excitation, k, table, geometry, stroke_limit
+                washout, excitation, k, table, geometry, stroke_limit, records
             )
             for p in excitation.probes:
                 v = values[p.label]

@@ -159,11 +159,12 @@ def time_inputs(axis, amplitude, omega, time, gravity, variant="gravity"):
     base : ndarray
         The base signal A sin(omega t) the gain is referred to.
     """
-    base = amplitude * np.sin(omega * time)
+    wave = np.sin(omega * time)
+    base = amplitude * wave
     if axis in _ANGULAR_INPUT:
         inputs = {_ANGULAR_INPUT[axis]: base}
         if axis == "pitch":
-            theta = -amplitude / omega**2 * np.sin(omega * time)
+            theta = -amplitude / omega**2 * wave
             inputs["specific_force_x"] = surge_sign(variant) * gravity * np.sin(theta)
             inputs["specific_force_z"] = -gravity * np.cos(theta)
         return inputs, base

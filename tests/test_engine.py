@@ -19,17 +19,18 @@ def paper():
     return load_washout()
 
 
-@pytest.mark.slow  # python-control's input_output_response as the reference: about 20 s each
+@pytest.mark.slow  # python-control's input_output_response as the reference: about 6 s each
 @pytest.mark.parametrize("structure", ["reid-nahon", "uncompensated"])
 def test_engine_matches_input_output_response_with_rate_limiter_active(paper, structure):
     """10 s, all six inputs, tilt demand ~1.4x the rate limit: every output within 1e-3 of its amplitude,
     for both washout structures (each implementation's one switch held together).
 
-    Reference: the continuous interconnection integrated by solve_ivp (RK45, rtol 1e-7, atol 1e-9).
+    Reference: the continuous interconnection integrated by solve_ivp (BDF, rtol 1e-7, atol 1e-9).
     Its limiter tracks with tau = 1 ms, the engine's is per sample; the measured gap (8.2e-4 of the
     amplitude at most over 10 s, 7.2e-4 over 20 s, independent of dt) is that tau. The 1 ms limiter
-    makes the reference stiff, so its cost is its length: 10 s is as long as the assertion needs
-    (the limiter is active, every output past its first extremum), half the earlier 20 s.
+    makes the reference stiff, hence the implicit BDF: explicit RK45 gives the same outputs to
+    1.5e-5 of the amplitude in 5x the time (31 s against 5.7 s here), LSODA takes 68 s. 10 s is as
+    long as the assertion needs (the limiter is active, every output past its first extremum).
     """
     paper = paper.with_overrides({"structure": structure})
     dt = 0.01
@@ -49,7 +50,7 @@ def test_engine_matches_input_output_response_with_rate_limiter_active(paper, st
         build_washout(paper),
         t,
         np.array([inputs[n] for n in INPUTS]),
-        solve_ivp_method="RK45",
+        solve_ivp_method="BDF",
         solve_ivp_kwargs={"rtol": 1e-7, "atol": 1e-9},
     )
     for i, name in enumerate(OUTPUTS):
@@ -200,7 +201,7 @@ def test_the_settled_start_is_the_interconnections_settled_state():
     acceleration 0.05 cos(0.7 t) whose first sample a settled start does not hold (a trim has no
     angular acceleration), 8 s (most of the sine's period);
     the specific forces, the attitude and the positions agree to 2e-3 (the interconnection's 1 ms
-    limiter tracking; measured 2.2e-5, the same at rtol 1e-6 as at 1e-8 and over 8 s as over 20 s)."""
+    limiter tracking; measured 8.5e-4, by BDF as by LSODA)."""
     import control as ct
 
     from rotorcue.cueing.engine import WashoutEngine
@@ -219,7 +220,7 @@ def test_the_settled_start_is_the_interconnections_settled_state():
     u = np.array([inputs.get(n, np.zeros(time.shape)) for n in INPUTS])
     x0 = settled_state(system, u[:, 0])
     reference = ct.input_output_response(
-        system, time, u, X0=x0, solve_ivp_method="LSODA", solve_ivp_kwargs={"rtol": 1e-6, "atol": 1e-8}
+        system, time, u, X0=x0, solve_ivp_method="BDF", solve_ivp_kwargs={"rtol": 1e-6, "atol": 1e-8}
     )
     out = dict(zip(system.output_labels, reference.outputs))
     for name in OUTPUTS:

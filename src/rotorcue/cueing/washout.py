@@ -238,10 +238,12 @@ def settled_state(system, u0, duration=300.0):
     """The interconnection's state settled for the first inputs ``u0`` (:data:`INPUTS` order), what
     the engine's ``initial="steady"`` starts from: the final state of ``duration`` seconds of
     their specific forces held (:data:`rotorcue.cueing.engine.HELD_INPUTS`; the angular
-    accelerations at zero, as in a trim), from rest (stiff LSODA). ``control.find_operating_point`` cannot give it: the
-    double integrators after the high-passes have zero input at equilibrium, so their positions are
-    free there and its Jacobian is singular. Those positions (and the rotational channels' angles)
-    are set to zero, the platform at neutral, as the engine's settled start has them.
+    accelerations at zero, as in a trim), from rest (stiff: implicit BDF, which agrees with Radau to
+    1e-15 here and with LSODA to 6e-9, at 2 s against LSODA's 5-35 s).
+    ``control.find_operating_point`` cannot give it: the double integrators after the high-passes
+    have zero input at equilibrium, so their positions are free there and its Jacobian is singular.
+    Those positions (and the rotational channels' angles) are set to zero, the platform at neutral,
+    as the engine's settled start has them.
 
     Returns
     -------
@@ -254,7 +256,7 @@ def settled_state(system, u0, duration=300.0):
     held = [value if name in HELD_INPUTS else 0.0 for name, value in zip(INPUTS, np.asarray(u0, dtype=float))]
     u = np.repeat(np.asarray(held)[:, None], time.size, axis=1)
     response = ct.input_output_response(
-        system, time, u, solve_ivp_method="LSODA", solve_ivp_kwargs={"rtol": 1e-9, "atol": 1e-12}
+        system, time, u, solve_ivp_method="BDF", solve_ivp_kwargs={"rtol": 1e-9, "atol": 1e-12}
     )
     state = np.asarray(response.states)[:, -1].copy()
     # The double integrals' states are free at equilibrium: at rest, the platform at neutral.

@@ -166,11 +166,15 @@ def lengths_and_jacobian(geometry, pose):
     turned = (matrices.reshape(-1, 3) @ geometry.upper_points.T).reshape(4, *shape, 3, 6)  # one product
     centre = pose[:, :3] - np.array([0.0, 0.0, geometry.neutral_height])
     legs = centre[:, :, None] + turned[0] - geometry.lower_points.T  # (n, 3, 6)
-    lengths = np.sqrt(np.sum(legs**2, axis=1))
+    # Sums over x, y, z written out, (x + y) + z: numpy's sum over that short middle axis adds in
+    # the same order (the same bits), at a fraction of its cost.
+    squares = legs**2
+    lengths = np.sqrt(squares[:, 0] + squares[:, 1] + squares[:, 2])
     unit = legs / lengths[:, None, :]
     jacobian = np.empty(lengths.shape + (6,))
     jacobian[..., :3] = unit.transpose(0, 2, 1)
-    jacobian[..., 3:] = np.sum(unit[None] * turned[1:], axis=2).transpose(1, 2, 0)
+    products = unit[None] * turned[1:]  # (3 angles, n, 3, 6)
+    jacobian[..., 3:] = (products[:, :, 0] + products[:, :, 1] + products[:, :, 2]).transpose(1, 2, 0)
     return lengths, jacobian
 
 

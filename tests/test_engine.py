@@ -273,3 +273,24 @@ def test_outputs_equal_the_engine_before_its_speed_work():
             for r in rows
         ]
         np.testing.assert_allclose(got, expected["omct_time"], rtol=1e-12, atol=1e-12)
+
+
+def test_an_input_left_out_is_an_input_at_rest(paper):
+    """An input left out is carried through the flow as a held float (a channel at rest stays at
+    rest, computed once); given as explicit zero records it goes the array way. Both give the same
+    outputs to the last bit, with and without the rate limiter acting (a pitch drive alone, then
+    surge and yaw)."""
+    t = np.arange(3000) * 0.01
+    for drive in (
+        {"pitch_acceleration": 0.4 * np.sin(1.1 * t)},
+        {"specific_force_x": 3.0 * np.sin(0.6 * t), "yaw_acceleration": 0.2 * np.cos(0.9 * t)},
+    ):
+        engine = WashoutEngine(paper, 0.01)
+        left_out = engine.run(drive)
+        zeros = {name: np.zeros_like(t) for name in INPUTS if name not in drive}
+        zeros["specific_force_z"] = np.full_like(t, -paper.gravity)
+        given = engine.run({**zeros, **drive})
+        assert set(left_out) == set(given)
+        for name in given:
+            np.testing.assert_array_equal(left_out[name], given[name], err_msg=name)
+            assert np.shape(left_out[name]) == np.shape(given[name]), name

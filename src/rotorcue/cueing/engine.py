@@ -11,6 +11,7 @@ inputs linear between samples, which is also how python-control's
 the solver tolerance and the rate limiter's discretisation.
 """
 
+import math
 from functools import lru_cache
 
 import numpy as np
@@ -105,6 +106,8 @@ class WashoutEngine:
         self.initial = initial
 
     def _filter(self, num, den, signal, integrated=False, held=True):
+        if isinstance(signal, float):  # a record held constant (see :meth:`_record`)
+            signal = self._record(signal)
         if not np.any(signal):
             return np.zeros(np.shape(signal))  # a channel at rest stays at rest (zero initial state)
         b, a = discretise(num, den, self.dt)
@@ -122,8 +125,16 @@ class WashoutEngine:
             return out
         return lfilter(b, a, signal, axis=-1)
 
+    def _record(self, value):
+        """A signal held as a float (an input left out, at rest, and what the flow makes of it
+        alone: the same value at every sample, computed once) as its samples."""
+        return (
+            np.zeros(self._shape) if value == 0.0 and not math.copysign(1.0, value) < 0 else np.full(self._shape, value)
+        )
+
     def _value(self, signal):
-        """The samples of a signal, filtering a pending linear chain once."""
+        """The samples of a signal, filtering a pending linear chain once (a float: a record held
+        constant, :meth:`_record`)."""
         if isinstance(signal, _Chain):
             if signal.value is None:
                 signal.value = self._filter(signal.num, signal.den, signal.source, signal.integrated, signal.held)
@@ -134,6 +145,9 @@ class WashoutEngine:
         commands = []
         for sign, force in zip(block.signs, u):
             ratio = self._value(force) / self.params.gravity
+            if isinstance(ratio, float):  # at rest: asin(0) = 0, with the sign it had
+                commands.append(float(sign * np.arcsin(ratio)) if abs(ratio) <= 1 else self._record(ratio))
+                continue
             worst = max(np.max(ratio), -np.min(ratio))  # the largest abs(ratio), without its array
             if worst > 1:
                 raise RotorcueError(
@@ -145,11 +159,11 @@ class WashoutEngine:
 
     def _rate_limit(self, u):
         """Each channel through the per-sample limiter; also whether any channel limited."""
-        limited_any = np.zeros(np.shape(self._value(u[0]))[:-1], dtype=bool)
+        limited_any = np.zeros(self._shape[:-1], dtype=bool)
         outputs = []
         for command in u:
             command = self._value(command)
-            if not self.rate_limiter:
+            if not self.rate_limiter or isinstance(command, float):  # a held command moves at no rate
                 outputs.append(command)
                 continue
             flat = command.reshape(-1, command.shape[-1])
@@ -166,12 +180,14 @@ class WashoutEngine:
             rest = (0.0, 0.0, -g)
             return [r + axes[a]["gain"] * (self._value(x) - r) for a, x, r in zip(block.axes, u, rest)]
         if kind == "scale":
-            return [axes[a]["gain"] * self._value(x) for a, x in zip(block.axes, u)]
+            return [axes[a]["gain"] * self._value(x) for a, x in zip(block.axes, u)]  # a float stays one
         if kind in ("highpass", "lowpass", "double_integral"):
             if kind == "double_integral":
                 num, den = [1.0], [1.0, 0.0, 0.0]
             else:
                 num, den = _polynomials(kind, tuple(axes[block.axes[0]].get(k) for k in _FILTER_KEYS))
+            if _at_rest(u[0]):  # a linear block at rest with no input stays there
+                return [0.0]
             return [_Chain.after(u[0], num, den, integrating=kind == "double_integral", held=held)]
         if kind == "tilt":
             return self._tilt(block, u)
@@ -237,9 +253,13 @@ class WashoutEngine:
         shape = np.shape(next(iter(inputs.values())))
         rest = {"specific_force_z": -self.params.gravity}
         self._rotations = {}  # this run's rotation matrices (:meth:`_rotation`)
+        self._shape = shape
         signals = {}
         for name in INPUTS:
-            given = np.asarray(inputs.get(name, rest.get(name, 0.0)), dtype=float)
+            if name not in inputs:  # at rest: held as a float through the flow (:meth:`_record`)
+                signals[name] = rest.get(name, 0.0)
+                continue
+            given = np.asarray(inputs[name], dtype=float)
             if not np.all(np.isfinite(given)):
                 raise RotorcueError(f"washout input {name} contains non-finite values")
             signals[name] = np.broadcast_to(given, shape)
@@ -250,7 +270,7 @@ class WashoutEngine:
             signals.update(zip(block.outputs, self._evaluate(block, [signals[n] for n in block.inputs], held)))
             if not held:
                 unheld.update(block.outputs)
-        out = {name: self._value(signals[name]) for name in OUTPUTS + TILT}
+        out = {name: self._samples(signals[name]) for name in OUTPUTS + TILT}
         # Angular accelerations: the attitude sum applied to its inputs' second derivatives, the
         # rotational channel's exactly (the chain times s^2), the rate-limited tilt's by differences.
         if not angular_accelerations:
@@ -259,12 +279,19 @@ class WashoutEngine:
         second = [
             self._value(_Chain.after(signals[n], [1.0, 0.0, 0.0], [1.0]))
             if isinstance(signals[n], _Chain)
-            else _second_derivative(self._value(signals[n]), self.dt)
+            else 0.0
+            if _at_rest(signals[n])
+            else _second_derivative(self._samples(signals[n]), self.dt)
             for n in attitude.inputs
         ]
         for row, name in zip(attitude.matrix, ATTITUDE):
-            out[f"{name}_acceleration"] = sum(c * x for c, x in zip(row, second) if c)
+            out[f"{name}_acceleration"] = self._samples(sum(c * x for c, x in zip(row, second) if c))
         return self._finish(out)
+
+    def _samples(self, signal):
+        """A signal's samples as an array of the record's shape (a float held constant made one)."""
+        value = self._value(signal)
+        return self._record(value) if isinstance(value, float) else value
 
     def _finish(self, out):
         """The pilot offset's specific force added (it needs only the angles) and the limiter's flag."""
@@ -284,6 +311,11 @@ class WashoutEngine:
         accelerations = np.gradient(rates, self.dt, axis=-2)
         r = np.broadcast_to(self.pilot_offset, rates.shape)
         return np.cross(accelerations, r) + np.cross(rates, np.cross(rates, r))
+
+
+def _at_rest(signal):
+    """A signal held at exactly zero (the float 0.0, :meth:`WashoutEngine._record`)."""
+    return isinstance(signal, float) and signal == 0.0
 
 
 class _Chain:

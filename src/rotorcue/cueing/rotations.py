@@ -17,6 +17,8 @@ import numpy as np
 def _trig(angle):
     """cos and sin of an angle record; an angle at exactly zero throughout gives the floats 1 and 0
     (single-axis records hold most angles at zero: their trig and products are skipped)."""
+    if isinstance(angle, float):  # a float zero (an angle at rest)
+        return 1.0, 0.0
     return (np.cos(angle), np.sin(angle)) if np.any(angle) else (1.0, 0.0)
 
 
@@ -44,8 +46,11 @@ def body_from_inertial(roll, pitch, yaw):
     """L_SI for arrays of angles: its nine entries as rows of arrays over samples, ``m[i][j]``
     (entry-major, no (3, 3, n) copy). An entry an angle at zero makes exactly 0 or 1 is that
     float (the same values: the skipped products were by 0 or 1)."""
-    roll, pitch, yaw = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (roll, pitch, yaw)))
-    (cr, sr), (cp, sp), (cy, sy) = _trig(roll), _trig(pitch), _trig(yaw)
+    angles = [a if isinstance(a, float) and a == 0.0 else np.asarray(a, dtype=float) for a in (roll, pitch, yaw)]
+    arrays = [k for k, a in enumerate(angles) if not isinstance(a, float)]  # a float zero needs no samples
+    for k, angle in zip(arrays, np.broadcast_arrays(*(angles[k] for k in arrays))):
+        angles[k] = angle
+    (cr, sr), (cp, sp), (cy, sy) = (_trig(a) for a in angles)
     srsp, crsp = _mul(sr, sp), _mul(cr, sp)
     return (
         (_mul(cp, cy), _mul(cp, sy), -sp),

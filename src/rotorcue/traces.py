@@ -142,7 +142,7 @@ def _columns(path, header, factors, pieces):
         raise RotorcueError(f"trace file {str(path)!r} has a header but no samples")
     columns = {}
     for i, name in enumerate(header):
-        column = np.concatenate(pieces[i])
+        column = np.concatenate(pieces[i])  # a new array even from one piece (a reader's may be read-only)
         pieces[i] = None
         columns[name] = column * factors[i] if factors[i] != 1.0 else column
     first = None  # the first non-finite value in row order: (data row, column index)
@@ -221,8 +221,8 @@ def _fast_pieces(path, written, delimiter, bar):
             return None
         bar.update(text_size(path))
         pieces = []
-        for name in written:  # copied: pandas' own arrays are read-only views of its frame
-            pieces.append([frame[name].to_numpy(dtype=float, copy=True)])
+        for name in written:  # pandas' read-only views of its frame: _columns gathers them into our own arrays
+            pieces.append([frame[name].to_numpy(dtype=float)])
             if not np.isfinite(np.add.reduce(pieces[-1][0])):  # a short row filled with NaN: numpy says which
                 return None
         return pieces

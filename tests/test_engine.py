@@ -231,8 +231,15 @@ def test_outputs_equal_the_engine_before_its_speed_work():
     """Issue #26's rule, outputs unchanged: the engine, the stroke-limited motion and the
     time-domain OMCT of both structures against what main produced at 08fd06c (before the engine's
     passes were cut: optional angular accelerations, sums without unit factors, cached filter
-    polynomials, one DFT window per frequency), every 50th sample to 1e-12. Without the angular
-    accelerations the other outputs are the same arrays."""
+    polynomials, one DFT window per frequency, inputs at rest held as floats). With the numpy and
+    scipy that made the file (2.4.6, 1.17.1) every value is equal to the last bit; with others the
+    round-off differs, so the bounds are what round-off can reach: the engine's outputs (every 50th
+    sample) within 1e-12; the stroke-limited motion within 1e-9 (its clipping correction is a second
+    difference of positions, 1/dt^2 = 1e4 times their round-off; measured 8.6e-11 with numpy 2.5.5);
+    the OMCT's responses H = gain exp(j phase) within 1e-9 of |H| plus 1e-10 (with numpy 2.5.5:
+    4.6e-11 of |H| on test 2's largest gain, and the heave test's smallest, 3.6e-4 at 0.1 rad/s,
+    the fundamental of a signal 3e4 times larger, -g, moved 6.6e-6 deg in phase, |dH| = 4e-11).
+    Without the angular accelerations the other outputs are the same arrays."""
     import json
     from pathlib import Path
 
@@ -266,13 +273,18 @@ def test_outputs_equal_the_engine_before_its_speed_work():
             np.testing.assert_array_equal(values, out[name], err_msg=name)
         motion, _ = simulate_motion(washout, load_geometry(), t, inputs, stroke_limit=True)
         for name, values in expected["stroke_limited_every_50th"].items():
-            np.testing.assert_allclose(np.asarray(motion[name], float)[::50], values, rtol=1e-12, atol=1e-12)
+            np.testing.assert_allclose(np.asarray(motion[name], float)[::50], values, rtol=0, atol=1e-9, err_msg=name)
         rows = run_omct(washout, method="time")
-        got = [
-            [r["test"], r["omega_rad_s"], r["gain"], r["phase_deg"], r["actuator_min_m"], r["actuator_max_m"]]
-            for r in rows
-        ]
-        np.testing.assert_allclose(got, expected["omct_time"], rtol=1e-12, atol=1e-12)
+        reference_rows = np.array(expected["omct_time"])
+        assert [(r["test"], r["omega_rad_s"]) for r in rows] == [tuple(row[:2]) for row in reference_rows]
+        response = np.array([r["gain"] * np.exp(1j * np.radians(r["phase_deg"])) for r in rows])
+        np.testing.assert_allclose(
+            response, reference_rows[:, 2] * np.exp(1j * np.radians(reference_rows[:, 3])), rtol=1e-9, atol=1e-10
+        )
+        # The branch of every phase as well (the responses above do not see a 360 deg shift).
+        np.testing.assert_allclose([r["phase_deg"] for r in rows], reference_rows[:, 3], rtol=0, atol=1e-4)
+        stroke = [[r["actuator_min_m"], r["actuator_max_m"]] for r in rows]
+        np.testing.assert_allclose(stroke, reference_rows[:, 4:], rtol=0, atol=1e-12)
 
 
 def test_an_input_left_out_is_an_input_at_rest(paper):

@@ -44,7 +44,12 @@ def single_bin_dft(time, signal, omega, start=0.0, window=None):
     window = window or analysis_window(time, omega, start)
     x = np.asarray(signal, dtype=float)[..., window.first : window.first + window.count]
     x = x - x.mean(axis=-1, keepdims=True)
-    return 2.0 / window.count * np.sum(x * window.kernel, axis=-1)
+    # x times the kernel, the real x taken as x + 0j: its parts are x cos and x sin (a product by
+    # the zero imaginary part adds nothing), formed without the complex copy of x.
+    product = np.empty(x.shape, dtype=complex)
+    np.multiply(x, window.kernel.real, out=product.real)
+    np.multiply(x, window.kernel.imag, out=product.imag)
+    return 2.0 / window.count * np.sum(product, axis=-1)
 
 
 @dataclass(frozen=True)

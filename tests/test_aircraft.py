@@ -99,6 +99,15 @@ def _file(tmp_path, replacements, source="lynx_6dof.toml", drop=()):
     return path
 
 
+def _trim_refusal(tmp_path, monkeypatch, capsys, replacements):
+    """``rotorcue trim`` of the Lynx file with ``replacements``: its exit status, its error lines
+    and the files left in the folder afterwards."""
+    path = _file(tmp_path, replacements)
+    monkeypatch.chdir(tmp_path)
+    status = main(["trim", "--model", str(path), "--speed", "10"])
+    return status, capsys.readouterr().err.strip().splitlines(), sorted(p.name for p in tmp_path.iterdir())
+
+
 # (replacement in the Lynx file, the key the refusal names)
 IMPOSSIBLE = [
     (("value = 7.12", "value = -2.29"), "lock_number"),
@@ -127,10 +136,8 @@ def test_impossible_values_are_refused_at_load(tmp_path, replacement, named):
 
 
 def test_rotor_speed_of_one_is_exit_2_not_a_trim(tmp_path, monkeypatch, capsys):
-    path = _file(tmp_path, [("value = 35.63", "value = 1.0")])
-    monkeypatch.chdir(tmp_path)
-    assert main(["trim", "--model", str(path), "--speed", "10"]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
+    status, err, _ = _trim_refusal(tmp_path, monkeypatch, capsys, [("value = 35.63", "value = 1.0")])
+    assert status == 2
     assert len(err) == 1 and "rotor_speed" in err[0] and "tip speed" in err[0], err
 
 

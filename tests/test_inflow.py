@@ -241,16 +241,12 @@ def test_the_inflow_key_is_checked(tmp_path):
 
 
 def test_a_bad_inflow_in_a_model_file_is_exit_2_with_one_line(tmp_path, monkeypatch, capsys):
-    from test_aircraft import _file
+    from test_aircraft import _trim_refusal
 
-    from rotorcue.cli import main
-
-    path = _file(tmp_path, [('value = "uniform"', 'value = "Pitt-Peters"')])
-    monkeypatch.chdir(tmp_path)
-    assert main(["trim", "--model", str(path), "--speed", "0"]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
+    status, err, left = _trim_refusal(tmp_path, monkeypatch, capsys, [('value = "uniform"', 'value = "Pitt-Peters"')])
+    assert status == 2
     assert len(err) == 1 and "inflow" in err[0] and "pitt-peters" in err[0], err
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["model.toml"]  # nothing written
+    assert left == ["model.toml"]  # nothing written
 
 
 def test_a_pitt_peters_aircraft_flies_the_closed_loop_from_its_trim():

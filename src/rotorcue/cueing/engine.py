@@ -145,15 +145,13 @@ class WashoutEngine:
         commands = []
         for sign, force in zip(block.signs, u):
             ratio = self._value(force) / self.params.gravity
-            if isinstance(ratio, float):  # at rest: asin(0) = 0, with the sign it had
-                commands.append(float(sign * np.arcsin(ratio)) if abs(ratio) <= 1 else self._record(ratio))
-                continue
-            worst = max(np.max(ratio), -np.min(ratio))  # the largest abs(ratio), without its array
+            held = isinstance(ratio, float)  # a channel at rest (:meth:`_record`) stays a float
+            worst = abs(ratio) if held else max(np.max(ratio), -np.min(ratio))  # abs without its array
             if worst > 1:
                 raise RotorcueError(
                     f"{block.name}: low-passed specific force reaches {worst:.3g} g; valid: below 1 g (asin undefined)"
                 )
-            angle = np.arcsin(ratio)
+            angle = float(np.arcsin(ratio)) if held else np.arcsin(ratio)
             commands.append(angle if sign == 1 else sign * angle)  # 1 x = x
         return commands
 

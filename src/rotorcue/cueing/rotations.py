@@ -17,7 +17,7 @@ import numpy as np
 def _trig(angle):
     """cos and sin of an angle record; an angle at exactly zero throughout gives the floats 1 and 0
     (single-axis records hold most angles at zero: their trig and products are skipped)."""
-    if isinstance(angle, float):  # a float zero (an angle at rest)
+    if isinstance(angle, float) and angle == 0.0:  # a float zero (an angle at rest): no samples
         return 1.0, 0.0
     return (np.cos(angle), np.sin(angle)) if np.any(angle) else (1.0, 0.0)
 

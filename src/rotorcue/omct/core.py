@@ -46,9 +46,7 @@ POSE = SIMULATOR_POSE  # the pose amplitudes' order
 STROKE_PHASES = 72  # 5 deg steps over a period for the predicted stroke extremes
 GUIDE_POINTS = 241  # the dense linear curve the phase branches are read on (where the coarse one steps fast)
 COARSE_STEPS = 4  # steps of the coarse guide between consecutive OMCT frequencies (divides the dense grid's 20)
-COARSE_FROM = (
-    32  # settings from which the coarse grid (and passes per excitation) are cheaper (benchmarks/bench_analytic.py)
-)
+COARSE_FROM = 32  # settings from which the coarse grid and a pass per excitation are cheaper (bench_analytic)
 ANCHOR_TIE = 0.9  # coarse local maxima above this fraction of the largest gain are anchor candidates
 COARSE_STEP_DEG = 45.0  # a coarse step above this (or an anchor this near +-180 deg) reads the dense curve
 _PHASES = np.linspace(0, 2 * np.pi, STROKE_PHASES + 1)[:-1]
@@ -284,6 +282,7 @@ def analytic_phases_many(settings, excitations, values):
         per_output = stacked_responses(settings, grid, [excitations[k].unit_drive(grid) for k in members])
         rows, curves = [], []  # every probe of the group: its branch rule applied once to them all
         for k, outputs in zip(members, per_output):
+            phases[k] = {}
             for label, response in _probe_values(outputs, excitations[k], grid, settings).items():
                 rows.append((k, label))
                 curves.append(response)
@@ -291,7 +290,7 @@ def analytic_phases_many(settings, excitations, values):
         guides = anchored(_continuous(curves), np.abs(curves))[..., at]
         raw = _degrees(np.stack([values[k][label] for k, label in rows]))
         for (k, label), phase in zip(rows, nearest_branch(raw, guides)):
-            phases[k] = {**(phases[k] or {}), label: phase}
+            phases[k][label] = phase
     return phases
 
 

@@ -306,3 +306,24 @@ def test_an_input_left_out_is_an_input_at_rest(paper):
         for name in given:
             np.testing.assert_array_equal(left_out[name], given[name], err_msg=name)
             assert np.shape(left_out[name]) == np.shape(given[name]), name
+
+
+def test_the_speed_options_refuse_what_they_cannot_use(paper):
+    """``angular_accelerations`` is a bool (1, "no", None refused, naming it); a DFT window made
+    for another frequency, start or record length is refused, naming ``window``; the window of
+    the same record gives the amplitude computed without it, A exp(j (phi - pi/2)) for
+    A sin(omega t + phi) over whole periods (here A = 2, phi = 0.3)."""
+    from rotorcue.signals import analysis_window
+
+    t = np.arange(2000) * 0.01
+    for bad in (1, "no", None):
+        with pytest.raises(ValueError, match="angular_accelerations"):
+            WashoutEngine(paper, 0.01).run({"pitch_acceleration": np.sin(t)}, angular_accelerations=bad)
+    x = 2.0 * np.sin(np.pi * t + 0.3)
+    window = analysis_window(t, np.pi, 2.0)
+    expected = 2.0 * np.exp(1j * (0.3 - np.pi / 2))
+    assert abs(single_bin_dft(t, x, np.pi, 2.0, window) - expected) < 1e-9
+    assert single_bin_dft(t, x, np.pi, 2.0, window) == single_bin_dft(t, x, np.pi, 2.0)
+    for other in (analysis_window(t, 2.0, 2.0), analysis_window(t, np.pi, 1.0), analysis_window(t[:1500], np.pi, 2.0)):
+        with pytest.raises(ValueError, match="window"):
+            single_bin_dft(t, x, np.pi, 2.0, other)

@@ -39,9 +39,16 @@ def single_bin_dft(time, signal, omega, start=0.0, window=None):
     Raises
     ------
     RotorcueError
-        If fewer than one full period lies after ``start``.
+        If fewer than one full period lies after ``start``, or ``window`` is another record's.
     """
-    window = window or analysis_window(time, omega, start)
+    if window is None:
+        window = analysis_window(time, omega, start)
+    elif (window.omega, window.start, window.samples) != (float(omega), float(start), np.shape(time)[-1]):
+        raise out_of_range(
+            "window",
+            f"omega {window.omega:g}, start {window.start:g}, {window.samples} samples",
+            f"the window of this record (omega {float(omega):g}, start {float(start):g}, {np.shape(time)[-1]} samples)",
+        )
     x = np.asarray(signal, dtype=float)[..., window.first : window.first + window.count]
     x = x - x.mean(axis=-1, keepdims=True)
     # x times the kernel, the real x taken as x + 0j: its parts are x cos and x sin (a product by
@@ -62,11 +69,18 @@ class AnalysisWindow:
         The window's first sample and its length.
     kernel : ndarray of complex, shape (count,)
         exp(-j omega t) over the window.
+    omega, start : float
+        The frequency (rad/s) and the start of the analysis (s) it was made for.
+    samples : int
+        The length of the record it was made for.
     """
 
     first: int
     count: int
     kernel: np.ndarray
+    omega: float
+    start: float
+    samples: int
 
 
 def analysis_window(time, omega, start=0.0):
@@ -82,7 +96,7 @@ def analysis_window(time, omega, start=0.0):
     count = int(round(periods * period / dt))
     first = int(round(start / dt))
     t = time[first : first + count]
-    return AnalysisWindow(first, count, np.exp(-1j * omega * t))
+    return AnalysisWindow(first, count, np.exp(-1j * omega * t), float(omega), float(start), time.size)
 
 
 EVENNESS_TOLERANCE = 0.05  # largest offset from the fitted uniform grid, as a fraction of the interval

@@ -245,6 +245,8 @@ class WashoutEngine:
             ``rate_limited`` (bool per batch entry); the accelerations only with
             ``angular_accelerations``.
         """
+        if not isinstance(angular_accelerations, bool):
+            raise out_of_range("angular_accelerations", angular_accelerations, "True or False")
         unknown = set(inputs) - set(INPUTS)
         if unknown:
             raise RotorcueError(f"unknown washout input(s) {sorted(unknown)}; valid: {list(INPUTS)}")

@@ -31,6 +31,10 @@ def save(axes, path):
     """
     fig = np.ravel(axes)[0].figure
     fig.tight_layout()
+    # tight_layout leaves a placeholder layout engine behind, and savefig draws the whole figure
+    # once more (without rendering) before it renders whenever a figure has an engine: no
+    # engine, one draw fewer, the same pixels (design record §10).
+    fig.set_layout_engine(None)
     try:
         with atomic_path(path) as temporary:
             fig.savefig(temporary, dpi=120, metadata=figure_metadata(path))

@@ -65,6 +65,29 @@ def test_a_rotor_turned_the_other_way_gives_the_mirrored_aircraft(name):
     assert abs(la.A[5, 0]) > 1e-3  # L_u is there to flip (the test is not vacuous)
 
 
+@pytest.mark.parametrize("name", ["lynx-6dof", "bo105"])
+def test_the_lateral_moments_undo_the_product_of_inertia(name):
+    """A second method: the same aircraft with I_xz = 0 trims the same (no rates, so the inertia
+    does not enter a trim) and has the same moments, and then p-dot = L' / I_xx and
+    r-dot = N' / I_zz. So ``lateral_moments`` of the real aircraft's A equals I_xx and I_zz times
+    the p-dot and r-dot rows of the decoupled one, every state, to round-off."""
+    from rotorcue.heli.sixdof_analysis import lateral_moments
+
+    model = rc.helicopter(name)
+    decoupled = model.with_values(product_of_inertia=0.0)
+    p = model.params
+    assert abs(p["product_of_inertia"]) > 100  # a coupling to undo
+    for speed in (0.0, 30.0):
+        a = model.linearise(model.trim(speed)).A
+        point = decoupled.trim(speed)
+        b = np.asarray(decoupled.linearise(point).A)
+        rolling, yawing = lateral_moments(a, p)
+        states = list(rc.heli.sixdof.STATES)
+        scale = np.max(np.abs(yawing))
+        assert np.max(np.abs(rolling - p["roll_inertia"] * b[states.index("p")])) < 1e-9 * np.max(np.abs(rolling))
+        assert np.max(np.abs(yawing - p["yaw_inertia"] * b[states.index("r")])) < 1e-9 * scale
+
+
 def test_the_bo105_is_labelled_and_compared_with_its_own_matrices(bo105):
     report = bo105.derivative_report(20 * 0.514444, compare_padfield=True)
     theirs = json.loads((MODELS / "padfield_bo105.json").read_text())

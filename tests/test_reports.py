@@ -355,6 +355,41 @@ def test_bo105_trim_facts_are_the_library_results(built):
     )
 
 
+def test_lateral_moment_facts_are_the_library_results(built):
+    """heli-trim-derivatives: the hover N_v rotorcue would have with Padfield's roll moment per v,
+    recomputed by a second route: its own yaw moment N'_v = I_zz r-dot_v of the aircraft with
+    I_xz = 0 (the same trim and moments), his L'_v = I_xx p-dot_v - I_xz r-dot_v from his A, then
+    N_v = (I_xz L'_v + I_xx N'_v) / (I_xx I_zz - I_xz^2)."""
+    import rotorcue as rc
+
+    for name, fact in (
+        ("lynx-6dof", "lynx_nv_hover_with_padfield_roll"),
+        ("bo105", "bo105_nv_hover_with_padfield_roll"),
+    ):
+        model = rc.helicopter(name)
+        p = model.params
+        decoupled = model.with_values(product_of_inertia=0.0)
+        n_v = p["yaw_inertia"] * np.asarray(decoupled.linearise(decoupled.trim(0.0)).A)[7, 4]
+        his = np.array(model.reference_matrices()["A"]["0"])
+        l_v = p["roll_inertia"] * his[5, 4] - p["product_of_inertia"] * his[7, 4]
+        det = p["roll_inertia"] * p["yaw_inertia"] - p["product_of_inertia"] ** 2
+        expected = (p["product_of_inertia"] * l_v + p["roll_inertia"] * n_v) / det
+        assert _fact(built, "heli-trim-derivatives", fact) == pytest.approx(expected, rel=1e-8)
+    # The Lynx's L_r at 80 kt with its own L'_r (I_xx p-dot_r of the decoupled aircraft) and his
+    # N'_r (I_zz r-dot_r - I_xz p-dot_r from his A): p-dot = (I_zz L' + I_xz N') / det.
+    from rotorcue.heli.padfield import KNOT
+
+    model = rc.helicopter("lynx-6dof")
+    p = model.params
+    decoupled = model.with_values(product_of_inertia=0.0)
+    l_r = p["roll_inertia"] * np.asarray(decoupled.linearise(decoupled.trim(80 * KNOT)).A)[5, 7]
+    his = np.array(model.reference_matrices()["A"]["80"])
+    n_r = p["yaw_inertia"] * his[7, 7] - p["product_of_inertia"] * his[5, 7]
+    det = p["roll_inertia"] * p["yaw_inertia"] - p["product_of_inertia"] ** 2
+    expected = (p["yaw_inertia"] * l_r + p["product_of_inertia"] * n_r) / det
+    assert _fact(built, "heli-trim-derivatives", "lynx_lr_80kt_with_padfield_yaw") == pytest.approx(expected, rel=1e-8)
+
+
 def test_a_number_is_shown_where_its_section_shows_it(tmp_path):
     """Where "at a glance" says a number is shown, traced by hand through a page of two sections:
     a number in a figure's caption is shown in that figure; a number in a section's text after a

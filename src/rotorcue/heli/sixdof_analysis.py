@@ -71,6 +71,21 @@ def principal(a, b):
     }
 
 
+def lateral_moments(a, params):
+    """The rolling and yawing moments themselves per unit state, (L', N') in N m per unit, from the
+    p-dot and r-dot rows of a Padfield-form A, which mixes them through the product of inertia.
+
+    Euler's equations at a trim without rates give p-dot = (I_zz L + I_xz N) / det and
+    r-dot = (I_xz L + I_xx N) / det, det = I_xx I_zz - I_xz^2, so
+    [L'; N'] = [[I_xx, -I_xz], [-I_xz, I_zz]] [p-dot row; r-dot row]. ``params``: the inertias
+    (a model's ``params``; Padfield's matrices are for the same aircraft's inertias).
+    """
+    ixx, izz, ixz = params["roll_inertia"], params["yaw_inertia"], params["product_of_inertia"]
+    a = np.asarray(a, dtype=float)
+    rolling, yawing = a[STATES.index("p")], a[STATES.index("r")]
+    return ixx * rolling - ixz * yawing, izz * yawing - ixz * rolling
+
+
 def padfield_matrices(speed_m_s, data=None):
     """Padfield's (A, B) and speed in knots at a tabulated speed (within 0.05 m/s, else an error)."""
     data = data or load_padfield()

@@ -250,13 +250,15 @@ def build(report, quick=False, progress=None):
 # Why the largest remaining disagreements remain: the physical term responsible, measured by the
 # section below where it can be (the text quotes only measured numbers).
 _CAUSES = {
-    "Lr": "the roll moment from yaw rate, which in Helisim grows with speed: it needs a side force acting above "
-    "the roll axis that grows with speed (the fin, in the rotor wake), while rotorcue's fin lift slope is "
-    "fitted to N_v and its height is an assumption",
-    "Nr": "yaw damping from the tail rotor and the fin together, whose split rotorcue cannot pin down with the "
-    "fin lift slope fitted to N_v",
-    "Nv": "weathercock stability at low speed, where the tail rotor in sideslip dominates and the fitted fin "
-    "(fitted at 100 kt) does not",
+    "Lr": "at speed mostly the yaw damping N'_r, short there, which the product of inertia carries into "
+    "Padfield's L_r, a small difference of two large terms; in hover, where the yaw damping is his, the "
+    "rolling moment itself L'_r, low at every speed (the fin's height is an assumption; the lateral moments "
+    "split in the Bo105 section below)",
+    "Nr": "the yaw damping at speed: Helisim's has a part that does not come with the weathercock stiffness "
+    "(his lever arm N'_r / N'_v is longer than the tail's; the lateral moments split in the Bo105 section "
+    "below), which a fin and a tail rotor seen through their sideslip cannot give",
+    "Nv": "at 0 and 20 kt the roll moment with sideslip L'_v, which the product of inertia carries into "
+    "Padfield's N_v; the yaw moment itself is nearly his (the lateral moments split in the Bo105 section below)",
     "Xw": "the fuselage's X force with angle of attack: rotorcue's fuselage is a drag area only, without the "
     "lift and drag tables of Helisim's fuselage",
     "Zu": "the rotor's Z force with speed near its minimum, where both values are small and a small absolute "
@@ -356,14 +358,12 @@ _BO105_CAUSES = {
     "Mu": "the same fuselage pitching moment, through the trim angle of attack it sets",
     "Xw": "the fuselage's X force with angle of attack: rotorcue's fuselage is a drag area only, without "
     "Padfield's lift (dZ_f/dalpha = -1202 N/rad is twice the drag area's) and cubic terms",
-    "Lr": "the roll moment from yaw rate, which in Helisim grows with speed: it needs a side force acting above "
-    "the roll axis that grows with speed (the fin, in the rotor wake); the Bo105's fin height is a HEROES "
-    "value (0.86 m), not Padfield's, and the fin sees no rotor wake in rotorcue",
+    "Lr": "the rolling moment per yaw rate L'_r and the yaw damping N'_r, both short at speed (the lateral "
+    "moments split above), Padfield's L_r mixing the two through the product of inertia; the Bo105's fin "
+    "height is a HEROES value (0.86 m), not Padfield's, and the fin sees no rotor wake in rotorcue",
     "Lv": _CAUSES["Lv"],
-    "Nv": "at 0 and 20 kt N_v is the tail rotor's thrust change with sideslip (the fin and the fuselage see "
-    "almost no air); rotorcue's is nearly zero in hover for both aircraft (the Lynx misses here too), not yet "
-    "traced to one term. At speed Padfield's fuselage yaw moment dN_f/dbeta = -10028 N m/rad, which has no "
-    "key yet, would enter",
+    "Nv": "at 0 and 20 kt mostly the roll moment with sideslip L'_v, too small, which the product of inertia "
+    "carries into Padfield's N_v (the lateral moments split above); the yaw moment itself, the tail rotor's, is nearer his",
     "Zu": _CAUSES["Zu"],
     "N_theta0": "the yaw moment per collective, the main rotor's torque change less the tail rotor's "
     "response; not yet split between the two",
@@ -505,8 +505,106 @@ def _bo105_section(report, lynx, progress=None):
         f"{report.fact('bo105_theta_140kt_deg', abs(attitudes[-1]['theta_deg'] - attitudes[-1]['padfield_theta_deg']), '{:.2f}')} "
         "deg off at 140 kt, where the fuselage's pitching moment (below) sets the attitude."
     )
+    _lateral_moment_split(report, aircraft)
     _misses(report, "the Bo105", bo105, goals["bo105"], _BO105_CAUSES)
     return aircraft
+
+
+LATERAL_COLUMNS = [
+    "aircraft",
+    "speed_kt",
+    *(f"{who}{kind}_moment_{state}" for state in ("v", "r") for kind in ("roll", "yaw") for who in ("", "padfield_")),
+]
+
+
+def _lateral_moment_split(report, aircraft):
+    """Padfield's A mixes the rolling and yawing moments through the product of inertia; split both
+    aircraft's and his (:func:`~rotorcue.heli.sixdof_analysis.lateral_moments`) per v and per r at
+    every speed, and say what the split shows about N_v at low speed and L_r and N_r at speed."""
+    from ..heli.sixdof_analysis import lateral_moments
+    from ..heli.sixdof_equations import STATES
+
+    rows, params = [], {}
+    for name, reports in aircraft.items():
+        params[name] = p = helicopter(name).params
+        for r in reports:
+            row = {"aircraft": r["model"], "speed_kt": r["speed_kt"]}
+            for who, a in (("", r["A"]), ("padfield_", r["padfield_A"])):
+                rolling, yawing = lateral_moments(a, p)
+                for state in ("v", "r"):
+                    row[f"{who}roll_moment_{state}"] = rolling[STATES.index(state)]
+                    row[f"{who}yaw_moment_{state}"] = yawing[STATES.index(state)]
+            rows.append(row)
+    report.table(
+        "lateral_moments.csv",
+        rows,
+        LATERAL_COLUMNS,
+        "The rolling and yawing moments themselves per side velocity (N s/m) and per yaw rate (N m s), "
+        "rotorcue's and those in Padfield's A, which mixes them through the product of inertia "
+        "(r-dot = (I_xz L + I_xx N) / det).",
+        fmt="{:.4g}",
+    )
+    at = {(row["aircraft"], row["speed_kt"]): row for row in rows}
+    lynx_name, bo105_name = (reports[0]["model"] for reports in aircraft.values())
+    lynx_p, bo105_p = params.values()
+
+    def off(row, key):
+        return 100 * abs(row[key] - row[f"padfield_{key}"]) / abs(row[f"padfield_{key}"])
+
+    def mixed(row, p, roll_key, yaw_key, rate):
+        """r-dot (rate "r") or p-dot (rate "p") from the row's moments, each key naming whose."""
+        det = p["roll_inertia"] * p["yaw_inertia"] - p["product_of_inertia"] ** 2
+        big = p["roll_inertia"] if rate == "r" else p["yaw_inertia"]
+        first, second = (row[yaw_key], row[roll_key]) if rate == "r" else (row[roll_key], row[yaw_key])
+        return (p["product_of_inertia"] * second + big * first) / det
+
+    lynx0, bo0 = at[(lynx_name, 0)], at[(bo105_name, 0)]
+    lynx_at = {r["speed_kt"]: r for r in aircraft["lynx-6dof"]}
+    report.text(
+        "At 0 and 20 kt N_v is mostly not a yaw moment. Padfield's A gives r-dot per v, which through the "
+        "product of inertia carries the roll moment L'_v (the rotor's flapping away from the sideslip) "
+        "beside the yaw moment N'_v (the tail rotor's). In hover rotorcue's yaw moment is within "
+        f"{report.fact('lynx_yaw_moment_v_hover_error_pct', off(lynx0, 'yaw_moment_v'), '{:.1f}')} % of his for "
+        f"the Lynx and {report.fact('bo105_yaw_moment_v_hover_error_pct', off(bo0, 'yaw_moment_v'), '{:.0f}')} % "
+        "for the Bo105; its roll moment is "
+        f"{report.fact('lynx_roll_moment_v_hover_error_pct', off(lynx0, 'roll_moment_v'), '{:.0f}')} % and "
+        f"{report.fact('bo105_roll_moment_v_hover_error_pct', off(bo0, 'roll_moment_v'), '{:.0f}')} % too small. "
+        "With his L'_v and its own N'_v, the Lynx's hover N_v would be "
+        f"{report.fact('lynx_nv_hover_with_padfield_roll', mixed(lynx0, lynx_p, 'padfield_roll_moment_v', 'yaw_moment_v', 'r'), '{:.4f}')} "
+        f"(his {aircraft['lynx-6dof'][0]['padfield_principal']['Nv']:.4f}, rotorcue's "
+        f"{report.fact('lynx_nv_hover', aircraft['lynx-6dof'][0]['principal']['Nv'], '{:.4f}')}) and the Bo105's "
+        f"{report.fact('bo105_nv_hover_with_padfield_roll', mixed(bo0, bo105_p, 'padfield_roll_moment_v', 'yaw_moment_v', 'r'), '{:.4f}')} "
+        f"(his {aircraft['bo105'][0]['padfield_principal']['Nv']:.4f}, rotorcue's "
+        f"{report.fact('bo105_nv_hover', aircraft['bo105'][0]['principal']['Nv'], '{:.4f}')}): the low-speed N_v "
+        "miss is mostly the L_v miss (the inflow's, below), seen through the product of inertia."
+    )
+    fast = max(row["speed_kt"] for row in rows)
+    lynx_fast, bo_fast, lynx80 = at[(lynx_name, fast)], at[(bo105_name, fast)], at[(lynx_name, 80)]
+
+    def arm(row, who=""):
+        return -row[f"{who}yaw_moment_r"] / row[f"{who}yaw_moment_v"]
+
+    report.text(
+        f"At speed, the yaw damping. N'_r / N'_v is the lever arm at which a tail surface gives both; at {fast} kt "
+        f"Padfield's is {report.fact('lynx_padfield_yaw_arm_fast_m', arm(lynx_fast, 'padfield_'), '{:.1f}')} m for "
+        f"the Lynx (rotorcue's {report.fact('lynx_yaw_arm_fast_m', arm(lynx_fast), '{:.1f}')} m; its tail rotor "
+        f"at {lynx_p['tail_rotor_arm']:.2f} m, its fin at {lynx_p['fin_arm']:.2f} m) and "
+        f"{report.fact('bo105_padfield_yaw_arm_fast_m', arm(bo_fast, 'padfield_'), '{:.1f}')} m for the Bo105 "
+        f"(rotorcue's {report.fact('bo105_yaw_arm_fast_m', arm(bo_fast), '{:.1f}')} m; tail rotor at "
+        f"{bo105_p['tail_rotor_arm']:.2f} m, fin at {bo105_p['fin_arm']:.2f} m): Helisim's yaw damping has a part "
+        "that does not come with the weathercock stiffness, which a fin and a tail rotor seen through their "
+        "sideslip cannot give, so rotorcue's N'_r is short wherever its N'_v is right (the Lynx's "
+        f"{report.fact('lynx_yaw_moment_r_80kt_error_pct', off(lynx80, 'yaw_moment_r'), '{:.0f}')} % at 80 kt, "
+        f"its N'_v {report.fact('lynx_yaw_moment_v_80kt_error_pct', off(lynx80, 'yaw_moment_v'), '{:.0f}')} %). "
+        "Padfield's L_r is p-dot per r, I_zz L'_r plus I_xz N'_r over det, two nearly cancelling terms: the "
+        "Lynx's L'_r is "
+        f"{report.fact('lynx_roll_moment_r_80kt_error_pct', off(lynx80, 'roll_moment_r'), '{:.0f}')} % low at "
+        "80 kt, and with its own L'_r and his N'_r its L_r would be "
+        f"{report.fact('lynx_lr_80kt_with_padfield_yaw', mixed(lynx80, lynx_p, 'roll_moment_r', 'padfield_yaw_moment_r', 'p'), '{:.4f}')} "
+        f"(his {lynx_at[80]['padfield_principal']['Lr']:.4f}, rotorcue's "
+        f"{report.fact('lynx_lr_80kt', lynx_at[80]['principal']['Lr'], '{:.4f}')}): the yaw damping "
+        "is the larger part of the L_r miss, through the product of inertia."
+    )
 
 
 INFLOW_DERIVATIVES = ("Lp", "Mq", "L_theta1c", "Lv")  # the rotor derivatives the inflow moves most

@@ -88,6 +88,35 @@ def test_the_lateral_moments_undo_the_product_of_inertia(name):
         assert np.max(np.abs(yawing - p["yaw_inertia"] * b[states.index("r")])) < 1e-9 * scale
 
 
+@pytest.mark.parametrize("name", ["lynx-6dof", "bo105"])
+def test_a_derivative_budget_adds_up_and_its_fuselage_share_is_the_closed_form(name):
+    """The shares add up to the full derivatives (the tail's and the fuselage's loads do not
+    interact, so the share left with both off plus each one's is the whole, to round-off: a
+    check of independence, not a sum by construction). The fuselage's shares against hand
+    derivatives at the trim (u_e, v_e, w_e): its moment (1/2) rho K_M u w gives
+    M_w = (1/2) rho K_M u_e / I_yy; its side force -(1/2) rho (f + S_y) V v gives
+    Y_v = -(1/2) rho (f + S_y) (V + v_e^2 / V) / m (v_e small: the trim's sideslip)."""
+    from rotorcue.heli.sixdof_analysis import derivative_budget
+
+    model = rc.helicopter(name)
+    p = model.params
+    point = model.trim(100 * 0.514444)
+    budget = derivative_budget(model, point)
+    full = principal(*model.jacobians(point.state, point.controls))
+    for key, value in full.items():
+        assert budget.total(key) == pytest.approx(value, rel=1e-9, abs=1e-12), key
+    states = list(rc.heli.sixdof.STATES)
+    u, v, w = (point.state[states.index(k)] for k in "uvw")
+    speed = math.sqrt(u * u + v * v + w * w)
+    half_rho = p["air_density"] / 2
+    assert budget.fuselage["Mw"] == pytest.approx(
+        half_rho * p["fuselage_pitch_volume"] * u / p["pitch_inertia"], rel=1e-9
+    )
+    area = p["fuselage_drag_area"] + p["fuselage_side_area"]
+    assert budget.fuselage["Yv"] == pytest.approx(-half_rho * area * (speed + v * v / speed) / p["mass"], rel=1e-9)
+    assert abs(budget.tail["Nr"]) > abs(budget.fuselage["Nr"])  # the tail's yaw damping, not vacuous
+
+
 def test_the_bo105_is_labelled_and_compared_with_its_own_matrices(bo105):
     report = bo105.derivative_report(20 * 0.514444, compare_padfield=True)
     theirs = json.loads((MODELS / "padfield_bo105.json").read_text())

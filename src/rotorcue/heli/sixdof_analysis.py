@@ -6,6 +6,8 @@ gravity and kinematics in A, so the X row's q column is X_q - W_e, and L, N are 
 inertia-coupled L', N').
 """
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from ..errors import RotorcueError
@@ -84,6 +86,54 @@ def lateral_moments(a, params):
     a = np.asarray(a, dtype=float)
     rolling, yawing = a[STATES.index("p")], a[STATES.index("r")]
     return ixx * rolling - ixz * yawing, izz * yawing - ixz * rolling
+
+
+# The airframe's parts a derivative budget switches off, each by parameter values: the tail
+# (tail rotor, fin and tailplane, the model's tail switch) and the fuselage (its drag and side
+# areas and its pitching volume). What is left is the main rotor with gravity and the kinematics.
+BUDGET_PARTS = {
+    "tail": {"tail_on": 0.0},
+    "fuselage": {"fuselage_drag_area": 0.0, "fuselage_side_area": 0.0, "fuselage_pitch_volume": 0.0},
+}
+
+
+@dataclass(frozen=True)
+class DerivativeBudget:
+    """Each part's share of the principal derivatives at one trim (``{name: value}`` each, the
+    names of :data:`PRINCIPAL`).
+
+    Attributes
+    ----------
+    rotor : dict
+        The main rotor with gravity and the kinematics: the derivatives with the tail and the
+        fuselage off.
+    tail : dict
+        The tail rotor, fin and tailplane: the full derivative less the one with the tail off.
+    fuselage : dict
+        Likewise for the fuselage.
+    """
+
+    rotor: dict
+    tail: dict
+    fuselage: dict
+
+    def total(self, name):
+        """The three shares of one derivative added (the full derivative where the parts do not
+        interact, which they do not in this model: the tail and fuselage loads are independent)."""
+        return self.rotor[name] + self.tail[name] + self.fuselage[name]
+
+
+def derivative_budget(model, point):
+    """The :class:`DerivativeBudget` of ``model`` at a trim ``point``, every Jacobian taken at the
+    full model's trim state and controls (not re-trimmed without a part: a share is what that
+    part's loads contribute at this flight condition)."""
+    full = principal(*model.jacobians(point.state, point.controls))
+    shares = {}
+    for part, changes in BUDGET_PARTS.items():
+        without = principal(*model.with_values(**changes).jacobians(point.state, point.controls))
+        shares[part] = {name: full[name] - without[name] for name in full}
+    bare = model.with_values(**{k: v for changes in BUDGET_PARTS.values() for k, v in changes.items()})
+    return DerivativeBudget(principal(*bare.jacobians(point.state, point.controls)), **shares)
 
 
 def padfield_matrices(speed_m_s, data=None):

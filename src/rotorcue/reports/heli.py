@@ -259,8 +259,9 @@ _CAUSES = {
     "below), which a fin and a tail rotor seen through their sideslip cannot give",
     "Nv": "at 0 and 20 kt the roll moment with sideslip L'_v, which the product of inertia carries into "
     "Padfield's N_v; the yaw moment itself is nearly his (the lateral moments split in the Bo105 section below)",
-    "Xw": "the fuselage's X force with angle of attack: rotorcue's fuselage is a drag area only, without the "
-    "lift and drag tables of Helisim's fuselage",
+    "Xw": "the main rotor's X force with w, nearly all of rotorcue's X_w (the budget; the fuselage's share "
+    "is small): the H force and the thrust's tilt as the inflow changes, which Helisim resolves in hub-wind "
+    "axes with its own H-force terms",
     "Zu": "the rotor's Z force with speed near its minimum, where both values are small and a small absolute "
     "difference is a large relative one",
     "X_theta1s": "the rotor's in-plane (H) force under cyclic: rotorcue resolves blade-element in-plane forces in "
@@ -347,7 +348,7 @@ def _sixdof_section(report, progress=None):
         )
     report.table("sixdof_errors.csv", rows, list(rows[0]), "Every relative error, % (full table as CSV).", fmt="{:.1f}")
     _reduction(report)
-    _misses(report, "the model", reports, goals, _CAUSES)
+    _misses(report, "the model", model, reports, goals, _CAUSES)
     return reports
 
 
@@ -355,9 +356,9 @@ _BO105_CAUSES = {
     "Mw": "the fuselage's pitching moment: rotorcue takes Padfield's fuselage slope dM_f/dalpha = 12752 N m/rad "
     "as its linear term (K_M = 22.4 m^3), and nothing in the model offsets it as much as Helisim's total M_w "
     "says something does (the fuselage in the rotor wake, its cubic terms, the tailplane's downwash)",
-    "Mu": "the same fuselage pitching moment, through the trim angle of attack it sets",
-    "Xw": "the fuselage's X force with angle of attack: rotorcue's fuselage is a drag area only, without "
-    "Padfield's lift (dZ_f/dalpha = -1202 N/rad is twice the drag area's) and cubic terms",
+    "Mu": "the main rotor's speed stability (its share alone exceeds Padfield's total; the fuselage's is "
+    "small): the disc flapping back with speed against the hub spring, not yet traced further",
+    "Xw": _CAUSES["Xw"],
     "Lr": "the rolling moment per yaw rate L'_r and the yaw damping N'_r, both short at speed (the lateral "
     "moments split above), Padfield's L_r mixing the two through the product of inertia; the Bo105's fin "
     "height is a HEROES value (0.86 m), not Padfield's, and the fin sees no rotor wake in rotorcue",
@@ -367,8 +368,10 @@ _BO105_CAUSES = {
     "Zu": _CAUSES["Zu"],
     "N_theta0": "the yaw moment per collective, the main rotor's torque change less the tail rotor's "
     "response; not yet split between the two",
-    "M_theta0": "the collective's pitching moment near the hover, a small number sensitive to the hub's fore "
-    "and aft offset (x_cg read as for the Lynx)",
+    "M_theta0": "the collective's pitching moment near the hover, where the rotor's and the tailplane's "
+    "shares nearly cancel (the budget): the tailplane's comes through the rotor's downwash on it, whose "
+    "factor is an assumption (tailplane_wash_factor), and the rotor's is sensitive to the hub's fore and aft "
+    "offset (x_cg read as for the Lynx)",
 }
 
 
@@ -383,16 +386,26 @@ GOAL_COLUMNS = [
 ]
 
 
-def _misses(report, who, reports, goals, causes):
-    """Each principal derivative more than 25 % off somewhere: where, its worst speed, its cause."""
+def _misses(report, who, model, reports, goals, causes):
+    """Each principal derivative more than 25 % off somewhere: where, its worst speed with its
+    budget there (the rotor's, the tail's and the fuselage's shares), its cause."""
+    from ..heli.sixdof import trim_sixdof
+    from ..heli.sixdof_analysis import derivative_budget
+
     misses = sorted({name for g in goals for name in g["all_misses"].split(", ") if name})
-    report.text(f"Where {who} falls short, and why:")
+    report.text(
+        f"Where {who} falls short, and why; each at its worst speed as the sum of its shares there (the main "
+        "rotor with gravity and the kinematics, the tail: tail rotor, fin and tailplane, the fuselage; "
+        "`sixdof_analysis.derivative_budget`):"
+    )
     for name in misses:
         off = [r for r in reports if r["principal_error"][name] is None or r["principal_error"][name] > 0.25]
         worst = max(off, key=lambda r: r["principal_error"][name] or np.inf)
+        budget = derivative_budget(model, trim_sixdof(model, worst["speed_m_s"]))
         report.text(
             f"- {name}, more than 25 % off at {', '.join(str(r['speed_kt']) for r in off)} kt (worst "
-            f"{worst['speed_kt']} kt: rotorcue {worst['principal'][name]:.4g}, Padfield "
+            f"{worst['speed_kt']} kt: rotorcue {worst['principal'][name]:.4g} = rotor {budget.rotor[name]:.4g} + "
+            f"tail {budget.tail[name]:.4g} + fuselage {budget.fuselage[name]:.4g}; Padfield "
             f"{worst['padfield_principal'][name]:.4g}): {causes.get(name, 'not yet traced to one term')}."
         )
 
@@ -506,7 +519,7 @@ def _bo105_section(report, lynx, progress=None):
         "deg off at 140 kt, where the fuselage's pitching moment (below) sets the attitude."
     )
     _lateral_moment_split(report, aircraft)
-    _misses(report, "the Bo105", bo105, goals["bo105"], _BO105_CAUSES)
+    _misses(report, "the Bo105", model, bo105, goals["bo105"], _BO105_CAUSES)
     return aircraft
 
 

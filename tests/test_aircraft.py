@@ -71,7 +71,7 @@ def test_the_lateral_moments_undo_the_product_of_inertia(name):
     does not enter a trim) and has the same moments, and then p-dot = L' / I_xx and
     r-dot = N' / I_zz. So ``lateral_moments`` of the real aircraft's A equals I_xx and I_zz times
     the p-dot and r-dot rows of the decoupled one, every state, to round-off."""
-    from rotorcue.heli.sixdof_analysis import lateral_moments
+    from rotorcue.heli.sixdof_analysis import lateral_moments, mixed_rates
 
     model = rc.helicopter(name)
     decoupled = model.with_values(product_of_inertia=0.0)
@@ -86,6 +86,10 @@ def test_the_lateral_moments_undo_the_product_of_inertia(name):
         scale = np.max(np.abs(yawing))
         assert np.max(np.abs(rolling - p["roll_inertia"] * b[states.index("p")])) < 1e-9 * np.max(np.abs(rolling))
         assert np.max(np.abs(yawing - p["yaw_inertia"] * b[states.index("r")])) < 1e-9 * scale
+        # and mixed_rates mixes them back into the real aircraft's rows
+        p_dot, r_dot = mixed_rates(rolling, yawing, p)
+        assert np.allclose(p_dot, np.asarray(a)[states.index("p")], rtol=1e-12, atol=1e-12 * np.max(np.abs(p_dot)))
+        assert np.allclose(r_dot, np.asarray(a)[states.index("r")], rtol=1e-12, atol=1e-12 * np.max(np.abs(r_dot)))
 
 
 @pytest.mark.parametrize("name", ["lynx-6dof", "bo105"])

@@ -88,6 +88,15 @@ def lateral_moments(a, params):
     return ixx * rolling - ixz * yawing, izz * yawing - ixz * rolling
 
 
+def mixed_rates(rolling, yawing, params):
+    """The inverse of :func:`lateral_moments`: p-dot and r-dot per unit state from the rolling
+    and yawing moments L', N' (Euler's equations, p-dot = (I_zz L + I_xz N) / det,
+    r-dot = (I_xz L + I_xx N) / det)."""
+    ixx, izz, ixz = params["roll_inertia"], params["yaw_inertia"], params["product_of_inertia"]
+    det = ixx * izz - ixz**2
+    return (izz * rolling + ixz * yawing) / det, (ixz * rolling + ixx * yawing) / det
+
+
 # The airframe's parts a derivative budget switches off, each by parameter values: the tail
 # (tail rotor, fin and tailplane, the model's tail switch) and the fuselage (its drag and side
 # areas and its pitching volume). What is left is the main rotor with gravity and the kinematics.

@@ -534,7 +534,7 @@ def _lateral_moment_split(report, aircraft):
     """Padfield's A mixes the rolling and yawing moments through the product of inertia; split both
     aircraft's and his (:func:`~rotorcue.heli.sixdof_analysis.lateral_moments`) per v and per r at
     every speed, and say what the split shows about N_v at low speed and L_r and N_r at speed."""
-    from ..heli.sixdof_analysis import lateral_moments
+    from ..heli.sixdof_analysis import lateral_moments, mixed_rates
     from ..heli.sixdof_equations import STATES
 
     rows, params = [], {}
@@ -564,13 +564,6 @@ def _lateral_moment_split(report, aircraft):
     def off(row, key):
         return 100 * abs(row[key] - row[f"padfield_{key}"]) / abs(row[f"padfield_{key}"])
 
-    def mixed(row, p, roll_key, yaw_key, rate):
-        """r-dot (rate "r") or p-dot (rate "p") from the row's moments, each key naming whose."""
-        det = p["roll_inertia"] * p["yaw_inertia"] - p["product_of_inertia"] ** 2
-        big = p["roll_inertia"] if rate == "r" else p["yaw_inertia"]
-        first, second = (row[yaw_key], row[roll_key]) if rate == "r" else (row[roll_key], row[yaw_key])
-        return (p["product_of_inertia"] * second + big * first) / det
-
     lynx0, bo0 = at[(lynx_name, 0)], at[(bo105_name, 0)]
     lynx_at = {r["speed_kt"]: r for r in aircraft["lynx-6dof"]}
     report.text(
@@ -583,10 +576,10 @@ def _lateral_moment_split(report, aircraft):
         f"{report.fact('lynx_roll_moment_v_hover_error_pct', off(lynx0, 'roll_moment_v'), '{:.0f}')} % and "
         f"{report.fact('bo105_roll_moment_v_hover_error_pct', off(bo0, 'roll_moment_v'), '{:.0f}')} % too small. "
         "With his L'_v and its own N'_v, the Lynx's hover N_v would be "
-        f"{report.fact('lynx_nv_hover_with_padfield_roll', mixed(lynx0, lynx_p, 'padfield_roll_moment_v', 'yaw_moment_v', 'r'), '{:.4f}')} "
+        f"{report.fact('lynx_nv_hover_with_padfield_roll', mixed_rates(lynx0['padfield_roll_moment_v'], lynx0['yaw_moment_v'], lynx_p)[1], '{:.4f}')} "
         f"(his {aircraft['lynx-6dof'][0]['padfield_principal']['Nv']:.4f}, rotorcue's "
         f"{report.fact('lynx_nv_hover', aircraft['lynx-6dof'][0]['principal']['Nv'], '{:.4f}')}) and the Bo105's "
-        f"{report.fact('bo105_nv_hover_with_padfield_roll', mixed(bo0, bo105_p, 'padfield_roll_moment_v', 'yaw_moment_v', 'r'), '{:.4f}')} "
+        f"{report.fact('bo105_nv_hover_with_padfield_roll', mixed_rates(bo0['padfield_roll_moment_v'], bo0['yaw_moment_v'], bo105_p)[1], '{:.4f}')} "
         f"(his {aircraft['bo105'][0]['padfield_principal']['Nv']:.4f}, rotorcue's "
         f"{report.fact('bo105_nv_hover', aircraft['bo105'][0]['principal']['Nv'], '{:.4f}')}): the low-speed N_v "
         "miss is mostly the L_v miss (the inflow's, below), seen through the product of inertia."
@@ -613,7 +606,7 @@ def _lateral_moment_split(report, aircraft):
         "Lynx's L'_r is "
         f"{report.fact('lynx_roll_moment_r_80kt_error_pct', off(lynx80, 'roll_moment_r'), '{:.0f}')} % low at "
         "80 kt, and with its own L'_r and his N'_r its L_r would be "
-        f"{report.fact('lynx_lr_80kt_with_padfield_yaw', mixed(lynx80, lynx_p, 'roll_moment_r', 'padfield_yaw_moment_r', 'p'), '{:.4f}')} "
+        f"{report.fact('lynx_lr_80kt_with_padfield_yaw', mixed_rates(lynx80['roll_moment_r'], lynx80['padfield_yaw_moment_r'], lynx_p)[0], '{:.4f}')} "
         f"(his {lynx_at[80]['padfield_principal']['Lr']:.4f}, rotorcue's "
         f"{report.fact('lynx_lr_80kt', lynx_at[80]['principal']['Lr'], '{:.4f}')}): the yaw damping "
         "is the larger part of the L_r miss, through the product of inertia."

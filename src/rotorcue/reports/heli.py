@@ -450,7 +450,10 @@ def _bo105_section(report, lynx, progress=None):
         "`--model bo105` (`models/bo105.toml`) is the same physics with the Bo105's data: Padfield's "
         "Appendix 4B as a public toolbox transcribes it, the Lock number and flap frequency derived from his "
         "blade data, the fuselage areas and pitching volume derived from his fuselage polynomials' linear "
-        "terms. Nothing in it is fitted to his Helisim matrices, which are the comparison "
+        "terms (the rest of his fuselage data, his yaw moment dN_f/dbeta = -10028 N m/rad, his zero-incidence "
+        "moment M_f(0) = -1191.8 N m, his fuselage lift and the cubic terms, is not in the model: with them "
+        "the goals below fall, the design record's 6-DOF section says by how much and which terms). "
+        "Nothing in it is fitted to his Helisim matrices, which are the comparison "
         "(`models/padfield_bo105.json`). Both aircraft turn anticlockwise (his hover roll attitudes are "
         "negative for both), so the rotation key is the same; a clockwise rotor is the exact mirror image."
     )

@@ -229,9 +229,9 @@ def mode_errors(report):
 
 
 def goal_summary(reports):
-    """The issue's goals, measured per speed: the fraction of the rotor-dominated derivatives within
+    """The comparison's goals, measured per speed: the fraction of the rotor-dominated derivatives within
     10 % of Padfield, of all principal derivatives within 25 % (asked at 0-80 kt) and of the modes
-    within 15 % (|lambda - lambda_P| / |lambda_P|).
+    within 15 % (``|lambda - lambda_P| / |lambda_P|``).
 
     Returns
     -------

@@ -100,11 +100,12 @@ def test_a_derivative_budget_adds_up_and_its_fuselage_share_is_the_closed_form(n
     derivatives at the trim (u_e, v_e, w_e): its moment (1/2) rho K_M u w gives
     M_w = (1/2) rho K_M u_e / I_yy; its side force -(1/2) rho (f + S_y) V v gives
     Y_v = -(1/2) rho (f + S_y) (V + v_e^2 / V) / m (v_e small: the trim's sideslip)."""
+    from rotorcue.heli.padfield import KNOT
     from rotorcue.heli.sixdof_analysis import derivative_budget
 
     model = rc.helicopter(name)
     p = model.params
-    point = model.trim(100 * 0.514444)
+    point = model.trim(100 * KNOT)
     budget = derivative_budget(model, point)
     full = principal(*model.jacobians(point.state, point.controls))
     for key, value in full.items():

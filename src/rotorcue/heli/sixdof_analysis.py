@@ -97,10 +97,11 @@ def mixed_rates(rolling, yawing, params):
     return (izz * rolling + ixz * yawing) / det, (ixz * rolling + ixx * yawing) / det
 
 
-# The airframe's parts a derivative budget switches off, each by parameter values: the tail
+# The airframe's parts beside the main rotor, each switched off by parameter values: the tail
 # (tail rotor, fin and tailplane, the model's tail switch) and the fuselage (its drag and side
-# areas and its pitching volume). What is left is the main rotor with gravity and the kinematics.
-BUDGET_PARTS = {
+# areas and its pitching volume). A derivative budget switches them off one at a time, the
+# reduction to the 3-DOF physics both.
+AIRFRAME_PARTS = {
     "tail": {"tail_on": 0.0},
     "fuselage": {"fuselage_drag_area": 0.0, "fuselage_side_area": 0.0, "fuselage_pitch_volume": 0.0},
 }
@@ -138,10 +139,10 @@ def derivative_budget(model, point):
     part's loads contribute at this flight condition)."""
     full = principal(*model.jacobians(point.state, point.controls))
     shares = {}
-    for part, changes in BUDGET_PARTS.items():
+    for part, changes in AIRFRAME_PARTS.items():
         without = principal(*model.with_values(**changes).jacobians(point.state, point.controls))
         shares[part] = {name: full[name] - without[name] for name in full}
-    bare = model.with_values(**{k: v for changes in BUDGET_PARTS.values() for k, v in changes.items()})
+    bare = model.with_values(**{k: v for changes in AIRFRAME_PARTS.values() for k, v in changes.items()})
     return DerivativeBudget(principal(*bare.jacobians(point.state, point.controls)), **shares)
 
 
@@ -302,7 +303,8 @@ def reduced_to_3dof_physics(model):
     no twist, shaft tilt, hub offset, profile drag or hub spring (lambda_beta = 1); trim it with
     ``trim_sixdof(..., longitudinal=True)``."""
     return model.with_values(
-        tail_on=0.0,
+        **AIRFRAME_PARTS["tail"],
+        **AIRFRAME_PARTS["fuselage"],
         spring_on=0.0,
         blade_twist=0.0,
         shaft_forward_tilt=0.0,
@@ -310,7 +312,4 @@ def reduced_to_3dof_physics(model):
         flap_frequency_ratio_squared=1.0,
         profile_drag_delta0=0.0,
         profile_drag_delta2=0.0,
-        fuselage_drag_area=0.0,
-        fuselage_side_area=0.0,
-        fuselage_pitch_volume=0.0,
     )

@@ -561,14 +561,15 @@ def _lateral_moment_split(report, aircraft):
         fmt="{:.4g}",
     )
     at = {(row["aircraft"], row["speed_kt"]): row for row in rows}
-    lynx_name, bo105_name = (reports[0]["model"] for reports in aircraft.values())
+    lynx_reports, bo105_reports = aircraft.values()
+    lynx_name, bo105_name = lynx_reports[0]["model"], bo105_reports[0]["model"]
     lynx_p, bo105_p = params.values()
 
     def off(row, key):
         return 100 * abs(row[key] - row[f"padfield_{key}"]) / abs(row[f"padfield_{key}"])
 
     lynx0, bo0 = at[(lynx_name, 0)], at[(bo105_name, 0)]
-    lynx_at = {r["speed_kt"]: r for r in aircraft["lynx-6dof"]}
+    lynx_at = {r["speed_kt"]: r for r in lynx_reports}
     report.text(
         "At 0 and 20 kt N_v is mostly not a yaw moment. Padfield's A gives r-dot per v, which through the "
         "product of inertia carries the roll moment L'_v (the rotor's flapping away from the sideslip) "
@@ -580,11 +581,11 @@ def _lateral_moment_split(report, aircraft):
         f"{report.fact('bo105_roll_moment_v_hover_error_pct', off(bo0, 'roll_moment_v'), '{:.0f}')} % too small. "
         "With his L'_v and its own N'_v, the Lynx's hover N_v would be "
         f"{report.fact('lynx_nv_hover_with_padfield_roll', mixed_rates(lynx0['padfield_roll_moment_v'], lynx0['yaw_moment_v'], lynx_p)[1], '{:.4f}')} "
-        f"(his {aircraft['lynx-6dof'][0]['padfield_principal']['Nv']:.4f}, rotorcue's "
-        f"{report.fact('lynx_nv_hover', aircraft['lynx-6dof'][0]['principal']['Nv'], '{:.4f}')}) and the Bo105's "
+        f"(his {lynx_reports[0]['padfield_principal']['Nv']:.4f}, rotorcue's "
+        f"{report.fact('lynx_nv_hover', lynx_reports[0]['principal']['Nv'], '{:.4f}')}) and the Bo105's "
         f"{report.fact('bo105_nv_hover_with_padfield_roll', mixed_rates(bo0['padfield_roll_moment_v'], bo0['yaw_moment_v'], bo105_p)[1], '{:.4f}')} "
-        f"(his {aircraft['bo105'][0]['padfield_principal']['Nv']:.4f}, rotorcue's "
-        f"{report.fact('bo105_nv_hover', aircraft['bo105'][0]['principal']['Nv'], '{:.4f}')}): the low-speed N_v "
+        f"(his {bo105_reports[0]['padfield_principal']['Nv']:.4f}, rotorcue's "
+        f"{report.fact('bo105_nv_hover', bo105_reports[0]['principal']['Nv'], '{:.4f}')}): the low-speed N_v "
         "miss is mostly the L_v miss (the inflow's, below), seen through the product of inertia."
     )
     fast = max(row["speed_kt"] for row in rows)

@@ -119,7 +119,39 @@ def test_a_derivative_budget_adds_up_and_its_fuselage_share_is_the_closed_form(n
     )
     area = p["fuselage_drag_area"] + p["fuselage_side_area"]
     assert budget.fuselage["Yv"] == pytest.approx(-half_rho * area * (speed + v * v / speed) / p["mass"], rel=1e-9)
+    # Its yaw moment -(1/2) rho K_N u v: dN/dv = -(1/2) rho K_N u_e and no rolling moment, so
+    # through the product of inertia r-dot per v is I_xx dN/dv / det and p-dot per v I_xz dN/dv / det.
+    ixx, izz, ixz = p["roll_inertia"], p["yaw_inertia"], p["product_of_inertia"]
+    n_v = -half_rho * p["fuselage_yaw_volume"] * u
+    det = ixx * izz - ixz**2
+    assert budget.fuselage["Nv"] == pytest.approx(ixx * n_v / det, rel=1e-9, abs=1e-12)
+    assert budget.fuselage["Lv"] == pytest.approx(ixz * n_v / det, rel=1e-9, abs=1e-12)
     assert abs(budget.tail["Nr"]) > abs(budget.fuselage["Nr"])  # the tail's yaw damping, not vacuous
+
+
+def test_the_fuselage_yaw_volume_is_recovered_from_the_yawing_moments():
+    """A known answer for :func:`implied_fuselage_yaw_volume`: the Bo105 with its fin moved to
+    its tail rotor's arm (one tail lever arm, l = 6.0 m) and a fuselage yaw volume K_N = 10 m^3.
+    The tail gives N'_r = -l N'_v, the fuselage -(1/2) rho K_N u to N'_v alone, so
+    K_N = -(N'_v + N'_r / l) / ((1/2) rho u) from the model's own matrices; what is left is the
+    main rotor's small yawing moments (0.3 m^3 here). The sign by hand: K_N > 0 is the unstable
+    moment (nose away from air from the right), so the fuselage lowers N'_v below the tail's."""
+    from rotorcue.heli.padfield import KNOT
+    from rotorcue.heli.sixdof_analysis import STATES, implied_fuselage_yaw_volume, lateral_moments
+
+    base = rc.helicopter("bo105")
+    model = base.with_values(fuselage_yaw_volume=10.0, fin_arm=base.params["tail_rotor_arm"])
+    p = model.params
+    for kt in (80, 140):
+        point = model.trim(kt * KNOT)
+        _, yawing = lateral_moments(model.jacobians(point.state, point.controls)[0], p)
+        _, without = lateral_moments(base.with_values(fin_arm=p["tail_rotor_arm"]).jacobians(point.state, point.controls)[0], p)
+        u = point.state[STATES.index("u")]
+        found = implied_fuselage_yaw_volume(
+            yawing[STATES.index("v")], yawing[STATES.index("r")], p["tail_rotor_arm"], u, p["air_density"]
+        )
+        assert found == pytest.approx(10.0, abs=0.5), kt
+        assert yawing[STATES.index("v")] < without[STATES.index("v")]  # the unstable sense
 
 
 def test_the_bo105_is_labelled_and_compared_with_its_own_matrices(bo105):
@@ -168,9 +200,9 @@ def _trim_refusal(tmp_path, monkeypatch, capsys, replacements):
 # (replacement in the Lynx file, the key the refusal names)
 IMPOSSIBLE = [
     (("value = 7.12", "value = -2.29"), "lock_number"),
-    (("value = 3.9432", "value = -2.29"), "tail_rotor_lock_number"),
+    (("value = 3.9302", "value = -2.29"), "tail_rotor_lock_number"),
     (("[lift_curve_slope]\nvalue = 6.0", "[lift_curve_slope]\nvalue = 60.0"), "lift_curve_slope"),
-    (("value = 1.3199", "value = -1.0"), "fin_lift_curve_slope"),
+    (("value = 3.7539", "value = -1.0"), "fin_lift_curve_slope"),
     (("value = 1.193", "value = 1.6"), "flap_frequency_ratio_squared"),
     (("value = 166352.0", "value = 20000.0"), "flap_frequency_ratio_squared"),
     (("value = 35.63", "value = 1.0"), "rotor_speed"),
@@ -234,7 +266,7 @@ def test_the_bo105_flies_the_six_axis_tasks(bo105):
 
 
 def test_the_fit_reruns_from_the_command_line(tmp_path, monkeypatch, capsys):
-    """`rotorcue fit` reruns the Lynx's fit: the file's four fitted values come back (to the four
+    """`rotorcue fit` reruns the Lynx's fit: the file's six fitted values come back (to the four
     decimals written, relative 1e-4) with Padfield's targets at 100 kt; a model with nothing fitted
     (the 3-DOF Lynx, the Bo105 from data alone) and an untabulated speed are refused in one line."""
     monkeypatch.chdir(tmp_path)
@@ -245,6 +277,8 @@ def test_the_fit_reruns_from_the_command_line(tmp_path, monkeypatch, capsys):
         "fuselage_pitch_volume",
         "tail_rotor_lock_number",
         "fin_lift_curve_slope",
+        "fuselage_yaw_volume",
+        "fin_height",
     ]
     for row in rows:
         assert row["fitted"] == pytest.approx(row["file"], rel=1e-4), row

@@ -297,7 +297,7 @@ def test_nine_state_form_adds_the_heading(lynx6):
 
 def test_fit_is_reproducible_and_hits_its_one_speed(lynx6):
     """The file's fitted unknowns are what fit_unknowns finds (to the 4 decimals written), and
-    they make Y_v, M_w, N_theta0T and N_v Padfield's at the fit speed, 100 kt, to 1e-3 relative."""
+    they make Y_v, M_w, N_theta0T, N_v, N_r and L_r Padfield's at the fit speed, 100 kt, to 1e-3 relative."""
     from rotorcue.heli.sixdof_analysis import FIT_SPEED_KT, FITTED, fit_unknowns, padfield_matrices
 
     found = fit_unknowns(lynx6)

@@ -97,13 +97,33 @@ def mixed_rates(rolling, yawing, params):
     return (izz * rolling + ixz * yawing) / det, (ixz * rolling + ixx * yawing) / det
 
 
+def implied_fuselage_yaw_volume(yaw_moment_v, yaw_moment_r, arm, forward_speed, air_density):
+    """The fuselage yaw volume K_N (m^3) at which yawing moments per v and per r (N'_v in N s/m,
+    N'_r in N m s, e.g. from :func:`lateral_moments`) are one tail surface's plus a fuselage's.
+
+    A tail surface ``arm`` (l) aft of the c.g. with side force Y_t per unit sideslip velocity at
+    it sees v - l r, so gives N'_r = l^2 Y_t and N'_v = -l Y_t = -N'_r / l (a fin alone has lever
+    arm N'_r / N'_v = -l). The fuselage's moment -(1/2) rho K_N u v adds -(1/2) rho K_N u to N'_v
+    and nothing to N'_r, so K_N = -(N'_v + N'_r / l) / ((1/2) rho u): positive (the unstable sense)
+    where the lever arm -N'_r / N'_v is longer than the tail's. The main rotor's small yawing
+    moments are left in; with two tail surfaces at nearly one arm (a fin beside a tail rotor) the
+    tail rotor's arm is the one to give.
+    """
+    return -(yaw_moment_v + yaw_moment_r / arm) / (0.5 * air_density * forward_speed)
+
+
 # The airframe's parts beside the main rotor, each switched off by parameter values: the tail
 # (tail rotor, fin and tailplane, the model's tail switch) and the fuselage (its drag and side
 # areas and its pitching volume). A derivative budget switches them off one at a time, the
 # reduction to the 3-DOF physics both.
 AIRFRAME_PARTS = {
     "tail": {"tail_on": 0.0},
-    "fuselage": {"fuselage_drag_area": 0.0, "fuselage_side_area": 0.0, "fuselage_pitch_volume": 0.0},
+    "fuselage": {
+        "fuselage_drag_area": 0.0,
+        "fuselage_side_area": 0.0,
+        "fuselage_pitch_volume": 0.0,
+        "fuselage_yaw_volume": 0.0,
+    },
 }
 
 
@@ -268,13 +288,21 @@ FITTED = {
     "fuselage_pitch_volume": "Mw",
     "tail_rotor_lock_number": "N_theta0T",
     "fin_lift_curve_slope": "Nv",
+    "fuselage_yaw_volume": "Nr",
+    "fin_height": "Lr",
 }
 
 
-def fit_unknowns(model, speed_kt=FIT_SPEED_KT, start=(13.0, 17.0, 4.0, 3.0)):
-    """Fuselage side area, fuselage pitching-moment volume, tail-rotor Lock number and fin lift
-    slope that make Y_v, M_w, N_theta0T and N_v equal Padfield's at one speed (scipy's ``root``
-    on the four relative errors). Every other derivative, speed and mode is a prediction.
+def fit_unknowns(model, speed_kt=FIT_SPEED_KT, start=(13.0, 17.0, 4.0, 4.0, 20.0, 0.6)):
+    """The unknowns of :data:`FITTED` (fuselage side area, fuselage pitching- and yawing-moment
+    volumes, tail-rotor Lock number, fin lift slope and fin height) that make Y_v, M_w, N_theta0T,
+    N_v, N_r and L_r equal Padfield's at one speed (scipy's ``root`` on the six relative errors).
+    Every other derivative, speed and mode is a prediction.
+
+    N_v and N_r are fitted together because a fin alone cannot give both: N'_r / N'_v is its lever
+    arm only where nothing else yaws with sideslip, and Padfield's is longer than the tail's
+    (:func:`implied_fuselage_yaw_volume`). With N_v alone, the fin's slope took the part of the
+    fuselage's unstable yaw moment and came out 1.3 per rad, with the yaw damping 31 % short.
 
     Returns
     -------

@@ -118,6 +118,7 @@ PARAMETERS = (
     "fuselage_drag_area",
     "fuselage_side_area",
     "fuselage_pitch_volume",
+    "fuselage_yaw_volume",
     "air_density",
     "gravity",
     "rotation",
@@ -372,7 +373,15 @@ def _surfaces(p, velocity, rates, lam0):
     f_fus[1] += -half_rho * p["fuselage_side_area"] * speed * velocity[1]
     # Fuselage pitching moment: the simplest unstable (Munk-like) form, 1/2 rho K_M u w (K_M a
     # volume, m^3): nose-up with the angle of attack, zero in hover.
-    m_fus = sp.Matrix([0, half_rho * p["fuselage_pitch_volume"] * velocity[0] * velocity[2], 0])
+    # Its yaw moment likewise, -1/2 rho K_N u v (K_N > 0 the unstable sense: nose away from the
+    # sideslip, N_v < 0; positive v is air from the right, against which a fin yaws the nose right).
+    m_fus = sp.Matrix(
+        [
+            0,
+            half_rho * p["fuselage_pitch_volume"] * velocity[0] * velocity[2],
+            -half_rho * p["fuselage_yaw_volume"] * velocity[0] * velocity[1],
+        ]
+    )
     force = f_tp + f_fn + f_fus
     moment = _cross(tp, f_tp) + _cross(fn, f_fn) + m_fus
     return force, moment

@@ -247,16 +247,17 @@ def build(report, quick=False, progress=None):
     _inflow_section(report, aircraft, progress)
 
 
+_COUNT = dict(enumerate(("No", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight")))
+# Padfield's Bo105 fuselage yaw moment dN_f/dbeta (N m/rad) at his reference speed (m/s), from his
+# fuselage polynomials (models/bo105.toml, fuselage_yaw_volume's source), which the file leaves out.
+BO105_FUSELAGE_YAW, FUSELAGE_REFERENCE_SPEED = -10028.0, 30.48
+
 # Why the largest remaining disagreements remain: the physical term responsible, measured by the
 # section below where it can be (the text quotes only measured numbers).
 _CAUSES = {
-    "Lr": "at speed mostly the yaw damping N'_r, short there, which the product of inertia carries into "
-    "Padfield's L_r, a small difference of two large terms; in hover, where the yaw damping is his, the "
-    "rolling moment itself L'_r, low at every speed (the fin's height is an assumption; the lateral moments "
-    "split in the Bo105 section below)",
-    "Nr": "the yaw damping at speed: Helisim's has a part that does not come with the weathercock stiffness "
-    "(his lever arm N'_r / N'_v is longer than the tail's; the lateral moments split in the Bo105 section "
-    "below), which a fin and a tail rotor seen through their sideslip cannot give",
+    "Lr": "at 0 and 20 kt the rolling moment per yaw rate L'_r, low there, which Padfield's L_r, a small "
+    "difference of two large terms (I_zz L'_r + I_xz N'_r over det), magnifies; at speed, with the fuselage's "
+    "yaw moment and the fin's height fitted, it is his (the lateral moments split in the Bo105 section below)",
     "Nv": "at 0 and 20 kt the roll moment with sideslip L'_v, which the product of inertia carries into "
     "Padfield's N_v; the yaw moment itself is nearly his (the lateral moments split in the Bo105 section below)",
     "Xw": "the main rotor's X force with w, nearly all of rotorcue's X_w (the budget; the fuselage's share "
@@ -292,8 +293,8 @@ def _sixdof_section(report, progress=None):
     report.text(
         "rotorcue's `lynx-6dof` model (`models/lynx_6dof.toml`): blade-element rotor with quasi-steady "
         "centre-spring flapping and Glauert's uniform inflow, tail rotor with delta-3, tailplane, fin and a "
-        "fuselage, trimmed in straight and level flight and linearised exactly in Padfield's form. Four "
-        f"unknowns Padfield's table does not give ({', '.join(FITTED)}) are fitted at {FIT_SPEED_KT} kt only, "
+        "fuselage, trimmed in straight and level flight and linearised exactly in Padfield's form. "
+        f"{_COUNT[len(FITTED)]} unknowns Padfield's table does not give ({', '.join(FITTED)}) are fitted at {FIT_SPEED_KT} kt only, "
         f"each to one derivative ({', '.join(FITTED.values())}); everything else is a prediction. The hover "
         f"trim attitudes come out at Theta_e {report.fact('sixdof_hover_theta_deg', np.degrees(hover['trim']['theta_rad']), '{:.2f}')} deg "
         f"and Phi_e {report.fact('sixdof_hover_phi_deg', np.degrees(hover['trim']['phi_rad']), '{:.2f}')} deg "
@@ -450,9 +451,11 @@ def _bo105_section(report, lynx, progress=None):
         "`--model bo105` (`models/bo105.toml`) is the same physics with the Bo105's data: Padfield's "
         "Appendix 4B as a public toolbox transcribes it, the Lock number and flap frequency derived from his "
         "blade data, the fuselage areas and pitching volume derived from his fuselage polynomials' linear "
-        "terms (the rest of his fuselage data, his yaw moment dN_f/dbeta = -10028 N m/rad, his zero-incidence "
-        "moment M_f(0) = -1191.8 N m, his fuselage lift and the cubic terms, is not in the model: with them "
-        "the goals below fall, the design record's 6-DOF section says by how much and which terms). "
+        "terms (the rest of his fuselage data is not in the model: his yaw moment dN_f/dbeta = "
+        f"{BO105_FUSELAGE_YAW:.0f} N m/rad, which disagrees with his own matrices (the lateral moments split "
+        "below; the file's fuselage yaw volume is 0), his zero-incidence moment M_f(0) = -1191.8 N m, his "
+        "fuselage lift and the cubic terms; with them the goals below fall, the design record's 6-DOF section "
+        "says by how much and which terms). "
         "Nothing in it is fitted to his Helisim matrices, which are the comparison "
         "(`models/padfield_bo105.json`). Both aircraft turn anticlockwise (his hover roll attitudes are "
         "negative for both), so the rotation key is the same; a clockwise rotor is the exact mirror image."
@@ -537,7 +540,15 @@ def _lateral_moment_split(report, aircraft):
     """Padfield's A mixes the rolling and yawing moments through the product of inertia; split both
     aircraft's and his (:func:`~rotorcue.heli.sixdof_analysis.lateral_moments`) per v and per r at
     every speed, and say what the split shows about N_v at low speed and L_r and N_r at speed."""
-    from ..heli.sixdof_analysis import lateral_moments, mixed_rates
+    from ..heli.padfield import KNOT
+    from ..heli.sixdof import trim_sixdof
+    from ..heli.sixdof_analysis import (
+        FIT_SPEED_KT,
+        implied_fuselage_yaw_volume,
+        lateral_moments,
+        mixed_rates,
+        sixdof_report,
+    )
     from ..heli.sixdof_equations import STATES
 
     rows, params = [], {}
@@ -594,26 +605,60 @@ def _lateral_moment_split(report, aircraft):
     def arm(row, who=""):
         return -row[f"{who}yaw_moment_r"] / row[f"{who}yaw_moment_v"]
 
+    def volume(name, row, who=""):
+        """The fuselage yaw volume (m^3) that one tail surface at the tail rotor's arm leaves."""
+        p = params[name]
+        point = trim_sixdof(helicopter(name), row["speed_kt"] * KNOT)
+        return implied_fuselage_yaw_volume(
+            row[f"{who}yaw_moment_v"],
+            row[f"{who}yaw_moment_r"],
+            p["tail_rotor_arm"],
+            point.state[STATES.index("u")],
+            p["air_density"],
+        )
+
+    lynx_name_key, bo_name_key = aircraft
+    bo80 = at[(bo105_name, 80)]
+    his_volume = -BO105_FUSELAGE_YAW / (0.5 * bo105_p["air_density"] * FUSELAGE_REFERENCE_SPEED**2)
+    with_his = sixdof_report(helicopter(bo_name_key).with_values(fuselage_yaw_volume=his_volume), fast * KNOT)
     report.text(
-        f"At speed, the yaw damping. N'_r / N'_v is the lever arm at which a tail surface gives both; at {fast} kt "
-        f"Padfield's is {report.fact('lynx_padfield_yaw_arm_fast_m', arm(lynx_fast, 'padfield_'), '{:.1f}')} m for "
-        f"the Lynx (rotorcue's {report.fact('lynx_yaw_arm_fast_m', arm(lynx_fast), '{:.1f}')} m; its tail rotor "
-        f"at {lynx_p['tail_rotor_arm']:.2f} m, its fin at {lynx_p['fin_arm']:.2f} m) and "
-        f"{report.fact('bo105_padfield_yaw_arm_fast_m', arm(bo_fast, 'padfield_'), '{:.1f}')} m for the Bo105 "
-        f"(rotorcue's {report.fact('bo105_yaw_arm_fast_m', arm(bo_fast), '{:.1f}')} m; tail rotor at "
-        f"{bo105_p['tail_rotor_arm']:.2f} m, fin at {bo105_p['fin_arm']:.2f} m): Helisim's yaw damping has a part "
-        "that does not come with the weathercock stiffness, which a fin and a tail rotor seen through their "
-        "sideslip cannot give, so rotorcue's N'_r is short wherever its N'_v is right (the Lynx's "
-        f"{report.fact('lynx_yaw_moment_r_80kt_error_pct', off(lynx80, 'yaw_moment_r'), '{:.0f}')} % at 80 kt, "
-        f"its N'_v {report.fact('lynx_yaw_moment_v_80kt_error_pct', off(lynx80, 'yaw_moment_v'), '{:.0f}')} %). "
-        "Padfield's L_r is p-dot per r, I_zz L'_r plus I_xz N'_r over det, two nearly cancelling terms: the "
-        "Lynx's L'_r is "
-        f"{report.fact('lynx_roll_moment_r_80kt_error_pct', off(lynx80, 'roll_moment_r'), '{:.0f}')} % low at "
-        "80 kt, and with its own L'_r and his N'_r its L_r would be "
+        "At speed, the yaw damping and the weathercock stiffness. A tail surface l aft of the c.g. gives both, "
+        "N'_r = -l N'_v; a fuselage's unstable yaw moment -(1/2) rho K_N u v lowers N'_v and leaves N'_r, so "
+        "where Padfield's lever arm -N'_r / N'_v is longer than the tail's, his fuselage has such a moment "
+        "(`sixdof_analysis.implied_fuselage_yaw_volume`, which recovers a model's own K_N to 0.5 m^3). At "
+        f"{fast} kt his lever arm is "
+        f"{report.fact('lynx_padfield_yaw_arm_fast_m', arm(lynx_fast, 'padfield_'), '{:.1f}')} m for the Lynx, "
+        f"whose tail rotor is {lynx_p['tail_rotor_arm']:.2f} m aft and its fin {lynx_p['fin_arm']:.2f} m: at the "
+        "tail rotor's arm his Lynx matrices imply K_N = "
+        f"{report.fact('lynx_padfield_fuselage_yaw_volume_80kt', volume(lynx_name_key, lynx80, 'padfield_'), '{:.1f}')} m^3 "
+        f"at 80 kt and {report.fact('lynx_padfield_fuselage_yaw_volume_fast', volume(lynx_name_key, lynx_fast, 'padfield_'), '{:.1f}')} "
+        f"m^3 at {fast} kt, nearly constant with speed as a fuselage's is. The Lynx file fits K_N to his N_r at "
+        f"{FIT_SPEED_KT} kt ({lynx_p['fuselage_yaw_volume']:.1f} m^3) beside the fin's lift slope "
+        f"({lynx_p['fin_lift_curve_slope']:.2f} per rad, fitted to N_v) and its height ({lynx_p['fin_height']:.2f} m, "
+        "fitted to L_r); fitted to N_v alone, the fin's slope takes the fuselage's part and the yaw damping "
+        "falls short (the design record's 6-DOF section). Its lever arm is then "
+        f"{report.fact('lynx_yaw_arm_fast_m', arm(lynx_fast), '{:.1f}')} m at {fast} kt and its N'_r within "
+        f"{report.fact('lynx_yaw_moment_r_80kt_error_pct', off(lynx80, 'yaw_moment_r'), '{:.0f}')} % of his at "
+        f"80 kt. For the Bo105, his lever arm is "
+        f"{report.fact('bo105_padfield_yaw_arm_fast_m', arm(bo_fast, 'padfield_'), '{:.1f}')} m at {fast} kt "
+        f"(tail rotor {bo105_p['tail_rotor_arm']:.2f} m, fin {bo105_p['fin_arm']:.2f} m), and his matrices imply "
+        f"K_N = {report.fact('bo105_padfield_fuselage_yaw_volume_80kt', volume(bo_name_key, bo80, 'padfield_'), '{:.1f}')} m^3 "
+        f"at 80 kt and {report.fact('bo105_padfield_fuselage_yaw_volume_fast', volume(bo_name_key, bo_fast, 'padfield_'), '{:.1f}')} "
+        f"m^3 at {fast} kt with its tail, while his own fuselage data (dN_f/dbeta = {BO105_FUSELAGE_YAW:.0f} N m/rad "
+        f"at {FUSELAGE_REFERENCE_SPEED} m/s) are K_N = {report.fact('bo105_fuselage_yaw_volume_from_data', his_volume, '{:.1f}')} m^3. "
+        f"With that, rotorcue's Bo105 N_v at {fast} kt is "
+        f"{report.fact('bo105_nv_fast_with_padfield_fuselage_yaw', with_his['principal']['Nv'], '{:.4f}')} "
+        f"against his {bo105_reports[-1]['padfield_principal']['Nv']:.4f}: his Bo105 fuselage data and his Bo105 "
+        "matrices disagree, and the file leaves the moment out (K_N = 0; its source line says why). Padfield's "
+        "L_r is p-dot per r, I_zz L'_r plus I_xz N'_r over det, two nearly cancelling terms: with its own L'_r "
+        "and his N'_r the Lynx's L_r at 80 kt would be "
         f"{report.fact('lynx_lr_80kt_with_padfield_yaw', mixed_rates(lynx80['roll_moment_r'], lynx80['padfield_yaw_moment_r'], lynx_p)[0], '{:.4f}')} "
         f"(his {lynx_at[80]['padfield_principal']['Lr']:.4f}, rotorcue's "
-        f"{report.fact('lynx_lr_80kt', lynx_at[80]['principal']['Lr'], '{:.4f}')}): the yaw damping "
-        "is the larger part of the L_r miss, through the product of inertia."
+        f"{report.fact('lynx_lr_80kt', lynx_at[80]['principal']['Lr'], '{:.4f}')}; its L'_r "
+        f"{report.fact('lynx_roll_moment_r_80kt_error_pct', off(lynx80, 'roll_moment_r'), '{:.0f}')} % off his). "
+        "In hover, where the yaw damping is his, the Lynx's L'_r is "
+        f"{report.fact('lynx_roll_moment_r_hover_error_pct', off(lynx0, 'roll_moment_r'), '{:.0f}')} % low, and "
+        "that is its hover L_r miss."
     )
 
 

@@ -140,12 +140,13 @@ def test_the_fuselage_yaw_volume_is_recovered_from_the_yawing_moments():
     from rotorcue.heli.sixdof_analysis import STATES, implied_fuselage_yaw_volume, lateral_moments
 
     base = rc.helicopter("bo105")
-    model = base.with_values(fuselage_yaw_volume=10.0, fin_arm=base.params["tail_rotor_arm"])
+    one_arm = base.with_values(fin_arm=base.params["tail_rotor_arm"])
+    model = one_arm.with_values(fuselage_yaw_volume=10.0)
     p = model.params
     for kt in (80, 140):
         point = model.trim(kt * KNOT)
         _, yawing = lateral_moments(model.jacobians(point.state, point.controls)[0], p)
-        _, without = lateral_moments(base.with_values(fin_arm=p["tail_rotor_arm"]).jacobians(point.state, point.controls)[0], p)
+        _, without = lateral_moments(one_arm.jacobians(point.state, point.controls)[0], p)
         u = point.state[STATES.index("u")]
         found = implied_fuselage_yaw_volume(
             yawing[STATES.index("v")], yawing[STATES.index("r")], p["tail_rotor_arm"], u, p["air_density"]

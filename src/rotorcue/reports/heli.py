@@ -617,10 +617,10 @@ def _lateral_moment_split(report, aircraft):
             p["air_density"],
         )
 
-    lynx_name_key, bo_name_key = aircraft
+    lynx_key, bo105_key = aircraft
     bo80 = at[(bo105_name, 80)]
     his_volume = -BO105_FUSELAGE_YAW / (0.5 * bo105_p["air_density"] * FUSELAGE_REFERENCE_SPEED**2)
-    with_his = sixdof_report(helicopter(bo_name_key).with_values(fuselage_yaw_volume=his_volume), fast * KNOT)
+    with_his = sixdof_report(helicopter(bo105_key).with_values(fuselage_yaw_volume=his_volume), fast * KNOT)
     report.text(
         "At speed, the yaw damping and the weathercock stiffness. A tail surface l aft of the c.g. gives both, "
         "N'_r = -l N'_v; a fuselage's unstable yaw moment -(1/2) rho K_N u v lowers N'_v and leaves N'_r, so "
@@ -630,8 +630,8 @@ def _lateral_moment_split(report, aircraft):
         f"{report.fact('lynx_padfield_yaw_arm_fast_m', arm(lynx_fast, 'padfield_'), '{:.1f}')} m for the Lynx, "
         f"whose tail rotor is {lynx_p['tail_rotor_arm']:.2f} m aft and its fin {lynx_p['fin_arm']:.2f} m: at the "
         "tail rotor's arm his Lynx matrices imply K_N = "
-        f"{report.fact('lynx_padfield_fuselage_yaw_volume_80kt', volume(lynx_name_key, lynx80, 'padfield_'), '{:.1f}')} m^3 "
-        f"at 80 kt and {report.fact('lynx_padfield_fuselage_yaw_volume_fast', volume(lynx_name_key, lynx_fast, 'padfield_'), '{:.1f}')} "
+        f"{report.fact('lynx_padfield_fuselage_yaw_volume_80kt', volume(lynx_key, lynx80, 'padfield_'), '{:.1f}')} m^3 "
+        f"at 80 kt and {report.fact('lynx_padfield_fuselage_yaw_volume_fast', volume(lynx_key, lynx_fast, 'padfield_'), '{:.1f}')} "
         f"m^3 at {fast} kt, nearly constant with speed as a fuselage's is. The Lynx file fits K_N to his N_r at "
         f"{FIT_SPEED_KT} kt ({lynx_p['fuselage_yaw_volume']:.1f} m^3) beside the fin's lift slope "
         f"({lynx_p['fin_lift_curve_slope']:.2f} per rad, fitted to N_v) and its height ({lynx_p['fin_height']:.2f} m, "
@@ -642,8 +642,8 @@ def _lateral_moment_split(report, aircraft):
         f"80 kt. For the Bo105, his lever arm is "
         f"{report.fact('bo105_padfield_yaw_arm_fast_m', arm(bo_fast, 'padfield_'), '{:.1f}')} m at {fast} kt "
         f"(tail rotor {bo105_p['tail_rotor_arm']:.2f} m, fin {bo105_p['fin_arm']:.2f} m), and his matrices imply "
-        f"K_N = {report.fact('bo105_padfield_fuselage_yaw_volume_80kt', volume(bo_name_key, bo80, 'padfield_'), '{:.1f}')} m^3 "
-        f"at 80 kt and {report.fact('bo105_padfield_fuselage_yaw_volume_fast', volume(bo_name_key, bo_fast, 'padfield_'), '{:.1f}')} "
+        f"K_N = {report.fact('bo105_padfield_fuselage_yaw_volume_80kt', volume(bo105_key, bo80, 'padfield_'), '{:.1f}')} m^3 "
+        f"at 80 kt and {report.fact('bo105_padfield_fuselage_yaw_volume_fast', volume(bo105_key, bo_fast, 'padfield_'), '{:.1f}')} "
         f"m^3 at {fast} kt with its tail, while his own fuselage data (dN_f/dbeta = {BO105_FUSELAGE_YAW:.0f} N m/rad "
         f"at {FUSELAGE_REFERENCE_SPEED} m/s) are K_N = {report.fact('bo105_fuselage_yaw_volume_from_data', his_volume, '{:.1f}')} m^3. "
         f"With that, rotorcue's Bo105 N_v at {fast} kt is "

@@ -155,6 +155,23 @@ def test_the_fuselage_yaw_volume_is_recovered_from_the_yawing_moments():
         assert yawing[STATES.index("v")] < without[STATES.index("v")]  # the unstable sense
 
 
+@pytest.mark.parametrize("name", ["lynx-6dof", "bo105"])
+def test_the_main_rotor_rolls_with_yaw_rate_through_its_hub_offset(name):
+    """In hover a yaw rate r moves a hub x_h ahead of the c.g. sideways at v_hub = x_h r (omega x r
+    with r_hub = (x_h, 0, -h): the y component r x_h), and the rotor, symmetric about its shaft, has
+    no other rolling moment from r. So the main rotor's L'_r is x_h times its L'_v: negative for the
+    Lynx (hub 0.127 m ahead, L'_v < 0, the disc flapping away from the sideslip), positive for the
+    Bo105 (hub 0.080 m behind)."""
+    from rotorcue.heli.sixdof_analysis import STATES, lateral_moments, main_rotor_only
+
+    model = rc.helicopter(name)
+    point = model.trim(0.0)
+    rolling, _ = lateral_moments(main_rotor_only(model).jacobians(point.state, point.controls)[0], model.params)
+    x_h = model.params["hub_forward_offset"]
+    assert rolling[STATES.index("r")] == pytest.approx(x_h * rolling[STATES.index("v")], rel=1e-6)
+    assert np.sign(rolling[STATES.index("r")]) == -np.sign(x_h)  # L'_v < 0 for both
+
+
 def test_the_bo105_is_labelled_and_compared_with_its_own_matrices(bo105):
     report = bo105.derivative_report(20 * 0.514444, compare_padfield=True)
     theirs = json.loads((MODELS / "padfield_bo105.json").read_text())

@@ -127,6 +127,12 @@ AIRFRAME_PARTS = {
 }
 
 
+def main_rotor_only(model):
+    """The model with every part of :data:`AIRFRAME_PARTS` off: the main rotor with gravity and
+    the kinematics."""
+    return model.with_values(**{k: v for changes in AIRFRAME_PARTS.values() for k, v in changes.items()})
+
+
 @dataclass(frozen=True)
 class DerivativeBudget:
     """Each part's share of the principal derivatives at one trim (``{name: value}`` each, the
@@ -162,7 +168,7 @@ def derivative_budget(model, point):
     for part, changes in AIRFRAME_PARTS.items():
         without = principal(*model.with_values(**changes).jacobians(point.state, point.controls))
         shares[part] = {name: full[name] - without[name] for name in full}
-    bare = model.with_values(**{k: v for changes in AIRFRAME_PARTS.values() for k, v in changes.items()})
+    bare = main_rotor_only(model)
     return DerivativeBudget(principal(*bare.jacobians(point.state, point.controls)), **shares)
 
 
@@ -330,9 +336,7 @@ def reduced_to_3dof_physics(model):
     """The model stripped to the 3-DOF physics: no tail rotor, fin, tailplane or fuselage forces,
     no twist, shaft tilt, hub offset, profile drag or hub spring (lambda_beta = 1); trim it with
     ``trim_sixdof(..., longitudinal=True)``."""
-    return model.with_values(
-        **AIRFRAME_PARTS["tail"],
-        **AIRFRAME_PARTS["fuselage"],
+    return main_rotor_only(model).with_values(
         spring_on=0.0,
         blade_twist=0.0,
         shaft_forward_tilt=0.0,

@@ -255,9 +255,10 @@ BO105_FUSELAGE_YAW, FUSELAGE_REFERENCE_SPEED = -10028.0, 30.48
 # Why the largest remaining disagreements remain: the physical term responsible, measured by the
 # section below where it can be (the text quotes only measured numbers).
 _CAUSES = {
-    "Lr": "at 0 and 20 kt the rolling moment per yaw rate L'_r, low there, which Padfield's L_r, a small "
-    "difference of two large terms (I_zz L'_r + I_xz N'_r over det), magnifies; at speed, with the fuselage's "
-    "yaw moment and the fin's height fitted, it is his (the lateral moments split in the Bo105 section below)",
+    "Lr": "at 0 and 20 kt the rolling moment per yaw rate L'_r, low there mostly by the main rotor's share (its hub "
+    "ahead of the c.g. moving sideways with yaw rate), which Padfield's L_r, a small difference of two large "
+    "terms (I_zz L'_r + I_xz N'_r over det), magnifies; at speed, with the fuselage's yaw moment and the "
+    "fin's height fitted, it is his (the lateral moments split in the Bo105 section below)",
     "Nv": "at 0 and 20 kt the roll moment with sideslip L'_v, which the product of inertia carries into "
     "Padfield's N_v; the yaw moment itself is nearly his (the lateral moments split in the Bo105 section below)",
     "Xw": "the main rotor's X force with w, nearly all of rotorcue's X_w (the budget; the fuselage's share "
@@ -546,6 +547,7 @@ def _lateral_moment_split(report, aircraft):
         FIT_SPEED_KT,
         implied_fuselage_yaw_volume,
         lateral_moments,
+        main_rotor_only,
         mixed_rates,
         sixdof_report,
     )
@@ -618,6 +620,12 @@ def _lateral_moment_split(report, aircraft):
         )
 
     lynx_key, bo105_key = aircraft
+    hover = trim_sixdof(helicopter(lynx_key), 0.0)
+    rotor_rolling, _ = lateral_moments(
+        main_rotor_only(helicopter(lynx_key)).jacobians(hover.state, hover.controls)[0], lynx_p
+    )
+    tail_ratio = lynx_p["tail_rotor_height"] / lynx_p["tail_rotor_arm"]
+    his_tail_share = -tail_ratio * lynx0["padfield_yaw_moment_r"]
     bo80 = at[(bo105_name, 80)]
     his_volume = -BO105_FUSELAGE_YAW / (0.5 * bo105_p["air_density"] * FUSELAGE_REFERENCE_SPEED**2)
     with_his = sixdof_report(helicopter(bo105_key).with_values(fuselage_yaw_volume=his_volume), fast * KNOT)
@@ -658,7 +666,14 @@ def _lateral_moment_split(report, aircraft):
         f"{report.fact('lynx_roll_moment_r_80kt_error_pct', off(lynx80, 'roll_moment_r'), '{:.0f}')} % off his). "
         "In hover, where the yaw damping is his, the Lynx's L'_r is "
         f"{report.fact('lynx_roll_moment_r_hover_error_pct', off(lynx0, 'roll_moment_r'), '{:.0f}')} % low, and "
-        "that is its hover L_r miss."
+        "that is its hover L_r miss. A tail rotor's share is -N'_r times its height over its arm, "
+        f"h_T / l_T = {tail_ratio:.3f}, and his whole L'_r is that share of his N'_r to "
+        f"{report.fact('lynx_padfield_roll_moment_r_hover_tail_share_pct', 100 * abs(his_tail_share / lynx0['padfield_roll_moment_r'] - 1), '{:.1f}')} %, "
+        f"leaving {lynx0['padfield_roll_moment_r'] - his_tail_share:.0f} N m s for his main rotor. rotorcue's main rotor adds "
+        f"{report.fact('lynx_rotor_roll_moment_r_hover', rotor_rolling[STATES.index('r')], '{:.0f}')} N m s: its hub, "
+        f"{lynx_p['hub_forward_offset']:.3f} m ahead of the c.g., moves sideways at x_h r, so the rotor's L'_v times "
+        f"x_h ({rotor_rolling[STATES.index('v')] * lynx_p['hub_forward_offset']:.0f} N m s). His matrices show none "
+        "of it; the model keeps it, as the rotor's kinematics."
     )
 
 

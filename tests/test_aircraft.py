@@ -134,7 +134,7 @@ def test_the_fuselage_yaw_volume_is_recovered_from_the_yawing_moments():
     its tail rotor's arm (one tail lever arm, l = 6.0 m) and a fuselage yaw volume K_N = 10 m^3.
     The tail gives N'_r = -l N'_v, the fuselage -(1/2) rho K_N u to N'_v alone, so
     K_N = -(N'_v + N'_r / l) / ((1/2) rho u) from the model's own matrices; what is left is the
-    main rotor's small yawing moments (0.3 m^3 here). The sign by hand: K_N > 0 is the unstable
+    main rotor's small yawing moments (0.2-0.3 m^3 here). The sign by hand: K_N > 0 is the unstable
     moment (nose away from air from the right), so the fuselage lowers N'_v below the tail's."""
     from rotorcue.heli.padfield import KNOT
     from rotorcue.heli.sixdof_analysis import STATES, implied_fuselage_yaw_volume, lateral_moments

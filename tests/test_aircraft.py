@@ -231,6 +231,8 @@ IMPOSSIBLE = [
     (("[blade_count]\nvalue = 4", "[blade_count]\nvalue = 1"), "blade_count"),
     (("[fin_blockage]\nvalue = 1.0", "[fin_blockage]\nvalue = 2.0"), "fin_blockage"),
     (("value = -0.785", "value = 3.0"), "tail_rotor_delta3"),
+    (("value = 19.5316", "value = 1e300"), "fuselage_yaw_volume"),
+    (("value = 17.6171", "value = -500.0"), "fuselage_pitch_volume"),
 ]
 
 

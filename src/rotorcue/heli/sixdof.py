@@ -74,6 +74,10 @@ PHYSICAL = {
     "tail_rotor_gearing": Rule(1.0, 10.0),
     "tail_rotor_delta3": Rule(-1.4, 1.4, unit="rad"),
     "fin_blockage": Rule(0.0, 1.0),
+    # A fuselage's Munk-like moment volume is of the order of its own volume, either sign (the
+    # Lynx's fitted 17.6 and 19.5 m^3; Padfield's Bo105 pitching slope 22.4 m^3).
+    "fuselage_pitch_volume": Rule(-200.0, 200.0, unit="m^3"),
+    "fuselage_yaw_volume": Rule(-200.0, 200.0, unit="m^3"),
     "blade_twist": Rule(-0.6, 0.2, unit="rad"),
     "shaft_forward_tilt": Rule(-0.2, 0.3, unit="rad"),
     "air_density": Rule(0.3, 1.5, unit="kg/m^3"),

@@ -114,8 +114,8 @@ def implied_fuselage_yaw_volume(yaw_moment_v, yaw_moment_r, arm, forward_speed, 
 
 # The airframe's parts beside the main rotor, each switched off by parameter values: the tail
 # (tail rotor, fin and tailplane, the model's tail switch) and the fuselage (its drag and side
-# areas and its pitching and yawing volumes). A derivative budget switches them off one at a time, the
-# reduction to the 3-DOF physics both.
+# areas, its pitching and yawing volumes). A derivative budget switches them off one at a time,
+# the reduction to the 3-DOF physics both.
 AIRFRAME_PARTS = {
     "tail": {"tail_on": 0.0},
     "fuselage": {

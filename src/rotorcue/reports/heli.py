@@ -247,7 +247,6 @@ def build(report, quick=False, progress=None):
     _inflow_section(report, aircraft, progress)
 
 
-_COUNT = dict(enumerate(("No", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight")))
 # Padfield's Bo105 fuselage yaw moment dN_f/dbeta (N m/rad) at his reference speed (m/s), from his
 # fuselage polynomials (models/bo105.toml, fuselage_yaw_volume's source), which the file leaves out.
 BO105_FUSELAGE_YAW, FUSELAGE_REFERENCE_SPEED = -10028.0, 30.48
@@ -295,7 +294,7 @@ def _sixdof_section(report, progress=None):
         "rotorcue's `lynx-6dof` model (`models/lynx_6dof.toml`): blade-element rotor with quasi-steady "
         "centre-spring flapping and Glauert's uniform inflow, tail rotor with delta-3, tailplane, fin and a "
         "fuselage, trimmed in straight and level flight and linearised exactly in Padfield's form. "
-        f"{_COUNT[len(FITTED)]} unknowns Padfield's table does not give ({', '.join(FITTED)}) are fitted at {FIT_SPEED_KT} kt only, "
+        f"The unknowns Padfield's table does not give ({', '.join(FITTED)}) are fitted at {FIT_SPEED_KT} kt only, "
         f"each to one derivative ({', '.join(FITTED.values())}); everything else is a prediction. The hover "
         f"trim attitudes come out at Theta_e {report.fact('sixdof_hover_theta_deg', np.degrees(hover['trim']['theta_rad']), '{:.2f}')} deg "
         f"and Phi_e {report.fact('sixdof_hover_phi_deg', np.degrees(hover['trim']['phi_rad']), '{:.2f}')} deg "

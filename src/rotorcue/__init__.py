@@ -21,7 +21,10 @@ __version__ = "0.1.0"
 # name means: the import system binds a subpackage to its parent only when it first loads it.
 from . import omct as _omct_package  # noqa: E402,F401
 from .api import __all__  # noqa: E402 (the public names are the API's)
-from .api import omct as omct
+from .api import omct as omct  # noqa: E402
+from .memory import keep_freed_memory as _keep_freed_memory  # noqa: E402
+
+_keep_freed_memory()  # numpy's temporaries reuse freed heap instead of faulting in new pages (.memory)
 
 
 def __getattr__(name):

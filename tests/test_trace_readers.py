@@ -81,6 +81,20 @@ def test_a_file_the_fast_readers_refuse_gets_numpys_message(tmp_path, reader, bo
         read_trace(path)
 
 
+@pytest.mark.parametrize("reader", READERS, indirect=True)
+def test_finite_values_a_unit_or_a_sum_overflows(tmp_path, reader):
+    """1e308 is finite, but in g it is 9.81e308 m/s^2, past the largest float (1.8e308): refused
+    as non-finite after the conversion, though the reader saw only finite text. Two of them in a
+    column in SI are finite values whose sum overflows: read as they are (pandas' finiteness
+    check by the sum hands the file to numpy, which reads the same numbers)."""
+    path = tmp_path / "g.csv"
+    path.write_text("t,specific_force_x[g]\n0,1e308\n0.01,0\n")
+    with pytest.raises(RotorcueError, match="non-finite values .*specific_force_x"):
+        read_trace(path, gravity=9.81)
+    path.write_text("t,specific_force_x\n0,1e308\n0.01,1e308\n")
+    np.testing.assert_array_equal(read_trace(path)["specific_force_x"], [1e308, 1e308])
+
+
 def test_parquet_round_trip_with_units_and_stamp(tmp_path):
     pytest.importorskip("pyarrow")
     path = tmp_path / "trace.parquet"

@@ -129,24 +129,31 @@ def read_trace(path, allowed=None, required=("t",), progress=None, gravity=None)
         _check_columns(path, header, allowed, required)
         show = (size > PROGRESS_BYTES) if progress is None else progress
         with ProgressBar(size, f"reading {os.path.basename(str(path))}", show=None if show else False, unit="B") as bar:
-            pieces = _fast_pieces(path, written, delimiter, bar) if delimiter else None
+            pieces, finite = _fast_pieces(path, written, delimiter, bar) if delimiter else (None, False)
             if pieces is None:  # neither library, whitespace-delimited, or a file they will not parse
                 pieces = _numpy_pieces(path, handle, header, delimiter, bar)
-    return _columns(path, header, factors, pieces)
+    return _columns(path, header, factors, pieces, finite)
 
 
-def _columns(path, header, factors, pieces):
+def _columns(path, header, factors, pieces, finite=False):
     """The trace from per-column lists of pieces, gathered one column at a time (the pieces of a
-    column are dropped as it is gathered), checked finite, in SI."""
+    column are dropped as it is gathered), checked finite, in SI. ``finite``: the reader has
+    checked every value it read finite, so only a column a unit factor scaled is scanned again
+    (the factor can overflow a finite value)."""
     if not pieces[0] or sum(piece.size for piece in pieces[0]) == 0:
         raise RotorcueError(f"trace file {str(path)!r} has a header but no samples")
     columns = {}
     for i, name in enumerate(header):
-        column = np.concatenate(pieces[i])  # a new array even from one piece (a reader's may be read-only)
+        only = pieces[i][0] if len(pieces[i]) == 1 else None
+        # One writeable piece is the column itself; else a new array (a reader's may be read-only).
+        column = only if only is not None and only.flags.writeable else np.concatenate(pieces[i])
         pieces[i] = None
-        columns[name] = column * factors[i] if factors[i] != 1.0 else column
+        with np.errstate(over="ignore"):  # an overflow to inf is refused below, naming the row
+            columns[name] = column * factors[i] if factors[i] != 1.0 else column
     first = None  # the first non-finite value in row order: (data row, column index)
     for i, column in enumerate(columns.values()):
+        if finite and factors[i] == 1.0:
+            continue
         bad = np.flatnonzero(~np.isfinite(column))
         if bad.size and (first is None or bad[0] < first[0]):
             first = (int(bad[0]), i)
@@ -192,8 +199,15 @@ def _compression(path):
 def _fast_pieces(path, written, delimiter, bar):
     """The rows after the header by the fastest reader installed: pandas' C reader (measured
     fastest: 104 MB in 0.155 s here, pyarrow's 0.26-0.31 s, numpy's loadtxt 2 s), else
-    pyarrow's; None where neither is installed or where the reader will not parse the file or
-    finds a value missing (numpy's reader then reads it or names the row)."""
+    pyarrow's; (None, False) where neither is installed or where the reader will not parse the
+    file or finds a value missing (numpy's reader then reads it or names the row).
+
+    Returns
+    -------
+    pieces : list of list of ndarray, or None
+    finite : bool
+        Every value was checked finite (pandas: a column's sum is finite only if each value is).
+    """
     try:
         import pandas
     except ImportError:
@@ -218,15 +232,28 @@ def _fast_pieces(path, written, delimiter, bar):
                 **exact,
             )
         except (ValueError, UnicodeError, pandas.errors.ParserError, pandas.errors.EmptyDataError):
-            return None
+            return None, False
         bar.update(text_size(path))
         pieces = []
-        for name in written:  # pandas' read-only views of its frame: _columns gathers them into our own arrays
-            pieces.append([frame[name].to_numpy(dtype=float)])
-            if not np.isfinite(np.add.reduce(pieces[-1][0])):  # a short row filled with NaN: numpy says which
-                return None
-        return pieces
-    return _arrow_pieces(path, written, delimiter, bar) if arrow() is not None else None
+        for name in written:
+            column = frame[name].to_numpy(dtype=float)
+            # A read-only view of the frame (pandas' copy-on-write); the frame is this function's
+            # and dropped on return, so nothing else sees its data: the view is made writeable
+            # rather than copied (17 MB for 300,000 rows of 7 columns). Where numpy refuses,
+            # _columns copies it.
+            try:
+                column.setflags(write=True)
+            except ValueError:
+                pass
+            pieces.append([column])
+            # A nan or an inf makes the sum nan or inf; a short row filled with NaN: numpy says which.
+            # (A finite column whose sum overflows goes to numpy too, which reads it the same.)
+            with np.errstate(over="ignore", invalid="ignore"):
+                total = np.add.reduce(pieces[-1][0])
+            if not np.isfinite(total):
+                return None, False
+        return pieces, True
+    return (_arrow_pieces(path, written, delimiter, bar), False) if arrow() is not None else (None, False)
 
 
 def _arrow_pieces(path, written, delimiter, bar):

@@ -621,7 +621,13 @@ LIBRARY = [
     (lambda: rc.tailored_omct({"t": [0, 1]}, W), "trace"),
     (lambda: rc.tailored_omct({"t": np.arange(10.0), "specific_force_x": np.zeros(5)}, W), "trace"),
     (lambda: rc.tailored_omct(rc.fly("hover"), "paper"), "washout"),
+    (lambda: rc.tailored_omct(_STILL_TRACE, W, window="bogus"), "window"),  # before any work
+    (lambda: rc.tailored_omct(_STILL_TRACE, W, window=True), "window"),
 ]
+
+
+_T = np.arange(0.0, 60.0, 0.01)
+_STILL_TRACE = {"t": _T, "specific_force_x": 0 * _T, "specific_force_z": 0 * _T - 9.81, "pitch_acceleration": 0 * _T}
 
 
 def _motion_offset():

@@ -192,10 +192,11 @@ def _mte(args):
 
 
 def _spectrum(args):
-    from ..mte.spectra import trace_spectra
+    from ..mte.spectra import check_window, trace_spectra
     from ..plots import draw_spectra, save
 
-    spectra = trace_spectra(read_trace(args, args.trace), window=args.window)
+    window = check_window(args.window)  # before the trace is read
+    spectra = trace_spectra(read_trace(args, args.trace), window=window)
     if args.plot:
         save(draw_spectra(spectra), args.plot)
     if args.json:
@@ -258,11 +259,13 @@ def _tailored(args):
     six-axis one for a trace that moves roll, yaw or sway (the same estimator and measurement,
     restricted); every table is built from the result's own fields."""
     from .. import plots
+    from ..mte.spectra import check_window
     from ..omct.tailored_analysis import tailored_omct
     from ..omct.tailored_six import FITS, is_six_axis, tailored_six_omct
     from ..tables import format_tailored
 
     washout = washout_of(args)
+    check_window(args.window)  # before a task is flown or a trace read
     traces = _tailored_traces(args)
     six = any(is_six_axis(t, washout.gravity) for t in traces)
     if six and args.fit not in FITS:

@@ -16,6 +16,23 @@ from ..vocabulary import WASHOUT_INPUTS
 SPECTRUM_SIGNALS = WASHOUT_INPUTS
 
 
+def check_window(window):
+    """``window`` if ``scipy.signal.get_window`` makes it (None: no window), else the refusal naming
+    it: what takes a window checks it before any work (a trace flown, a file read)."""
+    if window is None:
+        return None
+    named = isinstance(window, str) or (isinstance(window, tuple) and window and isinstance(window[0], str))
+    try:
+        if not named:  # scipy reads a bare number as a Kaiser beta, and True as 1: not a name
+            raise ValueError
+        get_window(window, 8, fftbins=True)
+    except (ValueError, TypeError):
+        raise out_of_range(
+            "window", window, "a scipy.signal.get_window name, e.g. hann, or a tuple such as ('kaiser', 8.0)"
+        ) from None
+    return window
+
+
 def amplitude_phase(time, signal, window=None):
     """One-sided amplitude and phase spectrum.
 
@@ -38,10 +55,7 @@ def amplitude_phase(time, signal, window=None):
     if len(time) < 4 or len(signal) != len(time):
         raise RotorcueError(f"spectrum needs at least 4 samples of equal length (got {len(time)}, {len(signal)})")
     dt = sample_interval(time, min_samples=4)
-    try:
-        taper = np.ones(len(signal)) if window is None else get_window(window, len(signal), fftbins=True)
-    except ValueError:
-        raise out_of_range("window", window, "a scipy.signal.get_window name, e.g. hann") from None
+    taper = np.ones(len(signal)) if check_window(window) is None else get_window(window, len(signal), fftbins=True)
     spectrum = np.fft.rfft(signal * taper)
     scale = np.full(spectrum.shape, 2.0 / taper.sum())
     scale[0] = 1.0 / taper.sum()
@@ -54,6 +68,7 @@ def amplitude_phase(time, signal, window=None):
 def trace_spectra(trace, window=None, signals=SPECTRUM_SIGNALS):
     """Spectra of the standard signals the trace holds: ``{signal: (omega, amplitude, phase)}``
     (signals it lacks are left out; a trace with none of them is an error)."""
+    check_window(window)
     present = [name for name in signals if name in trace]
     if not present:
         raise RotorcueError(f"trace has none of the columns {list(signals)}; valid: t and at least one of them")

@@ -2,6 +2,7 @@
 
 from ..cueing.hexapod import load_geometry
 from ..cueing.motion import simulate_motion
+from ..mte.spectra import check_window
 from ..vocabulary import SPLINE_SECTIONS
 from .definitions import load_signal_table
 from .run import run_omct
@@ -47,6 +48,7 @@ def tailored_omct(
         traces, ``mean`` and ``std`` (each ``{"inputs": [...], "frf": [...]}``; phases
         circular, see :func:`rotorcue.omct.tailored.statistics`).
     """
+    check_window(window)  # before any trace's work
     table, geometry = table or load_signal_table(), load_geometry()  # the defaults, once, passed down
     all_inputs, all_frf, imu, notes, curves = [], [], [], [], []
     for run, trace in enumerate(traces):

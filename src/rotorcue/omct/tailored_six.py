@@ -23,6 +23,7 @@ import numpy as np
 
 from ..cueing.hexapod import load_geometry
 from ..errors import out_of_range
+from ..mte.spectra import check_window
 from ..vocabulary import AXIS_INPUTS, INPUT_UNITS, LATERAL_AXES, SPLINE_SECTIONS, WASHOUT_INPUTS
 from .core import METHODS, Excitation, Probe, measure
 from .definitions import load_signal_table, output_signal
@@ -209,6 +210,7 @@ def tailored_six_omct(
     """
     if fit not in FITS:
         raise out_of_range("fit", fit, " | ".join(FITS) + " (a six-axis trace)")
+    check_window(window)  # before any trace's work
     table = table or load_signal_table()
     all_inputs, all_frf, imu, notes = [], [], [], []
     for run, trace in enumerate(traces):

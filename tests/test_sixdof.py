@@ -326,3 +326,30 @@ def test_climb_and_sideslip_trim_by_hand(lynx6):
     assert climb.residual < 1e-9 and climb.controls[0] > level.controls[0]
     with pytest.raises(RotorcueError, match="climb_rate"):
         trim_sixdof(lynx6, 3.0, climb_rate=5.0)
+
+
+def test_equal_models_share_their_equations_and_a_variant_does_not(lynx6):
+    """Loaded twice, the 6-DOF Lynx is one parameter set: the second load reuses the first's CasADi
+    expressions (the same objects), which evaluate to the bits of expressions built afresh; a
+    variant (the fin off) has its own, and its yaw moment differs."""
+    import casadi as ca
+
+    from rotorcue.heli import sixdof
+
+    again = build_sixdof(default_path("lynx_6dof.toml"))
+    assert again == lynx6 and again is not lynx6
+    assert again._gusty_functions[5] is lynx6._gusty_functions[5]
+    x, u = np.zeros(len(STATES)), np.array([0.1, 0.0, 0.0, 0.05])
+    x[0] = 20.0  # u = 20 m/s, level: any point serves
+    z, gust = np.array(lynx6.rotor_guess), np.zeros(3)
+
+    def derivative(gusty):
+        xs, us, zs, gs, _, der, _ = gusty
+        return np.asarray(ca.Function("f", [xs, us, zs, gs], [der])(x, u, z, gust))
+
+    fresh = sixdof._expressions.__wrapped__(lynx6)[1]
+    np.testing.assert_array_equal(derivative(again._gusty_functions), derivative(fresh))
+    finless = lynx6.with_values(fin_area=0.0)
+    assert finless._gusty_functions[5] is not lynx6._gusty_functions[5]
+    yaw = STATES.index("r")
+    assert derivative(finless._gusty_functions)[yaw] != derivative(lynx6._gusty_functions)[yaw]

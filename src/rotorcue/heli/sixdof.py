@@ -8,7 +8,7 @@ function theorem, so the Jacobians are exact.
 
 import math
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, lru_cache
 
 import casadi as ca
 import control as ct
@@ -158,6 +158,38 @@ def load_sixdof_parameters(path=None):
     }
 
 
+@lru_cache(maxsize=64)  # about 0.2 MB each
+def _expressions(model):
+    """A model's equations as CasADi SX, built once per parameter set and inflow (what the model's
+    equality compares; 0.5 s each from the sympy equations), shared by every equal instance: a
+    model loaded twice, or the same variant made twice, reuses them. SX expressions are
+    immutable, so sharing them changes no result.
+
+    Returns
+    -------
+    symbols : tuple
+        (x, u, z, gust) as SX and the sympy-to-CasADi leaves (parameters as numbers).
+    gusty : tuple
+        (x, u, z, gust, residual, derivative, outputs), the gust an input.
+    """
+    sym = sixdof_equations(model.inflow)["symbols"]
+    x, u = ca.SX.sym("x", len(STATES)), ca.SX.sym("u", len(CONTROLS))
+    z, g = ca.SX.sym("z", len(model.rotor_unknowns)), ca.SX.sym("gust", len(GUSTS))
+    leaves = {
+        **dict(zip(sym["states"], ca.vertsplit(x))),
+        **dict(zip(sym["controls"], ca.vertsplit(u))),
+        **dict(zip(sym["unknowns"], ca.vertsplit(z))),
+        **dict(zip(sym["gusts"], ca.vertsplit(g))),
+        **{s: model.params[name] for s, name in zip(sym["parameters"], PARAMETERS)},
+    }
+    eqs = sixdof_equations(model.inflow)
+    cache = {}
+    convert = [to_casadi(e, leaves, cache) for e in eqs["rotor_residuals"]]
+    derivative = [to_casadi(e, leaves, cache) for e in eqs["state_derivative"]]
+    outputs = [to_casadi(e, leaves, cache) for e in eqs["outputs"]]
+    return (x, u, z, g, leaves), (x, u, z, g, ca.vertcat(*convert), ca.vertcat(*derivative), ca.vertcat(*outputs))
+
+
 @dataclass(frozen=True)
 class SixDofModel(Helicopter):
     """The nonlinear 6-DOF model for one parameter set (a dict from :func:`load_sixdof_parameters`),
@@ -305,31 +337,15 @@ class SixDofModel(Helicopter):
             name=self.name,
         )
 
-    @cached_property
+    @property
     def _symbols(self):
         """(x, u, z, gust) as CasADi SX and the sympy-to-CasADi leaves (parameters as numbers)."""
-        sym = sixdof_equations(self.inflow)["symbols"]
-        x, u = ca.SX.sym("x", len(STATES)), ca.SX.sym("u", len(CONTROLS))
-        z, g = ca.SX.sym("z", len(self.rotor_unknowns)), ca.SX.sym("gust", len(GUSTS))
-        leaves = {
-            **dict(zip(sym["states"], ca.vertsplit(x))),
-            **dict(zip(sym["controls"], ca.vertsplit(u))),
-            **dict(zip(sym["unknowns"], ca.vertsplit(z))),
-            **dict(zip(sym["gusts"], ca.vertsplit(g))),
-            **{s: self.params[name] for s, name in zip(sym["parameters"], PARAMETERS)},
-        }
-        return x, u, z, g, leaves
+        return _expressions(self)[0]
 
-    @cached_property
+    @property
     def _gusty_functions(self):
         """(x, u, z, gust, residual, derivative, outputs) as CasADi SX, with the gust an input."""
-        eqs = sixdof_equations(self.inflow)
-        x, u, z, g, leaves = self._symbols
-        cache = {}
-        convert = [to_casadi(e, leaves, cache) for e in eqs["rotor_residuals"]]
-        derivative = [to_casadi(e, leaves, cache) for e in eqs["state_derivative"]]
-        outputs = [to_casadi(e, leaves, cache) for e in eqs["outputs"]]
-        return x, u, z, g, ca.vertcat(*convert), ca.vertcat(*derivative), ca.vertcat(*outputs)
+        return _expressions(self)[1]
 
     @cached_property
     def inflow_parts(self):

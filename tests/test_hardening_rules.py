@@ -526,6 +526,7 @@ def test_a_signal_before_any_output_exists_leaves_no_folder(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.slow  # two explorer servers started, each flying its task
 def test_the_explorer_stopped_by_a_signal_exits_with_it(tmp_path):
     pytest.importorskip("panel")
     for number, code in ((signal.SIGINT, 130), (signal.SIGTERM, 143)):

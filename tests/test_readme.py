@@ -29,14 +29,23 @@ def test_readme_lists_the_commands():
     assert len(COMMANDS) >= 15 and all(COMMANDS)
 
 
-# A README command that builds a report carries the slow marker (its definition: report builds).
-PARAMS = [pytest.param(a, marks=pytest.mark.slow) if a[0] == "report" else a for a in COMMANDS]
+# Each command as the README writes it, and again with --json toggled. The toggled run and a
+# command that builds a report carry the slow marker (its definition: report builds, second runs).
+PARAMS = [
+    pytest.param(a, toggle, marks=pytest.mark.slow) if a[0] == "report" or toggle else pytest.param(a, toggle)
+    for a in COMMANDS
+    for toggle in (False, True)
+]
 
 
-@pytest.mark.parametrize("argv", PARAMS, ids=[" ".join(a[:2]) for a in COMMANDS])
-def test_readme_command_runs_with_and_without_json(workdir, monkeypatch, capsys, argv):
+@pytest.mark.parametrize(
+    "argv, toggle",
+    PARAMS,
+    ids=[" ".join(a[:2]) + (" --json toggled" if t else "") for a in COMMANDS for t in (False, True)],
+)
+def test_readme_command_runs_with_and_without_json(workdir, monkeypatch, capsys, argv, toggle):
     monkeypatch.chdir(workdir)
-    for variant in (argv, _toggled(argv)):
+    for variant in [_toggled(argv)] if toggle else [argv]:
         assert main(variant) == 0, (variant, capsys.readouterr().err)
         out = capsys.readouterr().out
         assert out.strip(), variant

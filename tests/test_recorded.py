@@ -79,7 +79,8 @@ def test_manifest_round_trips_and_rebuilds_the_records(signals, tmp_path):
         SignalSet.from_json(json.dumps({"format": "other"}))
 
 
-@pytest.mark.parametrize("form", ["pose", "actuators", "imu"])
+# The actuators form runs the forward kinematics of every sample (1.49 M): slow.
+@pytest.mark.parametrize("form", ["pose", pytest.param("actuators", marks=pytest.mark.slow), "imu"])
 def test_round_trip_reproduces_the_time_domain_omct(signals, recordings, time_domain, form):
     """signals -> the package's simulator -> measured, for every test: the time-domain OMCT of the
     same washout within 0.5 % and 0.5 deg. Pose: specific force from the position's second

@@ -20,15 +20,9 @@ from pathlib import Path
 
 import casadi as ca
 
+from .cache import cache_folder
+
 FLAGS = ("-O0",)  # a 60 s 6-DOF flight step compiles in ~3 s and runs ~8x faster than the VM (-O1: ~14 s, ~16x)
-
-
-def cache_folder():
-    """Where compiled libraries are kept (module docstring)."""
-    if os.environ.get("ROTORCUE_CACHE"):
-        return Path(os.environ["ROTORCUE_CACHE"])
-    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
-    return Path(base) / "rotorcue"
 
 
 def compiler():

@@ -400,6 +400,16 @@ def sixdof_equations(inflow="uniform"):
         ``outputs`` (:data:`OUTPUTS`), all given the rotor unknowns; for the Pitt-Peters inflow
         also ``inflow_gain`` (its L~, 3 x 3) and ``inflow_static`` (L~ C) of the mirrored rotor.
     """
+    import sys
+
+    from .. import cache, vocabulary
+
+    key = f"{cache.source_key(sys.modules[__name__], vocabulary)}\nsympy {sp.__version__}\ninflow {inflow}"
+    return cache.pickled(f"sixdof_equations_{inflow}", key, lambda: _derived_equations(inflow))
+
+
+def _derived_equations(inflow):
+    """:func:`sixdof_equations` derived in sympy (3.2 s; the cache's file loads in 0.3 s)."""
     unknowns = rotor_unknowns(inflow)
     x = dict(zip(STATES, sp.symbols(STATES, real=True)))
     u = dict(zip(CONTROLS, sp.symbols(CONTROLS, real=True)))

@@ -540,12 +540,14 @@ def test_a_slider_moved_by_the_keyboard_redraws(page):
         handle.send_keys(Keys.ARROW_LEFT)
     moved = _moved(driver, "points_6", "gain", initial)
     field = driver.execute_script(_DEEP, "field-surge-omega_lp", "input")
-    shown = _wait(lambda: (lambda v: v if v and v != "2" else None)(field.get_attribute("value")))
-    value = float(shown)
     # Five steps down a log slider of 200 steps over 0.05-10 rad/s (2.3 decades): from the grid
-    # position next to 2 rad/s, 5 x 0.0115 decades down, 1.74-1.76 rad/s at three figures.
+    # position next to 2 rad/s, 5 x 0.0115 decades down, 1.74-1.76 rad/s at three figures. The
+    # five key events are handled one after another, so the field is read once all five have
+    # landed (on a loaded machine the first redraw comes while the rest are still queued).
     step = math.log10(10 / 0.05) / 200
-    assert 2 * 10 ** (-6 * step) < value < 2 * 10 ** (-4 * step)
+    low, high = 2 * 10 ** (-6 * step), 2 * 10 ** (-4 * step)
+    shown = _wait(lambda: (lambda v: v if v and low < float(v) < high else None)(field.get_attribute("value")))
+    value = float(shown)
     _wait(
         lambda: (
             driver.execute_script(_MODEL, "points_6", "gain")[ONE]

@@ -48,6 +48,16 @@ def wrote(args, paths):
     return "\n".join(f"wrote {p}" for p in paths)
 
 
+def save_figure(args, draw, *data):
+    """``rotorcue.plots``' ``draw`` (its name) of ``data`` written to ``--plot``, where one is asked
+    for: matplotlib is imported only then (0.7 s a command that draws nothing)."""
+    if not args.plot:
+        return
+    from .. import plots
+
+    plots.save(getattr(plots, draw)(*data), args.plot)
+
+
 def read_trace(args, path, defaults=None, **options):
     """A trace file, resampled to ``--resample`` Hz when given (stated in ``args.notes``); missing
     columns of ``defaults`` take their constant rest value."""

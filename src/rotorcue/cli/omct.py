@@ -18,6 +18,7 @@ from .common import (
     omct_run_options,
     output_options,
     runs_any,
+    save_figure,
     values_option,
     washout_of,
     washout_options,
@@ -65,7 +66,6 @@ def _omct(args):
 
 def _sweep(args):
     from ..omct.sweep import run_sweep
-    from ..plots import draw_sweep, save
 
     washout = washout_of(args)
     options = omct_run_options(args)
@@ -76,8 +76,7 @@ def _sweep(args):
             fly_task_of(args, args.tailored, "--tailored"), washout.gravity, args.fit, args.method
         )
     rows = run_sweep(washout, args.param, args.values, dask=args.dask, workers=args.workers, **options)
-    if args.plot:
-        save(draw_sweep(rows, args.param), args.plot)
+    save_figure(args, "draw_sweep", rows, args.param)
     if args.json:
         return json.dumps(rows, indent=1)
     if args.tailored:
@@ -96,13 +95,11 @@ def _sweep(args):
 
 def _criteria(args):
     from ..omct.criteria import criteria, load_regions
-    from ..plots import draw_criteria, save
     from ..tables import format_table
 
     regions = load_regions()
     points = criteria(washout_of(args), method=args.method, regions=regions)
-    if args.plot:
-        save(draw_criteria(points, regions), args.plot)
+    save_figure(args, "draw_criteria", points, regions)
     if args.json:
         return json.dumps(points, indent=1)
     note = (

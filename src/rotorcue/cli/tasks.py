@@ -26,6 +26,7 @@ from .common import (
     read_trace,
     resample_option,
     rest_of,
+    save_figure,
     task_source,
     turbulence_options,
     values_option,
@@ -37,13 +38,11 @@ from .common import (
 
 def _tune(args):
     from ..omct.tuning import tuning_view
-    from ..plots import draw_tuning, save
 
     washout = washout_of(args)
     trace = read_trace(args, args.trace, rest_of(washout)) if args.trace else fly_task_of(args, args.mte)
     view = tuning_view(washout, args.param, args.values, args.test, trace)
-    if args.plot:
-        save(draw_tuning(view), args.plot)
+    save_figure(args, "draw_tuning", view)
     summary = [
         {
             "value": v,
@@ -169,7 +168,6 @@ def _explore(args):
 
 
 def _mte(args):
-    from .. import plots
     from ..mte.flight import flight_of
     from ..pipeline import DEFAULT_MCA, fly_and_cue
     from ..tables import format_mte_summary
@@ -184,8 +182,7 @@ def _mte(args):
     summary = {**trace.summary, "trace": args.out}
     if args.out:
         write_trace(args.out, trace)
-    if args.plot:
-        plots.save(getattr(plots, flight_of(model).plot)(trace, summary), args.plot)
+    save_figure(args, flight_of(model).plot, trace, summary)
     if args.json:
         return json.dumps(summary, indent=1)
     return format_mte_summary(summary)
@@ -193,12 +190,10 @@ def _mte(args):
 
 def _spectrum(args):
     from ..mte.spectra import check_window, trace_spectra
-    from ..plots import draw_spectra, save
 
     window = check_window(args.window)  # before the trace is read
     spectra = trace_spectra(read_trace(args, args.trace), window=window)
-    if args.plot:
-        save(draw_spectra(spectra), args.plot)
+    save_figure(args, "draw_spectra", spectra)
     if args.json:
         return json.dumps(
             {
@@ -258,7 +253,6 @@ def _tailored(args):
     """The tailored OMCT of the traces: three-axis for the reference's longitudinal traces, the
     six-axis one for a trace that moves roll, yaw or sway (the same estimator and measurement,
     restricted); every table is built from the result's own fields."""
-    from .. import plots
     from ..mte.spectra import check_window
     from ..omct.tailored_analysis import tailored_omct
     from ..omct.tailored_six import FITS, is_six_axis, tailored_six_omct
@@ -281,14 +275,10 @@ def _tailored(args):
     )
     if six:
         result["notes"] += ["six-axis trace (roll, yaw or sway moves): every axis at its own spectrum"]
-        if args.plot:
-            rows = result.get("mean", {}).get("frf") or result["frf"]
-            plots.save(
-                plots.draw_bode_rows([r for r in rows if r["test"] is None and r.get("run", 0) == 0], "axis"), args.plot
-            )
+        rows = result.get("mean", {}).get("frf") or result["frf"]
+        save_figure(args, "draw_bode_rows", [r for r in rows if r["test"] is None and r.get("run", 0) == 0], "axis")
     else:
-        if args.plot:
-            plots.save(plots.draw_tailored(result), args.plot)
+        save_figure(args, "draw_tailored", result)
         result.pop("direct_curves", None)
     result["notes"] += args.notes
     if args.json:

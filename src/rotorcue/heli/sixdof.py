@@ -11,7 +11,6 @@ from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 
 import casadi as ca
-import control as ct
 import numpy as np
 
 from ..config import load_values
@@ -679,6 +678,8 @@ def linearise_sixdof(model, point, heading=False, inflow_states=False):
         a = np.zeros((9, 9))
         a[:, :8] = a8
     n = len(states)
+    import control as ct  # python-control only where a linear model is asked for
+
     return ct.ss(
         a,
         b,

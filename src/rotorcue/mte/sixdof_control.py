@@ -27,7 +27,6 @@ import math
 from dataclasses import dataclass, fields
 
 import casadi as ca
-import control as ct
 import numpy as np
 
 from ..config import load_values
@@ -195,6 +194,8 @@ def loop_margins(model, point, gains):
     dict
         ``{loop: {"phase_margin_deg", "gain_margin_db", "crossover_rad_s"}}`` for :data:`LOOPS`.
     """
+    import control as ct  # python-control only for the margins, not for flight
+
     a, b, k, kc = linear_loops(model, point, gains)
     closed = a - b @ k
     result = {}

@@ -61,3 +61,26 @@ def test_branch_rule_unwraps_and_anchors_at_the_largest_gain():
     np.testing.assert_allclose(branch_curve(wrap(truth), gain), truth, atol=1e-9)
     np.testing.assert_allclose(branch_curve(wrap(truth) + 720.0, gain), truth, atol=1e-9)
     assert nearest_branch(-190.0, 170.0) == 170.0 and nearest_branch(350.0, 0.0) == -10.0
+
+
+def test_unwrap_is_numpys_to_the_last_bit():
+    """phase.unwrap against numpy.unwrap, bit for bit and sign of zero: random curves with few and
+    many wraps, a stack of curves, and the edges: steps of exactly +-pi (numpy's boundary rule
+    makes a -pi step that came from a positive one +pi), a nan (everything after it nan), -0.0,
+    one point and none."""
+    import numpy as np
+
+    from rotorcue.phase import unwrap
+
+    rng = np.random.default_rng(1)
+    cases = [rng.normal(size=shape) * scale for shape in ((256, 45), (3, 7, 253), (10,)) for scale in (0.3, 3, 10)]
+    cases += [
+        np.array([0.0, np.pi, 0.0, -np.pi, 0.0, np.pi / 2, -np.pi / 2 - np.pi, -0.0, np.nan, 1.0]),
+        np.array([-0.0]),
+        np.zeros(0),
+        np.zeros((4, 0)),
+    ]
+    for p in cases:
+        ours, theirs = unwrap(p), np.unwrap(p)
+        assert np.array_equal(ours, theirs, equal_nan=True)
+        assert np.array_equal(np.signbit(ours), np.signbit(theirs))

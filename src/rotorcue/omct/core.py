@@ -33,7 +33,7 @@ from ..cueing.hexapod import actuator_lengths
 from ..cueing.linear import WashoutBatch, as_batch, linear_responses, stacked_responses
 from ..cueing.motion import simulate_motion
 from ..cueing.signal_flow import INPUTS, OUTPUTS
-from ..phase import anchored, branch_curve, nearest_branch
+from ..phase import anchored, branch_curve, nearest_branch, unwrap
 from ..signals import analysis_window, single_bin_dft
 from ..vocabulary import SIMULATOR_POSE
 from .definitions import record
@@ -354,7 +354,7 @@ def _coarse_phases(settings, excitation, values):
 
 def _continuous(response):
     """Phase (deg) of responses along their last axis, unwrapped (no anchor)."""
-    return np.degrees(np.unwrap(np.angle(response), axis=-1))
+    return np.degrees(unwrap(np.angle(response)))
 
 
 def _probe_responses(settings, excitation, grid):

@@ -187,3 +187,13 @@ def test_the_settled_outputs_by_hand(structure):
     batch = settled_outputs([setting, setting], held)
     assert batch.shape == (len(OUTPUTS), 2)
     np.testing.assert_array_equal(batch[:, 1], settled_outputs(setting, held))
+
+
+def test_local_maxima_of_the_coarse_guide():
+    """Points not below either neighbour, an end compared with its one neighbour only: by hand,
+    [1, 3, 2, 2, 5] has them at 3 and 5, a plateau [4, 4] at both, [5, 1] at its first point."""
+    from rotorcue.omct.core import _local_maxima
+
+    assert _local_maxima(np.array([[1.0, 3, 2, 2, 5]])).tolist() == [[False, True, False, False, True]]
+    assert _local_maxima(np.array([[4.0, 4.0], [5.0, 1.0]])).tolist() == [[True, True], [True, False]]
+    assert _local_maxima(np.array([[7.0]])).tolist() == [[True]]

@@ -313,16 +313,16 @@ def _coarse_phases(settings, excitation, values):
     refine = np.zeros(coarse.size - 1, dtype=bool)  # coarse intervals read on the dense grid
     flagged = np.zeros(len(settings), dtype=bool)  # settings that need them
     curves = {label: _continuous(r) for label, r in responses.items()}
-    for label, response in responses.items():
+    gains = {label: np.abs(r) for label, r in responses.items()}
+    for label in responses:
         continuous = curves[label]
         steep = np.abs(np.diff(continuous, axis=-1)) > COARSE_STEP_DEG
         refine |= np.any(steep, axis=0)
         # The anchor: the dense grid's largest gain lies beside one of the coarse curve's local
         # maxima that come near the largest. Where those sit on different branches, or one lies
         # within a step of +-180 deg, read the intervals beside each of them densely.
-        gain = np.abs(response)
-        padded = np.pad(gain, ((0, 0), (1, 1)), constant_values=-1.0)
-        peaks = (gain >= padded[:, :-2]) & (gain >= padded[:, 2:]) & (gain >= ANCHOR_TIE * gain.max(-1, keepdims=True))
+        gain = gains[label]
+        peaks = _local_maxima(gain) & (gain >= ANCHOR_TIE * gain.max(-1, keepdims=True))
         shift = np.ceil((continuous - 180.0) / 360.0)
         edge = np.abs(np.mod(continuous + 180.0, 360.0) - 180.0) > 180.0 - COARSE_STEP_DEG
         first = np.argmax(peaks, axis=-1)
@@ -336,7 +336,7 @@ def _coarse_phases(settings, excitation, values):
             refine[max(k - 1, 0) : k + 1] = True
         flagged |= np.any(steep, axis=-1) | near
     at = np.searchsorted(coarse, omega)
-    guides = {label: anchored(curves[label], np.abs(r))[:, at] for label, r in responses.items()}
+    guides = {label: anchored(curves[label], gains[label])[:, at] for label in responses}
     if np.any(flagged):  # those settings again on the coarse grid plus the dense grid's points in the intervals
         low, high = coarse[:-1][refine], coarse[1:][refine]
         extra = dense[np.any((dense[:, None] > low) & (dense[:, None] < high), axis=1)]
@@ -350,6 +350,16 @@ def _coarse_phases(settings, excitation, values):
             merged = np.concatenate([responses[label][members], response], axis=-1)[:, order]
             guides[label][members] = anchored(_continuous(merged), np.abs(merged))[:, at]
     return {p.label: nearest_branch(raw[p.label], guides[p.label]) for p in excitation.probes}
+
+
+def _local_maxima(gain):
+    """Points not below either neighbour along the last axis (an end against -1, below any gain)."""
+    peaks = np.empty(gain.shape, dtype=bool)
+    peaks[..., 1:] = gain[..., 1:] >= gain[..., :-1]
+    peaks[..., :1] = gain[..., :1] >= -1.0
+    peaks[..., :-1] &= gain[..., :-1] >= gain[..., 1:]
+    peaks[..., -1:] &= gain[..., -1:] >= -1.0
+    return peaks
 
 
 def _continuous(response):

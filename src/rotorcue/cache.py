@@ -52,9 +52,7 @@ def pickled(name, key, build):
     try:
         with open(path, "rb") as handle:
             return pickle.load(handle)
-    except FileNotFoundError:
-        pass
-    except Exception:  # noqa: BLE001 (a damaged or foreign file: derived again and replaced)
+    except Exception:  # noqa: BLE001 (none yet, or a damaged or foreign file: derived, and written)
         pass
     value = build()
     try:

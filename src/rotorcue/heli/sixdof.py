@@ -171,7 +171,8 @@ def _expressions(model):
     gusty : tuple
         (x, u, z, gust, residual, derivative, outputs), the gust an input.
     """
-    sym = sixdof_equations(model.inflow)["symbols"]
+    eqs = sixdof_equations(model.inflow)
+    sym = eqs["symbols"]
     x, u = ca.SX.sym("x", len(STATES)), ca.SX.sym("u", len(CONTROLS))
     z, g = ca.SX.sym("z", len(model.rotor_unknowns)), ca.SX.sym("gust", len(GUSTS))
     leaves = {
@@ -181,7 +182,6 @@ def _expressions(model):
         **dict(zip(sym["gusts"], ca.vertsplit(g))),
         **{s: model.params[name] for s, name in zip(sym["parameters"], PARAMETERS)},
     }
-    eqs = sixdof_equations(model.inflow)
     cache = {}
     convert = [to_casadi(e, leaves, cache) for e in eqs["rotor_residuals"]]
     derivative = [to_casadi(e, leaves, cache) for e in eqs["state_derivative"]]

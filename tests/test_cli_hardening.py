@@ -414,3 +414,44 @@ def test_empty_values_are_refused(tmp_path, monkeypatch, capsys, argv, named):
     err = capsys.readouterr().err
     assert code == 2 and named in err and len(err.strip().splitlines()) == 1, err
     assert os.listdir(tmp_path) == []
+
+
+@pytest.mark.parametrize("helper_thread", [False, True], ids=["one thread", "a second thread"])
+@pytest.mark.parametrize("kind", ["folder", "file"])
+def test_a_signal_just_as_the_temporary_is_made_leaves_nothing(tmp_path, monkeypatch, kind, helper_thread):
+    """A signal that arrives the instant ``mkdtemp``/``mkstemp`` has made the temporary (the
+    moment a watcher sees it, as the report's signal test does) used to raise before the
+    temporary had a name to remove: one hidden ``.part`` left behind (seen once in CI). Here the
+    signal is sent from inside the maker, right after it made the file: the interrupt is raised,
+    and nothing is left. With a second thread alive (numpy's BLAS threads in a real run) the
+    kernel delivers the signal to that thread, which the main thread's mask does not stop."""
+    import signal
+    import tempfile
+    import threading
+
+    from rotorcue.interrupts import Interrupted, interrupts
+
+    if threading.current_thread() is not threading.main_thread():
+        pytest.skip("signals are handled in the main thread only")
+    name = "mkdtemp" if kind == "folder" else "mkstemp"
+    real = getattr(tempfile, name)
+
+    def make_then_signal(*args, **kwargs):
+        made = real(*args, **kwargs)
+        os.kill(os.getpid(), signal.SIGTERM)
+        return made
+
+    monkeypatch.setattr(tempfile, name, make_then_signal)
+    writer = outputs.atomic_folder if kind == "folder" else outputs.atomic_path
+    release = threading.Event()
+    helper = threading.Thread(target=release.wait) if helper_thread else None
+    if helper:
+        helper.start()
+    try:
+        with pytest.raises(Interrupted), interrupts(), writer(tmp_path / "out.txt"):
+            pytest.fail("the block must not start once the signal came")
+    finally:
+        release.set()
+        if helper:
+            helper.join()
+    assert os.listdir(tmp_path) == []

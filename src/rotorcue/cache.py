@@ -18,6 +18,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+from .interrupts import signals_deferred
+
 
 def cache_folder():
     """Where rotorcue keeps its cache (module docstring)."""
@@ -55,18 +57,18 @@ def pickled(name, key, build):
     except Exception:  # noqa: BLE001 (none yet, or a damaged or foreign file: derived, and written)
         pass
     value = build()
+    temporary = None
     try:
         folder.mkdir(parents=True, exist_ok=True)
-        descriptor, temporary = tempfile.mkstemp(dir=folder, prefix=f".{name}_")
-    except OSError:
-        return value  # no writable cache: the result all the same
-    try:
+        with signals_deferred():  # made and named together: an interrupt cannot leave it behind
+            descriptor, temporary = tempfile.mkstemp(dir=folder, prefix=f".{name}_")
         with os.fdopen(descriptor, "wb") as handle:
             pickle.dump(value, handle, protocol=pickle.HIGHEST_PROTOCOL)
         os.replace(temporary, path)
-    except BaseException as failure:  # a full disk, an interrupt: no partial file left behind
-        with contextlib.suppress(OSError):
-            os.unlink(temporary)
+    except BaseException as failure:  # no writable cache, a full disk, an interrupt: no partial file
+        if temporary is not None:
+            with contextlib.suppress(OSError):
+                os.unlink(temporary)
         if not isinstance(failure, (OSError, pickle.PicklingError)):
-            raise
+            raise  # (an unwritable cache or a full disk: the result all the same)
     return value

@@ -34,6 +34,14 @@ class _Caught:
     signum = None
 
 
+class _Deferral:
+    depth = 0  # how many signals_deferred() blocks the main thread is inside
+    held = None  # the signal that came inside one (raised as the outermost ends)
+
+
+_deferral = _Deferral()
+
+
 @contextmanager
 def interrupts():
     """Turn the first of SIGINT/SIGTERM/SIGHUP into :class:`Interrupted`, later ones into
@@ -47,6 +55,9 @@ def interrupts():
     def handler(signum, frame):
         if caught.signum is None:
             caught.signum = signum
+            if _deferral.depth:
+                _deferral.held = signum
+                return
             raise Interrupted(signum)
 
     previous = {s: signal.signal(s, handler) for s in SIGNALS}
@@ -56,3 +67,32 @@ def interrupts():
         for s, old in previous.items():
             # After a real signal the process is ending: later ones are ignored, not fatal.
             signal.signal(s, signal.SIG_IGN if caught.signum is not None else old)
+
+
+@contextmanager
+def signals_deferred():
+    """Hold SIGINT, SIGTERM and SIGHUP for the block (main thread), so an interrupt cannot fall
+    between two steps that must happen together (renaming outputs; making a temporary and naming
+    it for its clean-up): one that comes meanwhile is raised as the block ends.
+
+    Inside :func:`interrupts` the handler itself holds the signal. Blocking it in the main thread
+    alone would not do: a signal sent to the process is delivered to any thread that does not
+    block it (numpy's BLAS threads, a pool's helper thread), and CPython then runs the Python
+    handler in the main thread at once. The thread's mask is set as well, for the default
+    handlers outside :func:`interrupts` in a process of one thread.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    masked = hasattr(signal, "pthread_sigmask")
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, SIGNALS) if masked else None
+    _deferral.depth += 1
+    try:
+        yield
+    finally:
+        if masked:
+            signal.pthread_sigmask(signal.SIG_SETMASK, previous)  # one blocked meanwhile runs here: held
+        _deferral.depth -= 1
+        if _deferral.depth == 0 and _deferral.held is not None:
+            signum, _deferral.held = _deferral.held, None
+            raise Interrupted(signum)

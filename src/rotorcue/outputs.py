@@ -29,14 +29,13 @@ The rules the command line checks before any work (:func:`check_replaceable`):
 import os
 import re
 import shutil
-import signal
 import tempfile
 import threading
 from contextlib import contextmanager
 from pathlib import Path
 
 from .errors import RotorcueError
-from .interrupts import SIGNALS
+from .interrupts import signals_deferred
 
 STAMP = "rotorcue"  # in the metadata of every figure and the first line of every washout file
 FIGURE_METADATA = {  # the metadata key matplotlib writes for each format that has one
@@ -235,7 +234,7 @@ class Transaction:
 
     def commit(self):
         """Put every staged output in place, or (on any failure) none and the old ones back."""
-        with _signals_deferred():
+        with signals_deferred():
             aside, placed = [], []
             try:
                 for temporary, target in self.staged:
@@ -263,7 +262,7 @@ class Transaction:
 
     def rollback(self):
         """Remove every staged output and every folder made for them (if empty)."""
-        with _signals_deferred():
+        with signals_deferred():
             self._discard()
 
     def _discard(self):
@@ -303,20 +302,6 @@ def _remove(path):
             path.unlink()
         except OSError:
             pass
-
-
-@contextmanager
-def _signals_deferred():
-    """Hold SIGINT, SIGTERM and SIGHUP while outputs are renamed or removed (main thread, where
-    the platform can), so an interrupt cannot leave half a commit; they arrive afterwards."""
-    if not hasattr(signal, "pthread_sigmask") or threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    previous = signal.pthread_sigmask(signal.SIG_BLOCK, SIGNALS)
-    try:
-        yield
-    finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
 
 class _Running(threading.local):
@@ -364,15 +349,20 @@ def atomic_path(path):
     ``path`` if the block succeeds, remove it otherwise. The temporary name keeps the extension
     (matplotlib infers the format)."""
     path = _written_path(path)
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=f".part{path.suffix}", dir=_folder_of(path))
-    os.close(handle)
+    temporary = None
     try:
+        with signals_deferred():  # a signal cannot fall between making the file and naming it here
+            handle, temporary = tempfile.mkstemp(
+                prefix=f".{path.name}.", suffix=f".part{path.suffix}", dir=_folder_of(path)
+            )
+            os.close(handle)
         _ordinary_mode(temporary)
         yield Path(temporary)
+        _stage(temporary, path)
     except BaseException:
-        Path(temporary).unlink(missing_ok=True)
+        if temporary is not None:
+            Path(temporary).unlink(missing_ok=True)
         raise
-    _stage(temporary, path)
 
 
 @contextmanager
@@ -381,14 +371,17 @@ def atomic_folder(path):
     if the block succeeds (the old folder is removed only once the new one is in place),
     remove it otherwise."""
     path = Path(path)
-    temporary = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".part", dir=_folder_of(path)))
+    temporary = None
     try:
+        with signals_deferred():  # a signal cannot fall between making the folder and naming it here
+            temporary = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".part", dir=_folder_of(path)))
         _ordinary_mode(temporary, folder=True)
         yield temporary
+        _stage(temporary, path)
     except BaseException:
-        shutil.rmtree(temporary, ignore_errors=True)
+        if temporary is not None:
+            shutil.rmtree(temporary, ignore_errors=True)
         raise
-    _stage(temporary, path)
 
 
 def command_outputs():

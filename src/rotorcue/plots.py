@@ -8,6 +8,7 @@ figures use the user's backend; the command line, which only writes files, selec
 non-interactive Agg for its own process (:func:`rotorcue.cli.main`)."""
 
 import matplotlib.pyplot as plt
+import matplotlib.ticker as mticker
 import numpy as np
 
 from .outputs import atomic_path, figure_metadata
@@ -30,6 +31,7 @@ def save(axes, path):
     path
     """
     fig = np.ravel(axes)[0].figure
+    _log_ticks_in_view(fig)
     fig.tight_layout()
     # tight_layout leaves a placeholder layout engine behind, and savefig draws the whole figure
     # once more (without rendering) before it renders whenever a figure has an engine: no
@@ -41,6 +43,51 @@ def save(axes, path):
     finally:
         plt.close(fig)
     return path
+
+
+class _InView(mticker.Locator):
+    """A log axis's tick locator that gives only the ticks in the view: matplotlib's
+    ``LogLocator`` also gives a decade beyond each end, and the axis makes, places and labels a
+    tick for each before it drops those outside (``Axis._update_ticks``). The figure is the same
+    pixel for pixel (a test); on the Bode figures' log axes half the ticks were never drawn, and
+    making ticks is most of what ``tight_layout`` costs (design record, §speed)."""
+
+    def __init__(self, locator):
+        self.locator = locator
+
+    def set_axis(self, axis):
+        super().set_axis(axis)
+        self.locator.set_axis(axis)
+
+    def __call__(self):
+        locations = np.asarray(self.locator(), dtype=float)
+        transform = self.axis.get_transform()
+        low, high = sorted(transform.transform(np.asarray(self.axis.get_view_interval(), dtype=float)))
+        margin = 1e-6 * (high - low)  # wider than the axis's own test (1e-10): nothing it draws is lost
+        with np.errstate(all="ignore"):  # a log transform of a non-positive location: nan, dropped
+            position = transform.transform(locations)
+        return locations[(position >= low - margin) & (position <= high + margin)]
+
+    def tick_values(self, vmin, vmax):
+        return self.locator.tick_values(vmin, vmax)
+
+    def nonsingular(self, v0, v1):
+        return self.locator.nonsingular(v0, v1)
+
+    def view_limits(self, vmin, vmax):
+        return self.locator.view_limits(vmin, vmax)
+
+
+def _log_ticks_in_view(fig):
+    """Every log axis of ``fig`` gives its ticks in the view only (:class:`_InView`)."""
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            for get, put in (
+                (axis.get_major_locator, axis.set_major_locator),
+                (axis.get_minor_locator, axis.set_minor_locator),
+            ):
+                if isinstance(get(), mticker.LogLocator):
+                    put(_InView(get()))
 
 
 def _legend_above(ax, ncol=3):

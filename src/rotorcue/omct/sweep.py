@@ -5,13 +5,14 @@ themselves, so the same job runs in local processes or on a Dask cluster.
 """
 
 import math
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import as_completed
 from dataclasses import replace
 
 from ..budget import check_workers
 from ..cueing.parameters import from_table, valid_keys
 from ..errors import RotorcueError, out_of_range
 from ..progress import ProgressBar
+from ..workers import process_pool
 from .run import analytic_batch, run_omct
 from .tailored_inputs import estimate_inputs
 from .tailored_six import FITS as FITS_SIX
@@ -153,7 +154,7 @@ def run_sweep(washout, param, values, dask=None, workers=None, progress=None, **
                 results[index] = rows
                 bar.update()
         else:
-            with ProcessPoolExecutor(max_workers=min(workers, len(payloads))) as pool:
+            with process_pool(min(workers, len(payloads))) as pool:
                 for future in as_completed([pool.submit(_job, p) for p in payloads]):
                     index, rows = future.result()
                     results[index] = rows
@@ -201,7 +202,7 @@ def analytic_sweep(settings, workers=None, chunk=512, progress=None, **options):
     parts = {}
     with (
         ProgressBar(len(payloads), "analytic sweep", show=progress) as bar,
-        ProcessPoolExecutor(max_workers=min(workers, len(payloads))) as pool,
+        process_pool(min(workers, len(payloads))) as pool,
     ):
         for future in as_completed([pool.submit(_batch_job, p) for p in payloads]):
             start, part = future.result()

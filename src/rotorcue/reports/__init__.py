@@ -81,11 +81,10 @@ def _build_parallel(names, folders, quick, workers, bar):
     in a worker is raised here as it was raised there; a failure or a signal here stops every
     worker before the caller removes the folders."""
     import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
 
-    pool = ProcessPoolExecutor(
-        min(workers, len(names)), mp_context=multiprocessing.get_context("spawn"), initializer=_worker_start
-    )
+    from ..workers import process_pool
+
+    pool = process_pool(min(workers, len(names)), multiprocessing.get_context("spawn"), _worker_start)
     try:
         jobs = [(name, pool.submit(_build_job, name, REPORTS[name], str(folders[name]), quick)) for name in names]
         for name, job in jobs:

@@ -17,9 +17,9 @@ def threads_per_worker(workers):
     return max(1, (os.cpu_count() or 1) // max(1, workers))
 
 
-def process_pool(workers, context=None, initializer=None):
-    """A ``ProcessPoolExecutor`` of ``workers`` processes whose math libraries use
-    :func:`threads_per_worker` threads, then run ``initializer`` (a top-level function), if any.
+def process_pool(workers, context=None, initializer=None, threads=None):
+    """A ``ProcessPoolExecutor`` of ``workers`` processes whose math libraries use ``threads``
+    threads each, then run ``initializer`` (a top-level function), if any.
 
     Parameters
     ----------
@@ -28,10 +28,22 @@ def process_pool(workers, context=None, initializer=None):
     context : multiprocessing context, optional
         How they start (default: the platform's).
     initializer : callable, optional
+    threads : int, optional
+        Default :func:`threads_per_worker`.
     """
-    return ProcessPoolExecutor(
-        workers, mp_context=context, initializer=_start, initargs=(threads_per_worker(workers), initializer)
-    )
+    threads = threads_per_worker(workers) if threads is None else threads
+    return ProcessPoolExecutor(workers, mp_context=context, initializer=_start, initargs=(threads, initializer))
+
+
+def single_threaded():
+    """A block in which this process's math libraries use one thread (as before, after it).
+
+    Where the bytes of a result must not depend on how many processes made it (the reports):
+    OpenBLAS on two threads sums some products in another order than on one, and a figure drawn
+    from them (the tuning search's Pareto cloud) differed in its last pixels."""
+    from threadpoolctl import threadpool_limits
+
+    return threadpool_limits(limits=1)
 
 
 def _start(threads, initializer):

@@ -84,7 +84,7 @@ def _build_parallel(names, folders, quick, workers, bar):
 
     from ..workers import process_pool
 
-    pool = process_pool(min(workers, len(names)), multiprocessing.get_context("spawn"), _worker_start)
+    pool = process_pool(min(workers, len(names)), multiprocessing.get_context("spawn"), _worker_start, threads=1)
     try:
         jobs = [(name, pool.submit(_build_job, name, REPORTS[name], str(folders[name]), quick)) for name in names]
         for name, job in jobs:
@@ -110,7 +110,8 @@ def build_reports(names, out_dir, quick=False, progress=None, force=False, worke
     an interrupted or failing build leaves the previous reports as they were. A folder in the way
     that rotorcue did not make (no ``build.json``) is refused unless ``force``. With ``workers``
     above 1 the reports are built side by side in that many processes: the same files, byte for
-    byte (a test holds a parallel build to the one-process one).
+    byte (a test holds a parallel build to the one-process one), each process's math libraries on
+    one thread (:func:`rotorcue.workers.single_threaded`).
 
     Parameters
     ----------
@@ -132,6 +133,7 @@ def build_reports(names, out_dir, quick=False, progress=None, force=False, worke
     from ..budget import check_workers
     from ..errors import RotorcueError, out_of_range
     from ..outputs import atomic_folder, atomic_path, check_folder_replaceable, check_replaceable, transaction
+    from ..workers import single_threaded
 
     workers = check_workers(workers)
     names = list(REPORTS) if names in (None, [], ["all"]) else names
@@ -159,10 +161,11 @@ def build_reports(names, out_dir, quick=False, progress=None, force=False, worke
                 staged = {name: folders.enter_context(atomic_folder(out / name)) for name in names}
                 _build_parallel(names, staged, quick, workers, bar)
         else:
-            for name in names:
-                with atomic_folder(out / name) as folder:
-                    _build_into(name, REPORTS[name], folder, quick, progress=bar.update)
-                bar.update()
+            with single_threaded():  # as each worker of a parallel build: the same bytes (workers.py)
+                for name in names:
+                    with atomic_folder(out / name) as folder:
+                        _build_into(name, REPORTS[name], folder, quick, progress=bar.update)
+                    bar.update()
         written = [out / name / "index.md" for name in names]
         lines = ["# rotorcue reports", "", "Regenerate with `rotorcue report all` (add `--quick` for a smoke run).", ""]
         lines += [

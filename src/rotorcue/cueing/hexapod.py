@@ -178,6 +178,9 @@ def lengths_and_jacobian(geometry, pose):
     return lengths, jacobian
 
 
+FORWARD_CHUNK = 16384  # samples per Newton solve: its arrays stay in the kept heap (rotorcue.memory)
+
+
 def pose_from_lengths(geometry, lengths, guess=None, tolerance=1e-12, max_iterations=30):
     """Forward kinematics by Newton's method, vectorised over samples.
 
@@ -185,13 +188,17 @@ def pose_from_lengths(geometry, lengths, guess=None, tolerance=1e-12, max_iterat
     a stack) with the Jacobian in closed form (:func:`lengths_and_jacobian`; one evaluation per
     iteration where central differences took thirteen); ``scipy.optimize.root`` solves one sample
     per call and is far slower (``benchmarks/bench_hexapod.py``), with the same poses to 2e-15
-    m/rad; the tests use it as the second method.
+    m/rad; the tests use it as the second method. Without a guess, each sample starts from the
+    neutral pose's linearisation, ``J0^-1 (l - l0)`` (one Newton step fewer on a recording).
+    Samples are solved :data:`FORWARD_CHUNK` at a time, each chunk to the tolerance: a whole
+    recording's Jacobians at once (430 MB for 1.5 M samples) were fetched from fresh pages on
+    every step, twice as slow.
 
     Parameters
     ----------
     lengths : array_like, shape (..., 6)
     guess : array_like, shape (..., 6), optional
-        Starting pose (default: neutral).
+        Starting pose (default: the neutral pose's linearisation).
 
     Returns
     -------
@@ -205,12 +212,25 @@ def pose_from_lengths(geometry, lengths, guess=None, tolerance=1e-12, max_iterat
     lengths = np.asarray(lengths, dtype=float)
     shape = lengths.shape
     flat = lengths.reshape(-1, 6)
-    pose = np.zeros(flat.shape) if guess is None else np.array(guess, dtype=float, copy=True).reshape(-1, 6)
+    if guess is None:
+        neutral, jacobian = lengths_and_jacobian(geometry, np.zeros((1, 6)))
+        start = (flat - neutral) @ np.linalg.inv(jacobian[0]).T
+    else:
+        start = np.array(guess, dtype=float, copy=True).reshape(-1, 6)
+    pose = np.empty(flat.shape)
+    for k in range(0, flat.shape[0], FORWARD_CHUNK):
+        part = slice(k, k + FORWARD_CHUNK)
+        pose[part] = _newton(geometry, flat[part], start[part], tolerance, max_iterations)
+    return pose.reshape(shape)
+
+
+def _newton(geometry, lengths, pose, tolerance, max_iterations):
+    """:func:`pose_from_lengths` of samples ``lengths`` (n, 6) from ``pose`` (n, 6)."""
     for _ in range(max_iterations):
         current, jacobian = lengths_and_jacobian(geometry, pose)
-        residual = current - flat
+        residual = current - lengths
         if np.max(np.abs(residual), initial=0.0) < tolerance:
-            return pose.reshape(shape)
+            return pose
         pose = pose - np.linalg.solve(jacobian, residual[..., None])[..., 0]
     raise RotorcueError(
         f"forward kinematics did not converge (largest length residual "

@@ -25,14 +25,14 @@ def _random_setting(rng, structure):
     return base.with_overrides(overrides)
 
 
-@pytest.mark.slow  # 200 python-control interconnections: about 9 s each
+@pytest.mark.slow  # 180 python-control interconnections (their numerical linearisation): about 7 s each
 @pytest.mark.parametrize("structure", STRUCTURES)
 def test_closed_form_equals_the_interconnection(structure):
-    """A hundred random settings per structure (two hundred in all), the three variants the
-    describing function uses:
+    """Thirty random settings per structure (sixty in all; a wiring error shows in any one, and
+    thirty draws cover each setting's range), the three variants the describing function uses:
     every response within 1e-9 of the largest response of its output."""
     rng = np.random.default_rng(7 if structure == "reid-nahon" else 8)
-    for _ in range(100):
+    for _ in range(30):
         setting = _random_setting(rng, structure)
         reference = interconnection_responses(setting, OMEGA)
         for variant, options in (

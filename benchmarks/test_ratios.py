@@ -141,3 +141,29 @@ def test_explorer_slider_move_against_its_budget(benchmark):
     figures = prepared(explorer)
     benchmark.pedantic(slider_moves, args=(explorer, figures, values), rounds=3, warmup_rounds=1)  # five moves
     record(benchmark, "the 100 ms budget (five moves)", BUDGET_S * len(values), goal=1)
+
+
+def test_figure_file_against_matplotlibs_own(benchmark, tmp_path):
+    """A ten-test Bode figure written by ``plots.save`` against matplotlib's own steps on the same
+    figure (``tight_layout``, ``savefig``; its log locators giving a decade beyond each end):
+    the same pixels (tests/test_figure_files.py), below 1x by the ticks never made."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from rotorcue import plots
+    from rotorcue.omct.run import run_omct
+
+    rows = run_omct(load_washout("srs_reference"), method="analytic")
+
+    def theirs():
+        fig = plots.draw_bode_rows(rows)[0, 0].figure
+        fig.tight_layout()
+        fig.set_layout_engine(None)
+        fig.savefig(tmp_path / "theirs.png", dpi=120)
+        plt.close(fig)
+
+    peer = best(theirs, repeat=3)
+    benchmark.pedantic(lambda: plots.save(plots.draw_bode_rows(rows), tmp_path / "ours.png"), rounds=3, warmup_rounds=1)
+    record(benchmark, "matplotlib's own tight_layout and savefig", peer)

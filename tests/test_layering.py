@@ -31,6 +31,7 @@ LAYERS = {
     "budget": 0,
     "interrupts": 0,
     "compiled": 0,
+    "workers": 0,
     "heli": 1,
     "mte": 2,
     "cueing": 3,

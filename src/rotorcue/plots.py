@@ -49,8 +49,8 @@ class _InView(mticker.Locator):
     """A log axis's tick locator that gives only the ticks in the view: matplotlib's
     ``LogLocator`` also gives a decade beyond each end, and the axis makes, places and labels a
     tick for each before it drops those outside (``Axis._update_ticks``). The figure is the same
-    pixel for pixel (a test); on the Bode figures' log axes half the ticks were never drawn, and
-    making ticks is most of what ``tight_layout`` costs (design record, §speed)."""
+    pixel for pixel (a test); a 12-axis spectra figure makes 570 ticks instead of 828, 7 % less
+    CPU (design record, §10)."""
 
     def __init__(self, locator):
         self.locator = locator

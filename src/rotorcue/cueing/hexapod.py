@@ -188,17 +188,15 @@ def pose_from_lengths(geometry, lengths, guess=None, tolerance=1e-12, max_iterat
     a stack) with the Jacobian in closed form (:func:`lengths_and_jacobian`; one evaluation per
     iteration where central differences took thirteen); ``scipy.optimize.root`` solves one sample
     per call and is far slower (``benchmarks/bench_hexapod.py``), with the same poses to 2e-15
-    m/rad; the tests use it as the second method. Without a guess, each sample starts from the
-    neutral pose's linearisation, ``J0^-1 (l - l0)`` (one Newton step fewer on a recording).
-    Samples are solved :data:`FORWARD_CHUNK` at a time, each chunk to the tolerance: a whole
-    recording's Jacobians at once (430 MB for 1.5 M samples) were fetched from fresh pages on
-    every step, twice as slow.
+    m/rad; the tests use it as the second method. Samples are solved :data:`FORWARD_CHUNK` at a
+    time, each chunk to the tolerance: a whole recording's Jacobians at once (430 MB for 1.5 M
+    samples) were fetched from fresh pages on every step, twice as slow.
 
     Parameters
     ----------
     lengths : array_like, shape (..., 6)
     guess : array_like, shape (..., 6), optional
-        Starting pose (default: the neutral pose's linearisation).
+        Starting pose (default: neutral).
 
     Returns
     -------
@@ -212,11 +210,7 @@ def pose_from_lengths(geometry, lengths, guess=None, tolerance=1e-12, max_iterat
     lengths = np.asarray(lengths, dtype=float)
     shape = lengths.shape
     flat = lengths.reshape(-1, 6)
-    if guess is None:
-        neutral, jacobian = lengths_and_jacobian(geometry, np.zeros((1, 6)))
-        start = (flat - neutral) @ np.linalg.inv(jacobian[0]).T
-    else:
-        start = np.array(guess, dtype=float, copy=True).reshape(-1, 6)
+    start = np.zeros(flat.shape) if guess is None else np.array(guess, dtype=float, copy=True).reshape(-1, 6)
     pose = np.empty(flat.shape)
     for k in range(0, flat.shape[0], FORWARD_CHUNK):
         part = slice(k, k + FORWARD_CHUNK)

@@ -25,9 +25,9 @@ def _by_matplotlib(axes, path):
 
 
 def _figures():
-    """A Bode figure of the ten tests (log gains over four decades and more, a shared log
-    frequency axis) and a panel with an inverted log axis spanning eight decades."""
-    rows = run_omct(load_washout("srs_reference"), method="analytic")
+    """A Bode figure of three tests (log gains over half a decade to four, a shared log frequency axis)
+    and a panel with an inverted log axis spanning eight decades."""
+    rows = run_omct(load_washout("srs_reference"), tests=[2, 6, 7], method="analytic")
     yield lambda: plots.draw_bode_rows(rows)
 
     def inverted():

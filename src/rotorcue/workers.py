@@ -4,8 +4,8 @@ Each worker's math libraries (numpy's OpenBLAS, OpenMP) are held to their share 
 ``cpu_count // workers`` threads (at least one), by ``threadpoolctl`` as joblib holds its own
 workers: left alone, OpenBLAS starts a thread per CPU in every process, and two report workers on
 two cores kept four threads busy, spinning while they wait. Measured on the 2-core machine
-(``rotorcue report all``, two workers): 219-241 s of CPU and 119-129 s before, 179 s and 104 s with
-one thread each (design record, §speed).
+(``rotorcue report all``, two workers): 219-241 s of CPU and 119-129 s before, 180-194 s and
+104-114 s with one thread each (design record, §10).
 """
 
 import os

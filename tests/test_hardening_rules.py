@@ -55,10 +55,10 @@ def _interrupted(report, quick=False, progress=None):
 
 
 FAKE_REPORTS = {  # the transaction's logic, without the cost of the real reports
-    "alpha": ("Alpha", _alpha, 0),
-    "beta": ("Beta", _beta, 0),
-    "boom": ("Boom", _boom, 0),
-    "interrupted": ("Interrupted", _interrupted, 0),
+    "alpha": reports.Report("Alpha", _alpha, 0),
+    "beta": reports.Report("Beta", _beta, 0),
+    "boom": reports.Report("Boom", _boom, 0),
+    "interrupted": reports.Report("Interrupted", _interrupted, 0),
 }
 
 
@@ -498,7 +498,7 @@ def build(report, quick=False, progress=None):
     except Interrupted:
         raise ImportError("initialization failed") from None
 
-reports.REPORTS["fake"] = ("Fake", build, 0)
+reports.REPORTS["fake"] = reports.Report("Fake", build, 0)
 sys.exit(main(["report", "fake", "--out", "R", "--workers", "1"]))
 """
 

@@ -1,23 +1,45 @@
 """Regenerable reports: ``rotorcue report [NAME ...|all] [--out reports/] [--quick]``."""
 
+from collections.abc import Callable
+from typing import NamedTuple
+
 from ..progress import ProgressBar
 from . import heli, mte, mte_sixdof, omct, simulator, tailored, tuning
 from .builder import ReportBuilder
 
+
+class Report(NamedTuple):
+    """One report of :data:`REPORTS`."""
+
+    title: str
+    build: Callable  #: ``build(report, quick=False, progress=None)`` fills a ReportBuilder
+    steps: int  #: progress-bar steps the build reports
+    seconds: float = 0.0
+    """Its full build's time in one process (2-core machine, 2026-12-24): a parallel build starts
+    the longest first, so that its workers finish together (not a limit, only an order)."""
+
+
 REPORTS = {
-    "heli-trim-derivatives": ("Lynx and Bo105 trim, derivatives and modes against Padfield", heli.build, 12),
-    "omct-verification": ("OMCT verification: ten tests, analytic and time domain", omct.build_verification, 2),
-    "omct-sensitivity": ("OMCT sensitivity: settings, amplitude, test-1 surge input", omct.build_sensitivity, 4),
-    "mte": ("Mission task elements: take-off & abort, hover", mte.build, 2),
-    "mte-6dof": (
+    "heli-trim-derivatives": Report("Lynx and Bo105 trim, derivatives and modes against Padfield", heli.build, 12, 9.6),
+    "omct-verification": Report(
+        "OMCT verification: ten tests, analytic and time domain", omct.build_verification, 2, 3.3
+    ),
+    "omct-sensitivity": Report(
+        "OMCT sensitivity: settings, amplitude, test-1 surge input", omct.build_sensitivity, 4, 9.8
+    ),
+    "mte": Report("Mission task elements: take-off & abort, hover", mte.build, 2, 4.4),
+    "mte-6dof": Report(
         "Mission task elements of the 6-DOF Lynx: hover, take-off & abort, lateral reposition, pirouette",
         mte_sixdof.build,
         5,
+        10.3,
     ),
-    "tailored-omct": ("The tailored OMCT", tailored.build, 4),
-    "criteria": ("Sinacori-Schroeder criteria", omct.build_criteria, 0),
-    "omct-simulator": ("Running the OMCT on your simulator: signals, recordings, delay and noise", simulator.build, 3),
-    "tuning": ("Washout tuning by optimisation", tuning.build, 2),
+    "tailored-omct": Report("The tailored OMCT", tailored.build, 4, 18.7),
+    "criteria": Report("Sinacori-Schroeder criteria", omct.build_criteria, 0, 1.5),
+    "omct-simulator": Report(
+        "Running the OMCT on your simulator: signals, recordings, delay and noise", simulator.build, 3, 8.3
+    ),
+    "tuning": Report("Washout tuning by optimisation", tuning.build, 2, 15.6),
 }
 
 
@@ -45,7 +67,7 @@ def _build_into(name, entry, folder, quick, progress=None):
     """Build report ``name`` (its ``REPORTS`` entry) into ``folder``, its staged temporary folder."""
     import json
 
-    title, build, _ = entry
+    title, build = entry.title, entry.build
     report = ReportBuilder(name, title + (" (quick build)" if quick else ""), folder.parent, folder=folder)
     build(report, quick=quick, progress=progress)
     report.write()
@@ -76,20 +98,26 @@ def _build_job(name, entry, folder, quick):
 
 def _build_parallel(names, folders, quick, workers, bar):
     """Build ``names`` into ``folders`` in ``workers`` fresh processes (spawned: nothing of this
-    process's state is shared but the report entries sent), in the table's order, which puts
-    the long ones early enough that two workers finish within a report of each other. A failure
-    in a worker is raised here as it was raised there; a failure or a signal here stops every
-    worker before the caller removes the folders."""
+    process's state is shared but the report entries sent), the longest first
+    (:attr:`Report.seconds`: longest-processing-time scheduling, which on the 2-core machine
+    ends ``report all`` 41 s after its start where the table's order ended it at 48 s). A
+    failure in a worker is raised here as it was raised there, as soon as it comes; a failure or
+    a signal here stops every worker before the caller removes the folders."""
     import multiprocessing
+    from concurrent.futures import FIRST_EXCEPTION, wait
 
     from ..workers import process_pool
 
     pool = process_pool(min(workers, len(names)), multiprocessing.get_context("spawn"), _worker_start, threads=1)
     try:
-        jobs = [(name, pool.submit(_build_job, name, REPORTS[name], str(folders[name]), quick)) for name in names]
-        for name, job in jobs:
-            job.result()
-            bar.update(REPORTS[name][2] + 1)
+        longest_first = sorted(names, key=lambda name: -REPORTS[name].seconds)  # stable: ties in the table's order
+        jobs = {pool.submit(_build_job, name, REPORTS[name], str(folders[name]), quick): name for name in longest_first}
+        pending = set(jobs)
+        while pending:
+            done, pending = wait(pending, return_when=FIRST_EXCEPTION)
+            for job in done:
+                job.result()
+                bar.update(REPORTS[jobs[job]].steps + 1)
     except BaseException:
         stop = getattr(pool, "terminate_workers", None)  # Python 3.14
         if stop is not None:
@@ -153,7 +181,7 @@ def build_reports(names, out_dir, quick=False, progress=None, force=False, worke
                 f"--quick would replace the full build of {full} in {str(out)!r}; valid: another "
                 "--out folder, or --force"
             )
-    total = sum(REPORTS[n][2] + 1 for n in names)
+    total = sum(REPORTS[n].steps + 1 for n in names)
     with transaction() as outputs, ProgressBar(total, "reports", show=progress) as bar:
         outputs.make_folder(out)  # removed again if the build fails and leaves it empty
         if workers > 1 and len(names) > 1:
@@ -169,7 +197,7 @@ def build_reports(names, out_dir, quick=False, progress=None, force=False, worke
         written = [out / name / "index.md" for name in names]
         lines = ["# rotorcue reports", "", "Regenerate with `rotorcue report all` (add `--quick` for a smoke run).", ""]
         lines += [
-            f"- [{REPORTS[n][0]}]({n}/index.md)" for n in REPORTS if n in names or (out / n / "index.md").exists()
+            f"- [{REPORTS[n].title}]({n}/index.md)" for n in REPORTS if n in names or (out / n / "index.md").exists()
         ]
         with atomic_path(out / "index.md") as temporary:
             temporary.write_text("\n".join(lines) + "\n")

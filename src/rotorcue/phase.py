@@ -64,7 +64,7 @@ def unwrap(phase_rad):
     step = np.diff(p, axis=-1)
     correction = np.zeros_like(step)
     wraps = ~(np.abs(step) < np.pi)  # numpy corrects every step not below pi (nan included)
-    if np.any(wraps):
+    if wraps.any():
         d = step[wraps]
         wrapped = np.mod(d - (-np.pi), 2 * np.pi) + (-np.pi)
         np.copyto(wrapped, np.pi, where=(wrapped == -np.pi) & (d > 0))

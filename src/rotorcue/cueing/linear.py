@@ -99,7 +99,7 @@ def highpass_response(axis, s):
     w = s.imag
     w2 = w**2
     second = -w2 / ((axis["omega_n"] ** 2 - w2) + 1j * (2 * axis["zeta"] * axis["omega_n"]) * w)
-    if np.any(axis["omega_b"] > 0):
+    if (axis["omega_b"] > 0).any():
         second = second * np.where(axis["omega_b"] > 0, s / (s + axis["omega_b"]), 1.0)
     return second
 
@@ -133,7 +133,7 @@ def _evaluate(block, u, batch, omega, s):
     if kind in ("highpass", "lowpass"):
         return [None if u[0] is None else batch.filter_response(kind, block.axes[0], omega) * u[0]]
     if kind == "double_integral":
-        if u[0] is not None and not np.any(s.imag):
+        if u[0] is not None and not s.imag.any():
             # Settled (zero frequency): the integral follows a high-pass, whose settled output is
             # zero, and its free constant is the platform's neutral, as the engine's settled start.
             return [np.zeros_like(u[0])]
@@ -175,7 +175,7 @@ def _responses(batch, omega, zero, drive, width):
             signals[name] = np.zeros(shape, dtype=complex)
             signals[name][i] = 1.0
     else:  # one drive applied, repeated along the leading axis; an undriven input is zero
-        signals = {name: np.broadcast_to(d, shape) if np.any(d) else None for name, d in zip(INPUTS, drive)}
+        signals = {name: np.broadcast_to(d, shape) if d.any() else None for name, d in zip(INPUTS, drive)}
     for block in signal_flow(structure):
         for name, value in zip(block.outputs, _evaluate(block, [signals[n] for n in block.inputs], batch, omega, s)):
             if value is not None:

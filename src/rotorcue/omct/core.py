@@ -112,6 +112,19 @@ def tilt_amplitudes(settings, excitation):
     return _tilt_amplitudes(batch, np.asarray(excitation.omega, dtype=float), excitation.drive)
 
 
+def tilt_amplitudes_many(settings, excitations):
+    """:func:`tilt_amplitudes` of several excitations, those at one frequency grid in one
+    evaluation (the same values): a list of ``(pitch, roll)``, each (S, F), in their order."""
+    batch = as_batch(settings)
+    result = [None] * len(excitations)
+    for group in _grids(excitations):
+        drives = np.stack([np.asarray(excitations[k].drive) for k in group])  # (E, 6, F)
+        pitch, roll = _tilt_amplitudes(batch, np.asarray(excitations[group[0]].omega, dtype=float), drives)
+        for j, k in enumerate(group):
+            result[k] = (pitch[j], roll[j])
+    return result
+
+
 def _tilt_amplitudes(batch, omega, drive):
     """:func:`tilt_amplitudes` for drives of shape (..., 6, F): each (..., S, F)."""
     drive = np.asarray(drive)[..., None, :]  # (..., 6, 1, F): a settings axis

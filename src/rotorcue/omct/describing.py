@@ -42,12 +42,22 @@ def _ramp_segment(a, b, value_at_a, slope):
 
 def _rejoin(rho, depart):
     """phi_m in (0, pi + phi_d) with sin phi_m = sin phi_d + rho (phi_m - phi_d), by bisection
-    (vectorised; the function is positive at 0 and negative at pi + phi_d)."""
+    (vectorised; the function is positive at 0 and negative at pi + phi_d). In place, sin phi_d
+    once, and f > 0 tested as sin phi - sin phi_d > rho (phi - phi_d) (the same test: a difference
+    of two doubles is zero only where they are equal): the same bracket to the bit, a third faster."""
     low, high = np.zeros_like(rho), np.pi + depart
+    sin_depart = np.sin(depart)
+    middle, left, right = np.empty_like(rho), np.empty_like(rho), np.empty_like(rho)
+    positive = np.empty(rho.shape, dtype=bool)
     for _ in range(_BISECTIONS):
-        middle = 0.5 * (low + high)
-        positive = np.sin(middle) - np.sin(depart) - rho * (middle - depart) > 0
-        low, high = np.where(positive, middle, low), np.where(positive, high, middle)
+        np.add(low, high, out=middle)
+        np.multiply(middle, 0.5, out=middle)
+        np.subtract(np.sin(middle, out=left), sin_depart, out=left)
+        np.multiply(rho, np.subtract(middle, depart, out=right), out=right)
+        np.greater(left, right, out=positive)
+        np.copyto(low, middle, where=positive)
+        np.logical_not(positive, out=positive)
+        np.copyto(high, middle, where=positive)
     return 0.5 * (low + high)
 
 
@@ -85,11 +95,11 @@ def rate_limiter_df(amplitude, omega, rate_limit):
         rho = np.where(a * w > r, r / (a * w), 1.0)
     result = np.ones(rho.shape, dtype=complex)
     full = rho <= FULLY_LIMITED_RHO
-    if np.any(full):
+    if full.any():
         # Triangle wave: N = (4 rho / pi) exp(-j (phi_p - pi / 2)), phi_p = pi - asin(rho pi / 2).
         lag = np.pi / 2 - np.arcsin(rho[full] * np.pi / 2)
         result[full] = 4 * rho[full] / np.pi * np.exp(-1j * lag)
     partly = (rho < 1.0) & ~full
-    if np.any(partly):
+    if partly.any():
         result[partly] = _partly_limited(rho[partly])
     return complex(result) if result.ndim == 0 else result

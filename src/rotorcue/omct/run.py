@@ -26,6 +26,7 @@ from .core import (  # noqa: F401
     measure,
     predicted_stroke,
     tilt_amplitudes,
+    tilt_amplitudes_many,
 )
 from .definitions import load_signal_table, surge_sign
 
@@ -93,16 +94,18 @@ def _check_tilt(washout, table, axes, amplitude_scale, test1_surge):
         )
 
 
-def _check_batch_tilt(settings, excitation, offset):
-    """:func:`_check_tilt` for a batch: the first setting whose tilt needs asin beyond 1 g is named."""
-    worst = np.maximum(*tilt_amplitudes(settings, excitation)).max(axis=-1)
-    if np.any(worst > 1):
-        k = int(np.argmax(worst > 1))
-        raise out_of_range(
-            f"settings[{offset + k}]",
-            f"tilt of {worst[k]:.3g} g on the {excitation.name} drive",
-            "<= 1 g (asin undefined above it; lower amplitude_scale)",
-        )
+def _check_batch_tilt(settings, excitations, offset):
+    """:func:`_check_tilt` for a batch: the first setting whose tilt needs asin beyond 1 g is named
+    (of the first excitation that has one); the excitations at one grid in one evaluation."""
+    for excitation, (pitch, roll) in zip(excitations, tilt_amplitudes_many(settings, excitations)):
+        worst = np.maximum(pitch, roll).max(axis=-1)
+        if np.any(worst > 1):
+            k = int(np.argmax(worst > 1))
+            raise out_of_range(
+                f"settings[{offset + k}]",
+                f"tilt of {worst[k]:.3g} g on the {excitation.name} drive",
+                "<= 1 g (asin undefined above it; lower amplitude_scale)",
+            )
 
 
 def _check_tests(table, tests):
@@ -310,8 +313,7 @@ def analytic_batch(
         part = WashoutBatch(settings[start : start + chunk])
         rows = slice(start, start + len(part))
         excitations = omct_excitations(part.settings[0], table, tests, amplitude_scale, test1_surge, cross_output)
-        for excitation in excitations:
-            _check_batch_tilt(part, excitation, start)
+        _check_batch_tilt(part, excitations, start)
         every_value = analytic_many(part, excitations)
         every_phase = analytic_phases_many(part, excitations, [values.values for values in every_value])
         for excitation, values, phases in zip(excitations, every_value, every_phase):

@@ -67,8 +67,9 @@ class WashoutBatch:
         return cache[key]
 
     def subset(self, members):
-        """The arrays of the settings at indices ``members`` (no copy of the settings list's items);
-        the same subset is built once (its filter cache then serves every pass)."""
+        """The arrays of the settings at indices ``members`` (no copy of the settings list's items;
+        the same numbers as a batch built from those settings); the same subset is built once (its
+        filter cache then serves every pass)."""
         subsets = self.__dict__.setdefault("_subsets", {})
         key = tuple(members)
         if key not in subsets:
@@ -80,8 +81,9 @@ class WashoutBatch:
         part.settings = [self.settings[k] for k in members]
         part.axes = {a: {key: v[members] for key, v in entries.items()} for a, entries in self.axes.items()}
         part.gravity, part.rate_limit = self.gravity[members], self.rate_limit[members]
-        part.members = {structure: [] for structure in STRUCTURES}
-        part.members[self.settings[members[0]].structure] = list(range(len(members)))
+        part.members = {
+            structure: [j for j, p in enumerate(part.settings) if p.structure == structure] for structure in STRUCTURES
+        }
         return part
 
 

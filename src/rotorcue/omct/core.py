@@ -30,7 +30,7 @@ from typing import Callable, Optional
 import numpy as np
 
 from ..cueing.hexapod import actuator_lengths
-from ..cueing.linear import WashoutBatch, as_batch, linear_responses, stacked_responses
+from ..cueing.linear import as_batch, linear_responses, stacked_responses
 from ..cueing.motion import simulate_motion
 from ..cueing.signal_flow import INPUTS, OUTPUTS
 from ..phase import anchored, branch_curve, nearest_branch, unwrap
@@ -336,15 +336,19 @@ def _coarse_phases(settings, excitation, values):
         # within a step of +-180 deg, read the intervals beside each of them densely.
         gain = gains[label]
         peaks = _local_maxima(gain) & (gain >= ANCHOR_TIE * gain.max(-1, keepdims=True))
-        shift = np.ceil((continuous - 180.0) / 360.0)
-        edge = np.abs(np.mod(continuous + 180.0, 360.0) - 180.0) > 180.0 - COARSE_STEP_DEG
         first = np.argmax(peaks, axis=-1)
         last = peaks.shape[-1] - 1 - np.argmax(peaks[:, ::-1], axis=-1)
         between = np.arange(steep.shape[-1]) >= first[:, None]
         between &= np.arange(steep.shape[-1]) < last[:, None]
         uncertain = np.any(steep & between, axis=-1)  # the coarse curve's continuity between them is not known
-        on_first = np.take_along_axis(shift, first[:, None], axis=-1)
-        near = np.any(peaks & (edge | (shift != on_first)), axis=-1) | uncertain
+        # Each peak's branch (the anchor's shift) and nearness to +-180 deg, at the peaks only.
+        rows, columns = np.nonzero(peaks)
+        at_peaks = continuous[rows, columns]
+        shift = np.ceil((at_peaks - 180.0) / 360.0)
+        edge = np.abs(np.mod(at_peaks + 180.0, 360.0) - 180.0) > 180.0 - COARSE_STEP_DEG
+        on_first = np.ceil((continuous[np.arange(len(first)), first] - 180.0) / 360.0)
+        near = uncertain.copy()
+        near[rows[edge | (shift != on_first[rows])]] = True
         for k in np.unique(np.nonzero(peaks[near])[1]):
             refine[max(k - 1, 0) : k + 1] = True
         flagged |= np.any(steep, axis=-1) | near
@@ -354,7 +358,7 @@ def _coarse_phases(settings, excitation, values):
         low, high = coarse[:-1][refine], coarse[1:][refine]
         extra = dense[np.any((dense[:, None] > low) & (dense[:, None] < high), axis=1)]
         members = np.flatnonzero(flagged)
-        part = settings if members.size == len(settings) else WashoutBatch([settings.settings[k] for k in members])
+        part = settings if members.size == len(settings) else settings.subset(members.tolist())
         more = _probe_responses(part, excitation, extra)
         grid = np.concatenate([coarse, extra])
         order = np.argsort(grid, kind="stable")

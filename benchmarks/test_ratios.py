@@ -71,6 +71,23 @@ def test_analytic_one_setting_against_one_millisecond(benchmark, settings):
     record(benchmark, "1 ms", 1e-3, goal=1)
 
 
+def test_analytic_sweep_on_kept_workers_against_one_process(benchmark, settings):
+    """Two workers kept between calls (the warm-up call starts them) against the same sweep in
+    this process: below 1 the workers pay (ideal 0.5 on two idle cores)."""
+    from rotorcue.omct.sweep import analytic_sweep
+    from rotorcue.workers import close_kept_pools
+
+    many = settings * 5  # 10,240 settings
+    serial = best(lambda: analytic_sweep(many, workers=1, progress=False), repeat=3)
+    try:
+        benchmark.pedantic(
+            analytic_sweep, args=(many,), kwargs={"workers": 2, "progress": False}, rounds=3, warmup_rounds=1
+        )
+    finally:
+        close_kept_pools()
+    record(benchmark, "one process", serial)
+
+
 def test_time_domain_omct_against_its_lfilter_floor(benchmark):
     """Goal: the ten-test time-domain OMCT within 8x the same lfilter calls made bare (recorded
     from a run: every filter, every record, nothing else)."""

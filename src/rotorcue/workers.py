@@ -10,6 +10,7 @@ two cores kept four threads busy, spinning while they wait. Measured on the 2-co
 
 import os
 from concurrent.futures import ProcessPoolExecutor
+from contextlib import contextmanager
 
 
 def threads_per_worker(workers):
@@ -53,3 +54,48 @@ def _start(threads, initializer):
     threadpool_limits(limits=threads)  # kept for the worker's life (not a with block)
     if initializer is not None:
         initializer()
+
+
+_KEPT = {}  # (process id, workers) -> the pool :func:`kept_pool` keeps for this process's later calls
+
+
+@contextmanager
+def kept_pool(workers):
+    """:func:`process_pool` of ``workers`` processes, started on the first call and kept for the
+    later ones in this process (as joblib's reusable executor): a notebook's or an optimiser's
+    repeated sweeps pay the workers' start once (their first job's imports and caches, and under
+    Python 3.14's forkserver a fresh import of rotorcue, about a second each). A failure of the
+    pool itself or a signal (any error but a job's own) stops those workers; the next call starts
+    new ones. Workers forked by the first call see this process as it was then, so what is to be
+    seen by later jobs goes in the jobs' arguments. :func:`close_kept_pools` stops them (exit does
+    too)."""
+    from concurrent.futures.process import BrokenProcessPool
+
+    key = (os.getpid(), workers)  # a forked child does not use its parent's pool
+    pool = _KEPT.get(key)
+    if pool is None:
+        pool = _KEPT[key] = process_pool(workers)
+    try:
+        yield pool
+    except Exception as exc:
+        if isinstance(exc, BrokenProcessPool):
+            _stop(key)
+        raise
+    except BaseException:  # an interrupt: the jobs still queued or running are not wanted
+        _stop(key)
+        raise
+
+
+def close_kept_pools():
+    """Stop the workers :func:`kept_pool` keeps (their memory returned)."""
+    for key in [key for key in _KEPT if key[0] == os.getpid()]:
+        _stop(key)
+
+
+def _stop(key):
+    pool = _KEPT.pop(key, None)
+    if pool is None:
+        return
+    for process in list((getattr(pool, "_processes", None) or {}).values()):
+        process.terminate()
+    pool.shutdown(wait=True, cancel_futures=True)

@@ -278,7 +278,8 @@ def analytic_batch(
     test1_surge : {"gravity", "zero", "inverted"}
     cross_output : {"angle", "acceleration"}
     geometry : HexapodGeometry, optional
-        With it, the predicted actuator length range of every point (about 60 % of the cost).
+        With it, the predicted actuator length range of every point (the cost twelvefold: 0.56
+        against 0.046 ms a setting).
     chunk : int
         Settings evaluated together (bounds the memory: ~50 kB per setting).
 

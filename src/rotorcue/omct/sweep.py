@@ -12,7 +12,7 @@ from ..budget import check_workers
 from ..cueing.parameters import from_table, valid_keys
 from ..errors import RotorcueError, out_of_range
 from ..progress import ProgressBar
-from ..workers import process_pool
+from ..workers import kept_pool, process_pool
 from .run import analytic_batch, run_omct
 from .tailored_inputs import estimate_inputs
 from .tailored_six import FITS as FITS_SIX
@@ -164,7 +164,7 @@ def run_sweep(washout, param, values, dask=None, workers=None, progress=None, **
 
 def _batch_job(payload):
     """Worker: the analytic OMCT of a chunk of settings (top-level so it pickles)."""
-    return payload["start"], analytic_batch([from_table(t) for t in payload["tables"]], **payload["options"])
+    return payload["start"], analytic_batch(payload["settings"], **payload["options"])
 
 
 def analytic_sweep(settings, workers=None, chunk=512, progress=None, **options):
@@ -195,14 +195,15 @@ def analytic_sweep(settings, workers=None, chunk=512, progress=None, **options):
     workers = check_workers(workers)
     if workers <= 1 or len(settings) <= chunk:
         return analytic_batch(settings, chunk=chunk, **options)
+    # The settings themselves are sent (pickled: 10,000 in 0.09 s there and back, where their
+    # tables took 0.45 s to write and to check again, more than the 0.5 s the OMCT of them needs).
     payloads = [
-        {"start": k, "tables": [p.as_table() for p in settings[k : k + chunk]], "options": options}
-        for k in range(0, len(settings), chunk)
+        {"start": k, "settings": settings[k : k + chunk], "options": options} for k in range(0, len(settings), chunk)
     ]
     parts = {}
     with (
         ProgressBar(len(payloads), "analytic sweep", show=progress) as bar,
-        process_pool(min(workers, len(payloads))) as pool,
+        kept_pool(min(workers, len(payloads))) as pool,
     ):
         for future in as_completed([pool.submit(_batch_job, p) for p in payloads]):
             start, part = future.result()

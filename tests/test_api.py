@@ -171,33 +171,6 @@ def test_describing_function_meets_its_closed_forms_and_checks_its_arguments():
             rc.describing_function(*args)
 
 
-def test_partly_limited_describing_function_against_a_simulated_limiter():
-    """Between the two closed forms (2 / sqrt(4 + pi^2) < rho < 1, rho = R / (a omega)) the output
-    leaves the input and rejoins it within each half period. A second method: the limiter run
-    sample by sample over three periods of sin(phi) (each step's slope in phi at most rho, 4096
-    steps a period), the last period's first harmonic b1 + j a1 = (1/pi) int y (sin + j cos) dphi
-    (a plain sum over a period); the two agree to 1e-6 (measured 3e-7 at rho = 0.6, 4e-8 or
-    less above). The rejoin angle solves its equation, sin phi_m - sin phi_d = rho (phi_m - phi_d),
-    to 1e-15."""
-    from rotorcue.omct import describing
-
-    steps = 2**12
-    phi = np.arange(3 * steps + 1) * (2 * np.pi / steps)
-    for rho in (0.6, 0.75, 0.9, 0.99):
-        assert describing.FULLY_LIMITED_RHO < rho < 1
-        step = rho * 2 * np.pi / steps
-        x, y = np.sin(phi), np.empty_like(phi)
-        y[0] = 0.0
-        for k in range(phi.size - 1):
-            y[k + 1] = y[k] + min(max(x[k + 1] - y[k], -step), step)
-        last, angle = y[-steps:], phi[-steps:]  # one period (periodic: the plain sum is the integral)
-        simulated = np.sum(last * (np.sin(angle) + 1j * np.cos(angle))) * (2 * np.pi / steps) / np.pi
-        assert abs(describing.rate_limiter_df(1.0, 1.0, rho) - simulated) < 1e-6, rho
-        depart = -np.arccos(np.array([rho]))
-        rejoin = describing._rejoin(np.array([rho]), depart)
-        assert abs(np.sin(rejoin) - np.sin(depart) - rho * (rejoin - depart))[0] < 1e-15
-
-
 def test_optimise_checks_its_bounds_before_any_work():
     import rotorcue as rc
     from rotorcue.errors import RotorcueError

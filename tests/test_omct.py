@@ -33,6 +33,26 @@ def table():
     return load_signal_table()
 
 
+def test_the_default_signal_table_is_read_once_and_read_only(tmp_path):
+    """Every ``table=None`` shares one default table (the file read once), whose arrays refuse
+    writes; a file named is read anew, its arrays the caller's. The 12 ICAO frequencies, five a
+    decade: 10^(k/5 - 1) rad/s to the table's three decimals, 0.1 to 15.849."""
+    from rotorcue.config import default_path
+
+    shared = load_signal_table()
+    assert load_signal_table() is shared
+    assert shared.frequencies.size == 12
+    np.testing.assert_allclose(shared.frequencies, 10.0 ** (np.arange(12) / 5 - 1), rtol=0, atol=5e-4)
+    with pytest.raises(ValueError, match="read-only"):
+        shared.frequencies[0] = 1.0
+    path = tmp_path / "omct.toml"
+    path.write_text(default_path("omct_icao.toml").read_text())
+    own = load_signal_table(path)
+    assert own is not shared and np.array_equal(own.frequencies, shared.frequencies)
+    own.rotational_amplitude[0] = 0.0  # the caller's own arrays
+    assert shared.rotational_amplitude[0] > 0
+
+
 def hp2(s, wn, z):
     return s**2 / (s**2 + 2 * z * wn * s + wn**2)
 

@@ -38,10 +38,20 @@ def test_a_parallel_analytic_sweep_is_the_serial_one_and_keeps_its_workers(kept)
         assert os.getpid() not in pids
 
 
-def test_a_broken_pool_is_replaced_and_a_jobs_error_keeps_it(kept):
+@pytest.fixture
+def sigterm_ignored():
+    """This process ignoring SIGTERM, as rotorcue.interrupts leaves it once a signal has come
+    (forked workers inherit it)."""
+    previous = signal.signal(signal.SIGTERM, signal.SIG_IGN)
+    yield
+    signal.signal(signal.SIGTERM, previous)
+
+
+def test_a_broken_pool_is_replaced_and_a_jobs_error_keeps_it(kept, sigterm_ignored):
     """A job's own error (here a ZeroDivisionError) leaves the pool for the next call; a worker
-    killed under it breaks the pool, which is then dropped, and the next call starts another
-    that works."""
+    killed under it breaks the pool, which is then dropped (its other worker stopped, though its
+    parent ignores SIGTERM and the killed worker may have held the queue's lock), and the next
+    call starts another that works."""
     with pytest.raises(ZeroDivisionError), kept_pool(2) as pool:
         pool.submit(divmod, 1, 0).result()
     with kept_pool(2) as again:

@@ -49,8 +49,13 @@ def single_threaded():
 
 def _start(threads, initializer):
     """A worker's first step: its math libraries' threads limited, then the caller's initializer."""
+    import signal
+
     from threadpoolctl import threadpool_limits
 
+    # SIGTERM stops a worker, whatever its parent had made of it (a forked worker inherits the
+    # parent's handlers: rotorcue.interrupts ignores a second signal once one has come).
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
     threadpool_limits(limits=threads)  # kept for the worker's life (not a with block)
     if initializer is not None:
         initializer()
@@ -93,9 +98,16 @@ def close_kept_pools():
 
 
 def _stop(key):
+    """Stop a kept pool's workers: SIGTERM, SIGKILL to any still alive after 5 s (a worker killed
+    while it held the pool's queue lock leaves the others waiting on it for ever), then the pool."""
     pool = _KEPT.pop(key, None)
     if pool is None:
         return
-    for process in list((getattr(pool, "_processes", None) or {}).values()):
+    processes = list((getattr(pool, "_processes", None) or {}).values())
+    for process in processes:
         process.terminate()
+    for process in processes:
+        process.join(5)
+        if process.is_alive():
+            process.kill()
     pool.shutdown(wait=True, cancel_futures=True)

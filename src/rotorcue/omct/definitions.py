@@ -9,6 +9,7 @@ Input axes (base signal u = A sin(omega t), A from the signal table):
 * ``yaw``: yaw acceleration u.  ``surge``/``sway``: f_x/f_y = u.  ``heave``: f_z = -g + u.
 """
 
+import functools
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -82,8 +83,22 @@ class SignalTable:
 
 
 def load_signal_table(path=None):
-    """Load the OMCT signal table and tests (default ``models/omct_icao.toml``)."""
-    source = default_path("omct_icao.toml") if path is None else path
+    """Load the OMCT signal table and tests (default ``models/omct_icao.toml``).
+
+    The default is read once per process and shared (every function's ``table=None``), its
+    arrays read-only: a changed table is a file of its own, or :meth:`SignalTable.with_output`."""
+    return _default_signal_table() if path is None else _read_signal_table(path)
+
+
+@functools.cache
+def _default_signal_table():
+    table = _read_signal_table(default_path("omct_icao.toml"))
+    for array in (table.frequencies, table.translational_amplitude, table.rotational_amplitude):
+        array.setflags(write=False)
+    return table
+
+
+def _read_signal_table(source):
     raw = load_toml(source)
     values = table_values({k: v for k, v in raw.items() if k != "tests"}, str(source))
     freqs = np.asarray(values["frequencies"], dtype=float)

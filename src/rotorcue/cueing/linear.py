@@ -62,9 +62,20 @@ class WashoutBatch:
         cache = self.__dict__.setdefault("_filters", {})
         key = (kind, axis, omega.tobytes())
         if key not in cache:
-            s = 1j * omega[None, :]
-            cache[key] = (highpass_response if kind == "highpass" else lowpass_response)(self.axes[axis], s)
+            self._fill_filters(kind, omega, cache)
         return cache[key]
+
+    def _fill_filters(self, kind, omega, cache):
+        """Every axis's HP (or every tilt LP) at ``omega`` in one evaluation over a stacked axis
+        dimension: the same operations on each element as one axis at a time (the first-order
+        term multiplied in only on the axes that have one), six calls' overhead paid once."""
+        needed = ("omega_n", "zeta", "omega_b") if kind == "highpass" else ("omega_lp", "zeta_lp")
+        names = [a for a, entries in self.axes.items() if all(k in entries for k in needed)]
+        stacked = {k: np.stack([self.axes[a][k] for a in names]) for k in needed}  # (A, S, 1)
+        s = 1j * omega[None, :]
+        values = (highpass_response if kind == "highpass" else lowpass_response)(stacked, s)
+        for name, value in zip(names, values):
+            cache[(kind, name, omega.tobytes())] = value
 
     def subset(self, members):
         """The arrays of the settings at indices ``members`` (no copy of the settings list's items;
@@ -95,14 +106,19 @@ def as_batch(params):
 def highpass_response(axis, s):
     """HP(j omega) per setting: s^2 / (s^2 + 2 zeta omega_n s + omega_n^2) [* s / (s + omega_b)].
 
-    ``s`` = j omega, shape (1, F); ``axis`` entries shape (S, 1). With s^2 = -omega^2 real
+    ``s`` = j omega, shape (1, F); ``axis`` entries shape (S, 1), or (A, S, 1) for several axes
+    at once (:meth:`WashoutBatch.filter_response`). With s^2 = -omega^2 real
     the denominator is formed from its real and imaginary parts (the same value, fewer
     complex operations)."""
     w = s.imag
     w2 = w**2
     second = -w2 / ((axis["omega_n"] ** 2 - w2) + 1j * (2 * axis["zeta"] * axis["omega_n"]) * w)
-    if (axis["omega_b"] > 0).any():
-        second = second * np.where(axis["omega_b"] > 0, s / (s + axis["omega_b"]), 1.0)
+    omega_b = axis["omega_b"]
+    if omega_b.ndim == 3:  # axes stacked (A, S, 1): the first-order term on the axes that have one
+        for k in np.flatnonzero((omega_b > 0).any(axis=(1, 2))):
+            second[k] = second[k] * np.where(omega_b[k] > 0, s / (s + omega_b[k]), 1.0)
+    elif (omega_b > 0).any():
+        second = second * np.where(omega_b > 0, s / (s + omega_b), 1.0)
     return second
 
 

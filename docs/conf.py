@@ -57,7 +57,8 @@ def _gallery():
         "call that takes `ax=` and returns its axes).",
         "",
     ]
-    for name, (title, build, _) in REPORTS.items():
+    for name, report in REPORTS.items():
+        title, build = report.title, report.build
         text = (ROOT / "reports" / name / "index.md").read_text()
         figures = re.findall(r"!\[([^\]]+)\]\(([^)]+\.png)\)\n\n\*(.+?)\*\n", text, flags=re.S)
         if not figures:

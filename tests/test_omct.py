@@ -327,6 +327,20 @@ def test_result_format_and_disagreement_flag(paper, table):
     assert {r["method"] for r in flagged} == {"analytic", "time"}
 
 
+def test_a_batch_names_the_first_setting_whose_tilt_exceeds_one_g(paper, table):
+    """The small-angle tilt command K LP f / g is linear in the surge gain K: at 0.9 of the
+    largest amplitude scale the reference setting tilts at most 0.9 g, and the same setting
+    with K doubled 1.8 g, beyond asin's range; the batch names that setting (index 1, of the
+    first drive that needs it: pitch, whose f_x = g theta tilts most) and its tilt."""
+    from rotorcue.omct.run import analytic_batch, max_amplitude_scale
+
+    scale = 0.9 * max_amplitude_scale(paper, table, ["pitch", "surge", "roll", "sway"])
+    doubled = paper.with_overrides({"surge.gain": 2 * paper.axes["surge"]["gain"]})
+    assert analytic_batch([paper], table=table, amplitude_scale=scale)["gain"].shape == (1, 10, 12)
+    with pytest.raises(RotorcueError, match=r"settings\[1\] = 'tilt of 1.8 g on the pitch drive'"):
+        analytic_batch([paper, doubled, doubled], table=table, amplitude_scale=scale)
+
+
 def test_bad_arguments(paper):
     with pytest.raises(RotorcueError, match="tests = 11"):
         run_omct(paper, tests=[11])

@@ -112,16 +112,15 @@ def tilt_amplitudes(settings, excitation):
     return _tilt_amplitudes(batch, np.asarray(excitation.omega, dtype=float), excitation.drive)
 
 
-def tilt_amplitudes_many(settings, excitations):
-    """:func:`tilt_amplitudes` of several excitations, those at one frequency grid in one
-    evaluation (the same values): a list of ``(pitch, roll)``, each (S, F), in their order."""
+def largest_tilts(settings, excitations):
+    """Each excitation's largest tilt command over its frequencies (rad, small angles: the larger
+    of :func:`tilt_amplitudes`' two), shape (E, S); those at one grid in one evaluation."""
     batch = as_batch(settings)
-    result = [None] * len(excitations)
+    result = np.empty((len(excitations), len(batch)))
     for group in _grids(excitations):
         drives = np.stack([np.asarray(excitations[k].drive) for k in group])  # (E, 6, F)
         pitch, roll = _tilt_amplitudes(batch, np.asarray(excitations[group[0]].omega, dtype=float), drives)
-        for j, k in enumerate(group):
-            result[k] = (pitch[j], roll[j])
+        result[group] = np.maximum(pitch, roll).max(axis=-1)
     return result
 
 

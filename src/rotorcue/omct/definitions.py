@@ -76,6 +76,12 @@ class SignalTable:
         table = self.rotational_amplitude if axis in ROTATIONAL_AXES else self.translational_amplitude
         return scale * float(table[index])
 
+    def amplitudes(self, axis, scale=1.0):
+        """Base amplitudes of ``axis`` at every frequency (SI), times ``scale``: :meth:`amplitude`
+        at each index, the same numbers."""
+        table = self.rotational_amplitude if axis in ROTATIONAL_AXES else self.translational_amplitude
+        return scale * np.asarray(table, dtype=float)
+
     def amplitude_curve(self, axis, omega, scale=1.0):
         """Amplitudes between the tabulated frequencies (log-log interpolation, held at the ends)."""
         table = self.rotational_amplitude if axis in ROTATIONAL_AXES else self.translational_amplitude

@@ -23,10 +23,10 @@ from .core import (  # noqa: F401
     analytic_many,
     analytic_phases,
     analytic_phases_many,
+    largest_tilts,
     measure,
     predicted_stroke,
     tilt_amplitudes,
-    tilt_amplitudes_many,
 )
 from .definitions import load_signal_table, surge_sign
 
@@ -60,7 +60,7 @@ def omct_excitations(washout, table, tests, amplitude_scale=1.0, test1_surge="gr
         axis_excitation(
             axis,
             omega,
-            [table.amplitude(axis, k, amplitude_scale) for k in range(omega.size)],
+            table.amplitudes(axis, amplitude_scale),
             probes,
             washout.gravity,
             test1_surge,
@@ -75,9 +75,7 @@ def max_amplitude_scale(washout, table, axes, test1_surge="gravity"):
     omega = table.frequencies
     worst = 0.0
     for axis in axes:
-        excitation = axis_excitation(
-            axis, omega, [table.amplitude(axis, k) for k in range(omega.size)], [], washout.gravity, test1_surge
-        )
+        excitation = axis_excitation(axis, omega, table.amplitudes(axis), [], washout.gravity, test1_surge)
         worst = max(worst, *(float(np.max(a)) for a in tilt_amplitudes([washout], excitation)))
     return math.inf if worst == 0 else 1.0 / worst
 
@@ -97,15 +95,15 @@ def _check_tilt(washout, table, axes, amplitude_scale, test1_surge):
 def _check_batch_tilt(settings, excitations, offset):
     """:func:`_check_tilt` for a batch: the first setting whose tilt needs asin beyond 1 g is named
     (of the first excitation that has one); the excitations at one grid in one evaluation."""
-    for excitation, (pitch, roll) in zip(excitations, tilt_amplitudes_many(settings, excitations)):
-        worst = np.maximum(pitch, roll).max(axis=-1)
-        if np.any(worst > 1):
-            k = int(np.argmax(worst > 1))
-            raise out_of_range(
-                f"settings[{offset + k}]",
-                f"tilt of {worst[k]:.3g} g on the {excitation.name} drive",
-                "<= 1 g (asin undefined above it; lower amplitude_scale)",
-            )
+    worst = largest_tilts(settings, excitations)  # (E, S)
+    if (worst > 1).any():
+        e = int(np.argmax((worst > 1).any(axis=1)))
+        k = int(np.argmax(worst[e] > 1))
+        raise out_of_range(
+            f"settings[{offset + k}]",
+            f"tilt of {worst[e, k]:.3g} g on the {excitations[e].name} drive",
+            "<= 1 g (asin undefined above it; lower amplitude_scale)",
+        )
 
 
 def _check_tests(table, tests):

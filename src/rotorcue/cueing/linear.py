@@ -69,13 +69,20 @@ class WashoutBatch:
         """Every axis's HP (or every tilt LP) at ``omega`` in one evaluation over a stacked axis
         dimension: the same operations on each element as one axis at a time (the first-order
         term multiplied in only on the axes that have one), six calls' overhead paid once."""
-        needed = ("omega_n", "zeta", "omega_b") if kind == "highpass" else ("omega_lp", "zeta_lp")
-        names = [a for a, entries in self.axes.items() if all(k in entries for k in needed)]
-        stacked = {k: np.stack([self.axes[a][k] for a in names]) for k in needed}  # (A, S, 1)
+        names, stacked = self._stacked(kind)
         s = 1j * omega[None, :]
         values = (highpass_response if kind == "highpass" else lowpass_response)(stacked, s)
         for name, value in zip(names, values):
             cache[(kind, name, omega.tobytes())] = value
+
+    def _stacked(self, kind):
+        """The axes a filter kind has and their parameters stacked, ``{key: (A, S, 1)}``, built once."""
+        every = self.__dict__.setdefault("_stacked_parameters", {})
+        if kind not in every:
+            needed = ("omega_n", "zeta", "omega_b") if kind == "highpass" else ("omega_lp", "zeta_lp")
+            names = [a for a, entries in self.axes.items() if all(k in entries for k in needed)]
+            every[kind] = names, {k: np.stack([self.axes[a][k] for a in names]) for k in needed}
+        return every[kind]
 
     def subset(self, members):
         """The arrays of the settings at indices ``members`` (no copy of the settings list's items;

@@ -43,6 +43,7 @@ from .outputs import linear_combination, nonlinear_signal
 METHODS = ("analytic", "time", "both")
 GAIN_TOLERANCE, PHASE_TOLERANCE_DEG = 0.01, 1.0
 POSE = SIMULATOR_POSE  # the pose amplitudes' order
+_POSE_ROWS = [OUTPUTS.index(name) for name in POSE]  # their rows among the washout's outputs
 STROKE_PHASES = 72  # 5 deg steps over a period for the predicted stroke extremes
 GUIDE_POINTS = 241  # the dense linear curve the phase branches are read on (where the coarse one steps fast)
 COARSE_STEPS = 4  # steps of the coarse guide between consecutive OMCT frequencies (divides the dense grid's 20)
@@ -229,8 +230,7 @@ def analytic_many(settings, excitations, describing_function=True):
                 p.label: _combine(outputs, p.output, omega, gravity) / excitation.references[p.reference]
                 for p in excitation.probes
             }
-            pose = np.stack([outputs[OUTPUTS.index(name)] for name in POSE], axis=1)
-            results[k] = AnalyticResult(values, limits, pose)
+            results[k] = AnalyticResult(values, limits, outputs[_POSE_ROWS].swapaxes(0, 1))  # (S, 6, F)
     return results
 
 

@@ -7,6 +7,8 @@ H = H_full + (N_pitch - 1) (H_full - H_no_pitch_tilt) + (N_roll - 1) (H_full - H
 where H_no_*_tilt is the same interconnection with that tilt angle set to zero.
 """
 
+import functools
+
 import numpy as np
 
 from ..cueing.linear import linear_responses
@@ -82,11 +84,20 @@ def interconnection_responses(params, omega, describing_function=True):
 
 
 def unit_drive(axis, omega, gravity, variant="gravity"):
-    """Washout input amplitudes ``(6, F)`` per unit base signal of an OMCT input axis (small angles)."""
+    """Washout input amplitudes ``(6, F)`` per unit base signal of an OMCT input axis (small
+    angles); read-only, built once per axis, grid, gravity and variant (every OMCT of a
+    process asks for the same few)."""
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    return _unit_drive(axis, omega.tobytes(), float(gravity), variant)
+
+
+@functools.lru_cache(maxsize=256)
+def _unit_drive(axis, omega_bytes, gravity, variant):
+    omega = np.frombuffer(omega_bytes, dtype=float)
     drive = np.zeros((len(INPUTS), omega.size), dtype=complex)
     for name, coefficient in linear_input_coefficients(axis, omega, gravity, variant).items():
         drive[INPUTS.index(name)] = coefficient
+    drive.setflags(write=False)
     return drive
 
 

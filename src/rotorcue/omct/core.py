@@ -23,6 +23,7 @@ at its largest gain; time-domain phases take their analytic partner's branch. Wi
 methods each pair is flagged ``methods_disagree`` beyond 1 % in gain or 1 deg in phase.
 """
 
+import functools
 import math
 from dataclasses import dataclass, field
 from typing import Callable, Optional
@@ -289,8 +290,7 @@ def analytic_phases_many(settings, excitations, values):
     for group in _grids([excitations[k] for k in dense_pass]):
         members = [dense_pass[k] for k in group]
         omega = np.asarray(excitations[members[0]].omega, dtype=float)
-        grid = np.union1d(_dense_grid(omega), omega)
-        at = np.searchsorted(grid, omega)
+        grid, at = _guide_grid(omega.tobytes())
         per_output = stacked_responses(settings, grid, [excitations[k].unit_drive(grid) for k in members])
         rows, curves = [], []  # every probe of the group: its branch rule applied once to them all
         for k, outputs in zip(members, per_output):
@@ -308,6 +308,18 @@ def analytic_phases_many(settings, excitations, values):
 
 def _degrees(value):
     return np.degrees(np.angle(value))
+
+
+@functools.lru_cache(maxsize=64)
+def _guide_grid(omega_bytes):
+    """The few-settings guide's grid, the dense grid and the excitation's own frequencies, and
+    where those lie on it (read-only; built once per frequency set)."""
+    omega = np.frombuffer(omega_bytes, dtype=float)
+    grid = np.union1d(_dense_grid(omega), omega)
+    at = np.searchsorted(grid, omega)
+    grid.setflags(write=False)
+    at.setflags(write=False)
+    return grid, at
 
 
 def _dense_grid(omega):

@@ -98,16 +98,20 @@ def close_kept_pools():
 
 
 def _stop(key):
-    """Stop a kept pool's workers: SIGTERM, SIGKILL to any still alive after 5 s (a worker killed
-    while it held the pool's queue lock leaves the others waiting on it for ever), then the pool."""
     pool = _KEPT.pop(key, None)
-    if pool is None:
-        return
+    if pool is not None:
+        stop_workers(pool)
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+def stop_workers(pool, grace=5.0):
+    """Stop a pool's workers now (a failure or a signal in their parent): SIGTERM, then SIGKILL to
+    any still alive after ``grace`` seconds (a worker killed while it held the pool's queue lock
+    leaves the others waiting on it for ever). The pool is then shut down by its owner."""
     processes = list((getattr(pool, "_processes", None) or {}).values())
     for process in processes:
         process.terminate()
     for process in processes:
-        process.join(5)
+        process.join(grace)
         if process.is_alive():
             process.kill()
-    pool.shutdown(wait=True, cancel_futures=True)

@@ -106,7 +106,7 @@ def _build_parallel(names, folders, quick, workers, bar):
     import multiprocessing
     from concurrent.futures import FIRST_EXCEPTION, wait
 
-    from ..workers import process_pool
+    from ..workers import process_pool, stop_workers
 
     pool = process_pool(min(workers, len(names)), multiprocessing.get_context("spawn"), _worker_start, threads=1)
     try:
@@ -119,12 +119,7 @@ def _build_parallel(names, folders, quick, workers, bar):
                 job.result()
                 bar.update(REPORTS[jobs[job]].steps + 1)
     except BaseException:
-        stop = getattr(pool, "terminate_workers", None)  # Python 3.14
-        if stop is not None:
-            stop()
-        else:
-            for process in list(getattr(pool, "_processes", {}).values()):
-                process.terminate()
+        stop_workers(pool)
         raise
     finally:
         pool.shutdown(wait=True, cancel_futures=True)

@@ -1,11 +1,15 @@
 """Large trace files: time and peak memory to read a trace CSV with rotorcue.traces.read_trace
-by each of its readers (pandas' C reader, pyarrow's CSV reader, numpy's loadtxt in chunks; the
-first installed is used), against the peer: pandas' own ``read_csv`` of the same file.
+by each of its readers (pyarrow's CSV reader in blocks on threads, pandas' C reader, numpy's
+loadtxt in chunks; the first installed is used), against the peer: pandas' own ``read_csv`` of
+the same file.
 
 Each reading runs in a fresh process (the readers the run must not use hidden from its imports),
 so time is untraced wall time (best of three) and the peak is the process's resident peak minus
-its resident size before the read, as a multiple of the float64 arrays read. Writing is timed
-against ``np.savetxt``. Run: python benchmarks/bench_traces.py [MB]
+its resident size before the read, as a multiple of the float64 arrays read. The libraries are
+imported before that, and, for the "warm" peak, a one-row file is read first, so that the code
+a reader pages in on first use (about 12 MB of pyarrow's) is not counted as the read's memory;
+the "first read" peak counts it. Writing is timed against ``np.savetxt``.
+Run: python benchmarks/bench_traces.py [MB]
 """
 
 import json
@@ -30,7 +34,7 @@ COLUMNS = (
 )
 
 PROBE = """
-import builtins, json, resource, sys, time
+import builtins, json, sys, time
 hidden = set(sys.argv[2].split(",")) - {""}
 real = builtins.__import__
 def without(name, *args, **kwargs):
@@ -45,12 +49,18 @@ try:
 except ImportError:
     pandas = None
 arrow()  # the libraries loaded before the peak is measured: their import is not the read's memory
-def read():
-    return pandas.read_csv(sys.argv[1]) if sys.argv[3] == "peer" else read_trace(sys.argv[1], progress=False)
+def read(path=sys.argv[1]):
+    return pandas.read_csv(path) if sys.argv[3] == "peer" else read_trace(path, progress=False)
+if sys.argv[4] == "warm":
+    read(sys.argv[5])
 with open("/proc/self/statm") as f:
     before = int(f.read().split()[1]) * 4096
 result = read()  # the first read sets the peak
-peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 - before
+# VmHWM, the process's own resident high-water mark: ru_maxrss is kept across exec, so it would
+# report the parent's peak wherever that is higher (this script's parent holds the written arrays).
+with open("/proc/self/status") as f:
+    hwm = next(int(line.split()[1]) * 1024 for line in f if line.startswith("VmHWM:"))
+peak = hwm - before
 del result
 best = 1e9
 for _ in range(3):
@@ -63,10 +73,22 @@ print(json.dumps({"seconds": best, "peak": peak}))
 
 
 def probe(path, hidden, what="rotorcue"):
-    out = subprocess.run(
-        [sys.executable, "-c", PROBE, path, ",".join(hidden), what], capture_output=True, text=True, check=True
-    )
-    return json.loads(out.stdout.strip().splitlines()[-1])
+    """{"seconds", "peak" (warm), "first" (the peak of a first read)} of one reader."""
+    small = os.path.join(os.path.dirname(path), "small.csv")
+    with open(path) as big, open(small, "w") as handle:
+        handle.write(big.readline() + big.readline())
+    result = {}
+    for state in ("warm", "first"):
+        out = subprocess.run(
+            [sys.executable, "-c", PROBE, path, ",".join(hidden), what, state, small],
+            capture_output=True,
+            text=True,
+            check=True,
+        )
+        reading = json.loads(out.stdout.strip().splitlines()[-1])
+        result.setdefault("seconds", reading["seconds"])
+        result["peak" if state == "warm" else "first"] = reading["peak"]
+    return result
 
 
 def main(megabytes=100.0):
@@ -90,16 +112,20 @@ def main(megabytes=100.0):
     except subprocess.CalledProcessError:
         peer = None
         print("pandas is not installed: no peer to compare with")
-    for reader, hidden in (("pandas", ()), ("pyarrow", ("pandas",)), ("numpy", ("pandas", "pyarrow"))):
+    for reader, hidden in (("pyarrow", ("pandas",)), ("pandas", ("pyarrow",)), ("numpy", ("pandas", "pyarrow"))):
         try:
             result = probe(path, hidden)
         except subprocess.CalledProcessError as exc:
             print(f"read ({reader}): failed: {exc.stderr.strip().splitlines()[-1]}")
             continue
         ratio = f", {result['seconds'] / peer['seconds']:.2f}x pandas.read_csv" if peer else ""
-        print(f"read ({reader:7s}): {result['seconds']:.3f} s{ratio}; peak {result['peak'] / arrays:.2f} x the arrays")
+        print(f"read ({reader:7s}): {result['seconds']:.3f} s{ratio}; {peaks(result, arrays)}")
     if peer:
-        print(f"peer pandas.read_csv: {peer['seconds']:.3f} s; peak {peer['peak'] / arrays:.2f} x the arrays")
+        print(f"peer pandas.read_csv: {peer['seconds']:.3f} s; {peaks(peer, arrays)}")
+
+
+def peaks(result, arrays):
+    return f"peak {result['peak'] / arrays:.2f} x the arrays ({result['first'] / arrays:.2f} x on a first read)"
 
 
 if __name__ == "__main__":

@@ -118,7 +118,9 @@ def test_time_domain_omct_against_its_lfilter_floor(benchmark):
 
 
 def test_trace_reading_against_pandas(benchmark, tmp_path):
-    """Goal: reading a trace CSV at least as fast as pandas' C reader of the same file."""
+    """Goal: reading a trace CSV at least as fast as pandas' C reader of the same file (the
+    goal's other half, the peak within 1.3x the arrays, needs a fresh process per reading:
+    ``bench_traces.py``)."""
     pandas = pytest.importorskip("pandas")
     from rotorcue.traces import read_trace, write_trace
 

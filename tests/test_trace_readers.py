@@ -1,10 +1,12 @@
-"""The trace readers: pandas' C reader, pyarrow's CSV reader and numpy's loadtxt give the same
-numbers for the same file (numpy's is the reference: Python's correctly rounded float parsing),
+"""The trace readers: pyarrow's CSV reader (in blocks on threads, or streaming a gzip file),
+pandas' C reader and numpy's loadtxt give the same numbers for the same file (numpy's is the
+reference: Python's correctly rounded float parsing),
 and a file the fast readers will not parse gets numpy's message naming the rows; Parquet traces
 round-trip where pyarrow is installed and are refused with the extra named where it is not."""
 
 import builtins
 import gzip
+import tracemalloc
 
 import numpy as np
 import pytest
@@ -19,8 +21,9 @@ READERS = ["pandas", "pyarrow", "numpy"]
 
 @pytest.fixture
 def reader(request, monkeypatch):
-    """Hide the libraries a reader does not use: 'pyarrow' hides pandas, 'numpy' hides both."""
-    hidden = {"pandas": (), "pyarrow": ("pandas",), "numpy": ("pandas", "pyarrow")}[request.param]
+    """Hide the libraries a reader does not use: 'pyarrow' hides pandas, 'pandas' hides pyarrow,
+    'numpy' hides both."""
+    hidden = {"pandas": ("pyarrow",), "pyarrow": ("pandas",), "numpy": ("pandas", "pyarrow")}[request.param]
     real_import = builtins.__import__
 
     def without(name, *args, **kwargs):
@@ -121,13 +124,97 @@ def test_parquet_without_pyarrow_names_the_extra(tmp_path, reader):
 
 @pytest.mark.parametrize("reader", READERS, indirect=True)
 def test_the_reader_asked_for_is_the_one_used(tmp_path, reader, monkeypatch):
-    """A guard on the fixture: with pandas hidden pandas' path is not taken, with both hidden
-    the numpy path is."""
+    """A guard on the fixture: each reader's path is the one taken, for a plain and a gzip file."""
     used = []
-    for name in ("_numpy_pieces", "_arrow_pieces"):
+    for name in ("_numpy_pieces", "_arrow_pieces", "_blocked_pieces", "_pandas_pieces"):
         real = getattr(traces, name)
         monkeypatch.setattr(traces, name, lambda *a, real=real, name=name: used.append(name) or real(*a))
     path = tmp_path / "t.csv"
     write_trace(path, {"t": np.arange(5.0), "specific_force_x": np.ones(5)})
-    read_trace(path)
-    assert used == {"pandas": [], "pyarrow": ["_arrow_pieces"], "numpy": ["_numpy_pieces"]}[reader]
+    zipped = tmp_path / "t.csv.gz"
+    zipped.write_bytes(gzip.compress(path.read_bytes()))
+    for target in (path, zipped):
+        read_trace(target)
+    assert (
+        used
+        == {
+            "pandas": ["_pandas_pieces"] * 2,
+            "pyarrow": ["_blocked_pieces", "_arrow_pieces"],
+            "numpy": ["_numpy_pieces"] * 2,
+        }[reader]
+    )
+
+
+def _blocked_text(rows=3000, seed=1):
+    """A trace's text whose lines change length (long %.17g values, then short integers), with
+    blank lines: the blocked reader's first block underestimates the rows and must grow."""
+    rng = np.random.default_rng(seed)
+    values = rng.normal(size=(rows, 3))
+    lines = [",".join(f"{v:.17g}" for v in row) for row in values[: rows // 3]]
+    lines += [f"{i},{i % 7},{-i}" for i in range(rows - rows // 3)]
+    lines[100:100] = ["", ""]
+    return "t,specific_force_x,specific_force_z\n" + "\n".join(lines)
+
+
+@pytest.mark.parametrize("reader", ["pyarrow"], indirect=True)
+@pytest.mark.parametrize("line_end", ["\n", "\r\n"])
+def test_the_blocked_reader_joins_its_blocks_in_order(tmp_path, reader, monkeypatch, line_end):
+    """Blocks of 1 kB (about 80 of them; each block's end is moved to a line end, and with CR LF a
+    block can end between the two) read on threads give numpy's numbers in file order, bit for
+    bit: lines that get shorter after the first block (the arrays grow), blank lines, no final
+    line end, a byte-order mark. The arrays are cut to the rows (no spare capacity shows)."""
+    monkeypatch.setattr(traces, "BLOCK_BYTES", 1024)
+    text = _blocked_text().replace("\n", line_end)
+    path = tmp_path / "blocks.csv"
+    path.write_bytes(b"\xef\xbb\xbf" + text.encode())
+    reference = np.loadtxt(text.splitlines(), delimiter=",", skiprows=1)
+    used = []
+    real = traces._blocked_pieces
+    monkeypatch.setattr(traces, "_blocked_pieces", lambda *a: used.append(1) or real(*a))
+    trace = read_trace(path)
+    assert used == [1]
+    for i, values in enumerate(trace.values()):
+        np.testing.assert_array_equal(values, reference[:, i])
+        assert values.base is None and values.flags.writeable
+
+
+@pytest.mark.parametrize("reader", ["pyarrow"], indirect=True)
+def test_the_blocked_reader_hands_a_bad_later_block_to_numpy(tmp_path, reader, monkeypatch):
+    """A word in the last of many blocks: numpy's message names its rows (a later block's failure
+    is not lost behind the blocks in flight). Bare CR line ends: read by the other readers."""
+    monkeypatch.setattr(traces, "BLOCK_BYTES", 1024)
+    text = _blocked_text()
+    path = tmp_path / "bad.csv"
+    path.write_text(text + "\n1e9,abc,0\n")
+    with pytest.raises(RotorcueError, match="rows 2-.*'abc'"):
+        read_trace(path)
+    path.write_bytes(text.replace("\n", "\r").encode())
+    reference = np.loadtxt(text.splitlines(), delimiter=",", skiprows=1)
+    np.testing.assert_array_equal(read_trace(path)["specific_force_z"], reference[:, 2])
+
+
+@pytest.mark.parametrize("reader", ["pyarrow"], indirect=True)
+def test_the_blocked_reader_holds_the_numbers_once(tmp_path, reader, monkeypatch):
+    """The peak is the arrays plus a few blocks, not two copies of the numbers. numpy and Python
+    report their allocations to tracemalloc (pyarrow's parsed blocks are outside it): 40,000 rows
+    x 4 columns are 1.28 MB of arrays, allocated once by the first block's estimate of the rows
+    (2 % over for lines of one length, cut at the end); 16 kB blocks, four in flight, add about 0.1 MB of text. So the
+    traced peak stays under 1.2x the arrays, where a join of per-block pieces would need 2x for
+    each column it joins on top of the pieces."""
+    monkeypatch.setattr(traces, "BLOCK_BYTES", 1 << 14)
+    rows = 40_000
+    path = tmp_path / "big.csv"
+    t = 1e4 + np.arange(rows) / 100.0  # lines of about one length: the estimate of the rows is close
+    write_trace(path, {"t": t, **{f"x{i}": np.sin(1 + np.arange(rows) * i) for i in range(3)}})
+    small = tmp_path / "small.csv"
+    write_trace(small, {"t": np.arange(3.0), **{f"x{i}": np.zeros(3) for i in range(3)}})
+    read_trace(small)  # libraries imported and their first-use state set up before tracing
+    tracemalloc.start()
+    try:
+        trace = read_trace(path)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    arrays = sum(values.nbytes for values in trace.values())
+    assert arrays == rows * 4 * 8
+    assert peak < 1.2 * arrays, (peak, arrays)

@@ -1,18 +1,21 @@
 """Time-trace files: CSV (a header row of column names, one row per sample) and, where pyarrow
 is installed (``pip install "rotorcue[fast]"``), Parquet.
 
-CSV is read by pyarrow's CSV reader where pyarrow is installed and by numpy's ``loadtxt`` in
-chunks where it is not (and for whitespace-delimited files, which pyarrow does not split): the
-same numbers either way (a test holds the two readers equal). Either way the columns are
-gathered one at a time, so the peak is about the size of the numbers plus one column, not of the
-text; ``benchmarks/bench_traces.py`` measures both readers against pandas' C reader. Files are
-written in chunks, with a progress bar for large files, whole or not at all
-(:mod:`rotorcue.outputs`). Sample times may be rounded (e.g. to 0.1 ms) or stored as float32:
-evenness is judged by :func:`rotorcue.signals.sample_interval` against a fitted uniform grid.
+CSV is read by the best reader installed (:func:`_fast_pieces`): pyarrow's CSV parser on
+blocks of the file, on threads, straight into one array per column (the peak is about the
+numbers, 1.2x, not the text); else pandas' C reader; else, and for whitespace-delimited files,
+which neither splits, numpy's ``loadtxt`` in chunks. The numbers are the same whichever reads
+(a test holds them equal); ``benchmarks/bench_traces.py`` measures each against pandas' own
+``read_csv``. Files are written in chunks, with a progress bar for large files, whole or not at
+all (:mod:`rotorcue.outputs`). Sample times may be rounded (e.g. to 0.1 ms) or stored as
+float32: evenness is judged by :func:`rotorcue.signals.sample_interval` against a fitted
+uniform grid.
 """
 
+import collections
 import itertools
 import os
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -197,63 +200,190 @@ def _compression(path):
 
 
 def _fast_pieces(path, written, delimiter, bar):
-    """The rows after the header by the fastest reader installed: pandas' C reader (measured
-    fastest: 104 MB in 0.155 s here, pyarrow's 0.26-0.31 s, numpy's loadtxt 2 s), else
-    pyarrow's; (None, False) where neither is installed or where the reader will not parse the
-    file or finds a value missing (numpy's reader then reads it or names the row).
+    """The rows after the header by the best reader installed, by measurement (design record
+    §10; ``benchmarks/bench_traces.py``: 100 MB, 1.15 M rows x 7 columns, 65 MB of numbers,
+    2 cores):
+
+    - pyarrow installed: an uncompressed file in blocks parsed on threads straight into its
+      columns (:func:`_blocked_pieces`: 0.13-0.14 s, peak 1.2x the arrays, 1.35x on a process's
+      first read, which pages in 12 MB of pyarrow's code), a gzip file by pyarrow's streaming
+      reader (:func:`_arrow_pieces`);
+    - pandas alone: its C reader (:func:`_pandas_pieces`: 0.10-0.11 s, but a peak of 3.7x the
+      arrays: it maps the whole text and holds every chunk's numbers until it joins them);
+    - neither: (None, False), and numpy's reader reads the file (0.55 s, peak 2.0x).
+
+    The blocked reader is chosen for its peak: pandas is 1.3x faster, 35 ms per 100 MB, while
+    the memory it needs past the numbers is 2.5x theirs.
+
+    (None, False) as well where the reader will not parse the file or finds a value missing:
+    numpy's reader then reads it or names the row.
 
     Returns
     -------
     pieces : list of list of ndarray, or None
     finite : bool
-        Every value was checked finite (pandas: a column's sum is finite only if each value is).
+        Every value was checked finite (a column's sum is finite only if each value is).
     """
+    compression = _compression(path)
+    if arrow() is not None:
+        if compression is None:
+            return _blocked_pieces(path, written, delimiter, bar)
+        return _arrow_pieces(path, written, delimiter, bar), False
     try:
         import pandas
     except ImportError:
-        pandas = None
-    if pandas is not None:
-        compression = _compression(path)
-        # pandas 3 parses floats correctly rounded; pandas 2's default parser can be an ulp off,
-        # its "round_trip" parser is correctly rounded (the readers' numbers must be the same).
-        exact = {} if int(pandas.__version__.split(".")[0]) >= 3 else {"float_precision": "round_trip"}
+        return None, False
+    return _pandas_pieces(pandas, path, written, delimiter, compression, bar)
+
+
+def _all_finite(columns):
+    """Whether every value of the 1-D float arrays is finite, by their sums: a nan or an inf makes
+    a sum nan or inf. (A finite column whose sum overflows is reported as not finite; the caller
+    then has numpy's reader read it, which reads the same numbers.)"""
+    with np.errstate(over="ignore", invalid="ignore"):
+        return all(np.isfinite(np.add.reduce(column)) for column in columns)
+
+
+def _pandas_pieces(pandas, path, written, delimiter, compression, bar):
+    """The rows after the header by pandas' C reader (:func:`_fast_pieces`'s contract)."""
+    # pandas 3 parses floats correctly rounded; pandas 2's default parser can be an ulp off,
+    # its "round_trip" parser is correctly rounded (the readers' numbers must be the same).
+    exact = {} if int(pandas.__version__.split(".")[0]) >= 3 else {"float_precision": "round_trip"}
+    try:
+        frame = pandas.read_csv(
+            path,
+            sep=delimiter,
+            header=None,
+            skiprows=1,
+            names=list(written),
+            dtype=float,
+            engine="c",
+            na_filter=False,
+            compression=compression,
+            encoding="utf-8",
+            **exact,
+        )
+    except (ValueError, UnicodeError, pandas.errors.ParserError, pandas.errors.EmptyDataError):
+        return None, False
+    bar.update(text_size(path))
+    pieces = []
+    for name in written:
+        column = frame[name].to_numpy(dtype=float)
+        # A read-only view of the frame (pandas' copy-on-write); the frame is this function's
+        # and dropped on return, so nothing else sees its data: the view is made writeable
+        # rather than copied (17 MB for 300,000 rows of 7 columns). Where numpy refuses,
+        # _columns copies it.
         try:
-            frame = pandas.read_csv(
-                path,
-                sep=delimiter,
-                header=None,
-                skiprows=1,
-                names=list(written),
-                dtype=float,
-                engine="c",
-                na_filter=False,
-                compression=compression,
-                encoding="utf-8",
-                **exact,
-            )
-        except (ValueError, UnicodeError, pandas.errors.ParserError, pandas.errors.EmptyDataError):
+            column.setflags(write=True)
+        except ValueError:
+            pass
+        pieces.append([column])
+        if not _all_finite([column]):  # a nan or an inf, or a short row filled with NaN
             return None, False
-        bar.update(text_size(path))
-        pieces = []
-        for name in written:
-            column = frame[name].to_numpy(dtype=float)
-            # A read-only view of the frame (pandas' copy-on-write); the frame is this function's
-            # and dropped on return, so nothing else sees its data: the view is made writeable
-            # rather than copied (17 MB for 300,000 rows of 7 columns). Where numpy refuses,
-            # _columns copies it.
-            try:
-                column.setflags(write=True)
-            except ValueError:
-                pass
-            pieces.append([column])
-            # A nan or an inf makes the sum nan or inf; a short row filled with NaN: numpy says which.
-            # (A finite column whose sum overflows goes to numpy too, which reads it the same.)
-            with np.errstate(over="ignore", invalid="ignore"):
-                total = np.add.reduce(pieces[-1][0])
-            if not np.isfinite(total):
-                return None, False
-        return pieces, True
-    return (_arrow_pieces(path, written, delimiter, bar), False) if arrow() is not None else (None, False)
+    return pieces, True
+
+
+#: Bytes of text a block of the blocked reader holds (then to the next line end). Measured on
+#: 100 MB (bench_traces.py, 2 threads): 256 kB 0.15 s, 512 kB 0.13-0.14 s, 1 MB 0.13 s with the
+#: peak 1.06x, 1.13x, 1.24x the arrays after a first read (library code paged in).
+BLOCK_BYTES = 1 << 19
+
+
+def _arrow_options(written, delimiter):
+    """pyarrow's CSV options for a trace's rows: every column float64, no text taken as missing
+    (an empty field is an error, ``nan`` a non-finite value)."""
+    pa = arrow()
+    csv = pa.csv
+    return {
+        "parse_options": csv.ParseOptions(delimiter=delimiter),
+        "convert_options": csv.ConvertOptions(
+            column_types=dict.fromkeys(written, pa.float64()), null_values=[], strings_can_be_null=False
+        ),
+    }
+
+
+def _parse_block(data, options):
+    """One block's rows (whole lines of text, bytes) as its float64 columns and whether they are all finite.
+    Runs on a worker thread: pyarrow parses with the GIL released."""
+    pa = arrow()
+    table = pa.csv.read_csv(pa.py_buffer(data), **options)
+    columns = []
+    for column in table.columns:
+        parts = [chunk.to_numpy(zero_copy_only=True) for chunk in column.chunks]
+        columns.append(parts[0] if len(parts) == 1 else np.concatenate(parts))
+    return columns, _all_finite(columns)
+
+
+def _blocked_pieces(path, written, delimiter, bar):
+    """The rows after the header of an uncompressed file, read in blocks of :data:`BLOCK_BYTES`
+    (each extended to its line end) that pyarrow parses on threads, each copied in file order
+    into one preallocated array per column (:func:`_fast_pieces`'s contract).
+
+    The peak is the arrays plus a few blocks in flight, not the text nor a second copy of the
+    numbers. The arrays are sized from the first block's lines per byte (2 % over; pages past
+    the rows written are never touched, so never resident), grown by a quarter with
+    ``ndarray.resize`` if the rest has more rows (``realloc``: one column at a time moves, if
+    any), then cut to the rows read. A file with bare carriage returns as line ends goes to
+    the other readers: its blocks would not end at a line.
+    """
+    pa = arrow()
+    csv = pa.csv
+    options = _arrow_options(written, delimiter)
+    options["read_options"] = csv.ReadOptions(column_names=list(written), use_threads=False, block_size=1 << 30)
+    threads = max(1, min(4, os.cpu_count() or 1))
+    size = os.path.getsize(path)
+    with open(path, "rb") as handle:
+        if not handle.readline().endswith(b"\n"):  # the header (the text reader has checked it)
+            return None, False
+        start = handle.tell()
+        first = handle.read(BLOCK_BYTES)
+        lines = first[:-1] if first.endswith(b"\r") else first  # a block may end inside a CR LF
+        if lines.count(b"\r") != lines.count(b"\r\n"):
+            return None, False
+        handle.seek(start)
+        capacity = int((size - start) / max(len(first), 1) * max(first.count(b"\n"), 1) * 1.02) + 16
+        out = [np.empty(capacity) for _ in written]
+        rows, finite = 0, True
+
+        def place(result, length):
+            nonlocal rows, capacity, finite
+            columns, all_finite = result
+            finite &= all_finite
+            count = len(columns[0])
+            if rows + count > capacity:
+                capacity = max(rows + count, int(capacity * 1.25))
+                for array in out:
+                    array.resize(capacity, refcheck=False)
+            for array, column in zip(out, columns):
+                array[rows : rows + count] = column
+            rows += count
+            bar.update(length)
+
+        pending = collections.deque()
+        try:
+            with ThreadPoolExecutor(threads) as pool:
+                try:
+                    while True:
+                        data = handle.read(BLOCK_BYTES)
+                        if not data:
+                            break
+                        if len(data) == BLOCK_BYTES and not data.endswith(b"\n"):
+                            data += handle.readline()  # to the line's end
+                        pending.append((pool.submit(_parse_block, data, options), len(data)))
+                        while len(pending) > threads:  # the blocks in flight: the threads' and one more
+                            future, length = pending.popleft()
+                            place(future.result(), length)
+                    while pending:
+                        future, length = pending.popleft()
+                        place(future.result(), length)
+                finally:
+                    for future, _ in pending:
+                        future.cancel()
+        except (pa.ArrowInvalid, pa.ArrowTypeError):
+            return None, False
+    for array in out:
+        array.resize(rows, refcheck=False)
+    return [[array] for array in out], finite
 
 
 def _arrow_pieces(path, written, delimiter, bar):
@@ -264,13 +394,8 @@ def _arrow_pieces(path, written, delimiter, bar):
     pa = arrow()
     csv = pa.csv
     compression = _compression(path)
-    options = {
-        "read_options": csv.ReadOptions(skip_rows=1, column_names=list(written), block_size=1 << 22),
-        "parse_options": csv.ParseOptions(delimiter=delimiter),
-        "convert_options": csv.ConvertOptions(
-            column_types=dict.fromkeys(written, pa.float64()), null_values=[], strings_can_be_null=False
-        ),
-    }
+    options = _arrow_options(written, delimiter)
+    options["read_options"] = csv.ReadOptions(skip_rows=1, column_names=list(written), block_size=1 << 22)
     pieces = [[] for _ in written]
     try:
         with pa.input_stream(str(path), compression=compression) as stream:

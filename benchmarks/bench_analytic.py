@@ -109,7 +109,7 @@ def main():
     start = time.perf_counter()
     result = analytic_sweep(settings, table=table, progress=False)
     sweep = time.perf_counter() - start
-    assert result["gain"].shape == (10_000, 10, 12)
+    assert result.gain.shape == (10_000, 10, 12)
     print(
         f"vectorised over settings (one process): {batch * 1e3:.2f} ms per setting (ratio {slow / batch:.0f}); "
         f"with the stroke prediction {stroke * 1e3:.2f} ms"

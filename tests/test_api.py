@@ -35,6 +35,28 @@ def test_frd_equals_the_linear_interconnection(structure):
     np.testing.assert_allclose(np.asarray(frd.complex).ravel(), reference, rtol=1e-9)
 
 
+def test_a_batchs_frd_equals_the_linear_interconnection():
+    """The batch path (omct_batch) of two settings, limiter idle: setting 1's test-6 FRD is the
+    linear interconnection's f_x -> f_x response of that setting at the twelve frequencies, to
+    1e-9; a test or a setting outside the batch is refused by name."""
+    from rotorcue.errors import RotorcueError
+
+    paper = rotorcue.load_washout("paper", overrides={"tilt.rate_limit": 1e4})
+    other = paper.with_overrides({"surge.omega_lp": 2.0})
+    batch = rotorcue.omct_batch([paper, other], tests=[1, 6])
+    assert isinstance(batch, rotorcue.OmctBatch) and len(batch) == 2 and batch.tests == (1, 6)
+    frd = batch.frd(6, setting=1)
+    system = rotorcue.washout_system(other, linear=True)
+    i, j = system.output_labels.index("simulator_specific_force_x"), system.input_labels.index("specific_force_x")
+    reference = np.asarray(system.frequency_response(frd.omega).complex)[i, j]
+    np.testing.assert_allclose(np.asarray(frd.complex).ravel(), reference, rtol=1e-9)
+    with pytest.raises(RotorcueError, match="test = 3"):
+        batch.frd(3)
+    for setting in (2, -1, True, 0.5):
+        with pytest.raises(RotorcueError, match=f"setting = {setting!r}"):
+            batch.frd(6, setting=setting)
+
+
 def test_doctests_run():
     failures, tried = doctest.testmod(rotorcue.api)
     assert tried >= 5 and failures == 0

@@ -75,15 +75,15 @@ def test_vectorised_omct_equals_the_rows_and_the_interconnection():
         rows = run_omct(setting, method="analytic")
         for key in ("gain", "phase_deg", "actuator_min_m", "actuator_max_m"):
             np.testing.assert_allclose(
-                np.reshape([r[key] for r in rows], (10, 12)), batch[key][k], rtol=1e-12, atol=1e-12
+                np.reshape([r[key] for r in rows], (10, 12)), getattr(batch, key)[k], rtol=1e-12, atol=1e-12
             )
-        np.testing.assert_array_equal(np.reshape([r["rate_limited"] for r in rows], (10, 12)), batch["rate_limited"][k])
+        np.testing.assert_array_equal(np.reshape([r["rate_limited"] for r in rows], (10, 12)), batch.rate_limited[k])
     unlimited = [s.with_overrides({"tilt.rate_limit": 1e4}) for s in settings]
     linear = analytic_batch(unlimited, tests=[1, 3, 6, 8, 10])
     w = table.frequencies
     for k, setting in enumerate(unlimited):
         h = interconnection_responses(setting, w, describing_function=False)["full"]
-        for j, number in enumerate(linear["tests"]):
+        for j, number in enumerate(linear.tests):
             test = table.tests[number]
             drive = sum(
                 np.asarray(c) * h[:, INPUTS.index(name)]
@@ -93,7 +93,7 @@ def test_vectorised_omct_equals_the_rows_and_the_interconnection():
                 np.asarray(c) * drive[OUTPUTS.index(name)]
                 for name, c in linear_combination(test.output, w, setting.gravity).items()
             )
-            np.testing.assert_allclose(linear["gain"][k, j], np.abs(expected), rtol=1e-9)
+            np.testing.assert_allclose(linear.gain[k, j], np.abs(expected), rtol=1e-9)
 
 
 def test_the_coarse_phase_guide_gives_the_dense_guides_branches(monkeypatch):
@@ -112,8 +112,8 @@ def test_the_coarse_phase_guide_gives_the_dense_guides_branches(monkeypatch):
     coarse = analytic_batch(settings)
     monkeypatch.setattr(core, "COARSE_FROM", len(settings) + 1)
     dense = analytic_batch(settings)
-    np.testing.assert_array_equal(coarse["gain"], dense["gain"])
-    np.testing.assert_allclose(coarse["phase_deg"], dense["phase_deg"], rtol=0, atol=1e-9)
+    np.testing.assert_array_equal(coarse.gain, dense.gain)
+    np.testing.assert_allclose(coarse.phase_deg, dense.phase_deg, rtol=0, atol=1e-9)
 
 
 def test_drives_stacked_in_one_pass_equal_each_drive_alone():

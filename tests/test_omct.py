@@ -336,7 +336,7 @@ def test_a_batch_names_the_first_setting_whose_tilt_exceeds_one_g(paper, table):
 
     scale = 0.9 * max_amplitude_scale(paper, table, ["pitch", "surge", "roll", "sway"])
     doubled = paper.with_overrides({"surge.gain": 2 * paper.axes["surge"]["gain"]})
-    assert analytic_batch([paper], table=table, amplitude_scale=scale)["gain"].shape == (1, 10, 12)
+    assert analytic_batch([paper], table=table, amplitude_scale=scale).gain.shape == (1, 10, 12)
     with pytest.raises(RotorcueError, match=r"settings\[1\] = 'tilt of 1.8 g on the pitch drive'"):
         analytic_batch([paper, doubled, doubled], table=table, amplitude_scale=scale)
 

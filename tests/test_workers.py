@@ -28,9 +28,9 @@ def test_a_parallel_analytic_sweep_is_the_serial_one_and_keeps_its_workers(kept)
     settings = [washout.with_overrides({"surge.omega_lp": x}) for x in np.linspace(0.5, 4.0, 40)]
     serial = analytic_sweep(settings, workers=1, tests=[1, 6], progress=False)
     parallel = analytic_sweep(settings, workers=2, chunk=8, tests=[1, 6], progress=False)
-    assert parallel["tests"] == serial["tests"] == [1, 6]
+    assert parallel.tests == serial.tests == (1, 6)
     for key in ("omega_rad_s", "gain", "phase_deg", "rate_limited"):
-        assert np.array_equal(parallel[key], serial[key]), key
+        assert np.array_equal(getattr(parallel, key), getattr(serial, key)), key
     with kept_pool(2) as first:
         pids = {first.submit(os.getpid).result() for _ in range(4)}
     with kept_pool(2) as second:

@@ -31,12 +31,14 @@ if TYPE_CHECKING:  # annotations only: the command line imports none of these at
     from .cueing.parameters import WashoutParameters
     from .heli.helicopter import Helicopter, Trim
     from .mte.flight import Trace
+    from .omct.run import OmctBatch
 
 __all__ = [
     "load_washout",
     "washout_system",
     "omct",
     "omct_batch",
+    "OmctBatch",
     "omct_signals",
     "omct_measured",
     "simulate_record",
@@ -53,11 +55,16 @@ __all__ = [
 
 
 def __getattr__(name: str) -> Any:
-    """``Trace``, loaded on first use (it brings the tasks, their courses and CasADi)."""
+    """``Trace`` and ``OmctBatch``, loaded on first use (they bring the tasks, their courses and
+    CasADi; the OMCT's core)."""
     if name == "Trace":
         from .mte.flight import Trace
 
         return Trace
+    if name == "OmctBatch":
+        from .omct.run import OmctBatch
+
+        return OmctBatch
     raise AttributeError(f"module 'rotorcue.api' has no attribute {name!r}")
 
 
@@ -285,7 +292,7 @@ def omct_batch(
     stroke: bool = False,
     workers: int | None = 1,
     **options: Any,
-) -> dict[str, Any]:
+) -> OmctBatch:
     """The analytic OMCT of many washout settings at once (the millisecond path).
 
     Vectorised over settings (about 0.05 ms per setting for the ten tests in one process,
@@ -308,16 +315,18 @@ def omct_batch(
 
     Returns
     -------
-    dict
-        ``tests``, ``omega_rad_s`` (F,), ``gain``, ``phase_deg`` (deg), ``rate_limited``, each
-        shape (settings, tests, F); with ``stroke`` also ``actuator_min_m``, ``actuator_max_m``.
+    OmctBatch
+        ``tests``, ``omega_rad_s`` (F,), and ``gain``, ``phase_deg`` (deg), ``rate_limited``,
+        each shape (settings, tests, F); with ``stroke`` also ``actuator_min_m``,
+        ``actuator_max_m``. ``frd(test, setting)`` gives one curve as a python-control FRD.
 
     Examples
     --------
     >>> w = load_washout("srs_reference")
     >>> many = [w.with_overrides({"surge.omega_lp": x}) for x in (0.5, 1.0, 2.0)]
-    >>> omct_batch(many, tests=[6])["gain"].shape
-    (3, 1, 12)
+    >>> batch = omct_batch(many, tests=[6])
+    >>> batch.gain.shape, batch.frd(6, setting=2).omega.shape
+    ((3, 1, 12), (12,))
     """
     from .cueing.hexapod import load_geometry
     from .omct.sweep import analytic_sweep

@@ -434,17 +434,17 @@ class Explorer:
     def bode(self, batch=None):
         """The tests shown, ``{test: BodeCurve}``."""
         table = self.table
-        batch = batch or self._batch()
+        batch = self._batch() if batch is None else batch
         grid = np.logspace(np.log10(table.frequencies[0]), np.log10(table.frequencies[-1]), CURVE_POINTS)
         result = {}
-        for j, number in enumerate(batch["tests"]):
+        for j, number in enumerate(batch.tests):
             if number not in self.tests:
                 continue
             test = table.tests[number]
             curve = analytic_curve(
                 self.washout, test, grid, table.amplitude_curve(test.input, grid, self.amplitude_scale)
             )
-            points_phase = batch["phase_deg"][0, j]
+            points_phase = batch.phase_deg[0, j]
             # The line on the branch of its own 12 points at every frequency (rotorcue.phase, rule
             # 3: nearest its partner, the points' phase interpolated in log frequency). The points
             # are continuous along the linear curve; the rate-limited line can wrap the other way
@@ -458,21 +458,21 @@ class Explorer:
                 np.abs(curve),
                 nearest_branch(np.degrees(np.angle(curve)), partner),
                 np.asarray(table.frequencies, dtype=float),
-                batch["gain"][0, j],
+                batch.gain[0, j],
                 points_phase,
             )
         return result
 
     def criteria(self, batch=None):
         """The direct tests at 1 rad/s, tuple of :class:`CriterionPoint`."""
-        batch = batch or self._batch()
-        k = int(np.argmin(np.abs(batch["omega_rad_s"] - CRITERION_FREQUENCY)))
+        batch = self._batch() if batch is None else batch
+        k = int(np.argmin(np.abs(batch.omega_rad_s - CRITERION_FREQUENCY)))
         points = []
-        for j, number in enumerate(batch["tests"]):
+        for j, number in enumerate(batch.tests):
             if number not in DIRECT_TESTS:
                 continue
             kind = "rotational" if self.table.tests[number].input in ROTATIONAL_AXES else "translational"
-            gain, phase = float(batch["gain"][0, j, k]), float(batch["phase_deg"][0, j, k])
+            gain, phase = float(batch.gain[0, j, k]), float(batch.phase_deg[0, j, k])
             distortion = abs((phase + 180.0) % 360.0 - 180.0)
             points.append(
                 CriterionPoint(number, kind, gain, phase, distortion, classify(gain, phase, self.regions[kind]))
@@ -481,9 +481,9 @@ class Explorer:
 
     def stroke(self, batch=None):
         """Predicted stroke used by the OMCT tests shown and by the task (:class:`StrokeUse`)."""
-        batch = batch or self._batch()
-        shown = [j for j, number in enumerate(batch["tests"]) if number in self.tests]
-        used = stroke_fraction(self.geometry, batch["actuator_min_m"][:, shown], batch["actuator_max_m"][:, shown])
+        batch = self._batch() if batch is None else batch
+        shown = [j for j, number in enumerate(batch.tests) if number in self.tests]
+        used = stroke_fraction(self.geometry, batch.actuator_min_m[:, shown], batch.actuator_max_m[:, shown])
         omct = float(np.max(used))
         task = None
         if self._spectrum is not None:

@@ -356,11 +356,11 @@ def criteria_distance(settings, regions=None, table=None):
     regions = regions or load_regions()
     table = table or load_signal_table()
     result = analytic_batch(list(settings), tests=list(DIRECT_TESTS), table=table)
-    k = int(np.argmin(np.abs(result["omega_rad_s"] - CRITERION_FREQUENCY)))
+    k = int(np.argmin(np.abs(result.omega_rad_s - CRITERION_FREQUENCY)))
     total = np.zeros(len(settings))
-    for j, number in enumerate(result["tests"]):
+    for j, number in enumerate(result.tests):
         box = regions["rotational" if table.tests[number].input in ROTATIONAL_AXES else "translational"]["high"]
-        gain, phase = result["gain"][:, j, k], result["phase_deg"][:, j, k]
+        gain, phase = result.gain[:, j, k], result.phase_deg[:, j, k]
         distortion = np.abs((phase + 180.0) % 360.0 - 180.0)
         gain_gap = np.maximum(box["gain_min"] - gain, 0) + np.maximum(gain - box["gain_max"], 0)
         phase_gap = np.maximum(distortion - box["phase_max_deg"], 0) / box["phase_max_deg"]

@@ -6,7 +6,8 @@ also ``methods_disagree`` (gain apart by more than 1 % or phase by more than 1 d
 """
 
 import math
-from dataclasses import replace
+from dataclasses import dataclass, replace
+from typing import Optional
 
 import numpy as np
 
@@ -250,6 +251,103 @@ def _per_frequency(progress, frequencies, excitations, method):
     return report
 
 
+@dataclass(frozen=True)
+class OmctBatch:
+    """The analytic OMCT of many washout settings (:func:`analytic_batch`): one array per
+    quantity, shape (settings, tests, frequencies), labelled by :attr:`tests` and
+    :attr:`omega_rad_s`.
+
+    Attributes
+    ----------
+    tests : tuple of int
+        The test numbers, in the order of the arrays' second axis.
+    omega_rad_s : ndarray, shape (F,)
+        The OMCT frequencies (rad/s), in the order of the third axis.
+    gain : ndarray, shape (S, T, F)
+        Output over input amplitude, in each test's gain unit.
+    phase_deg : ndarray, shape (S, T, F)
+        Output minus input (deg), by the branch rule (:mod:`rotorcue.phase`).
+    rate_limited : ndarray of bool, shape (S, T, F)
+        Where the tilt rate limiter's describing function is below one.
+    actuator_min_m, actuator_max_m : ndarray, shape (S, T, F), or None
+        The predicted actuator length range, where a geometry was given.
+    """
+
+    tests: tuple
+    omega_rad_s: np.ndarray
+    gain: np.ndarray
+    phase_deg: np.ndarray
+    rate_limited: np.ndarray
+    actuator_min_m: Optional[np.ndarray] = None
+    actuator_max_m: Optional[np.ndarray] = None
+
+    #: The per-point arrays (shape (S, T, F)), in order; the stroke pair may be None.
+    ARRAYS = ("gain", "phase_deg", "rate_limited", "actuator_min_m", "actuator_max_m")
+
+    def __len__(self):
+        """The number of settings."""
+        return self.gain.shape[0]
+
+    def column(self, test):
+        """Where a test lies along the arrays' second axis.
+
+        Parameters
+        ----------
+        test : int
+            A test number of :attr:`tests`.
+
+        Returns
+        -------
+        int
+        """
+        if isinstance(test, bool) or test not in self.tests:
+            raise out_of_range("test", test, f"one of {list(self.tests)}")
+        return self.tests.index(test)
+
+    def frd(self, test, setting=0):
+        """One setting's curve of one test as ``control.FrequencyResponseData``.
+
+        Parameters
+        ----------
+        test : int
+            A test number of :attr:`tests`.
+        setting : int
+            The setting's index in the batch.
+
+        Returns
+        -------
+        control.FrequencyResponseData
+            Gain times exp(j phase) at the OMCT frequencies (rad/s).
+        """
+        import control as ct
+
+        if isinstance(setting, bool) or not isinstance(setting, (int, np.integer)) or not 0 <= setting < len(self):
+            raise out_of_range("setting", setting, f"an index 0-{len(self) - 1}")
+        j = self.column(test)
+        response = self.gain[setting, j] * np.exp(1j * np.radians(self.phase_deg[setting, j]))
+        return ct.frd(response, self.omega_rad_s, name=f"test {test} (setting {setting})")
+
+    @classmethod
+    def joined(cls, parts):
+        """One batch of the batches of consecutive groups of settings.
+
+        Parameters
+        ----------
+        parts : sequence of OmctBatch
+            In the settings' order, of the same tests and frequencies.
+
+        Returns
+        -------
+        OmctBatch
+        """
+        first = parts[0]
+        arrays = {
+            name: None if getattr(first, name) is None else np.concatenate([getattr(p, name) for p in parts])
+            for name in cls.ARRAYS
+        }
+        return cls(first.tests, first.omega_rad_s, **arrays)
+
+
 def analytic_batch(
     settings,
     tests=None,
@@ -283,10 +381,9 @@ def analytic_batch(
 
     Returns
     -------
-    dict
-        ``tests`` (list, T), ``omega_rad_s`` (F,), ``gain``, ``phase_deg`` (S, T, F) and
-        ``rate_limited`` (S, T, F) and, with a geometry, ``actuator_min_m``,
-        ``actuator_max_m`` (S, T, F).
+    OmctBatch
+        Gain, phase and rate-limit flag (and, with a geometry, the actuator length range) of
+        every setting, test and frequency.
     """
     settings = list(settings)
     if not settings:
@@ -298,13 +395,7 @@ def analytic_batch(
     table = table or load_signal_table()
     tests = _check_tests(table, tests)
     shape = (len(settings), len(tests), table.frequencies.size)
-    result = {
-        "tests": tests,
-        "omega_rad_s": table.frequencies,
-        "gain": np.empty(shape),
-        "phase_deg": np.empty(shape),
-        "rate_limited": np.empty(shape, dtype=bool),
-    }
+    result = {"gain": np.empty(shape), "phase_deg": np.empty(shape), "rate_limited": np.empty(shape, dtype=bool)}
     if geometry is not None:
         result.update(actuator_min_m=np.empty(shape), actuator_max_m=np.empty(shape))
     column = {n: j for j, n in enumerate(tests)}
@@ -325,4 +416,4 @@ def analytic_batch(
                 result["rate_limited"][rows, j] = values.rate_limited
                 if geometry is not None:
                     result["actuator_min_m"][rows, j], result["actuator_max_m"][rows, j] = low, high
-    return result
+    return OmctBatch(tuple(tests), table.frequencies, **result)

@@ -13,7 +13,7 @@ from ..cueing.parameters import from_table, valid_keys
 from ..errors import RotorcueError, out_of_range
 from ..progress import ProgressBar
 from ..workers import kept_pool, process_pool
-from .run import analytic_batch, run_omct
+from .run import OmctBatch, analytic_batch, run_omct
 from .tailored_inputs import estimate_inputs
 from .tailored_six import FITS as FITS_SIX
 from .tailored_six import estimate_inputs_six, is_six_axis, run_tailored, run_tailored_six
@@ -184,11 +184,9 @@ def analytic_sweep(settings, workers=None, chunk=512, progress=None, **options):
 
     Returns
     -------
-    dict
+    OmctBatch
         As :func:`rotorcue.omct.run.analytic_batch`, all settings in order.
     """
-    import numpy as np
-
     settings = list(settings)
     if not (isinstance(chunk, int) and not isinstance(chunk, bool) and chunk >= 1):
         raise out_of_range("chunk", chunk, "an integer >= 1")
@@ -209,9 +207,4 @@ def analytic_sweep(settings, workers=None, chunk=512, progress=None, **options):
             start, part = future.result()
             parts[start] = part
             bar.update()
-    ordered = [parts[k] for k in sorted(parts)]
-    result = dict(ordered[0])
-    for key, value in ordered[0].items():
-        if isinstance(value, np.ndarray) and value.ndim == 3:
-            result[key] = np.concatenate([part[key] for part in ordered])
-    return result
+    return OmctBatch.joined([parts[k] for k in sorted(parts)])

@@ -162,7 +162,7 @@ def test_the_blocked_reader_joins_its_blocks_in_order(tmp_path, reader, monkeypa
     """Blocks of 1 kB (about 80 of them; each block's end is moved to a line end, and with CR LF a
     block can end between the two) read on threads give numpy's numbers in file order, bit for
     bit: lines that get shorter after the first block (the arrays grow), blank lines, no final
-    line end, a byte-order mark. The arrays are cut to the rows (no spare capacity shows)."""
+    line end, a byte-order mark; the columns are writeable and hold only the rows read."""
     monkeypatch.setattr(traces, "BLOCK_BYTES", 1024)
     text = _blocked_text().replace("\n", line_end)
     path = tmp_path / "blocks.csv"
@@ -175,7 +175,7 @@ def test_the_blocked_reader_joins_its_blocks_in_order(tmp_path, reader, monkeypa
     assert used == [1]
     for i, values in enumerate(trace.values()):
         np.testing.assert_array_equal(values, reference[:, i])
-        assert values.base is None and values.flags.writeable
+        assert values.flags.writeable and values.flags.c_contiguous and values.size == len(reference)
 
 
 @pytest.mark.parametrize("reader", ["pyarrow"], indirect=True)
@@ -198,7 +198,7 @@ def test_the_blocked_reader_holds_the_numbers_once(tmp_path, reader, monkeypatch
     """The peak is the arrays plus a few blocks, not two copies of the numbers. numpy and Python
     report their allocations to tracemalloc (pyarrow's parsed blocks are outside it): 40,000 rows
     x 4 columns are 1.28 MB of arrays, allocated once by the first block's estimate of the rows
-    (2 % over for lines of one length, cut at the end); 16 kB blocks, four in flight, add about 0.1 MB of text. So the
+    (2 % over for lines of one length); 16 kB blocks, four in flight, add about 0.1 MB of text. So the
     traced peak stays under 1.2x the arrays, where a join of per-block pieces would need 2x for
     each column it joins on top of the pieces."""
     monkeypatch.setattr(traces, "BLOCK_BYTES", 1 << 14)

@@ -323,7 +323,8 @@ def _blocked_pieces(path, written, delimiter, bar):
     numbers. The arrays are sized from the first block's lines per byte (2 % over; pages past
     the rows written are never touched, so never resident), grown by a quarter with
     ``ndarray.resize`` if the rest has more rows (``realloc``: one column at a time moves, if
-    any), then cut to the rows read. A file with bare carriage returns as line ends goes to
+    any), and the columns are views of the rows read (the arrays cut by ``realloc`` first
+    where more than 5 % of them is spare). A file with bare carriage returns as line ends goes to
     the other readers: its blocks would not end at a line.
     """
     pa = arrow()
@@ -381,9 +382,10 @@ def _blocked_pieces(path, written, delimiter, bar):
                         future.cancel()
         except (pa.ArrowInvalid, pa.ArrowTypeError):
             return None, False
-    for array in out:
-        array.resize(rows, refcheck=False)
-    return [[array] for array in out], finite
+    if rows < 0.95 * capacity:  # a large overestimate given back; a few % stay as pages never touched
+        for array in out:
+            array.resize(rows, refcheck=False)
+    return [[array[:rows]] for array in out], finite
 
 
 def _arrow_pieces(path, written, delimiter, bar):

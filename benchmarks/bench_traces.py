@@ -8,12 +8,15 @@ so time is untraced wall time (best of three) and the peak is the process's resi
 its resident size before the read, as a multiple of the float64 arrays read. The libraries are
 imported before that, and, for the "warm" peak, a one-row file is read first, so that the code
 a reader pages in on first use (about 12 MB of pyarrow's) is not counted as the read's memory;
-the "first read" peak counts it. Writing is timed against ``np.savetxt``.
+the "first read" peak counts it. The same file gzipped (level 1) is read the same way. Writing
+is timed against ``np.savetxt``.
 Run: python benchmarks/bench_traces.py [MB]
 """
 
+import gzip
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -75,7 +78,7 @@ print(json.dumps({"seconds": best, "peak": peak}))
 def probe(path, hidden, what="rotorcue"):
     """{"seconds", "peak" (warm), "first" (the peak of a first read)} of one reader."""
     small = os.path.join(os.path.dirname(path), "small.csv")
-    with open(path) as big, open(small, "w") as handle:
+    with open(path.removesuffix(".gz")) as big, open(small, "w") as handle:
         handle.write(big.readline() + big.readline())
     result = {}
     for state in ("warm", "first"):
@@ -107,6 +110,16 @@ def main(megabytes=100.0):
     arrays = rows * len(COLUMNS) * 8
     print(f"file {os.path.getsize(path) / 1e6:.0f} MB, {rows} rows x {len(COLUMNS)} columns ({arrays / 1e6:.0f} MB)")
     print(f"write: {write_s:.2f} s (np.savetxt {base_write_s:.2f} s, ratio {write_s / base_write_s:.2f})")
+    zipped = path + ".gz"
+    with open(path, "rb") as plain, gzip.open(zipped, "wb", compresslevel=1) as packed:
+        shutil.copyfileobj(plain, packed)
+    print(f"and gzipped at level 1: {os.path.getsize(zipped) / 1e6:.0f} MB")
+    for label, target in (("", path), ("gzip ", zipped)):
+        compare(label, target, arrays)
+
+
+def compare(label, path, arrays):
+    """Each reader of ``path`` against pandas' own read_csv of it."""
     try:
         peer = probe(path, (), "peer")
     except subprocess.CalledProcessError:
@@ -116,12 +129,12 @@ def main(megabytes=100.0):
         try:
             result = probe(path, hidden)
         except subprocess.CalledProcessError as exc:
-            print(f"read ({reader}): failed: {exc.stderr.strip().splitlines()[-1]}")
+            print(f"{label}read ({reader}): failed: {exc.stderr.strip().splitlines()[-1]}")
             continue
         ratio = f", {result['seconds'] / peer['seconds']:.2f}x pandas.read_csv" if peer else ""
-        print(f"read ({reader:7s}): {result['seconds']:.3f} s{ratio}; {peaks(result, arrays)}")
+        print(f"{label}read ({reader:7s}): {result['seconds']:.3f} s{ratio}; {peaks(result, arrays)}")
     if peer:
-        print(f"peer pandas.read_csv: {peer['seconds']:.3f} s; {peaks(peer, arrays)}")
+        print(f"{label}peer pandas.read_csv: {peer['seconds']:.3f} s; {peaks(peer, arrays)}")
 
 
 def peaks(result, arrays):

@@ -1,8 +1,8 @@
-"""The trace readers: pyarrow's CSV reader (in blocks on threads, or streaming a gzip file),
-pandas' C reader and numpy's loadtxt give the same numbers for the same file (numpy's is the
-reference: Python's correctly rounded float parsing),
-and a file the fast readers will not parse gets numpy's message naming the rows; Parquet traces
-round-trip where pyarrow is installed and are refused with the extra named where it is not."""
+"""The trace readers: pyarrow's CSV reader (in blocks on threads), pandas' C reader and numpy's
+loadtxt give the same numbers for the same file (numpy's is the reference: Python's correctly
+rounded float parsing), and a file the fast readers will not parse gets numpy's message naming
+the rows; Parquet traces round-trip where pyarrow is installed and are refused with the extra
+named where it is not."""
 
 import builtins
 import gzip
@@ -126,7 +126,7 @@ def test_parquet_without_pyarrow_names_the_extra(tmp_path, reader):
 def test_the_reader_asked_for_is_the_one_used(tmp_path, reader, monkeypatch):
     """A guard on the fixture: each reader's path is the one taken, for a plain and a gzip file."""
     used = []
-    for name in ("_numpy_pieces", "_arrow_pieces", "_blocked_pieces", "_pandas_pieces"):
+    for name in ("_numpy_pieces", "_blocked_pieces", "_pandas_pieces"):
         real = getattr(traces, name)
         monkeypatch.setattr(traces, name, lambda *a, real=real, name=name: used.append(name) or real(*a))
     path = tmp_path / "t.csv"
@@ -139,7 +139,7 @@ def test_the_reader_asked_for_is_the_one_used(tmp_path, reader, monkeypatch):
         used
         == {
             "pandas": ["_pandas_pieces"] * 2,
-            "pyarrow": ["_blocked_pieces", "_arrow_pieces"],
+            "pyarrow": ["_blocked_pieces"] * 2,
             "numpy": ["_numpy_pieces"] * 2,
         }[reader]
     )
@@ -157,16 +157,17 @@ def _blocked_text(rows=3000, seed=1):
 
 
 @pytest.mark.parametrize("reader", ["pyarrow"], indirect=True)
-@pytest.mark.parametrize("line_end", ["\n", "\r\n"])
-def test_the_blocked_reader_joins_its_blocks_in_order(tmp_path, reader, monkeypatch, line_end):
+@pytest.mark.parametrize("line_end, zipped", [("\n", False), ("\r\n", False), ("\n", True)])
+def test_the_blocked_reader_joins_its_blocks_in_order(tmp_path, reader, monkeypatch, line_end, zipped):
     """Blocks of 1 kB (about 80 of them; each block's end is moved to a line end, and with CR LF a
     block can end between the two) read on threads give numpy's numbers in file order, bit for
     bit: lines that get shorter after the first block (the arrays grow), blank lines, no final
-    line end, a byte-order mark; the columns are writeable and hold only the rows read."""
+    line end, a byte-order mark, gzip; the columns are writeable and hold only the rows read."""
     monkeypatch.setattr(traces, "BLOCK_BYTES", 1024)
     text = _blocked_text().replace("\n", line_end)
     path = tmp_path / "blocks.csv"
-    path.write_bytes(b"\xef\xbb\xbf" + text.encode())
+    data = b"\xef\xbb\xbf" + text.encode()
+    path.write_bytes(gzip.compress(data) if zipped else data)
     reference = np.loadtxt(text.splitlines(), delimiter=",", skiprows=1)
     used = []
     real = traces._blocked_pieces

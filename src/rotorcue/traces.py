@@ -2,8 +2,8 @@
 is installed (``pip install "rotorcue[fast]"``), Parquet.
 
 CSV is read by the best reader installed (:func:`_fast_pieces`): pyarrow's CSV parser on
-blocks of the file, on threads, straight into one array per column (the peak is about the
-numbers, 1.2x, not the text); else pandas' C reader; else, and for whitespace-delimited files,
+blocks of the file (gzipped or not), on threads, straight into one array per column (the peak
+is about the numbers, 1.1-1.2x, not the text); else pandas' C reader; else, and for whitespace-delimited files,
 which neither splits, numpy's ``loadtxt`` in chunks. The numbers are the same whichever reads
 (a test holds them equal); ``benchmarks/bench_traces.py`` measures each against pandas' own
 ``read_csv``. Files are written in chunks, with a progress bar for large files, whole or not at
@@ -204,16 +204,18 @@ def _fast_pieces(path, written, delimiter, bar):
     §10; ``benchmarks/bench_traces.py``: 100 MB, 1.15 M rows x 7 columns, 65 MB of numbers,
     2 cores):
 
-    - pyarrow installed: an uncompressed file in blocks parsed on threads straight into its
-      columns (:func:`_blocked_pieces`: 0.13-0.14 s, peak 1.2x the arrays, 1.35x on a process's
-      first read, which pages in 12 MB of pyarrow's code), a gzip file by pyarrow's streaming
-      reader (:func:`_arrow_pieces`);
+    - pyarrow installed: blocks of the text parsed on threads straight into the columns
+      (:func:`_blocked_pieces`: 0.13-0.16 s, peak 1.11-1.13x the arrays, 1.2x on a process's
+      first read, which pages in pyarrow's code; gzipped at level 1 (48 MB), 0.33-0.37 s, 0.77x
+      ``pandas.read_csv``'s time, peak 1.18x);
     - pandas alone: its C reader (:func:`_pandas_pieces`: 0.10-0.11 s, but a peak of 3.7x the
-      arrays: it maps the whole text and holds every chunk's numbers until it joins them);
-    - neither: (None, False), and numpy's reader reads the file (0.55 s, peak 2.0x).
+      arrays: it maps the whole text and holds every chunk's numbers until it joins them;
+      gzipped 0.54 s, 2.1x);
+    - neither: (None, False), and numpy's reader reads the file (0.55 s, peak 2.0x; gzipped
+      0.96 s, 2.0x).
 
-    The blocked reader is chosen for its peak: pandas is 1.3x faster, 35 ms per 100 MB, while
-    the memory it needs past the numbers is 2.5x theirs.
+    The blocked reader is chosen for its peak: on an uncompressed file pandas is 1.3-1.6x
+    faster (30-60 ms per 100 MB), while the memory it needs past the numbers is 2.7x theirs.
 
     (None, False) as well where the reader will not parse the file or finds a value missing:
     numpy's reader then reads it or names the row.
@@ -226,9 +228,7 @@ def _fast_pieces(path, written, delimiter, bar):
     """
     compression = _compression(path)
     if arrow() is not None:
-        if compression is None:
-            return _blocked_pieces(path, written, delimiter, bar)
-        return _arrow_pieces(path, written, delimiter, bar), False
+        return _blocked_pieces(path, written, delimiter, compression, bar)
     try:
         import pandas
     except ImportError:
@@ -283,23 +283,21 @@ def _pandas_pieces(pandas, path, written, delimiter, compression, bar):
     return pieces, True
 
 
-#: Bytes of text a block of the blocked reader holds (then to the next line end). Measured on
-#: 100 MB (bench_traces.py, 2 threads): 256 kB 0.15 s, 512 kB 0.13-0.14 s, 1 MB 0.13 s with the
-#: peak 1.06x, 1.13x, 1.24x the arrays after a first read (library code paged in).
+#: Bytes of text a block of the blocked reader holds (to its last line end). Measured on 100 MB
+#: (2 threads, pyarrow's default pool): 256 kB 0.15 s, 512 kB 0.13-0.14 s, 1 MB 0.13 s, the peak
+#: 1.06x, 1.13x, 1.24x the arrays after a first read (library code paged in).
 BLOCK_BYTES = 1 << 19
 
 
-def _arrow_options(written, delimiter):
-    """pyarrow's CSV options for a trace's rows: every column float64, no text taken as missing
-    (an empty field is an error, ``nan`` a non-finite value)."""
-    pa = arrow()
-    csv = pa.csv
-    return {
-        "parse_options": csv.ParseOptions(delimiter=delimiter),
-        "convert_options": csv.ConvertOptions(
-            column_types=dict.fromkeys(written, pa.float64()), null_values=[], strings_can_be_null=False
-        ),
-    }
+def _parse_pool(pa):
+    """The memory pool the blocks are parsed in: jemalloc, where pyarrow is built with it, else
+    the system's. pyarrow's default, mimalloc, keeps the freed memory of each block on its thread:
+    the peak of reading 100 MB was 1.23-1.28x the numbers with it, 1.11x with jemalloc, 1.17-1.22x
+    with the system's, at the same speed (0.13 s)."""
+    try:
+        return pa.jemalloc_memory_pool()
+    except NotImplementedError:
+        return pa.system_memory_pool()
 
 
 def _parse_block(data, options):
@@ -314,103 +312,109 @@ def _parse_block(data, options):
     return columns, _all_finite(columns)
 
 
-def _blocked_pieces(path, written, delimiter, bar):
-    """The rows after the header of an uncompressed file, read in blocks of :data:`BLOCK_BYTES`
-    (each extended to its line end) that pyarrow parses on threads, each copied in file order
-    into one preallocated array per column (:func:`_fast_pieces`'s contract).
+def _line_blocks(handle):
+    """The bytes of ``handle`` in blocks of about :data:`BLOCK_BYTES` that end at a line end
+    (the last may not), as memoryviews of their own buffers (nothing copied but a partial line)."""
+    tail = b""
+    while True:
+        buffer = bytearray(len(tail) + BLOCK_BYTES)
+        buffer[: len(tail)] = tail
+        count = handle.readinto(memoryview(buffer)[len(tail) :])
+        end = len(tail) + count
+        if not count:
+            if tail:
+                yield memoryview(tail)
+            return
+        cut = buffer.rfind(b"\n", 0, end) + 1
+        if cut == 0:  # no line end yet: a line longer than a block
+            tail = bytes(buffer[:end])
+            continue
+        tail = bytes(buffer[cut:end])
+        yield memoryview(buffer)[:cut]
+
+
+def _blocked_pieces(path, written, delimiter, compression, bar):
+    """The rows after the header, read (gunzipped where ``compression`` is "gzip") in blocks of
+    :data:`BLOCK_BYTES` that end at a line end, which pyarrow parses on threads, each copied in
+    file order into one preallocated array per column (:func:`_fast_pieces`'s contract).
 
     The peak is the arrays plus a few blocks in flight, not the text nor a second copy of the
     numbers. The arrays are sized from the first block's lines per byte (2 % over; pages past
     the rows written are never touched, so never resident), grown by a quarter with
     ``ndarray.resize`` if the rest has more rows (``realloc``: one column at a time moves, if
     any), and the columns are views of the rows read (the arrays cut by ``realloc`` first
-    where more than 5 % of them is spare). A file with bare carriage returns as line ends goes to
-    the other readers: its blocks would not end at a line.
+    where more than 5 % of them is spare). A gzip file is inflated by pyarrow's stream (0.33 s
+    for 100 MB of text, Python's gzip 0.58 s), which refuses a damaged or truncated one; the
+    other readers then read it and name the damage. A file with bare carriage returns as line
+    ends goes to the other readers too: its blocks would not end at a line.
     """
     pa = arrow()
     csv = pa.csv
-    options = _arrow_options(written, delimiter)
-    options["read_options"] = csv.ReadOptions(column_names=list(written), use_threads=False, block_size=1 << 30)
+    options = {  # every column float64; no text taken as missing (an empty field is an error, nan not finite)
+        "read_options": csv.ReadOptions(column_names=list(written), use_threads=False, block_size=1 << 30),
+        "parse_options": csv.ParseOptions(delimiter=delimiter),
+        "convert_options": csv.ConvertOptions(
+            column_types=dict.fromkeys(written, pa.float64()), null_values=[], strings_can_be_null=False
+        ),
+    }
+    options["memory_pool"] = _parse_pool(pa)
     threads = max(1, min(4, os.cpu_count() or 1))
-    size = os.path.getsize(path)
-    with open(path, "rb") as handle:
-        if not handle.readline().endswith(b"\n"):  # the header (the text reader has checked it)
-            return None, False
-        start = handle.tell()
-        first = handle.read(BLOCK_BYTES)
-        lines = first[:-1] if first.endswith(b"\r") else first  # a block may end inside a CR LF
-        if lines.count(b"\r") != lines.count(b"\r\n"):
-            return None, False
-        handle.seek(start)
-        capacity = int((size - start) / max(len(first), 1) * max(first.count(b"\n"), 1) * 1.02) + 16
-        out = [np.empty(capacity) for _ in written]
-        rows, finite = 0, True
+    size = text_size(path)
+    out, rows, capacity, finite = None, 0, 0, True
 
-        def place(result, length):
-            nonlocal rows, capacity, finite
-            columns, all_finite = result
-            finite &= all_finite
-            count = len(columns[0])
-            if rows + count > capacity:
-                capacity = max(rows + count, int(capacity * 1.25))
-                for array in out:
-                    array.resize(capacity, refcheck=False)
-            for array, column in zip(out, columns):
-                array[rows : rows + count] = column
-            rows += count
-            bar.update(length)
+    def place(result, length):
+        nonlocal rows, capacity, finite
+        columns, all_finite = result
+        finite &= all_finite
+        count = len(columns[0])
+        if rows + count > capacity:
+            capacity = max(rows + count, int(capacity * 1.25))
+            for array in out:
+                array.resize(capacity, refcheck=False)
+        for array, column in zip(out, columns):
+            array[rows : rows + count] = column
+        rows += count
+        bar.update(length)
 
-        pending = collections.deque()
-        try:
-            with ThreadPoolExecutor(threads) as pool:
-                try:
-                    while True:
-                        data = handle.read(BLOCK_BYTES)
-                        if not data:
-                            break
-                        if len(data) == BLOCK_BYTES and not data.endswith(b"\n"):
-                            data += handle.readline()  # to the line's end
-                        pending.append((pool.submit(_parse_block, data, options), len(data)))
-                        while len(pending) > threads:  # the blocks in flight: the threads' and one more
-                            future, length = pending.popleft()
-                            place(future.result(), length)
-                    while pending:
+    pending = collections.deque()
+    try:
+        with (
+            pa.input_stream(str(path), compression="gzip") if compression == "gzip" else open(path, "rb") as handle,
+            ThreadPoolExecutor(threads) as pool,
+        ):
+            try:
+                for block in _line_blocks(handle):
+                    if out is None:  # the first block: the header (the text reader has checked it), then rows
+                        start = bytes(block).find(b"\n") + 1
+                        lines = bytes(block[start:])
+                        lines = lines[:-1] if lines.endswith(b"\r") else lines
+                        if start == 0 or lines.count(b"\r") != lines.count(b"\r\n"):
+                            return None, False
+                        bar.update(start)
+                        capacity = int((size - start) / max(len(block) - start, 1) * max(lines.count(b"\n"), 1) * 1.02)
+                        out = [np.empty(capacity + 16) for _ in written]
+                        capacity += 16
+                        block = block[start:]
+                        if not len(block):  # the header alone: the rows (one, without a line end) follow
+                            continue
+                    pending.append((pool.submit(_parse_block, block, options), len(block)))
+                    while len(pending) > threads:  # the blocks in flight: the threads' and one more
                         future, length = pending.popleft()
                         place(future.result(), length)
-                finally:
-                    for future, _ in pending:
-                        future.cancel()
-        except (pa.ArrowInvalid, pa.ArrowTypeError):
-            return None, False
+                while pending:
+                    future, length = pending.popleft()
+                    place(future.result(), length)
+            finally:
+                for future, _ in pending:
+                    future.cancel()
+    except (pa.ArrowInvalid, pa.ArrowTypeError, OSError):
+        return None, False
+    if out is None:
+        return None, False
     if rows < 0.95 * capacity:  # a large overestimate given back; a few % stay as pages never touched
         for array in out:
             array.resize(rows, refcheck=False)
     return [[array[:rows]] for array in out], finite
-
-
-def _arrow_pieces(path, written, delimiter, bar):
-    """The rows after the header by pyarrow's streaming CSV reader (every column float64; no
-    text taken as missing, so an empty field is an error and ``nan`` a non-finite value), as
-    per-column pieces; None where pyarrow will not parse the file (spaces around numbers, a row
-    of another width, a word), which numpy's reader then reads or names the row of."""
-    pa = arrow()
-    csv = pa.csv
-    compression = _compression(path)
-    options = _arrow_options(written, delimiter)
-    options["read_options"] = csv.ReadOptions(skip_rows=1, column_names=list(written), block_size=1 << 22)
-    pieces = [[] for _ in written]
-    try:
-        with pa.input_stream(str(path), compression=compression) as stream:
-            done = 0
-            for batch in csv.open_csv(stream, **options):
-                for i in range(batch.num_columns):
-                    pieces[i].append(batch.column(i).to_numpy())
-                position = stream.tell() if compression is None else done + batch.num_rows * batch.num_columns * 12
-                bar.update(position - done)  # a gzip stream has no position: about 12 bytes a value
-                done = position
-    except (pa.ArrowInvalid, pa.ArrowTypeError):
-        return None
-    return pieces
 
 
 def _read_parquet(path, allowed, required, gravity):

@@ -219,3 +219,24 @@ def test_the_blocked_reader_holds_the_numbers_once(tmp_path, reader, monkeypatch
     arrays = sum(values.nbytes for values in trace.values())
     assert arrays == rows * 4 * 8
     assert peak < 1.2 * arrays, (peak, arrays)
+
+
+@pytest.mark.parametrize("reader", ["pyarrow", "numpy"], indirect=True)
+def test_a_trace_too_large_for_its_reader_is_refused_before_reading(tmp_path, reader, monkeypatch):
+    """1,000 rows x 3 columns (under 64 kB: counted exactly) are 24,000 bytes of numbers. With
+    80 kB available (half, 40 kB, to spare), pyarrow's blocks need 1.35 x 24 kB = 32.4 kB and read
+    it; numpy's chunks need 2.1 x 24 kB = 50.4 kB: refused, naming the estimate and the reader.
+    Where pyarrow refuses the text (a word in the last row), numpy's estimate is checked before
+    numpy reads it."""
+    from rotorcue import budget
+
+    monkeypatch.setattr(budget, "available_memory", lambda: 80_000)
+    path = tmp_path / "t.csv"
+    write_trace(path, {"t": np.arange(1000.0), "specific_force_x": np.ones(1000), "specific_force_z": np.zeros(1000)})
+    message = r"needs about 50.4 kB .*about 2.4e\+04 bytes of numbers .* x 2.1 at the peak of numpy reading"
+    if reader == "pyarrow":
+        assert read_trace(path)["t"].size == 1000
+        path.write_text(path.read_text() + "1000,abc,0\n")  # 1001 rows: 24,024 bytes
+        message = message.replace("50.4", "50.5")
+    with pytest.raises(budget.TooLarge, match=message):
+        read_trace(path)

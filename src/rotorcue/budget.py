@@ -25,7 +25,10 @@ OMCT_BYTES_PER_SAMPLE = 400.0  # time-domain OMCT record: inputs, washout states
 OMCT_SECONDS_PER_SAMPLE = 0.9e-6  # the engine, per sample of one record (0.86 us measured)
 TRACE_WRITE_SECONDS_PER_VALUE = 0.6e-6  # write_trace, per value ("%.10g": 0.59 us measured)
 TRACE_WRITE_BYTES_PER_VALUE = 17.0  # write_trace, per value at most ("%.10g" and a delimiter; 12.3 typical)
-TRACE_BYTES_PER_FILE_BYTE = 2.1  # reading a trace CSV: the text chunks and the numbers, at the peak
+# Reading a trace CSV: the resident peak per byte of the float64 numbers read, by reader (first
+# read in a process, 100 MB; bench_traces.py): pyarrow's blocks 1.21 (gzip 1.31), pandas 3.81
+# (it maps the text; gzip 2.18), numpy's chunks 2.06.
+TRACE_PEAK_PER_NUMBER_BYTE = {"pyarrow": 1.35, "pandas": 3.9, "numpy": 2.1}
 RESAMPLE_BYTES_PER_VALUE = 8.0 * 6  # cubic spline: the grid, the result and the spline's coefficients
 ANALYTIC_SECONDS_PER_SETTING = 0.5e-3  # the analytic OMCT of one setting, ten tests
 FLIGHT_SECONDS = 2.5  # one task flown and cued (the 6-DOF hover, the longest: 2.3 s measured)

@@ -117,25 +117,60 @@ def read_trace(path, allowed=None, required=("t",), progress=None, gravity=None)
         return _read_parquet(path, allowed, required, gravity)
     handle = open_text(path, "trace file")  # gzip, a byte-order mark, CRLF; UTF-16 or binary refused
     size = text_size(path)
-    from . import budget
-
-    budget.check(
-        "trace file",
-        str(path),
-        memory=size * budget.TRACE_BYTES_PER_FILE_BYTE,
-        how=f"{size:.3g} bytes of text x {budget.TRACE_BYTES_PER_FILE_BYTE:g} at the peak of reading",
-        valid="a shorter record (split it, or decimate it first)",
-    )
     with handle, reading(path, "trace file"):
         written, delimiter = _header(path, handle)
         header, factors = _si_header(path, written, gravity)
         _check_columns(path, header, allowed, required)
+        numbers = _numbers_bytes(path, size, len(written))
+        reader = _reader(delimiter)
+        _check_memory(path, numbers, reader)
         show = (size > PROGRESS_BYTES) if progress is None else progress
         with ProgressBar(size, f"reading {os.path.basename(str(path))}", show=None if show else False, unit="B") as bar:
-            pieces, finite = _fast_pieces(path, written, delimiter, bar) if delimiter else (None, False)
+            pieces, finite = _fast_pieces(path, written, delimiter, reader, bar)
             if pieces is None:  # neither library, whitespace-delimited, or a file they will not parse
+                if reader != "numpy":
+                    _check_memory(path, numbers, "numpy")
                 pieces = _numpy_pieces(path, handle, header, delimiter, bar)
     return _columns(path, header, factors, pieces, finite)
+
+
+def _numbers_bytes(path, size, columns):
+    """About how many bytes of float64 numbers the ``size`` bytes of text of a trace of
+    ``columns`` columns hold: its first 64 kB of rows' lines per byte, times the size (exact
+    where the file is that short)."""
+    with open_text(path, "trace file") as sample, reading(path, "trace file"):
+        sample.readline()
+        text = sample.read(65536)
+    rows = sum(1 for line in text.splitlines() if line.strip())
+    return size * rows * columns * 8 / max(len(text), 1) if len(text) == 65536 else rows * columns * 8
+
+
+def _reader(delimiter):
+    """Which reader reads a trace (:func:`_fast_pieces`): "pyarrow", "pandas" or "numpy", the
+    first installed; numpy for a whitespace-delimited file (``delimiter`` None)."""
+    if delimiter is None:
+        return "numpy"
+    if arrow() is not None:
+        return "pyarrow"
+    try:
+        import pandas  # noqa: F401
+    except ImportError:
+        return "numpy"
+    return "pandas"
+
+
+def _check_memory(path, numbers, reader):
+    """Refuse a trace whose reading by ``reader`` would need more memory than the machine has."""
+    from . import budget
+
+    factor = budget.TRACE_PEAK_PER_NUMBER_BYTE[reader]
+    budget.check(
+        "trace file",
+        str(path),
+        memory=numbers * factor,
+        how=f"about {numbers:.3g} bytes of numbers (from its first rows) x {factor:g} at the peak of {reader} reading",
+        valid="a shorter record (split it, or decimate it first)",
+    )
 
 
 def _columns(path, header, factors, pieces, finite=False):
@@ -199,10 +234,10 @@ def _compression(path):
         return "gzip" if raw.read(2) == GZIP_MAGIC else None
 
 
-def _fast_pieces(path, written, delimiter, bar):
-    """The rows after the header by the best reader installed, by measurement (design record
-    §10; ``benchmarks/bench_traces.py``: 100 MB, 1.15 M rows x 7 columns, 65 MB of numbers,
-    2 cores):
+def _fast_pieces(path, written, delimiter, reader, bar):
+    """The rows after the header by ``reader`` (:func:`_reader`: the best installed, by
+    measurement; design record §10; ``benchmarks/bench_traces.py``: 100 MB, 1.15 M rows x 7
+    columns, 65 MB of numbers, 2 cores):
 
     - pyarrow installed: blocks of the text parsed on threads straight into the columns
       (:func:`_blocked_pieces`: 0.13-0.16 s, peak 1.11-1.13x the arrays, 1.2x on a process's
@@ -227,13 +262,13 @@ def _fast_pieces(path, written, delimiter, bar):
         Every value was checked finite (a column's sum is finite only if each value is).
     """
     compression = _compression(path)
-    if arrow() is not None:
+    if reader == "pyarrow":
         return _blocked_pieces(path, written, delimiter, compression, bar)
-    try:
+    if reader == "pandas":
         import pandas
-    except ImportError:
-        return None, False
-    return _pandas_pieces(pandas, path, written, delimiter, compression, bar)
+
+        return _pandas_pieces(pandas, path, written, delimiter, compression, bar)
+    return None, False
 
 
 def _all_finite(columns):

@@ -240,3 +240,16 @@ def test_a_trace_too_large_for_its_reader_is_refused_before_reading(tmp_path, re
         message = message.replace("50.4", "50.5")
     with pytest.raises(budget.TooLarge, match=message):
         read_trace(path)
+
+
+def test_a_header_row_beyond_its_bound_is_refused(tmp_path, monkeypatch):
+    """The header is read before the trace's size is checked, so its own length is bounded: a
+    first line of 50 characters with the bound at 40 is refused by name; at 60 it is read."""
+    path = tmp_path / "wide.csv"
+    names = ["t"] + [f"c{i:02d}" for i in range(12)]  # 1 + 12 x 4 = 49 characters, then the line end
+    path.write_text(",".join(names) + "\n" + ",".join("0" for _ in names) + "\n")
+    monkeypatch.setattr(traces, "HEADER_CHARS", 40)
+    with pytest.raises(RotorcueError, match="header row is longer than 40 characters"):
+        read_trace(path)
+    monkeypatch.setattr(traces, "HEADER_CHARS", 60)
+    assert list(read_trace(path)) == names

@@ -63,8 +63,17 @@ def _delimiter(line):
     return next((d for d in (",", ";", "\t") if d in line), None)
 
 
+#: The longest header row read (characters): its reading is bounded before the trace's size is.
+HEADER_CHARS = 1_000_000
+
+
 def _header(path, handle):
-    line = handle.readline()
+    line = handle.readline(HEADER_CHARS)
+    if len(line) == HEADER_CHARS and not line.endswith("\n"):
+        raise RotorcueError(
+            f"trace file {str(path)!r}: the header row is longer than {HEADER_CHARS:,} characters; "
+            "valid: a header row of column names"
+        )
     if not line.strip():
         raise RotorcueError(
             f"trace file {str(path)!r} is empty; valid: a header row of column names, then one "
@@ -139,9 +148,9 @@ def _numbers_bytes(path, size, columns):
     ``columns`` columns hold: its first 64 kB of rows' lines per byte, times the size (exact
     where the file is that short)."""
     with open_text(path, "trace file") as sample, reading(path, "trace file"):
-        sample.readline()
+        sample.readline(HEADER_CHARS)
         text = sample.read(65536)
-    rows = sum(1 for line in text.splitlines() if line.strip())
+    rows = max(sum(1 for line in text.splitlines() if line.strip()), 1 if text.strip() else 0)
     return size * rows * columns * 8 / max(len(text), 1) if len(text) == 65536 else rows * columns * 8
 
 

@@ -356,11 +356,19 @@ def _parse_block(data, options):
     return columns, _all_finite(columns)
 
 
+class _LongLine(Exception):
+    """A line longer than :data:`HEADER_CHARS` bytes: not a row of numbers the blocks can carry."""
+
+
 def _line_blocks(handle):
     """The bytes of ``handle`` in blocks of about :data:`BLOCK_BYTES` that end at a line end
-    (the last may not), as memoryviews of their own buffers (nothing copied but a partial line)."""
+    (the last may not), as memoryviews of their own buffers (nothing copied but a partial line).
+    A line longer than :data:`HEADER_CHARS` raises :class:`_LongLine` (carried on, it would be
+    copied again with every block)."""
     tail = b""
     while True:
+        if len(tail) > HEADER_CHARS:
+            raise _LongLine
         buffer = bytearray(len(tail) + BLOCK_BYTES)
         buffer[: len(tail)] = tail
         count = handle.readinto(memoryview(buffer)[len(tail) :])
@@ -435,7 +443,8 @@ def _blocked_pieces(path, written, delimiter, compression, bar):
                         if start == 0 or lines.count(b"\r") != lines.count(b"\r\n"):
                             return None, False
                         bar.update(start)
-                        capacity = int((size - start) / max(len(block) - start, 1) * max(lines.count(b"\n"), 1) * 1.02)
+                        per_byte = lines.count(b"\n") / max(len(block) - start, 1)  # rows (0: none whole yet)
+                        capacity = int((size - start) * per_byte * 1.02)
                         out = [np.empty(capacity + 16) for _ in written]
                         capacity += 16
                         block = block[start:]
@@ -451,7 +460,7 @@ def _blocked_pieces(path, written, delimiter, compression, bar):
             finally:
                 for future, _ in pending:
                     future.cancel()
-    except (pa.ArrowInvalid, pa.ArrowTypeError, OSError):
+    except (pa.ArrowInvalid, pa.ArrowTypeError, OSError, _LongLine):
         return None, False
     if out is None:
         return None, False

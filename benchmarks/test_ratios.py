@@ -133,6 +133,25 @@ def test_trace_reading_against_pandas(benchmark, tmp_path):
     record(benchmark, "pandas.read_csv", peer, goal=1)
 
 
+def test_trace_reading_peak_against_the_numbers(benchmark, tmp_path):
+    """Goal: a peak within 1.3x the numbers read (a fresh process per reading: bench_traces'
+    probe; the resident high-water mark after a one-row read, minus the size before). Its time
+    is the probe's, the process start included; the ratio kept is the peak's."""
+    sys.path.insert(0, str(__import__("pathlib").Path(__file__).parent))
+    from bench_traces import probe
+
+    from rotorcue.traces import write_trace
+
+    rows = 300_000
+    rng = np.random.default_rng(0)
+    path = tmp_path / "trace.csv"
+    write_trace(path, {"t": np.arange(rows) / 100.0, **{f"c{i}": rng.normal(size=rows) for i in range(6)}})
+    reading = benchmark.pedantic(probe, args=(str(path), ()), rounds=1)
+    ratio = reading["peak"] / (rows * 7 * 8)
+    benchmark.extra_info.update({"floor": "the numbers' bytes", "ratio": ratio, "goal": 1.3})
+    print(f"\n{benchmark.name}: {ratio:.2f}x the numbers ({reading['first'] / (rows * 7 * 8):.2f}x on a first read)")
+
+
 def test_command_line_start_against_the_import_floor(benchmark):
     """Goal: ``rotorcue omct --tests 6 --method analytic`` within 0.5x the import of numpy,
     scipy, python-control and CasADi (fresh processes)."""

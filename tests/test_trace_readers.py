@@ -248,20 +248,20 @@ def test_a_header_row_beyond_its_bound_is_refused(tmp_path, monkeypatch):
     path = tmp_path / "wide.csv"
     names = ["t"] + [f"c{i:02d}" for i in range(12)]  # 1 + 12 x 4 = 49 characters, then the line end
     path.write_text(",".join(names) + "\n" + ",".join("0" for _ in names) + "\n")
-    monkeypatch.setattr(traces, "HEADER_CHARS", 40)
+    monkeypatch.setattr(traces, "LINE_CHARS", 40)
     with pytest.raises(RotorcueError, match="header row is longer than 40 characters"):
         read_trace(path)
-    monkeypatch.setattr(traces, "HEADER_CHARS", 60)
+    monkeypatch.setattr(traces, "LINE_CHARS", 60)
     assert list(read_trace(path)) == names
 
 
 @pytest.mark.parametrize("reader", ["pyarrow"], indirect=True)
 def test_a_line_longer_than_the_bound_goes_to_numpy(tmp_path, reader, monkeypatch):
-    """A row longer than HEADER_CHARS is not carried from block to block (it would be copied again
+    """A row longer than LINE_CHARS is not carried from block to block (it would be copied again
     with each one): with the bound at 200 characters and 64-byte blocks, rows of 40 values of
     8 characters (359 with the commas) send the file to numpy's reader, which reads the same
     numbers."""
-    monkeypatch.setattr(traces, "HEADER_CHARS", 200)
+    monkeypatch.setattr(traces, "LINE_CHARS", 200)
     monkeypatch.setattr(traces, "BLOCK_BYTES", 64)
     names = ["t"] + [f"c{i}" for i in range(39)]  # 1 + 10 x 3 + 29 x 4 = 147 characters with commas
     rows = np.round(np.random.default_rng(2).uniform(1, 9, size=(5, 40)), 6)

@@ -3,13 +3,13 @@ is installed (``pip install "rotorcue[fast]"``), Parquet.
 
 CSV is read by the best reader installed (:func:`_fast_pieces`): pyarrow's CSV parser on
 blocks of the file (gzipped or not), on threads, straight into one array per column (the peak
-is about the numbers, 1.1-1.2x, not the text); else pandas' C reader; else, and for whitespace-delimited files,
-which neither splits, numpy's ``loadtxt`` in chunks. The numbers are the same whichever reads
-(a test holds them equal); ``benchmarks/bench_traces.py`` measures each against pandas' own
-``read_csv``. Files are written in chunks, with a progress bar for large files, whole or not at
-all (:mod:`rotorcue.outputs`). Sample times may be rounded (e.g. to 0.1 ms) or stored as
-float32: evenness is judged by :func:`rotorcue.signals.sample_interval` against a fitted
-uniform grid.
+is about the numbers, 1.1-1.2x, not the text); else pandas' C reader; else, and for
+whitespace-delimited files, which neither splits, numpy's ``loadtxt`` in chunks. The numbers
+are the same whichever reads (a test holds them equal); ``benchmarks/bench_traces.py``
+measures each against pandas' own ``read_csv``. Files are written in chunks, with a progress
+bar for large files, whole or not at all (:mod:`rotorcue.outputs`). Sample times may be
+rounded (e.g. to 0.1 ms) or stored as float32: evenness is judged by
+:func:`rotorcue.signals.sample_interval` against a fitted uniform grid.
 """
 
 import collections
@@ -63,15 +63,16 @@ def _delimiter(line):
     return next((d for d in (",", ";", "\t") if d in line), None)
 
 
-#: The longest header row read (characters): its reading is bounded before the trace's size is.
-HEADER_CHARS = 1_000_000
+#: The longest line read (characters): the header's reading is bounded before the trace's size is
+#: checked, and a longer row is not carried from block to block by the blocked reader.
+LINE_CHARS = 1_000_000
 
 
 def _header(path, handle):
-    line = handle.readline(HEADER_CHARS)
-    if len(line) == HEADER_CHARS and not line.endswith("\n"):
+    line = handle.readline(LINE_CHARS)
+    if len(line) == LINE_CHARS and not line.endswith("\n"):
         raise RotorcueError(
-            f"trace file {str(path)!r}: the header row is longer than {HEADER_CHARS:,} characters; "
+            f"trace file {str(path)!r}: the header row is longer than {LINE_CHARS:,} characters; "
             "valid: a header row of column names"
         )
     if not line.strip():
@@ -148,7 +149,7 @@ def _numbers_bytes(path, size, columns):
     ``columns`` columns hold: its first 64 kB of rows' lines per byte, times the size (exact
     where the file is that short)."""
     with open_text(path, "trace file") as sample, reading(path, "trace file"):
-        sample.readline(HEADER_CHARS)
+        sample.readline(LINE_CHARS)
         text = sample.read(65536)
     rows = max(sum(1 for line in text.splitlines() if line.strip()), 1 if text.strip() else 0)
     return size * rows * columns * 8 / max(len(text), 1) if len(text) == 65536 else rows * columns * 8
@@ -282,8 +283,8 @@ def _fast_pieces(path, written, delimiter, reader, bar):
 
 def _all_finite(columns):
     """Whether every value of the 1-D float arrays is finite, by their sums: a nan or an inf makes
-    a sum nan or inf. (A finite column whose sum overflows is reported as not finite; the caller
-    then has numpy's reader read it, which reads the same numbers.)"""
+    a sum nan or inf. (A finite column whose sum overflows is reported as not finite: the blocked
+    reader's columns are then scanned value by value, pandas' file read again by numpy's reader.)"""
     with np.errstate(over="ignore", invalid="ignore"):
         return all(np.isfinite(np.add.reduce(column)) for column in columns)
 
@@ -357,17 +358,17 @@ def _parse_block(data, options):
 
 
 class _LongLine(Exception):
-    """A line longer than :data:`HEADER_CHARS` bytes: not a row of numbers the blocks can carry."""
+    """A line longer than :data:`LINE_CHARS` bytes: not a row of numbers the blocks can carry."""
 
 
 def _line_blocks(handle):
     """The bytes of ``handle`` in blocks of about :data:`BLOCK_BYTES` that end at a line end
     (the last may not), as memoryviews of their own buffers (nothing copied but a partial line).
-    A line longer than :data:`HEADER_CHARS` raises :class:`_LongLine` (carried on, it would be
+    A line longer than :data:`LINE_CHARS` raises :class:`_LongLine` (carried on, it would be
     copied again with every block)."""
     tail = b""
     while True:
-        if len(tail) > HEADER_CHARS:
+        if len(tail) > LINE_CHARS:
             raise _LongLine
         buffer = bytearray(len(tail) + BLOCK_BYTES)
         buffer[: len(tail)] = tail
@@ -437,9 +438,9 @@ def _blocked_pieces(path, written, delimiter, compression, bar):
             try:
                 for block in _line_blocks(handle):
                     if out is None:  # the first block: the header (the text reader has checked it), then rows
-                        start = bytes(block).find(b"\n") + 1
-                        lines = bytes(block[start:])
-                        lines = lines[:-1] if lines.endswith(b"\r") else lines
+                        first = bytes(block)
+                        start = first.find(b"\n") + 1
+                        lines = first[start:-1] if first.endswith(b"\r") else first[start:]
                         if start == 0 or lines.count(b"\r") != lines.count(b"\r\n"):
                             return None, False
                         bar.update(start)

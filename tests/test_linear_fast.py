@@ -112,8 +112,92 @@ def test_the_coarse_phase_guide_gives_the_dense_guides_branches(monkeypatch):
     coarse = analytic_batch(settings)
     monkeypatch.setattr(core, "COARSE_FROM", len(settings) + 1)
     dense = analytic_batch(settings)
-    np.testing.assert_array_equal(coarse.gain, dense.gain)
+    # The gains to rounding only: the many-settings path scales the tilts in one pass and finds the
+    # rate limiter's rejoin by Newton's method (tests below), the few-settings one splits and bisects.
+    np.testing.assert_allclose(coarse.gain, dense.gain, rtol=1e-12, atol=0)
     np.testing.assert_allclose(coarse.phase_deg, dense.phase_deg, rtol=0, atol=1e-9)
+
+
+def test_the_tilts_scaled_in_one_pass_equal_the_describing_functions_split():
+    """limited_responses scales each tilt angle by a complex gain in one pass; by linearity (each
+    tilt enters only downstream of its own low-pass) that is the split the few-settings path
+    forms from three passes, H(1, 1) + (N_p - 1) (H(1, 1) - H(0, 1)) + (N_r - 1) (H(1, 1) - H(1, 0)),
+    to rounding, for random settings of both structures and random complex gains on the pitch
+    drive (gravity's surge reaches the pitch tilt) and the sway drive (the roll tilt). By hand:
+    gains of 1 leave the full response to the bit (x 1 is exact), and gains of 0 remove both tilts
+    as the zeroed signals do."""
+    from rotorcue.cueing.linear import limited_responses, tilt_variants
+    from rotorcue.omct.analytic import unit_drive
+    from rotorcue.omct.definitions import load_signal_table
+
+    rng = np.random.default_rng(31)
+    settings = [_random_setting(rng, STRUCTURES[k % 2]) for k in range(12)]
+    omega = load_signal_table().frequencies
+    shape = (len(settings), omega.size)
+    for axis in ("pitch", "sway", "surge", "roll"):
+        drive = unit_drive(axis, omega, settings[0].gravity)
+        full, no_pitch, no_roll = tilt_variants(settings, omega, drive)
+        n_pitch, n_roll = (rng.uniform(0.2, 1.0, shape) * np.exp(-1j * rng.uniform(0, 1.2, shape)) for _ in range(2))
+        split = full + (n_pitch - 1) * (full - no_pitch) + (n_roll - 1) * (full - no_roll)
+        scaled = limited_responses(settings, omega, drive, n_pitch, n_roll)
+        scale = np.max(np.abs(split), axis=(1, 2), keepdims=True) + 1e-300
+        assert np.max(np.abs(scaled - split) / scale) < 1e-13, axis
+        np.testing.assert_array_equal(limited_responses(settings, omega, drive, np.ones(shape), np.ones(shape)), full)
+        neither = linear_responses(settings, omega, pitch_tilt=False, roll_tilt=False, drive=drive)
+        np.testing.assert_array_equal(
+            limited_responses(settings, omega, drive, np.zeros(shape), np.zeros(shape)), neither
+        )
+
+
+def test_a_few_outputs_are_those_rows_of_all_of_them():
+    """linear_responses with ``outputs`` evaluates only the blocks those outputs depend on: the same
+    bits as the same rows of the whole evaluation, in the order asked for, both structures. By hand,
+    what is skipped: for the yaw angle the translational channel after the attitude (the attitude
+    sum is one block, so it keeps the tilts it also sums); for a specific force the three position
+    integrals alone (it reads the accelerations before them)."""
+    from rotorcue.cueing.linear import _needed
+    from rotorcue.cueing.signal_flow import OUTPUTS, signal_flow
+    from rotorcue.omct.analytic import unit_drive
+
+    rng = np.random.default_rng(32)
+    settings = [_random_setting(rng, STRUCTURES[k % 2]) for k in range(6)]
+    for axis in ("pitch", "surge", "yaw"):
+        drive = unit_drive(axis, OMEGA, settings[0].gravity)
+        every = linear_responses(settings, OMEGA, drive=drive)
+        for names in (("simulator_pitch", "simulator_specific_force_x"), ("simulator_z",), ("simulator_yaw",)):
+            few = linear_responses(settings, OMEGA, drive=drive, outputs=names)
+            np.testing.assert_array_equal(few, every[[OUTPUTS.index(n) for n in names]])
+    translational = [f"{kind}_{axis}" for axis in ("surge", "sway", "heave") for kind in ("highpass", "integrate")]
+    for structure in STRUCTURES:
+        flow = signal_flow(structure)
+        for names, skipped in (
+            (("simulator_yaw",), ["to_inertial", *translational, "to_simulator"]),
+            (("simulator_specific_force_x",), [name for name in translational if name.startswith("integrate")]),
+        ):
+            needed = _needed(structure, names)
+            assert [b.name for k, b in enumerate(flow) if k not in needed] == skipped, names
+
+
+def test_many_settings_equal_their_rows_to_1e_12():
+    """The many-settings path (40 settings, above COARSE_FROM: tilts scaled in one pass, Newton's
+    rejoin, the coarse phase guide) against run_omct's rows of each of eight of them, rate limited
+    and not, both structures: gain and phase to 1e-12, the rate-limit flags equal."""
+    from rotorcue.omct import core
+    from rotorcue.omct.run import analytic_batch, run_omct
+
+    rng = np.random.default_rng(33)
+    settings = [_random_setting(rng, STRUCTURES[k % 2]) for k in range(20)]
+    settings += [s.with_overrides({"tilt.rate_limit": rng.uniform(1.0, 6.0)}) for s in settings]
+    assert len(settings) >= core.COARSE_FROM
+    batch = analytic_batch(settings)
+    assert batch.rate_limited[20:].any()
+    for k in (0, 1, 7, 20, 21, 30, 38, 39):
+        rows = run_omct(settings[k], method="analytic")
+        for key in ("gain", "phase_deg"):
+            np.testing.assert_allclose(
+                np.reshape([r[key] for r in rows], (10, 12)), getattr(batch, key)[k], rtol=1e-12, atol=1e-12
+            )
+        np.testing.assert_array_equal(np.reshape([r["rate_limited"] for r in rows], (10, 12)), batch.rate_limited[k])
 
 
 def test_drives_stacked_in_one_pass_equal_each_drive_alone():

@@ -184,6 +184,38 @@ def test_describing_function_vectorised_against_a_root_finder():
     assert edge[0] == pytest.approx(edge[1], abs=1e-6)
 
 
+def test_newtons_rejoin_gives_the_bisections_describing_function():
+    """The batch's rejoin by Newton's method against the one-call path's bisection: over 20,000
+    values of rho across the partly limited range, and within 1e-15 of both its ends (near rho = 1
+    the rejoin is a near-double root, the slowest case), the describing functions agree to 2e-15
+    relative (N does not move to first order with the rejoin: the ramp meets the sine there), and
+    both meet brentq's and quad's reference. By hand at the fully limited edge, rho = 2 /
+    sqrt(4 + pi^2): the rejoin is the half-period, pi + phi_d. A bad method is refused by name."""
+    from rotorcue.errors import RotorcueError
+    from rotorcue.omct.describing import _rejoin_newton
+
+    rng = np.random.default_rng(4)
+    rhos = np.concatenate(
+        [
+            rng.uniform(FULLY_LIMITED_RHO, 1.0, 20_000),
+            1.0 - np.logspace(-15, -2, 60),
+            FULLY_LIMITED_RHO * (1.0 + np.logspace(-15, -2, 60)),
+        ]
+    )
+    amplitude = 1.0 / rhos  # omega = R = 1
+    newton = rate_limiter_df(amplitude, 1.0, 1.0, rejoin="newton")
+    bisection = rate_limiter_df(amplitude, 1.0, 1.0)
+    assert np.max(np.abs(newton - bisection) / np.abs(bisection)) < 2e-15
+    for rho, n in zip(rhos[:5], newton[:5]):
+        assert n == pytest.approx(_partly_limited_reference(rho), abs=1e-10)
+    edge = np.array([FULLY_LIMITED_RHO])
+    depart = -np.arccos(edge)
+    assert _rejoin_newton(edge, depart)[0] == pytest.approx(math.pi + depart[0], abs=1e-12)
+    for bad in ("brent", None, 1):
+        with pytest.raises(RotorcueError, match="rejoin"):
+            rate_limiter_df(2.0, 1.0, 1.0, rejoin=bad)
+
+
 @pytest.mark.parametrize("structure", ["reid-nahon", "uncompensated"])
 @pytest.mark.parametrize("amplitude", [0.5, 1.0, 1.5, 2.0])
 def test_describing_function_predicts_test6_with_limiter(paper, table, amplitude, structure):

@@ -21,13 +21,15 @@ def kept():
     close_kept_pools()
 
 
-def test_a_parallel_analytic_sweep_is_the_serial_one_and_keeps_its_workers(kept):
-    """40 settings in 5 jobs of 8 on two workers: every array equal to the one-process sweep's
-    (the same settings reach the same arithmetic); the second call runs on the same pool."""
+@pytest.mark.parametrize("chunk", [8, 40])
+def test_a_parallel_analytic_sweep_is_the_serial_one_and_keeps_its_workers(kept, chunk):
+    """80 settings in jobs of 8 (the few-settings path) or 40 (the many-settings one) on two
+    workers: every array equal to the one-process sweep's in chunks of the same size (the same
+    settings reach the same arithmetic); the second call runs on the same pool."""
     washout = load_washout("srs_reference")
-    settings = [washout.with_overrides({"surge.omega_lp": x}) for x in np.linspace(0.5, 4.0, 40)]
-    serial = analytic_sweep(settings, workers=1, tests=[1, 6], progress=False)
-    parallel = analytic_sweep(settings, workers=2, chunk=8, tests=[1, 6], progress=False)
+    settings = [washout.with_overrides({"surge.omega_lp": x}) for x in np.linspace(0.5, 4.0, 80)]
+    serial = analytic_sweep(settings, workers=1, chunk=chunk, tests=[1, 6], progress=False)
+    parallel = analytic_sweep(settings, workers=2, chunk=chunk, tests=[1, 6], progress=False)
     assert parallel.tests == serial.tests == (1, 6)
     for key in ("omega_rad_s", "gain", "phase_deg", "rate_limited"):
         assert np.array_equal(getattr(parallel, key), getattr(serial, key)), key

@@ -15,10 +15,12 @@ The ``zero`` signals (e.g. ``{"tilt_pitch"}``) are held at zero, which gives the
 describing-function split needs (one tilt angle removed).
 """
 
+from functools import lru_cache
+
 import numpy as np
 
 from .parameters import STRUCTURES
-from .signal_flow import INPUTS, OUTPUTS, signal_flow
+from .signal_flow import INPUTS, OUTPUTS, TILT, signal_flow
 
 _SETTING_KEYS = ("gain", "omega_n", "zeta", "omega_b", "omega_lp", "zeta_lp")
 
@@ -189,8 +191,23 @@ def _sum_scaled(a, c, b):
     return c * b if a is None else a + c * b
 
 
-def _responses(batch, omega, zero, drive, width):
-    """One pass over the flow for a batch of one structure; leading axis ``width``."""
+@lru_cache(maxsize=None)
+def _needed(structure, outputs):
+    """The blocks of the flow that some of ``outputs`` depends on (their indices in the flow),
+    walked back from those outputs; every other block's signals are left unevaluated."""
+    flow = signal_flow(structure)
+    wanted, needed = set(outputs), set()
+    for k in range(len(flow) - 1, -1, -1):
+        if wanted.intersection(flow[k].outputs):
+            needed.add(k)
+            wanted.update(flow[k].inputs)
+    return frozenset(needed)
+
+
+def _responses(batch, omega, zero, drive, width, gains=None, outputs=OUTPUTS):
+    """One pass over the flow for a batch of one structure; leading axis ``width``; a signal of
+    ``gains`` multiplied by its array (broadcast to (width, setting, frequency)) where written;
+    only the blocks ``outputs`` depend on (the same operations on those, so the same bits)."""
     structure = batch.settings[0].structure
     s = 1j * omega[None, :]
     shape = (width, len(batch), omega.size)
@@ -201,7 +218,10 @@ def _responses(batch, omega, zero, drive, width):
             signals[name][i] = 1.0
     else:  # one drive applied, repeated along the leading axis; an undriven input is zero
         signals = {name: np.broadcast_to(d, shape) if d.any() else None for name, d in zip(INPUTS, drive)}
-    for block in signal_flow(structure):
+    needed = _needed(structure, outputs)
+    for k, block in enumerate(signal_flow(structure)):
+        if k not in needed:
+            continue
         for name, value in zip(block.outputs, _evaluate(block, [signals[n] for n in block.inputs], batch, omega, s)):
             if value is not None:
                 if value.shape != shape:  # most already are: broadcast_to costs microseconds a call
@@ -209,29 +229,33 @@ def _responses(batch, omega, zero, drive, width):
                 if name in zero:
                     value = value.copy()
                     value[zero[name]] = 0.0
+                if gains and name in gains:
+                    value = value * gains[name]
             signals[name] = value
-    return np.stack([np.zeros(shape, dtype=complex) if signals[n] is None else signals[n] for n in OUTPUTS])
+    return np.stack([np.zeros(shape, dtype=complex) if signals.get(n) is None else signals[n] for n in outputs])
 
 
-def _evaluate_batch(params, omega, zero, drive, width):
+def _evaluate_batch(params, omega, zero, drive, width, gains=None, outputs=OUTPUTS):
     batch = as_batch(params)
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
     if drive is not None:  # (6, [width,] setting or 1, frequency): a width axis drives each width apart
         drive = np.asarray(drive, dtype=complex)
         drive = drive[:, None] if drive.ndim == 2 else drive
-    result = np.empty((len(OUTPUTS), width, len(batch), omega.size), dtype=complex)
+    result = np.empty((len(outputs), width, len(batch), omega.size), dtype=complex)
     for members in batch.members.values():
         if not members:
             continue
         part = batch if len(members) == len(batch) else batch.subset(members)
-        d = None
+        d, g = None, gains
         if drive is not None:
             d = drive[..., members, :] if drive.shape[-2] > 1 else drive
-        result[:, :, members] = _responses(part, omega, zero, d, width)
+        if gains and part is not batch:
+            g = {name: gain[..., members, :] for name, gain in gains.items()}
+        result[:, :, members] = _responses(part, omega, zero, d, width, g, outputs)
     return result
 
 
-def linear_responses(params, omega, pitch_tilt=True, roll_tilt=True, drive=None):
+def linear_responses(params, omega, pitch_tilt=True, roll_tilt=True, drive=None, outputs=None):
     """Complex responses ``[output, input, frequency]`` (:data:`OUTPUTS` x :data:`INPUTS`).
 
     Parameters
@@ -246,17 +270,23 @@ def linear_responses(params, omega, pitch_tilt=True, roll_tilt=True, drive=None)
         Input amplitudes, shape (6, n) or (6, S, n) (:data:`INPUTS` order): the outputs for that
         drive, ``[output, frequency]`` or ``[output, setting, frequency]`` (six times cheaper
         than every input's response when only one drive is wanted).
+    outputs : tuple of str, optional
+        With a drive: only these of :data:`OUTPUTS`, in this order (the blocks none of them
+        depends on are not evaluated; each the same bits as in the whole evaluation).
 
     Returns
     -------
-    ndarray of complex, shape (9, 6, n) or (9, 6, S, n); without the input axis given a drive
+    ndarray of complex, shape (9, 6, n) or (9, 6, S, n); without the input axis given a drive,
+    and with ``outputs`` one row per output named
     """
     single = not isinstance(params, (list, tuple, WashoutBatch))
     zero = {name: slice(None) for name, keep in (("tilt_pitch", pitch_tilt), ("tilt_roll", roll_tilt)) if not keep}
     if drive is None:
         result = _evaluate_batch(params, omega, zero, None, len(INPUTS))
         return result[:, :, 0] if single else result
-    result = _evaluate_batch(params, omega, zero, drive, 1)[:, 0]
+    result = _evaluate_batch(params, omega, zero, drive, 1, outputs=OUTPUTS if outputs is None else tuple(outputs))[
+        :, 0
+    ]
     return result[:, 0] if single else result
 
 
@@ -300,6 +330,35 @@ def tilt_variants(params, omega, drive):
     ndarray of complex
     """
     return stacked_responses(params, omega, [drive], tilt_variants=True)[0]
+
+
+def limited_responses(params, omega, drive, pitch_gain, roll_gain):
+    """The outputs for a drive with the tilt angles scaled by complex gains (the rate limiter's
+    describing functions), in one pass.
+
+    The flow is linear and each tilt angle enters it only downstream of its own low-pass (no
+    path joins the two), so the outputs are affine in each tilt's gain without a cross term:
+    with H(a, b) the outputs for the pitch tilt scaled by a and the roll tilt by b,
+    H(N_p, N_r) = H(1, 1) + (N_p - 1) (H(1, 1) - H(0, 1)) + (N_r - 1) (H(1, 1) - H(1, 0)), the
+    split of :func:`tilt_variants` evaluated as one pass instead of three (the same values to
+    rounding: ``tests/test_linear_fast.py``).
+
+    Parameters
+    ----------
+    params : sequence of WashoutParameters or WashoutBatch
+    omega : array_like
+        Frequencies (rad/s).
+    drive : array_like of complex, shape (6, n) or (6, S, n)
+    pitch_gain, roll_gain : array_like of complex, shape (S, n)
+        The factors on ``tilt_pitch`` and ``tilt_roll``.
+
+    Returns
+    -------
+    ndarray of complex, shape (9, S, n)
+    """
+    drive = np.asarray(drive, dtype=complex)
+    gains = {name: np.asarray(gain, dtype=complex) for name, gain in zip(TILT, (pitch_gain, roll_gain))}
+    return _evaluate_batch(params, omega, {}, drive, 1, gains)[:, 0]
 
 
 def stacked_responses(params, omega, drives, tilt_variants=False):

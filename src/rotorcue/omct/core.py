@@ -31,7 +31,7 @@ from typing import Callable, Optional
 import numpy as np
 
 from ..cueing.hexapod import actuator_lengths
-from ..cueing.linear import as_batch, linear_responses, stacked_responses
+from ..cueing.linear import as_batch, limited_responses, linear_responses, stacked_responses
 from ..cueing.motion import simulate_motion
 from ..cueing.signal_flow import INPUTS, OUTPUTS
 from ..phase import anchored, branch_curve, nearest_branch, unwrap
@@ -144,11 +144,11 @@ def _grids(excitations):
     return list(groups.values())
 
 
-def _combine(per_output, output, omega, gravity):
-    """An OMCT output signal from the linear washout outputs (``[output, ..., F]``)."""
+def _combine(per_output, output, omega, gravity, names=OUTPUTS):
+    """An OMCT output signal from the linear washout outputs (``[output, ..., F]``, the rows
+    ``names``)."""
     return sum(
-        np.asarray(c) * per_output[OUTPUTS.index(name)]
-        for name, c in linear_combination(output, omega, gravity).items()
+        np.asarray(c) * per_output[names.index(name)] for name, c in linear_combination(output, omega, gravity).items()
     )
 
 
@@ -192,7 +192,12 @@ def analytic_many(settings, excitations, describing_function=True):
     """:func:`analytic` of several excitations; for fewer than :data:`COARSE_FROM` settings
     those at the same frequencies in one pass over the flow
     (:func:`rotorcue.cueing.linear.stacked_responses`) and one describing function (the same
-    values, one walk instead of one per excitation).
+    values, one walk instead of one per excitation). From :data:`COARSE_FROM` settings (a batch's
+    arithmetic, not its Python, is the cost) one pass per excitation, a rate-limited one with its
+    tilts scaled by the describing function (:func:`rotorcue.cueing.linear.limited_responses`, one
+    pass instead of the split's three) whose rejoin is found by Newton's method: the few-settings
+    values to rounding (``tests/test_linear_fast.py``: 1e-12), which keeps every row a report
+    writes (one setting, or a handful) the bits it had.
 
     Returns
     -------
@@ -204,7 +209,8 @@ def analytic_many(settings, excitations, describing_function=True):
     results = [None] * len(excitations)
     # Few settings: a pass's cost is its Python overhead, paid once for the stack. Many: its
     # arithmetic, which stacking adds to (the inputs a drive leaves at rest carried as zeros).
-    groups = _grids(excitations) if len(settings) < COARSE_FROM else [[k] for k in range(len(excitations))]
+    many = len(settings) >= COARSE_FROM
+    groups = [[k] for k in range(len(excitations))] if many else _grids(excitations)
     for group in groups:
         members = [excitations[k] for k in group]
         omega = np.asarray(members[0].omega, dtype=float)
@@ -213,11 +219,14 @@ def analytic_many(settings, excitations, describing_function=True):
         linear = np.ones(len(members), dtype=bool)
         if describing_function:
             pitch_amp, roll_amp = _tilt_amplitudes(settings, omega, drives)  # (E, S, F)
-            n_pitch, n_roll = rate_limiter_df(np.stack([pitch_amp, roll_amp]), omega, settings.rate_limit)
+            rejoin = "newton" if many else "bisection"
+            n_pitch, n_roll = rate_limiter_df(np.stack([pitch_amp, roll_amp]), omega, settings.rate_limit, rejoin)
             limited = np.maximum(pitch_amp, roll_amp) * omega > settings.rate_limit
             linear = np.all((n_pitch == 1) & (n_roll == 1), axis=(1, 2))
         if np.all(linear):
             per_output = stacked_responses(settings, omega, drives)  # (E, 9, S, F)
+        elif many:  # one excitation: its tilts scaled in one pass, not three
+            per_output = [limited_responses(settings, omega, drives[0], n_pitch[0], n_roll[0])]
         else:
             variants = stacked_responses(settings, omega, drives, tilt_variants=True)  # (E, 3, 9, S, F)
             per_output = []
@@ -322,6 +331,19 @@ def _guide_grid(omega_bytes):
     return grid, at
 
 
+@functools.lru_cache(maxsize=64)
+def _coarse_grid(omega_bytes):
+    """The many-settings guide's grids: the dense grid and the coarse one (every
+    :data:`COARSE_STEPS`-th step's point of it and the excitation's own frequencies), read-only,
+    built once per frequency set."""
+    omega = np.frombuffer(omega_bytes, dtype=float)
+    dense = _dense_grid(omega)
+    coarse = np.union1d(dense[:: (GUIDE_POINTS - 1) // (COARSE_STEPS * (omega.size - 1))], omega)
+    dense.setflags(write=False)
+    coarse.setflags(write=False)
+    return dense, coarse
+
+
 def _dense_grid(omega):
     """The dense phase guide's :data:`GUIDE_POINTS` log-spaced frequencies over an excitation's span."""
     return np.logspace(np.log10(omega[0]), np.log10(omega[-1]), GUIDE_POINTS)
@@ -331,8 +353,7 @@ def _coarse_phases(settings, excitation, values):
     """Many settings' phases: the coarse grid, refined where it steps fast (:func:`analytic_phases`)."""
     omega = np.asarray(excitation.omega, dtype=float)
     raw = {p.label: _degrees(values[p.label]) for p in excitation.probes}
-    dense = _dense_grid(omega)
-    coarse = np.union1d(dense[:: (GUIDE_POINTS - 1) // (COARSE_STEPS * (omega.size - 1))], omega)
+    dense, coarse = _coarse_grid(omega.tobytes())
     responses = _probe_responses(settings, excitation, coarse)
     refine = np.zeros(coarse.size - 1, dtype=bool)  # coarse intervals read on the dense grid
     flagged = np.zeros(len(settings), dtype=bool)  # settings that need them
@@ -396,10 +417,18 @@ def _continuous(response):
 
 
 def _probe_responses(settings, excitation, grid):
-    """``{probe label: linear response on grid, shape (S, G)}`` for the excitation's unit drive."""
-    return _probe_values(
-        linear_responses(settings, grid, drive=excitation.unit_drive(grid)), excitation, grid, settings
-    )
+    """``{probe label: linear response on grid, shape (S, G)}`` for the excitation's unit drive
+    (only the washout outputs the probes read: :func:`_probe_outputs`)."""
+    names = _probe_outputs(excitation.probes)
+    per_output = linear_responses(settings, grid, drive=excitation.unit_drive(grid), outputs=names)
+    gravity = settings.settings[0].gravity
+    return {p.label: _combine(per_output, p.output, grid, gravity, names) for p in excitation.probes}
+
+
+def _probe_outputs(probes):
+    """The washout outputs (:data:`OUTPUTS` order) the probes' signals are formed from."""
+    read = {name for p in probes for name in linear_combination(p.output, np.ones(1), 1.0)}
+    return tuple(name for name in OUTPUTS if name in read)
 
 
 def _probe_values(per_output, excitation, grid, settings):

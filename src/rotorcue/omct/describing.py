@@ -20,6 +20,8 @@ import math
 
 import numpy as np
 
+from ..errors import out_of_range
+
 FULLY_LIMITED_RHO = 2 / math.sqrt(4 + math.pi**2)
 _BISECTIONS = 64  # halves the rejoin bracket (< pi) to below 1e-16 rad
 
@@ -61,9 +63,30 @@ def _rejoin(rho, depart):
     return 0.5 * (low + high)
 
 
-def _partly_limited(rho):
+def _rejoin_newton(rho, depart):
+    """:func:`_rejoin` by Newton's method from pi + phi_d, about six times faster. On [0, pi]
+    f(phi) = sin phi - sin phi_d - rho (phi - phi_d) is concave (f'' = -sin phi <= 0), and
+    f(pi + phi_d) = 2 sqrt(1 - rho^2) - rho pi < 0 for every partly limited rho, so from there each
+    step lands between the root and the last iterate: the iterates fall monotonically onto the
+    root, and an element stops once its step is below 1e-12 rad (fewer than 50 steps, the most
+    near rho = 1, where the root is a near-double one). The describing function does not move to
+    first order with phi_m (the ramp meets the sine there), so it is the bisection's to rounding
+    (6e-16 relative over 200,000 values of rho, ``tests/test_omct.py``); the bisection stays the
+    one-call path's, whose bits the reports hold."""
+    rejoin = np.pi + depart
+    sin_depart = np.sin(depart)
+    active = np.arange(rho.size)
+    while active.size:
+        x, r = rejoin[active], rho[active]
+        step = (np.sin(x) - sin_depart[active] - r * (x - depart[active])) / (np.cos(x) - r)
+        rejoin[active] = x - step
+        active = active[step > 1e-12]  # a step of nan or below the bound: that element is done
+    return rejoin
+
+
+def _partly_limited(rho, rejoin="bisection"):
     depart = -np.arccos(rho)
-    rejoin = _rejoin(rho, depart)
+    rejoin = (_rejoin if rejoin == "bisection" else _rejoin_newton)(rho, depart)
     parts = [
         _ramp_segment(depart, rejoin, np.sin(depart), rho),
         _sine_segment(rejoin, np.pi + depart),
@@ -73,7 +96,10 @@ def _partly_limited(rho):
     return (sum(p[0] for p in parts) + 1j * sum(p[1] for p in parts)) / np.pi
 
 
-def rate_limiter_df(amplitude, omega, rate_limit):
+REJOINS = ("bisection", "newton")
+
+
+def rate_limiter_df(amplitude, omega, rate_limit, rejoin="bisection"):
     """Describing function N of the ideal rate limiter, vectorised.
 
     Parameters
@@ -84,12 +110,18 @@ def rate_limiter_df(amplitude, omega, rate_limit):
         Frequency (rad/s), > 0.
     rate_limit : float or array_like
         R, in amplitude units per second, > 0.
+    rejoin : {"bisection", "newton"}
+        How the partly limited branch finds where the output rejoins the input: 64 bisections
+        (the one-call OMCT's) or Newton's method (:func:`_rejoin_newton`; the batch's), equal to
+        rounding.
 
     Returns
     -------
     complex or ndarray of complex
         Output fundamental over input (1 where a omega <= R), broadcast over the arguments.
     """
+    if rejoin not in REJOINS:
+        raise out_of_range("rejoin", rejoin, " | ".join(REJOINS))
     a, w, r = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (amplitude, omega, rate_limit)))
     with np.errstate(divide="ignore", invalid="ignore"):
         rho = np.where(a * w > r, r / (a * w), 1.0)
@@ -101,5 +133,5 @@ def rate_limiter_df(amplitude, omega, rate_limit):
         result[full] = 4 * rho[full] / np.pi * np.exp(-1j * lag)
     partly = (rho < 1.0) & ~full
     if partly.any():
-        result[partly] = _partly_limited(rho[partly])
+        result[partly] = _partly_limited(rho[partly], rejoin)
     return complex(result) if result.ndim == 0 else result

@@ -30,6 +30,37 @@ def floor(batch, omega, gravity=9.81):
     tilt low-passes at the 12 frequencies, the ten tests' products and sums, the rate limiter's
     describing function (its partly limited branch's closed form aside), gains and phases."""
     w = omega[None, :]
+    tests, k, lp = _tests(batch, w, gravity)
+    tilt = np.abs(k["surge"] * lp["surge"]) / gravity
+    rho = np.minimum(batch.rate_limit / (w * tilt + 1e-12), 1.0)
+    df = 4 * rho / np.pi * np.exp(-1j * (np.pi / 2 - np.arcsin(np.minimum(rho * np.pi / 2, 1.0))))
+    return [np.abs(t * df) for t in tests], [np.degrees(np.angle(t)) for t in tests]
+
+
+def guide_floor(batch, omega, gravity=9.81):
+    """:func:`floor` and the least the branch rule adds to it on the coarse curve the batch reads
+    its branches on (the 12 frequencies and four steps between each two, rotorcue.phase rule 1 and
+    2): the ten tests' linear responses there, their angles unwrapped (``rotorcue.phase.unwrap``:
+    numpy's unwrap to the bit, half its time), each curve anchored at its largest gain and each
+    phase put on its branch (no refinement, no check of the anchor)."""
+    from rotorcue.omct.core import _coarse_grid
+    from rotorcue.phase import unwrap
+
+    gains, phases = floor(batch, omega, gravity)
+    coarse = _coarse_grid(omega.tobytes())[1]
+    at = np.searchsorted(coarse, omega)
+    curves, _, _ = _tests(batch, coarse[None, :], gravity)
+    for t, curve in enumerate(curves):
+        continuous = np.degrees(unwrap(np.angle(curve)))
+        anchor = np.take_along_axis(continuous, np.argmax(np.abs(curve), axis=-1)[:, None], axis=-1)
+        guide = (continuous - 360.0 * np.ceil((anchor - 180.0) / 360.0))[:, at]
+        phases[t] += 360.0 * np.round((guide - phases[t]) / 360.0)
+    return gains, phases
+
+
+def _tests(batch, w, gravity):
+    """The ten tests' linear responses at the frequencies ``w`` (shape (1, F)) written out by hand
+    for the packaged wiring, with the gains and tilt low-passes they use."""
     hp = {}
     for axis in ("roll", "pitch", "yaw", "surge", "sway", "heave"):
         a = batch.axes[axis]
@@ -51,10 +82,7 @@ def floor(batch, omega, gravity=9.81):
         k["sway"] * lp["sway"] / gravity,
         k["heave"] * hp["heave"],
     ]
-    tilt = np.abs(k["surge"] * lp["surge"]) / gravity
-    rho = np.minimum(batch.rate_limit / (w * tilt + 1e-12), 1.0)
-    df = 4 * rho / np.pi * np.exp(-1j * (np.pi / 2 - np.arcsin(np.minimum(rho * np.pi / 2, 1.0))))
-    return [np.abs(t * df) for t in tests], [np.degrees(np.angle(t)) for t in tests]
+    return tests, k, lp
 
 
 def cpu_timed(call, repeat):
@@ -119,11 +147,13 @@ def main():
 
     big = WashoutBatch(settings)
     bare = cpu_timed(lambda: floor(big, table.frequencies), 5) / len(settings)
+    guided = cpu_timed(lambda: guide_floor(big, table.frequencies), 5) / len(settings)
     many = cpu_timed(lambda: analytic_batch(settings, table=table), 3) / len(settings)
     one = cpu_timed(lambda: analytic_batch(settings[:1], table=table), 20)
     print(
-        f"against the floor (CPU time): bare numpy {bare * 1e6:.1f} us per setting; analytic_batch of 10,000 "
-        f"{many * 1e6:.0f} us per setting, {many / bare:.0f}x the floor; one setting {one * 1e3:.2f} ms "
+        f"against the floor (CPU time): bare numpy {bare * 1e6:.1f} us per setting, {guided * 1e6:.1f} us with the "
+        f"branch rule's coarse curve; analytic_batch of 10,000 {many * 1e6:.0f} us per setting, {many / bare:.0f}x "
+        f"the floor, {many / guided:.1f}x the floor with the curve; one setting {one * 1e3:.2f} ms "
         f"({one / 1e-3:.1f}x the 1 ms goal)"
     )
 

@@ -62,6 +62,23 @@ def test_analytic_batch_against_its_numpy_floor(benchmark, settings):
     record(benchmark, "bare numpy", bare, goal=5)
 
 
+def test_analytic_batch_against_its_floor_with_the_branch_rule(benchmark, settings):
+    """The same batch against the bare-numpy arithmetic with the least the branch rule adds
+    (bench_analytic.guide_floor: the coarse curve's responses, angles, unwrap and anchor), which
+    alone is several of the plain floor's 5x: how close the batch is to what its rule needs."""
+    sys.path.insert(0, str(__import__("pathlib").Path(__file__).parent))
+    from bench_analytic import guide_floor
+
+    from rotorcue.cueing.linear import WashoutBatch
+    from rotorcue.omct.run import analytic_batch
+
+    table = load_signal_table()
+    batch = WashoutBatch(settings)
+    bare = best(lambda: guide_floor(batch, table.frequencies), clock=time.process_time)
+    benchmark.pedantic(analytic_batch, args=(settings,), kwargs={"table": table}, rounds=3, warmup_rounds=1)
+    record(benchmark, "bare numpy with the branch rule's coarse curve", bare)
+
+
 def test_analytic_one_setting_against_one_millisecond(benchmark, settings):
     """Goal: one setting's analytic ten-test OMCT within 1 ms."""
     from rotorcue.omct.run import analytic_batch

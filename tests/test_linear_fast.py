@@ -175,7 +175,7 @@ def test_a_few_outputs_are_those_rows_of_all_of_them():
             (("simulator_specific_force_x",), [name for name in translational if name.startswith("integrate")]),
         ):
             needed = _needed(structure, names)
-            assert [b.name for k, b in enumerate(flow) if k not in needed] == skipped, names
+            assert [b.name for b in flow if b not in needed] == skipped, names
 
 
 def test_many_settings_equal_their_rows_to_1e_12():

@@ -373,6 +373,27 @@ def test_a_batch_names_the_first_setting_whose_tilt_exceeds_one_g(paper, table):
         analytic_batch([paper, doubled, doubled], table=table, amplitude_scale=scale)
 
 
+def test_a_batchs_chunk_is_checked_and_its_default_follows_the_geometry(paper):
+    """A chunk is an integer >= 1 (the batch and the sweep alike, before any work: -1 once returned
+    arrays never written); None is 1,024 settings, 128 with the stroke's geometry (about 36 MB of
+    working memory either way); and any chunk gives the same values to rounding (1e-12)."""
+    from rotorcue.cueing.hexapod import load_geometry
+    from rotorcue.omct.run import CHUNK, STROKE_CHUNK, analytic_batch, batch_chunk
+    from rotorcue.omct.sweep import analytic_sweep
+
+    assert (batch_chunk(None), batch_chunk(None, load_geometry()), batch_chunk(7)) == (CHUNK, STROKE_CHUNK, 7)
+    assert (CHUNK, STROKE_CHUNK) == (1024, 128)
+    for bad in (0, -1, True, 2.5, "8"):
+        with pytest.raises(RotorcueError, match="chunk"):
+            analytic_batch([paper], chunk=bad)
+        with pytest.raises(RotorcueError, match="chunk"):
+            analytic_sweep([paper], chunk=bad, progress=False)
+    many = [paper.with_overrides({"surge.omega_lp": x}) for x in np.linspace(0.5, 4.0, 70)]
+    whole, parts = analytic_batch(many, tests=[2, 6]), analytic_batch(many, tests=[2, 6], chunk=33)
+    np.testing.assert_allclose(parts.gain, whole.gain, rtol=1e-12)
+    np.testing.assert_allclose(parts.phase_deg, whole.phase_deg, rtol=0, atol=1e-12)
+
+
 def test_bad_arguments(paper):
     with pytest.raises(RotorcueError, match="tests = 11"):
         run_omct(paper, tests=[11])

@@ -193,15 +193,14 @@ def _sum_scaled(a, c, b):
 
 @lru_cache(maxsize=None)
 def _needed(structure, outputs):
-    """The blocks of the flow that some of ``outputs`` depends on (their indices in the flow),
-    walked back from those outputs; every other block's signals are left unevaluated."""
-    flow = signal_flow(structure)
-    wanted, needed = set(outputs), set()
-    for k in range(len(flow) - 1, -1, -1):
-        if wanted.intersection(flow[k].outputs):
-            needed.add(k)
-            wanted.update(flow[k].inputs)
-    return frozenset(needed)
+    """The blocks of the flow that some of ``outputs`` depends on, in the flow's order, found by
+    walking back from those outputs; every other block's signals are left unevaluated."""
+    wanted, needed = set(outputs), []
+    for block in reversed(signal_flow(structure)):
+        if wanted.intersection(block.outputs):
+            needed.append(block)
+            wanted.update(block.inputs)
+    return tuple(reversed(needed))
 
 
 def _responses(batch, omega, zero, drive, width, gains=None, outputs=OUTPUTS):
@@ -218,10 +217,7 @@ def _responses(batch, omega, zero, drive, width, gains=None, outputs=OUTPUTS):
             signals[name][i] = 1.0
     else:  # one drive applied, repeated along the leading axis; an undriven input is zero
         signals = {name: np.broadcast_to(d, shape) if d.any() else None for name, d in zip(INPUTS, drive)}
-    needed = _needed(structure, outputs)
-    for k, block in enumerate(signal_flow(structure)):
-        if k not in needed:
-            continue
+    for block in _needed(structure, outputs):
         for name, value in zip(block.outputs, _evaluate(block, [signals[n] for n in block.inputs], batch, omega, s)):
             if value is not None:
                 if value.shape != shape:  # most already are: broadcast_to costs microseconds a call

@@ -348,6 +348,24 @@ class OmctBatch:
         return cls(first.tests, first.omega_rad_s, **arrays)
 
 
+#: The settings a batch evaluates together by default, without and with the stroke prediction:
+#: about 36 MB of working memory either way (35 kB and 270 kB a setting, measured with
+#: tracemalloc), and the fastest per setting of the sizes tried (CPU time, 2-core machine: 10,000
+#: settings 49 us a setting in chunks of 256, 41 us in 1,024; with the stroke 315-323 us in 64-128,
+#: 474 us in 1,024, where the inverse kinematics' arrays leave the cache).
+CHUNK, STROKE_CHUNK = 1024, 128
+
+
+def batch_chunk(chunk, geometry=None):
+    """The chunk a batch runs in: ``chunk`` checked (an integer >= 1), or :data:`CHUNK`
+    (:data:`STROKE_CHUNK` with a geometry) for None."""
+    if chunk is None:
+        return CHUNK if geometry is None else STROKE_CHUNK
+    if isinstance(chunk, bool) or not isinstance(chunk, (int, np.integer)) or chunk < 1:
+        raise out_of_range("chunk", chunk, "an integer >= 1 (None: 1024, or 128 with a geometry)")
+    return int(chunk)
+
+
 def analytic_batch(
     settings,
     tests=None,
@@ -356,7 +374,7 @@ def analytic_batch(
     test1_surge="gravity",
     cross_output="angle",
     geometry=None,
-    chunk=256,
+    chunk=None,
 ):
     """The analytic OMCT of many washout settings at once (vectorised over settings).
 
@@ -376,8 +394,9 @@ def analytic_batch(
     geometry : HexapodGeometry, optional
         With it, the predicted actuator length range of every point (the cost twelvefold: 0.56
         against 0.046 ms a setting).
-    chunk : int
-        Settings evaluated together (bounds the memory: ~50 kB per setting).
+    chunk : int, optional
+        Settings evaluated together, which bounds the memory: about 35 kB a setting, 270 kB with
+        a geometry (default :func:`batch_chunk`'s: 1,024, or 128 with a geometry, about 36 MB).
 
     Returns
     -------
@@ -390,6 +409,7 @@ def analytic_batch(
         raise out_of_range("settings", settings, "at least one washout setting")
     for setting in settings:
         check_washout(setting, "settings")
+    chunk = batch_chunk(chunk, geometry)
     check_amplitude_scale(amplitude_scale)
     surge_sign(test1_surge)
     table = table or load_signal_table()

@@ -13,7 +13,7 @@ from ..cueing.parameters import from_table, valid_keys
 from ..errors import RotorcueError, out_of_range
 from ..progress import ProgressBar
 from ..workers import kept_pool, process_pool
-from .run import OmctBatch, analytic_batch, run_omct
+from .run import OmctBatch, analytic_batch, batch_chunk, run_omct
 from .tailored_inputs import estimate_inputs
 from .tailored_six import FITS as FITS_SIX
 from .tailored_six import estimate_inputs_six, is_six_axis, run_tailored, run_tailored_six
@@ -167,7 +167,7 @@ def _batch_job(payload):
     return payload["start"], analytic_batch(payload["settings"], **payload["options"])
 
 
-def analytic_sweep(settings, workers=None, chunk=512, progress=None, **options):
+def analytic_sweep(settings, workers=None, chunk=None, progress=None, **options):
     """The analytic OMCT of many settings, vectorised in chunks and spread over local processes.
 
     Parameters
@@ -175,8 +175,9 @@ def analytic_sweep(settings, workers=None, chunk=512, progress=None, **options):
     settings : sequence of WashoutParameters
     workers : int, optional
         Local processes (default: CPU count; 1 runs in this process).
-    chunk : int
-        Settings per job (each job is vectorised over its settings).
+    chunk : int, optional
+        Settings per job, each job vectorised over its settings (default
+        :func:`rotorcue.omct.run.batch_chunk`'s: 1,024, or 128 with a geometry).
     progress : bool or None
         Progress bar on stderr (None: only on a terminal).
     **options
@@ -188,8 +189,7 @@ def analytic_sweep(settings, workers=None, chunk=512, progress=None, **options):
         As :func:`rotorcue.omct.run.analytic_batch`, all settings in order.
     """
     settings = list(settings)
-    if not (isinstance(chunk, int) and not isinstance(chunk, bool) and chunk >= 1):
-        raise out_of_range("chunk", chunk, "an integer >= 1")
+    chunk = batch_chunk(chunk, options.get("geometry"))
     workers = check_workers(workers)
     if workers <= 1 or len(settings) <= chunk:
         return analytic_batch(settings, chunk=chunk, **options)

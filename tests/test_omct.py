@@ -192,7 +192,7 @@ def test_newtons_rejoin_gives_the_bisections_describing_function():
     both meet brentq's and quad's reference. By hand at the fully limited edge, rho = 2 /
     sqrt(4 + pi^2): the rejoin is the half-period, pi + phi_d. A bad method is refused by name."""
     from rotorcue.errors import RotorcueError
-    from rotorcue.omct.describing import _rejoin_newton
+    from rotorcue.omct.describing import _rejoin, _rejoin_newton
 
     rng = np.random.default_rng(4)
     rhos = np.concatenate(
@@ -211,6 +211,13 @@ def test_newtons_rejoin_gives_the_bisections_describing_function():
     edge = np.array([FULLY_LIMITED_RHO])
     depart = -np.arccos(edge)
     assert _rejoin_newton(edge, depart)[0] == pytest.approx(math.pi + depart[0], abs=1e-12)
+    # Outside the partly limited range (rho = 0.3: f(pi + phi_d) > 0, so Newton's first step leaves
+    # the bracket) the element goes to the bisection: its answer to the bit.
+    off = np.array([0.3, 0.9])
+    np.testing.assert_array_equal(_rejoin_newton(off, -np.arccos(off))[:1], _rejoin(off[:1], -np.arccos(off[:1])))
+    # The doubles just below 1: finite, and N within 1e-15 of 1.
+    top = 1.0 - np.arange(1, 6) * 2.0**-53
+    assert np.all(np.abs(rate_limiter_df(1.0 / top, 1.0, 1.0, rejoin="newton") - 1.0) < 1e-15)
     for bad in ("brent", None, 1):
         with pytest.raises(RotorcueError, match="rejoin"):
             rate_limiter_df(2.0, 1.0, 1.0, rejoin=bad)

@@ -280,9 +280,8 @@ def linear_responses(params, omega, pitch_tilt=True, roll_tilt=True, drive=None,
     if drive is None:
         result = _evaluate_batch(params, omega, zero, None, len(INPUTS))
         return result[:, :, 0] if single else result
-    result = _evaluate_batch(params, omega, zero, drive, 1, outputs=OUTPUTS if outputs is None else tuple(outputs))[
-        :, 0
-    ]
+    outputs = OUTPUTS if outputs is None else tuple(outputs)
+    result = _evaluate_batch(params, omega, zero, drive, 1, outputs=outputs)[:, 0]
     return result[:, 0] if single else result
 
 

@@ -68,19 +68,28 @@ def _rejoin_newton(rho, depart):
     f(phi) = sin phi - sin phi_d - rho (phi - phi_d) is concave (f'' = -sin phi <= 0), and
     f(pi + phi_d) = 2 sqrt(1 - rho^2) - rho pi < 0 for every partly limited rho, so from there each
     step lands between the root and the last iterate: the iterates fall monotonically onto the
-    root, and an element stops once its step is below 1e-12 rad (fewer than 50 steps, the most
-    near rho = 1, where the root is a near-double one). The describing function does not move to
-    first order with phi_m (the ramp meets the sine there), so it is the bisection's to rounding
-    (6e-16 relative over 200,000 values of rho, ``tests/test_omct.py``); the bisection stays the
-    one-call path's, whose bits the reports hold."""
+    root, and an element stops once its step is below 1e-12 rad (at most 46 steps over 200,000
+    values of rho, the most near rho = 1, where the root is a near-double one). A step that rounding
+    would carry out of the bracket (-phi_d, pi + phi_d], where f' = cos phi - rho nears zero with
+    phi, or that is not a number, hands that element to the bisection. The describing function does
+    not move to first order with phi_m (the ramp meets the sine there), so it is the bisection's to
+    rounding (6e-16 relative at most over those 200,000; ``tests/test_omct.py`` holds 2e-15); the
+    bisection stays the one-call path's, whose bits the reports hold."""
     rejoin = np.pi + depart
     sin_depart = np.sin(depart)
     active = np.arange(rho.size)
+    astray = []
     while active.size:
-        x, r = rejoin[active], rho[active]
-        step = (np.sin(x) - sin_depart[active] - r * (x - depart[active])) / (np.cos(x) - r)
-        rejoin[active] = x - step
-        active = active[step > 1e-12]  # a step of nan or below the bound: that element is done
+        x, r, d = rejoin[active], rho[active], depart[active]
+        step = (np.sin(x) - sin_depart[active] - r * (x - d)) / (np.cos(x) - r)
+        after = x - step
+        inside = (after > -d) & (after <= np.pi + d)  # False for nan too
+        astray.append(active[~inside])
+        rejoin[active[inside]] = after[inside]
+        active = active[inside & (step > 1e-12)]  # a step below the bound: that element is done
+    astray = np.concatenate(astray)
+    if astray.size:
+        rejoin[astray] = _rejoin(rho[astray], depart[astray])
     return rejoin
 
 

@@ -123,7 +123,8 @@ def test_the_tilts_scaled_in_one_pass_equal_the_describing_functions_split():
     tilt enters only downstream of its own low-pass) that is the split the few-settings path
     forms from three passes, H(1, 1) + (N_p - 1) (H(1, 1) - H(0, 1)) + (N_r - 1) (H(1, 1) - H(1, 0)),
     to rounding, for random settings of both structures and random complex gains on the pitch
-    drive (gravity's surge reaches the pitch tilt) and the sway drive (the roll tilt). By hand:
+    drive (gravity's surge reaches the pitch tilt), the sway drive (the roll tilt) and both at
+    once, as a tailored OMCT's many-axis drive does. By hand:
     gains of 1 leave the full response to the bit (x 1 is exact), and gains of 0 remove both tilts
     as the zeroed signals do."""
     from rotorcue.cueing.linear import limited_responses, tilt_variants
@@ -134,8 +135,9 @@ def test_the_tilts_scaled_in_one_pass_equal_the_describing_functions_split():
     settings = [_random_setting(rng, STRUCTURES[k % 2]) for k in range(12)]
     omega = load_signal_table().frequencies
     shape = (len(settings), omega.size)
-    for axis in ("pitch", "sway", "surge", "roll"):
-        drive = unit_drive(axis, omega, settings[0].gravity)
+    g = settings[0].gravity
+    for axis in ("pitch", "sway", "surge", "roll", "pitch and sway"):  # the last tilts both ways at once
+        drive = sum(unit_drive(a, omega, g) for a in axis.split(" and "))
         full, no_pitch, no_roll = tilt_variants(settings, omega, drive)
         n_pitch, n_roll = (rng.uniform(0.2, 1.0, shape) * np.exp(-1j * rng.uniform(0, 1.2, shape)) for _ in range(2))
         split = full + (n_pitch - 1) * (full - no_pitch) + (n_roll - 1) * (full - no_roll)

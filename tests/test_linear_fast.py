@@ -283,3 +283,86 @@ def test_local_maxima_of_the_coarse_guide():
     assert _local_maxima(np.array([[1.0, 3, 2, 2, 5]])).tolist() == [[False, True, False, False, True]]
     assert _local_maxima(np.array([[4.0, 4.0], [5.0, 1.0]])).tolist() == [[True, True], [True, False]]
     assert _local_maxima(np.array([[7.0]])).tolist() == [[True]]
+
+
+def test_what_each_drive_depends_on_by_hand_and_by_perturbation():
+    """drive_dependence walks the flow's zero signals without numbers. By hand, both wirings: the
+    yaw drive's yaw angle uses the yaw channel alone; the heave drive the heave channel; the surge
+    and sway drives their own channel and its tilt; the pitch drive (an angle and gravity's surge,
+    f_x = g theta) the pitch and surge channels and the pitch tilt; the roll drive the roll
+    channel and, through the gravity its angle tilts into f_y, the sway channel, with no tilt.
+    Then against the evaluator itself: every parameter of every other axis changed leaves each
+    drive's analytic values (its probes and its pose) the same bits; the gain of one of its own
+    changes every probe."""
+    from rotorcue.cueing.linear import drive_dependence
+    from rotorcue.cueing.signal_flow import INPUTS, OUTPUTS
+    from rotorcue.omct.core import POSE, _probe_outputs, analytic_many
+    from rotorcue.omct.definitions import load_signal_table
+    from rotorcue.omct.run import omct_excitations
+
+    expected = {
+        "yaw": ({"yaw"}, False),
+        "heave": ({"heave"}, False),
+        "surge": ({"surge"}, True),
+        "sway": ({"sway"}, True),
+        "pitch": ({"pitch", "surge"}, True),
+        "roll": ({"roll", "sway"}, False),
+    }
+    table = load_signal_table()
+    rng = np.random.default_rng(34)
+    for structure in STRUCTURES:
+        root = _random_setting(rng, structure)
+        base = root.with_overrides({"tilt.rate_limit": 3.0})  # each changed setting below from root too:
+        # with_overrides carries the rate limit through deg/s, which may move its last bit once.
+        excitations = omct_excitations(base, table, sorted(table.tests))
+        for excitation in excitations:
+            driven = tuple(n for n, row in zip(INPUTS, np.asarray(excitation.drive)) if row.any())
+            read = set(_probe_outputs(excitation.probes)) | set(POSE)
+            axes, tilted = drive_dependence(structure, driven, tuple(n for n in OUTPUTS if n in read))
+            assert (set(axes), tilted) == expected[excitation.name], (structure, excitation.name)
+            others = {f"{a}.{k}": v * 1.37 + 0.01 for a in base.axes if a not in axes for k, v in base.axes[a].items()}
+            own = sorted(axes)[0]
+            changed = [root.with_overrides({"tilt.rate_limit": 3.0, **others})]
+            changed.append(root.with_overrides({"tilt.rate_limit": 3.0, f"{own}.gain": 0.37}))
+            reference, moved, kept = (analytic_many([s], [excitation])[0] for s in [base, *changed[::-1]])
+            for label in reference.values:
+                np.testing.assert_array_equal(kept.values[label], reference.values[label])
+                assert np.any(moved.values[label] != reference.values[label])
+            np.testing.assert_array_equal(kept.pose, reference.pose)
+
+
+def test_settings_alike_in_what_a_drive_reads_are_evaluated_once_to_the_bit(monkeypatch):
+    """A batch whose settings repeat each drive's axes (a sweep over the surge channel and the rate
+    limit, both wirings, a few rate limited, one sway gain -0.0 beside 0.0) gives the same bits,
+    gain, phase, flags and predicted stroke, with the distinct settings evaluated once each and
+    with every setting evaluated (the cut turned off); the yaw drive is evaluated for two settings
+    (one per wiring), and the -0.0 gain is not taken for the 0.0 one."""
+    from rotorcue.cueing.hexapod import load_geometry
+    from rotorcue.cueing.linear import WashoutBatch
+    from rotorcue.omct import core
+    from rotorcue.omct.definitions import load_signal_table
+    from rotorcue.omct.run import analytic_batch, omct_excitations
+
+    rng = np.random.default_rng(35)
+    bases = [_random_setting(rng, structure) for structure in STRUCTURES]
+    settings = [
+        bases[k % 2].with_overrides(
+            {"surge.omega_n": rng.choice([0.4, 0.9, 1.6]), "surge.gain": rng.uniform(0.3, 1.0), "tilt.rate_limit": r}
+        )
+        for k, r in enumerate(rng.choice([2.0, 50.0], size=120))
+    ]
+    settings += [bases[0].with_overrides({"sway.gain": g}) for g in (0.0, -0.0, 0.0)]
+    geometry = load_geometry()
+    cut = analytic_batch(settings, geometry=geometry, chunk=len(settings))
+    batch = WashoutBatch(settings)
+    yaw = next(e for e in omct_excitations(settings[0], load_signal_table(), [5]) if e.name == "yaw")
+    part, first, _ = core._distinct(batch, yaw)
+    assert len(part) == 2
+    sway = next(e for e in omct_excitations(settings[0], load_signal_table(), [8]) if e.name == "sway")
+    _, first, inverse = core._distinct(batch, sway)
+    assert inverse[-3] == inverse[-1] != inverse[-2]
+    monkeypatch.setattr(core, "_distinct", lambda settings, excitation: (settings, None, None))
+    every = analytic_batch(settings, geometry=geometry, chunk=len(settings))
+    assert cut.rate_limited.any() and not cut.rate_limited.all()
+    for key in ("gain", "phase_deg", "rate_limited", "actuator_min_m", "actuator_max_m"):
+        np.testing.assert_array_equal(getattr(cut, key), getattr(every, key))

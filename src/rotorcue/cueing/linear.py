@@ -86,6 +86,32 @@ class WashoutBatch:
             every[kind] = names, {k: np.stack([self.axes[a][k] for a in names]) for k in needed}
         return every[kind]
 
+    def distinct(self, axes, rate_limit=True):
+        """Indices of one setting of each distinct combination of the given axes' settings (with
+        gravity, the wiring and, if ``rate_limit``, the tilt's rate limit), and for every setting the
+        position of its combination among them: ``first[inverse]`` indexes a setting alike in those.
+
+        Returns
+        -------
+        first, inverse : ndarray of int
+        """
+        key = (frozenset(axes), bool(rate_limit))
+        every = self.__dict__.setdefault("_distinct", {})
+        if key not in every:
+            columns = [self.axes[a][k] for a in sorted(axes) for k in sorted(self.axes[a])] + [self.gravity]
+            if rate_limit:
+                columns.append(self.rate_limit)
+            codes = np.zeros((len(self), 1))
+            for code, members in enumerate(self.members.values()):
+                codes[members] = code
+            # Rows compared by their bits (a -0.0 is not a 0.0: the sign of a zero can reach a
+            # phase), each row one opaque item, which numpy sorts four times faster than rows.
+            table = np.ascontiguousarray(np.hstack(columns + [codes]))
+            rows = table.view(np.dtype((np.void, table.itemsize * table.shape[1]))).reshape(-1)
+            _, first, inverse = np.unique(rows, return_index=True, return_inverse=True)
+            every[key] = first, inverse.reshape(-1)
+        return every[key]
+
     def subset(self, members):
         """The arrays of the settings at indices ``members`` (no copy of the settings list's items;
         the same numbers as a batch built from those settings); the same subset is built once (its
@@ -201,6 +227,52 @@ def _needed(structure, outputs):
             needed.append(block)
             wanted.update(block.inputs)
     return tuple(reversed(needed))
+
+
+def _reached(block, live):
+    """Which outputs of a block a drive reaches, given which of its inputs it reaches (``live``),
+    and the axes whose settings those outputs use: :func:`_evaluate`'s zero signals (None) walked
+    without numbers, channel by channel as it walks them."""
+    kind = block.kind
+    if kind in ("scale", "scale_force"):
+        return list(live), {axis for axis, reached in zip(block.axes, live) if reached}
+    if kind in ("highpass", "lowpass"):
+        return [live[0]], {block.axes[0]} if live[0] else set()
+    if kind in ("double_integral", "tilt", "rate_limit"):
+        return list(live), set()
+    if kind == "sum":
+        return [any(reached for c, reached in zip(row, live) if c) for row in block.matrix], set()
+    if kind in ("to_inertial", "to_simulator"):
+        return [live[0] or live[4], live[1] or live[3], live[2]], set()
+    raise ValueError(f"block {block.name}: unknown kind {kind!r}")
+
+
+@lru_cache(maxsize=None)
+def drive_dependence(structure, driven, outputs):
+    """The axes whose settings the responses of ``outputs`` to a drive of the inputs ``driven``
+    depend on, and whether the drive reaches a tilt (whose rate limit the describing function
+    then uses); gravity aside, which the rotations and the tilt use wherever they are reached.
+
+    Parameters
+    ----------
+    structure : {"reid-nahon", "uncompensated"}
+    driven : tuple of str
+        The driven washout inputs (of :data:`INPUTS`).
+    outputs : tuple of str
+        Washout outputs (of :data:`OUTPUTS`).
+
+    Returns
+    -------
+    axes : frozenset of str
+    tilted : bool
+    """
+    live, axes = dict.fromkeys(INPUTS, False), set()
+    live.update(dict.fromkeys(driven, True))
+    for block in _needed(structure, tuple(outputs)):
+        reached, used = _reached(block, [live[name] for name in block.inputs])
+        live.update(zip(block.outputs, reached))
+        axes |= used
+    return frozenset(axes), any(live[name] for name in TILT)
 
 
 def _responses(batch, omega, zero, drive, width, gains=None, outputs=OUTPUTS):

@@ -31,7 +31,7 @@ from typing import Callable, Optional
 import numpy as np
 
 from ..cueing.hexapod import actuator_lengths
-from ..cueing.linear import as_batch, limited_responses, linear_responses, stacked_responses
+from ..cueing.linear import as_batch, drive_dependence, limited_responses, linear_responses, stacked_responses
 from ..cueing.motion import simulate_motion
 from ..cueing.signal_flow import INPUTS, OUTPUTS
 from ..phase import anchored, branch_curve, nearest_branch, unwrap
@@ -169,6 +169,11 @@ class AnalyticResult:
     rate_limited: np.ndarray
     pose: np.ndarray
 
+    def taken(self, settings):
+        """The result of the settings at the indices ``settings`` (each an index of this one's)."""
+        values = {label: value[settings] for label, value in self.values.items()}
+        return AnalyticResult(values, self.rate_limited[settings], self.pose[settings])
+
 
 def analytic(settings, excitation, describing_function=True):
     """Analytic responses of an excitation, vectorised over settings and frequencies.
@@ -205,43 +210,79 @@ def analytic_many(settings, excitations, describing_function=True):
         In the excitations' order.
     """
     settings = as_batch(settings)
-    gravity = settings.settings[0].gravity
     results = [None] * len(excitations)
+    if len(settings) >= COARSE_FROM:
+        for k, excitation in enumerate(excitations):
+            part, _, inverse = _distinct(settings, excitation)
+            result = _analytic_group(part, [excitation], describing_function, many=True)[0]
+            results[k] = result if inverse is None else result.taken(inverse)
+        return results
+    for group in _grids(excitations):
+        members = [excitations[k] for k in group]
+        for k, result in zip(group, _analytic_group(settings, members, describing_function, many=False)):
+            results[k] = result
+    return results
+
+
+def _analytic_group(settings, members, describing_function, many):
+    """:func:`analytic_many` of excitations at one grid in one pass (few settings: ``many`` False)
+    or of one excitation (``many``: its tilts scaled in one pass, Newton's rejoin)."""
     # Few settings: a pass's cost is its Python overhead, paid once for the stack. Many: its
     # arithmetic, which stacking adds to (the inputs a drive leaves at rest carried as zeros).
-    many = len(settings) >= COARSE_FROM
-    groups = [[k] for k in range(len(excitations))] if many else _grids(excitations)
-    for group in groups:
-        members = [excitations[k] for k in group]
-        omega = np.asarray(members[0].omega, dtype=float)
-        drives = np.stack([np.asarray(e.drive) for e in members])  # (E, 6, F)
-        limited = np.zeros((len(members), len(settings), omega.size), dtype=bool)
-        linear = np.ones(len(members), dtype=bool)
-        if describing_function:
-            pitch_amp, roll_amp = _tilt_amplitudes(settings, omega, drives)  # (E, S, F)
-            rejoin = "newton" if many else "bisection"
-            n_pitch, n_roll = rate_limiter_df(np.stack([pitch_amp, roll_amp]), omega, settings.rate_limit, rejoin)
-            limited = np.maximum(pitch_amp, roll_amp) * omega > settings.rate_limit
-            linear = np.all((n_pitch == 1) & (n_roll == 1), axis=(1, 2))
-        if np.all(linear):
-            per_output = stacked_responses(settings, omega, drives)  # (E, 9, S, F)
-        elif many:  # one excitation: its tilts scaled in one pass, not three
-            per_output = [limited_responses(settings, omega, drives[0], n_pitch[0], n_roll[0])]
-        else:
-            variants = stacked_responses(settings, omega, drives, tilt_variants=True)  # (E, 3, 9, S, F)
-            per_output = []
-            for e, (full, no_pitch, no_roll) in enumerate(variants):
-                if linear[e]:
-                    per_output.append(full)
-                else:
-                    per_output.append(full + (n_pitch[e] - 1) * (full - no_pitch) + (n_roll[e] - 1) * (full - no_roll))
-        for k, excitation, outputs, limits in zip(group, members, per_output, limited):
-            values = {
-                p.label: _combine(outputs, p.output, omega, gravity) / excitation.references[p.reference]
-                for p in excitation.probes
-            }
-            results[k] = AnalyticResult(values, limits, outputs[_POSE_ROWS].swapaxes(0, 1))  # (S, 6, F)
+    gravity = settings.settings[0].gravity
+    omega = np.asarray(members[0].omega, dtype=float)
+    drives = np.stack([np.asarray(e.drive) for e in members])  # (E, 6, F)
+    limited = np.zeros((len(members), len(settings), omega.size), dtype=bool)
+    linear = np.ones(len(members), dtype=bool)
+    if describing_function:
+        pitch_amp, roll_amp = _tilt_amplitudes(settings, omega, drives)  # (E, S, F)
+        rejoin = "newton" if many else "bisection"
+        n_pitch, n_roll = rate_limiter_df(np.stack([pitch_amp, roll_amp]), omega, settings.rate_limit, rejoin)
+        limited = np.maximum(pitch_amp, roll_amp) * omega > settings.rate_limit
+        linear = np.all((n_pitch == 1) & (n_roll == 1), axis=(1, 2))
+    if np.all(linear):
+        per_output = stacked_responses(settings, omega, drives)  # (E, 9, S, F)
+    elif many:  # one excitation: its tilts scaled in one pass, not three
+        per_output = [limited_responses(settings, omega, drives[0], n_pitch[0], n_roll[0])]
+    else:
+        variants = stacked_responses(settings, omega, drives, tilt_variants=True)  # (E, 3, 9, S, F)
+        per_output = []
+        for e, (full, no_pitch, no_roll) in enumerate(variants):
+            if linear[e]:
+                per_output.append(full)
+            else:
+                per_output.append(full + (n_pitch[e] - 1) * (full - no_pitch) + (n_roll[e] - 1) * (full - no_roll))
+    results = []
+    for excitation, outputs, limits in zip(members, per_output, limited):
+        values = {
+            p.label: _combine(outputs, p.output, omega, gravity) / excitation.references[p.reference]
+            for p in excitation.probes
+        }
+        results.append(AnalyticResult(values, limits, outputs[_POSE_ROWS].swapaxes(0, 1)))  # (S, 6, F)
     return results
+
+
+def _distinct(settings, excitation):
+    """Many settings cut to one of each that differs in what an excitation's responses depend on
+    (the settings of the axes its drive reaches on the way to the probes' and the pose's outputs,
+    :func:`rotorcue.cueing.linear.drive_dependence`; gravity, the wiring, and the rate limit where
+    a tilt is reached): ``(part, first, inverse)`` with ``part`` the batch of the settings at
+    ``first``, whose results at ``inverse`` are every setting's, bit for bit (the arithmetic is
+    elementwise over settings). A sweep of the surge channel's settings thus evaluates the yaw drive
+    once. ``(settings, None, None)`` where fewer than a fifth of the settings repeat another's."""
+    driven = tuple(name for name, row in zip(INPUTS, np.asarray(excitation.drive)) if row.any())
+    read = set(_probe_outputs(excitation.probes)) | set(POSE)
+    outputs = tuple(name for name in OUTPUTS if name in read)
+    axes, tilted = set(), False
+    for structure, members in settings.members.items():
+        if members:
+            reached, tilts = drive_dependence(structure, driven, outputs)
+            axes |= reached
+            tilted |= tilts
+    first, inverse = settings.distinct(axes, rate_limit=tilted)
+    if first.size > 0.8 * len(settings):
+        return settings, None, None
+    return settings.subset(first.tolist()), first, inverse
 
 
 def predicted_stroke(geometry, pose):
@@ -295,7 +336,12 @@ def analytic_phases_many(settings, excitations, values):
         elif len(settings) < COARSE_FROM:  # few settings: one dense pass
             dense_pass.append(k)
         else:
-            phases[k] = _coarse_phases(settings, excitation, value)
+            part, first, inverse = _distinct(settings, excitation)
+            if inverse is None:
+                phases[k] = _coarse_phases(settings, excitation, value)
+            else:
+                some = _coarse_phases(part, excitation, {label: v[first] for label, v in value.items()})
+                phases[k] = {label: phase[inverse] for label, phase in some.items()}
     for group in _grids([excitations[k] for k in dense_pass]):
         members = [dense_pass[k] for k in group]
         omega = np.asarray(excitations[members[0]].omega, dtype=float)

@@ -8,8 +8,11 @@ stroke prediction), and a 10,000-setting sweep on the machine's cores (analytic_
 a ratio to the interconnection path (the interconnection's three variants on the grid, which
 the analytic OMCT of one setting needed before the closed form). Last, the batch against its
 arithmetic floor (:func:`floor`: the block transfer functions at the 12 frequencies, the ten
-tests' products and sums, the describing function, in bare numpy), both timed by CPU time
-(``time.process_time``, best of several: this machine's wall clock varies by 2x between runs).
+tests' products and sums, the describing function, in bare numpy; :func:`guide_floor` with the
+branch rule's coarse curve), both timed by CPU time (``time.process_time``, best of several:
+this machine's wall clock varies by 2x between runs), for the sweep above (four settings varied:
+the batch evaluates the drives they do not reach once) and for settings drawn on every axis
+(:func:`every_axis_settings`: every drive of every setting evaluated).
 Run: python benchmarks/bench_analytic.py
 """
 
@@ -85,6 +88,29 @@ def _tests(batch, w, gravity):
     return tests, k, lp
 
 
+def every_axis_settings(count, seed=0):
+    """Settings drawn on every axis (gain, natural frequency, damping, a first-order break on half
+    of them, the tilt low-passes), alternately in each wiring: no two share any drive's axes, so
+    the batch evaluates every drive of every setting (its cut to distinct settings finds none)."""
+    rng = np.random.default_rng(seed)
+    settings = []
+    for k in range(count):
+        overrides = {"structure": ("reid-nahon", "uncompensated")[k % 2]}
+        for axis in ("roll", "pitch", "yaw", "surge", "sway", "heave"):
+            overrides.update(
+                {
+                    f"{axis}.gain": rng.uniform(0.1, 1.0),
+                    f"{axis}.omega_n": rng.uniform(0.1, 4.0),
+                    f"{axis}.zeta": rng.uniform(0.3, 1.5),
+                    f"{axis}.omega_b": rng.choice([0.0, rng.uniform(0.05, 1.0)]),
+                }
+            )
+        for axis in ("surge", "sway"):
+            overrides.update({f"{axis}.omega_lp": rng.uniform(0.3, 5.0), f"{axis}.zeta_lp": rng.uniform(0.5, 1.5)})
+        settings.append(load_washout("srs_reference").with_overrides(overrides))
+    return settings
+
+
 def cpu_timed(call, repeat):
     """Best CPU time of ``repeat`` calls (s)."""
     best = float("inf")
@@ -155,6 +181,16 @@ def main():
         f"branch rule's coarse curve; analytic_batch of 10,000 {many * 1e6:.0f} us per setting, {many / bare:.0f}x "
         f"the floor, {many / guided:.1f}x the floor with the curve; one setting {one * 1e3:.2f} ms "
         f"({one / 1e-3:.1f}x the 1 ms goal)"
+    )
+    apart = every_axis_settings(10_000)
+    wide = WashoutBatch(apart)
+    bare = cpu_timed(lambda: floor(wide, table.frequencies), 5) / len(apart)
+    guided = cpu_timed(lambda: guide_floor(wide, table.frequencies), 5) / len(apart)
+    many = cpu_timed(lambda: analytic_batch(apart, table=table), 3) / len(apart)
+    print(
+        f"10,000 settings drawn on every axis, both wirings (none alike): bare numpy {bare * 1e6:.1f} us per setting, "
+        f"{guided * 1e6:.1f} us with the curve; analytic_batch {many * 1e6:.0f} us, {many / bare:.0f}x the floor, "
+        f"{many / guided:.1f}x the floor with the curve"
     )
 
 

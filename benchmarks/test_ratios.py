@@ -79,6 +79,23 @@ def test_analytic_batch_against_its_floor_with_the_branch_rule(benchmark, settin
     record(benchmark, "bare numpy with the branch rule's coarse curve", bare)
 
 
+def test_analytic_batch_of_settings_apart_on_every_axis_against_its_numpy_floor(benchmark):
+    """The first goal where no two settings share a drive's axes (bench_analytic.every_axis_settings,
+    both wirings): every drive of every setting evaluated, against the same floor."""
+    sys.path.insert(0, str(__import__("pathlib").Path(__file__).parent))
+    from bench_analytic import every_axis_settings, floor
+
+    from rotorcue.cueing.linear import WashoutBatch
+    from rotorcue.omct.run import analytic_batch
+
+    table = load_signal_table()
+    apart = every_axis_settings(2048)
+    batch = WashoutBatch(apart)
+    bare = best(lambda: floor(batch, table.frequencies), clock=time.process_time)
+    benchmark.pedantic(analytic_batch, args=(apart,), kwargs={"table": table}, rounds=3, warmup_rounds=1)
+    record(benchmark, "bare numpy", bare, goal=5)
+
+
 def test_analytic_one_setting_against_one_millisecond(benchmark, settings):
     """Goal: one setting's analytic ten-test OMCT within 1 ms."""
     from rotorcue.omct.run import analytic_batch

@@ -118,6 +118,35 @@ def test_the_coarse_phase_guide_gives_the_dense_guides_branches(monkeypatch):
     np.testing.assert_allclose(coarse.phase_deg, dense.phase_deg, rtol=0, atol=1e-9)
 
 
+def test_the_coarse_guide_refines_each_setting_alone_even_lightly_damped(monkeypatch):
+    """Each setting refined on its own intervals (a grid per setting) against the dense guide, for
+    400 settings whose filters are damped down to 0.05 (resonances and notches that step the coarse
+    curve anywhere), natural frequencies up to 6 rad/s, both wirings, a third rate limited: the
+    same branches everywhere (the phases to 1e-9 deg)."""
+    from rotorcue.omct import core
+    from rotorcue.omct.run import analytic_batch
+
+    rng = np.random.default_rng(36)
+    settings = []
+    for k in range(400):
+        overrides = {"structure": STRUCTURES[k % 2]}
+        for axis in ("roll", "pitch", "yaw", "surge", "sway", "heave"):
+            overrides[f"{axis}.omega_n"] = rng.uniform(0.1, 6.0)
+            overrides[f"{axis}.zeta"] = rng.uniform(0.05, 0.3)
+            overrides[f"{axis}.omega_b"] = float(rng.choice([0.0, rng.uniform(0.05, 1.0)]))
+        for axis in ("surge", "sway"):
+            overrides[f"{axis}.omega_lp"] = rng.uniform(0.3, 6.0)
+            overrides[f"{axis}.zeta_lp"] = rng.uniform(0.1, 0.5)
+        if k % 3 == 0:
+            overrides["tilt.rate_limit"] = rng.uniform(1.0, 10.0)
+        settings.append(load_washout("srs_reference").with_overrides(overrides))
+    coarse = analytic_batch(settings)
+    monkeypatch.setattr(core, "COARSE_FROM", len(settings) + 1)
+    dense = analytic_batch(settings, chunk=100)
+    np.testing.assert_allclose(coarse.phase_deg, dense.phase_deg, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(coarse.gain, dense.gain, rtol=1e-12, atol=0)
+
+
 def test_the_tilts_scaled_in_one_pass_equal_the_describing_functions_split():
     """limited_responses scales each tilt angle by a complex gain in one pass; by linearity (each
     tilt enters only downstream of its own low-pass) that is the split the few-settings path

@@ -60,11 +60,16 @@ class WashoutBatch:
 
     def filter_response(self, kind, axis, omega):
         """HP or LP of ``axis`` at ``omega`` for every setting, shape (S, F), cached per frequency
-        grid (the OMCT's passes share grids: the 12 points, the dense phase guide)."""
+        grid (the OMCT's passes share grids: the 12 points, the dense phase guide); ``omega`` of
+        shape (S, F) is a grid per setting."""
         cache = self.__dict__.setdefault("_filters", {})
         key = (kind, axis, omega.tobytes())
         if key not in cache:
-            self._fill_filters(kind, omega, cache)
+            if omega.ndim == 1:
+                self._fill_filters(kind, omega, cache)
+            else:  # a grid per setting serves one pass: the axes that pass reads, one at a time
+                response = highpass_response if kind == "highpass" else lowpass_response
+                cache[key] = response(self.axes[axis], 1j * omega)
         return cache[key]
 
     def _fill_filters(self, kind, omega, cache):
@@ -72,7 +77,7 @@ class WashoutBatch:
         dimension: the same operations on each element as one axis at a time (the first-order
         term multiplied in only on the axes that have one), six calls' overhead paid once."""
         names, stacked = self._stacked(kind)
-        s = 1j * omega[None, :]
+        s = 1j * (omega[None, :] if omega.ndim == 1 else omega)  # a grid per setting: (S, F)
         values = (highpass_response if kind == "highpass" else lowpass_response)(stacked, s)
         for name, value in zip(names, values):
             cache[(kind, name, omega.tobytes())] = value
@@ -280,8 +285,8 @@ def _responses(batch, omega, zero, drive, width, gains=None, outputs=OUTPUTS):
     ``gains`` multiplied by its array (broadcast to (width, setting, frequency)) where written;
     only the blocks ``outputs`` depend on (the same operations on those, so the same bits)."""
     structure = batch.settings[0].structure
-    s = 1j * omega[None, :]
-    shape = (width, len(batch), omega.size)
+    s = 1j * (omega[None, :] if omega.ndim == 1 else omega)  # a grid per setting: (S, F)
+    shape = (width, len(batch), omega.shape[-1])
     if drive is None:  # every input's response: leading axis = input
         signals = {}
         for i, name in enumerate(INPUTS):
@@ -309,17 +314,18 @@ def _evaluate_batch(params, omega, zero, drive, width, gains=None, outputs=OUTPU
     if drive is not None:  # (6, [width,] setting or 1, frequency): a width axis drives each width apart
         drive = np.asarray(drive, dtype=complex)
         drive = drive[:, None] if drive.ndim == 2 else drive
-    result = np.empty((len(outputs), width, len(batch), omega.size), dtype=complex)
+    result = np.empty((len(outputs), width, len(batch), omega.shape[-1]), dtype=complex)
     for members in batch.members.values():
         if not members:
             continue
         part = batch if len(members) == len(batch) else batch.subset(members)
+        w = omega if part is batch or omega.ndim == 1 else omega[members]
         d, g = None, gains
         if drive is not None:
             d = drive[..., members, :] if drive.shape[-2] > 1 else drive
         if gains and part is not batch:
             g = {name: gain[..., members, :] for name, gain in gains.items()}
-        result[:, :, members] = _responses(part, omega, zero, d, width, g, outputs)
+        result[:, :, members] = _responses(part, w, zero, d, width, g, outputs)
     return result
 
 
@@ -331,7 +337,7 @@ def linear_responses(params, omega, pitch_tilt=True, roll_tilt=True, drive=None,
     params : WashoutParameters, sequence of WashoutParameters or WashoutBatch
         A sequence or batch adds a settings axis: ``[output, input, setting, frequency]``.
     omega : array_like
-        Frequencies (rad/s), all > 0.
+        Frequencies (rad/s), all > 0; with a drive also shape (S, n), a grid per setting.
     pitch_tilt, roll_tilt : bool
         Keep the pitch (roll) tilt-coordination angle; False sets it to zero.
     drive : array_like of complex, optional

@@ -88,15 +88,21 @@ def unit_drive(axis, omega, gravity, variant="gravity"):
     angles); read-only, built once per axis, grid, gravity and variant (every OMCT of a
     process asks for the same few)."""
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    if omega.ndim > 1:  # a grid per setting, (S, F): (6, S, F), not kept
+        return _drive(axis, omega, float(gravity), variant)
     return _unit_drive(axis, omega.tobytes(), float(gravity), variant)
+
+
+def _drive(axis, omega, gravity, variant):
+    drive = np.zeros((len(INPUTS),) + omega.shape, dtype=complex)
+    for name, coefficient in linear_input_coefficients(axis, omega, gravity, variant).items():
+        drive[INPUTS.index(name)] = coefficient
+    return drive
 
 
 @functools.lru_cache(maxsize=256)
 def _unit_drive(axis, omega_bytes, gravity, variant):
-    omega = np.frombuffer(omega_bytes, dtype=float)
-    drive = np.zeros((len(INPUTS), omega.size), dtype=complex)
-    for name, coefficient in linear_input_coefficients(axis, omega, gravity, variant).items():
-        drive[INPUTS.index(name)] = coefficient
+    drive = _drive(axis, np.frombuffer(omega_bytes, dtype=float), gravity, variant)
     drive.setflags(write=False)
     return drive
 

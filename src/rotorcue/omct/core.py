@@ -309,15 +309,17 @@ def analytic_phases(settings, excitation, values):
 
     A few settings (fewer than :data:`COARSE_FROM`) are read on the dense grid in one pass. Many
     are unwrapped on a coarse grid (:data:`COARSE_STEPS` steps between OMCT frequencies,
-    every fifth point of the :data:`GUIDE_POINTS`-point dense grid), and on the dense grid only
-    within the coarse intervals where some setting's phase steps by more than
-    :data:`COARSE_STEP_DEG`. That is the dense grid's unwrapping wherever the phase's net change
-    over a coarse interval is below 180 deg: a lightly damped zero pair that the coarse grid steps
-    over shows as a step of about 180 deg and is refined. The anchor, the dense grid's largest
-    gain, lies beside one of the coarse curve's local maxima near the largest (above
-    :data:`ANCHOR_TIE` of it); where those disagree on the branch, or a steep interval lies
-    between them, or one is within a step of +-180 deg, they are read densely too
-    (``tests/test_linear_fast.py`` checks the two grids against each other)."""
+    every fifth point of the :data:`GUIDE_POINTS`-point dense grid), and each setting on the
+    dense grid only within the coarse intervals where its own phase steps by more than
+    :data:`COARSE_STEP_DEG` (a grid per setting: refined by the intervals any setting needed, a
+    batch of settings apart on every axis read nearly the whole dense grid). That is the dense
+    grid's unwrapping wherever the phase's net change over a coarse interval is below 180 deg: a
+    lightly damped zero pair that the coarse grid steps over shows as a step of about 180 deg and
+    is refined. The anchor, the dense grid's largest gain, lies beside one of the coarse curve's
+    local maxima near the largest (above :data:`ANCHOR_TIE` of it); where those disagree on the
+    branch, or a steep interval lies between them, or one is within a step of +-180 deg, the
+    intervals beside that setting's maxima are read densely too (``tests/test_linear_fast.py``
+    checks the two grids against each other)."""
     return analytic_phases_many(settings, [excitation], [values])[0]
 
 
@@ -390,6 +392,18 @@ def _coarse_grid(omega_bytes):
     return dense, coarse
 
 
+@functools.lru_cache(maxsize=64)
+def _owners(omega_bytes):
+    """For each of the dense grid's points, the coarse interval it lies in and whether inside it
+    (not on the coarse grid itself), read-only: a setting's intervals at those give its points."""
+    dense, coarse = _coarse_grid(omega_bytes)
+    interval = np.clip(np.searchsorted(coarse, dense, side="right") - 1, 0, coarse.size - 2)
+    interior = (dense > coarse[interval]) & (dense < coarse[interval + 1])
+    interval.setflags(write=False)
+    interior.setflags(write=False)
+    return interval, interior
+
+
 def _dense_grid(omega):
     """The dense phase guide's :data:`GUIDE_POINTS` log-spaced frequencies over an excitation's span."""
     return np.logspace(np.log10(omega[0]), np.log10(omega[-1]), GUIDE_POINTS)
@@ -401,14 +415,13 @@ def _coarse_phases(settings, excitation, values):
     raw = {p.label: _degrees(values[p.label]) for p in excitation.probes}
     dense, coarse = _coarse_grid(omega.tobytes())
     responses = _probe_responses(settings, excitation, coarse)
-    refine = np.zeros(coarse.size - 1, dtype=bool)  # coarse intervals read on the dense grid
-    flagged = np.zeros(len(settings), dtype=bool)  # settings that need them
+    refine = np.zeros((len(settings), coarse.size - 1), dtype=bool)  # each setting's intervals read densely
     curves = {label: _continuous(r) for label, r in responses.items()}
     gains = {label: np.abs(r) for label, r in responses.items()}
     for label in responses:
         continuous = curves[label]
         steep = np.abs(np.diff(continuous, axis=-1)) > COARSE_STEP_DEG
-        refine |= np.any(steep, axis=0)
+        refine |= steep
         # The anchor: the dense grid's largest gain lies beside one of the coarse curve's local
         # maxima that come near the largest. Where those sit on different branches, or one lies
         # within a step of +-180 deg, read the intervals beside each of them densely.
@@ -427,23 +440,33 @@ def _coarse_phases(settings, excitation, values):
         on_first = np.ceil((continuous[np.arange(len(first)), first] - 180.0) / 360.0)
         near = uncertain.copy()
         near[rows[edge | (shift != on_first[rows])]] = True
-        for k in np.unique(np.nonzero(peaks[near])[1]):
-            refine[max(k - 1, 0) : k + 1] = True
-        flagged |= np.any(steep, axis=-1) | near
+        beside = peaks[near]  # the intervals on either side of each of those settings' peaks
+        refine[near] |= beside[:, :-1] | beside[:, 1:]
     at = np.searchsorted(coarse, omega)
     guides = {label: anchored(curves[label], gains[label])[:, at] for label in responses}
-    if np.any(flagged):  # those settings again on the coarse grid plus the dense grid's points in the intervals
-        low, high = coarse[:-1][refine], coarse[1:][refine]
-        extra = dense[np.any((dense[:, None] > low) & (dense[:, None] < high), axis=1)]
-        members = np.flatnonzero(flagged)
+    # Each setting that needs it again, on the coarse grid and the dense grid's points inside its
+    # own intervals (a grid of its own, as many points for each: the last repeated, which a
+    # continuous curve and a largest gain do not notice).
+    interval, interior = _owners(omega.tobytes())
+    points = refine[:, interval] & interior  # (S, dense points): those inside its intervals
+    counts = points.sum(axis=-1)
+    members = np.flatnonzero(counts)
+    if members.size:
+        count = counts[members]
+        chosen = np.argsort(~points[members], axis=-1, kind="stable")[:, : count.max()]  # its points first, in order
+        last = chosen[np.arange(members.size), count - 1][:, None]
+        chosen = np.where(np.arange(chosen.shape[1]) < count[:, None], chosen, last)
+        extra = dense[chosen]  # (M, K)
         part = settings if members.size == len(settings) else settings.subset(members.tolist())
         more = _probe_responses(part, excitation, extra)
-        grid = np.concatenate([coarse, extra])
-        order = np.argsort(grid, kind="stable")
-        at = np.searchsorted(grid[order], omega)
+        grid = np.concatenate([np.broadcast_to(coarse, (members.size, coarse.size)), extra], axis=-1)
+        order = np.argsort(grid, axis=-1, kind="stable")
+        position = np.empty_like(order)
+        np.put_along_axis(position, order, np.arange(order.shape[1])[None, :], axis=-1)
+        at = position[:, at]  # where the OMCT frequencies lie on each setting's grid
         for label, response in more.items():
-            merged = np.concatenate([responses[label][members], response], axis=-1)[:, order]
-            guides[label][members] = anchored(_continuous(merged), np.abs(merged))[:, at]
+            merged = np.take_along_axis(np.concatenate([responses[label][members], response], axis=-1), order, axis=-1)
+            guides[label][members] = np.take_along_axis(anchored(_continuous(merged), np.abs(merged)), at, axis=-1)
     return {p.label: nearest_branch(raw[p.label], guides[p.label]) for p in excitation.probes}
 
 

@@ -172,7 +172,20 @@ class AnalyticResult:
     def taken(self, settings):
         """The result of the settings at the indices ``settings`` (each an index of this one's)."""
         values = {label: value[settings] for label, value in self.values.items()}
-        return AnalyticResult(values, self.rate_limited[settings], self.pose[settings])
+        return AnalyticResult(values, self.rate_limited[settings], pose_rows(self.pose, settings))
+
+
+def pose_rows(pose, settings):
+    """Poses (S, 6, F) of the settings at ``settings``, laid out as the flow's outputs are, pose
+    by pose (memory (6, S, F)): the predicted stroke reads them a fifth faster so than row by row."""
+    return pose.swapaxes(0, 1)[:, settings].swapaxes(0, 1)
+
+
+def distinct_settings(settings, excitation):
+    """``(first, inverse)`` of :func:`_distinct` (None, None where it does not cut): what a
+    consumer of many settings' results may compute once per distinct setting."""
+    _, first, inverse = _distinct(as_batch(settings), excitation)
+    return first, inverse
 
 
 def analytic(settings, excitation, describing_function=True):

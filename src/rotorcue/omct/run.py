@@ -24,8 +24,10 @@ from .core import (  # noqa: F401
     analytic_many,
     analytic_phases,
     analytic_phases_many,
+    distinct_settings,
     largest_tilts,
     measure,
+    pose_rows,
     predicted_stroke,
     tilt_amplitudes,
 )
@@ -427,8 +429,12 @@ def analytic_batch(
         every_value = analytic_many(part, excitations)
         every_phase = analytic_phases_many(part, excitations, [values.values for values in every_value])
         for excitation, values, phases in zip(excitations, every_value, every_phase):
-            if geometry is not None:
-                low, high = predicted_stroke(geometry, np.moveaxis(values.pose, 1, -1))
+            if geometry is not None:  # once per distinct setting, as the values were
+                first, inverse = distinct_settings(part, excitation)
+                pose = values.pose if first is None else pose_rows(values.pose, first)
+                low, high = predicted_stroke(geometry, np.moveaxis(pose, 1, -1))
+                if first is not None:
+                    low, high = low[inverse], high[inverse]
             for probe in excitation.probes:
                 j = column[probe.label]
                 result["gain"][rows, j] = np.abs(values.values[probe.label])

@@ -295,8 +295,8 @@ def omct_batch(
 ) -> OmctBatch:
     """The analytic OMCT of many washout settings at once (the millisecond path).
 
-    Vectorised over settings (about 0.04 ms per setting for the ten tests in one process,
-    10,000 settings on the 2-core machine) and spread over ``workers`` processes, which are kept
+    Vectorised over settings (about 0.03-0.07 ms per setting for the ten tests in one process,
+    10,000 settings on the 2-core machine: the less settings differ, the less is evaluated) and spread over ``workers`` processes, which are kept
     for the next call (:func:`rotorcue.workers.kept_pool`); the same core, describing function
     and phase branch rule as :func:`omct` with ``method="analytic"``.
 
@@ -306,8 +306,8 @@ def omct_batch(
     tests : list of int, optional
         1-10 (default all ten).
     stroke : bool
-        Also the predicted actuator length range of every point (about 0.32 ms per setting,
-        eight times the cost).
+        Also the predicted actuator length range of every point (about 0.2-0.4 ms per
+        setting, six times the cost).
     workers : int, optional
         Local processes (None: one per CPU).
     **options

@@ -394,8 +394,8 @@ def analytic_batch(
     test1_surge : {"gravity", "zero", "inverted"}
     cross_output : {"angle", "acceleration"}
     geometry : HexapodGeometry, optional
-        With it, the predicted actuator length range of every point (the cost eightfold: about
-        0.32 against 0.04 ms a setting).
+        With it, the predicted actuator length range of every point (the cost sixfold: about
+        0.2-0.4 against 0.03-0.07 ms a setting).
     chunk : int, optional
         Settings evaluated together, which bounds the memory: about 35 kB a setting, 270 kB with
         a geometry (default :func:`batch_chunk`'s: 1,024, or 128 with a geometry, about 36 MB).

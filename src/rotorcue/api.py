@@ -296,9 +296,10 @@ def omct_batch(
     """The analytic OMCT of many washout settings at once (the millisecond path).
 
     Vectorised over settings (about 0.03-0.07 ms per setting for the ten tests in one process,
-    10,000 settings on the 2-core machine: the less settings differ, the less is evaluated) and spread over ``workers`` processes, which are kept
-    for the next call (:func:`rotorcue.workers.kept_pool`); the same core, describing function
-    and phase branch rule as :func:`omct` with ``method="analytic"``.
+    10,000 settings on the 2-core machine: the less settings differ, the less is evaluated) and
+    spread over ``workers`` processes, which are kept for the next call
+    (:func:`rotorcue.workers.kept_pool`); the same core, describing function and phase branch
+    rule as :func:`omct` with ``method="analytic"``.
 
     Parameters
     ----------

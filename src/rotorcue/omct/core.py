@@ -182,9 +182,13 @@ def pose_rows(pose, settings):
 
 
 def distinct_settings(settings, excitation):
-    """``(first, inverse)`` of :func:`_distinct` (None, None where it does not cut): what a
-    consumer of many settings' results may compute once per distinct setting."""
-    _, first, inverse = _distinct(as_batch(settings), excitation)
+    """``(first, inverse)`` of :func:`_distinct` (None, None where it does not cut, or where
+    :func:`analytic_many` does not, below :data:`COARSE_FROM` settings): what a consumer of many
+    settings' results may compute once per distinct setting."""
+    settings = as_batch(settings)
+    if len(settings) < COARSE_FROM:
+        return None, None
+    _, first, inverse = _distinct(settings, excitation)
     return first, inverse
 
 
@@ -324,7 +328,7 @@ def analytic_phases(settings, excitation, values):
     are unwrapped on a coarse grid (:data:`COARSE_STEPS` steps between OMCT frequencies,
     every fifth point of the :data:`GUIDE_POINTS`-point dense grid), and each setting on the
     dense grid only within the coarse intervals where its own phase steps by more than
-    :data:`COARSE_STEP_DEG` (a grid per setting: refined by the intervals any setting needed, a
+    :data:`COARSE_STEP_DEG`, on a grid of its own (read on the intervals any setting needed, a
     batch of settings apart on every axis read nearly the whole dense grid). That is the dense
     grid's unwrapping wherever the phase's net change over a coarse interval is below 180 deg: a
     lightly damped zero pair that the coarse grid steps over shows as a step of about 180 deg and

@@ -21,11 +21,12 @@ import time
 import numpy as np
 
 from rotorcue.cueing.hexapod import load_geometry
-from rotorcue.cueing.parameters import load_washout
+from rotorcue.cueing.parameters import TILT_AXES, load_washout
 from rotorcue.omct.analytic import interconnection_responses, responses_at
 from rotorcue.omct.definitions import load_signal_table
 from rotorcue.omct.run import analytic_batch, run_omct
 from rotorcue.omct.sweep import analytic_sweep
+from rotorcue.vocabulary import AXES
 
 
 def floor(batch, omega, gravity=9.81):
@@ -65,11 +66,11 @@ def _tests(batch, w, gravity):
     """The ten tests' linear responses at the frequencies ``w`` (shape (1, F)) written out by hand
     for the packaged wiring, with the gains and tilt low-passes they use."""
     hp = {}
-    for axis in ("roll", "pitch", "yaw", "surge", "sway", "heave"):
+    for axis in AXES:
         a = batch.axes[axis]
         hp[axis] = -(w**2) / ((a["omega_n"] ** 2 - w**2) + 1j * (2 * a["zeta"] * a["omega_n"]) * w)
     lp = {}
-    for axis in ("surge", "sway"):
+    for axis in TILT_AXES:
         a = batch.axes[axis]
         lp[axis] = a["omega_lp"] ** 2 / ((a["omega_lp"] ** 2 - w**2) + 1j * 2 * a["zeta_lp"] * a["omega_lp"] * w)
     k = {axis: batch.axes[axis]["gain"] for axis in hp}
@@ -96,7 +97,7 @@ def every_axis_settings(count, seed=0):
     settings = []
     for k in range(count):
         overrides = {"structure": ("reid-nahon", "uncompensated")[k % 2]}
-        for axis in ("roll", "pitch", "yaw", "surge", "sway", "heave"):
+        for axis in AXES:
             overrides.update(
                 {
                     f"{axis}.gain": rng.uniform(0.1, 1.0),
@@ -105,7 +106,7 @@ def every_axis_settings(count, seed=0):
                     f"{axis}.omega_b": rng.choice([0.0, rng.uniform(0.05, 1.0)]),
                 }
             )
-        for axis in ("surge", "sway"):
+        for axis in TILT_AXES:
             overrides.update({f"{axis}.omega_lp": rng.uniform(0.3, 5.0), f"{axis}.zeta_lp": rng.uniform(0.5, 1.5)})
         settings.append(load_washout("srs_reference").with_overrides(overrides))
     return settings

@@ -5,23 +5,25 @@ import numpy as np
 import pytest
 
 from rotorcue.cueing.linear import linear_responses
-from rotorcue.cueing.parameters import STRUCTURES, load_washout
+from rotorcue.cueing.parameters import STRUCTURES, TILT_AXES, load_washout
 from rotorcue.omct.analytic import interconnection_responses
+from rotorcue.vocabulary import AXES, TRANSLATIONAL_AXES
 
 OMEGA = np.logspace(-1, np.log10(15.849), 25)
 
 
-def _random_setting(rng, structure):
+def _random_setting(rng, structure, omega_n=(0.1, 4.0), zeta=(0.3, 1.5), omega_lp=(0.3, 5.0), zeta_lp=(0.5, 1.5)):
+    """A setting with every axis drawn (a first-order break on about half), in the ranges given."""
     base = load_washout("srs_reference", structure=structure)
     overrides = {}
-    for axis in ("roll", "pitch", "yaw", "surge", "sway", "heave"):
+    for axis in AXES:
         overrides[f"{axis}.gain"] = rng.uniform(0.1, 1.0)
-        overrides[f"{axis}.omega_n"] = rng.uniform(0.1, 4.0)
-        overrides[f"{axis}.zeta"] = rng.uniform(0.3, 1.5)
+        overrides[f"{axis}.omega_n"] = rng.uniform(*omega_n)
+        overrides[f"{axis}.zeta"] = rng.uniform(*zeta)
         overrides[f"{axis}.omega_b"] = rng.choice([0.0, rng.uniform(0.05, 1.0)])
-    for axis in ("surge", "sway"):
-        overrides[f"{axis}.omega_lp"] = rng.uniform(0.3, 5.0)
-        overrides[f"{axis}.zeta_lp"] = rng.uniform(0.5, 1.5)
+    for axis in TILT_AXES:
+        overrides[f"{axis}.omega_lp"] = rng.uniform(*omega_lp)
+        overrides[f"{axis}.zeta_lp"] = rng.uniform(*zeta_lp)
     return base.with_overrides(overrides)
 
 
@@ -127,19 +129,12 @@ def test_the_coarse_guide_refines_each_setting_alone_even_lightly_damped(monkeyp
     from rotorcue.omct.run import analytic_batch
 
     rng = np.random.default_rng(36)
-    settings = []
-    for k in range(400):
-        overrides = {"structure": STRUCTURES[k % 2]}
-        for axis in ("roll", "pitch", "yaw", "surge", "sway", "heave"):
-            overrides[f"{axis}.omega_n"] = rng.uniform(0.1, 6.0)
-            overrides[f"{axis}.zeta"] = rng.uniform(0.05, 0.3)
-            overrides[f"{axis}.omega_b"] = float(rng.choice([0.0, rng.uniform(0.05, 1.0)]))
-        for axis in ("surge", "sway"):
-            overrides[f"{axis}.omega_lp"] = rng.uniform(0.3, 6.0)
-            overrides[f"{axis}.zeta_lp"] = rng.uniform(0.1, 0.5)
-        if k % 3 == 0:
-            overrides["tilt.rate_limit"] = rng.uniform(1.0, 10.0)
-        settings.append(load_washout("srs_reference").with_overrides(overrides))
+    light = {"omega_n": (0.1, 6.0), "zeta": (0.05, 0.3), "omega_lp": (0.3, 6.0), "zeta_lp": (0.1, 0.5)}
+    settings = [_random_setting(rng, STRUCTURES[k % 2], **light) for k in range(400)]
+    settings = [
+        s.with_overrides({"tilt.rate_limit": rng.uniform(1.0, 10.0)}) if k % 3 == 0 else s
+        for k, s in enumerate(settings)
+    ]
     coarse = analytic_batch(settings)
     monkeypatch.setattr(core, "COARSE_FROM", len(settings) + 1)
     dense = analytic_batch(settings, chunk=100)
@@ -182,7 +177,8 @@ def test_the_tilts_scaled_in_one_pass_equal_the_describing_functions_split():
 
 def test_a_few_outputs_are_those_rows_of_all_of_them():
     """linear_responses with ``outputs`` evaluates only the blocks those outputs depend on: the same
-    bits as the same rows of the whole evaluation, in the order asked for, both structures. By hand,
+    bits as the same rows of the whole evaluation, in the order asked for, both structures; none,
+    one twice or one the flow lacks is refused by name (it would read as a signal at rest). By hand,
     what is skipped: for the yaw angle the translational channel after the attitude (the attitude
     sum is one block, so it keeps the tilts it also sums); for a specific force the three position
     integrals alone (it reads the accelerations before them)."""
@@ -198,7 +194,13 @@ def test_a_few_outputs_are_those_rows_of_all_of_them():
         for names in (("simulator_pitch", "simulator_specific_force_x"), ("simulator_z",), ("simulator_yaw",)):
             few = linear_responses(settings, OMEGA, drive=drive, outputs=names)
             np.testing.assert_array_equal(few, every[[OUTPUTS.index(n) for n in names]])
-    translational = [f"{kind}_{axis}" for axis in ("surge", "sway", "heave") for kind in ("highpass", "integrate")]
+    from rotorcue.errors import RotorcueError
+
+    drive = unit_drive("pitch", OMEGA, settings[0].gravity)
+    for bad in ((), ("simulator_pitch", "simulator_pitch"), ("pitch",), "nope"):
+        with pytest.raises(RotorcueError, match="outputs"):
+            linear_responses(settings, OMEGA, drive=drive, outputs=bad)
+    translational = [f"{kind}_{axis}" for axis in TRANSLATIONAL_AXES for kind in ("highpass", "integrate")]
     for structure in STRUCTURES:
         flow = signal_flow(structure)
         for names, skipped in (

@@ -19,6 +19,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from ..errors import out_of_range
 from .parameters import STRUCTURES
 from .signal_flow import INPUTS, OUTPUTS, TILT, signal_flow
 
@@ -252,7 +253,18 @@ def _reached(block, live):
     raise ValueError(f"block {block.name}: unknown kind {kind!r}")
 
 
-@lru_cache(maxsize=None)
+def _names(option, names, valid):
+    """``names`` as a tuple: one or more of ``valid``, each once (a name the flow does not have
+    would otherwise read as a signal at rest)."""
+    names = (names,) if isinstance(names, str) else tuple(names)
+    if not names:
+        raise out_of_range(option, names, f"one or more of {list(valid)}")
+    for name in names:
+        if name not in valid or names.count(name) > 1:
+            raise out_of_range(option, name, f"each once, of {list(valid)}")
+    return names
+
+
 def drive_dependence(structure, driven, outputs):
     """The axes whose settings the responses of ``outputs`` to a drive of the inputs ``driven``
     depend on, and whether the drive reaches a tilt (whose rate limit the describing function
@@ -271,9 +283,14 @@ def drive_dependence(structure, driven, outputs):
     axes : frozenset of str
     tilted : bool
     """
+    return _dependence(structure, _names("driven", driven, INPUTS), _names("outputs", outputs, OUTPUTS))
+
+
+@lru_cache(maxsize=None)
+def _dependence(structure, driven, outputs):
     live, axes = dict.fromkeys(INPUTS, False), set()
     live.update(dict.fromkeys(driven, True))
-    for block in _needed(structure, tuple(outputs)):
+    for block in _needed(structure, outputs):
         reached, used = _reached(block, [live[name] for name in block.inputs])
         live.update(zip(block.outputs, reached))
         axes |= used
@@ -358,7 +375,7 @@ def linear_responses(params, omega, pitch_tilt=True, roll_tilt=True, drive=None,
     if drive is None:
         result = _evaluate_batch(params, omega, zero, None, len(INPUTS))
         return result[:, :, 0] if single else result
-    outputs = OUTPUTS if outputs is None else tuple(outputs)
+    outputs = OUTPUTS if outputs is None else _names("outputs", outputs, OUTPUTS)
     result = _evaluate_batch(params, omega, zero, drive, 1, outputs=outputs)[:, 0]
     return result[:, 0] if single else result
 
